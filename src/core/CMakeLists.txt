@@ -1,0 +1,22 @@
+add_library(hullscope_core
+  events.cpp
+  quickhull.cpp
+  validate.cpp
+)
+add_library(hullscope::core ALIAS hullscope_core)
+target_include_directories(hullscope_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+hullscope_warnings(hullscope_core)
+set_target_properties(hullscope_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
+
+install(TARGETS hullscope_core EXPORT hullscopeTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/hullscope DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT hullscopeTargets NAMESPACE hullscope::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hullscope)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hullscopeConfig.cmake
+     "include(\${CMAKE_CURRENT_LIST_DIR}/hullscopeTargets.cmake)\n")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hullscopeConfig.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hullscope)

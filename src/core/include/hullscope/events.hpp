@@ -1,0 +1,165 @@
+// The event stream: the one contract between the QuickHull builder and everything that shows it.
+//
+// Every event is a plain struct; spans point into the builder's buffers and are valid only during
+// the listener call (EventLog copies them). Ids: points are input indices, faces are ids that are
+// never reused within one run, so a replay can refer to any face of any step. Polygons list point
+// indices counter-clockwise seen from outside the hull.
+//
+// Applying the events in order to an empty state rebuilds the hull at every step (see
+// src/replay). The vocabulary, with its fields, is documented in README.md ("Event stream").
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace hullscope {
+
+// The simplex chosen from extreme points, and the distances that chose it.
+struct InitialSimplexEvent {
+    std::span<const int> points;         // 4 input indices: the farthest pair, then off-line, off-plane
+    double pair_distance = 0;            // distance between points[0] and points[1]
+    double line_distance = 0;            // distance of points[2] from the line 0-1
+    double plane_distance = 0;           // distance of points[3] from the plane 0-1-2
+    std::span<const int> faces;          // 4 new face ids
+    std::span<const int> face_vertices;  // 4 triangles, 3 point indices each, CCW from outside
+    double tolerance = 0;                // the tolerance in force for the whole run
+};
+
+// An iteration starts: the face picked (lowest live id with outside points) and its farthest point.
+struct ExtremePointEvent {
+    int iteration = 0;
+    int face = -1;
+    int point = -1;
+    double distance = 0;  // of the point above the face's plane
+};
+
+// Faces that see the extreme point (distance > tolerance), in depth-first walk order. They are
+// removed from the hull when the following NewFacesEvent is applied.
+struct VisibleFacesEvent {
+    int iteration = 0;
+    std::span<const int> faces;
+    std::span<const double> distances;  // the extreme point's distance above each face
+};
+
+// One horizon edge: tail -> head as it ran in the visible face `inside`; `outside` is the face
+// across it that stays on the hull.
+struct HorizonEdge {
+    int tail = -1, head = -1;
+    int inside = -1, outside = -1;
+};
+
+// The horizon as one closed loop, counter-clockwise seen from the extreme point.
+struct HorizonEvent {
+    int iteration = 0;
+    std::span<const HorizonEdge> edges;
+};
+
+// The cone: new face i is the triangle (edges[i].tail, edges[i].head, apex) of the horizon.
+// The visible faces are deleted; removed_vertices were hull vertices inside the visible region.
+struct NewFacesEvent {
+    int iteration = 0;
+    int apex = -1;
+    std::span<const int> faces;
+    std::span<const int> face_vertices;     // 3 point indices a face
+    std::span<const int> deleted_faces;     // the visible faces
+    std::span<const int> removed_vertices;  // no longer on the hull
+};
+
+enum class MergeReason : std::uint8_t {
+    Coplanar,   // the smaller face's centroid lies within tolerance of the other's plane
+    Concave,    // ... lies above it by more than the tolerance: the edge is concave
+    Inverted,   // repair of a face whose normal points inward or whose area vanished
+};
+
+// `face` absorbs `absorbed` by deleting the edges they share. A vertex left with only two faces
+// around it is then removed: from the neighbouring polygon, or, when that neighbour is a
+// triangle, by absorbing the triangle too (`also_absorbed`). To apply: delete the absorbed
+// faces, set the survivor's polygon, and drop removed_vertices from every polygon.
+struct MergeEvent {
+    int iteration = 0;
+    int face = -1;
+    int absorbed = -1;
+    MergeReason reason = MergeReason::Coplanar;
+    double distance = 0;   // the measured centroid-to-plane distance (see MergeReason)
+    double tolerance = 0;  // what it was compared against
+    std::span<const int> also_absorbed;
+    std::span<const int> polygon;
+    std::span<const int> removed_vertices;
+};
+
+// A new face found inverted (the interior reference point is not behind it) or degenerate
+// (area below tolerance). It is repaired by the MergeEvent (reason Inverted) that follows.
+struct InvertedFaceEvent {
+    int iteration = 0;
+    int face = -1;
+    double reference_distance = 0;  // signed distance of the interior reference point
+    double area = 0;
+    int neighbor = -1;              // the face it will be merged with
+};
+
+// Outside points moved to the conflict list of a face (after the simplex, or orphaned by the
+// deletion or merging of their face). points[i] goes to faces[i].
+struct PointsReassignedEvent {
+    int iteration = 0;
+    std::span<const int> points;
+    std::span<const int> faces;
+};
+
+// Points found on or behind every candidate face: inside the hull, never looked at again.
+struct PointsDiscardedEvent {
+    int iteration = 0;
+    std::span<const int> points;
+};
+
+struct DoneEvent {
+    int iterations = 0;
+    int vertices = 0;
+    int faces = 0;
+    int edges = 0;
+    int merges = 0;
+    int inverted_repairs = 0;
+    double tolerance = 0;
+};
+
+using Event = std::variant<InitialSimplexEvent, ExtremePointEvent, VisibleFacesEvent, HorizonEvent,
+                           NewFacesEvent, MergeEvent, InvertedFaceEvent, PointsReassignedEvent,
+                           PointsDiscardedEvent, DoneEvent>;
+
+// The `type` name of an event as written in JSON ("initial_simplex", "merge", ...).
+std::string_view event_type_name(const Event& event);
+std::string_view merge_reason_name(MergeReason reason);
+
+class HullListener {
+public:
+    virtual ~HullListener() = default;
+    virtual void on_event(const Event& event) = 0;
+};
+
+// A listener that keeps every event, deep-copied into a chunked arena whose blocks never move,
+// so the stored spans stay valid for the log's lifetime.
+class EventLog final : public HullListener {
+public:
+    EventLog();
+    ~EventLog() override;
+    EventLog(const EventLog&) = delete;
+    EventLog& operator=(const EventLog&) = delete;
+    EventLog(EventLog&&) noexcept;
+    EventLog& operator=(EventLog&&) noexcept;
+
+    void on_event(const Event& event) override;
+    const std::vector<Event>& events() const { return events_; }
+    std::size_t size() const { return events_.size(); }
+    void clear();
+
+private:
+    template <class T> std::span<const T> keep(std::span<const T> data);
+    struct Arena;
+    std::vector<Event> events_;
+    std::unique_ptr<Arena> arena_;
+};
+
+}  // namespace hullscope

@@ -1,0 +1,84 @@
+// Half-edge mesh of the hull under construction, in flat arrays with index references.
+//
+// Face and half-edge slots are recycled through free lists, which keeps the working set small
+// and hot in cache; each face also carries an `id` that is never reused within a run, and that
+// id is what the event stream names. A half-edge runs from its `vert` (tail) to next's `vert`.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "hullscope/vec3.hpp"
+
+namespace hullscope {
+
+inline constexpr int kNone = -1;
+
+struct HalfEdge {
+    int vert = kNone;  // input index of the tail point
+    int next = kNone;
+    int prev = kNone;
+    int twin = kNone;
+    int face = kNone;  // kNone for a free slot
+};
+
+enum class FaceState : std::uint8_t { Live, Visible, Merged };
+
+struct Face {
+    Plane plane;          // unit normal pointing outward
+    int id = kNone;       // unique within the run (slots are reused, ids are not)
+    Vec3 centroid;        // of the polygon's vertices
+    double area = 0;
+    int edge = kNone;     // any half-edge of the polygon
+    int conflict = kNone; // index of its conflict list in the pool, or kNone
+    int farthest = kNone; // position of the farthest point in that list
+    double farthest_distance = 0;
+    int created = 0;      // iteration that made it (0: the initial simplex)
+    int visit = 0;        // walk stamp, private to the builder
+    FaceState state = FaceState::Live;
+    bool is_new = false;  // made in the current iteration (the merge candidates)
+    bool flagged = false; // seen non-convex during the first merge pass
+};
+
+struct HalfEdgeMesh {
+    std::vector<HalfEdge> edges;
+    std::vector<Face> faces;
+    std::vector<int> free_edges;
+    std::vector<int> free_faces;
+
+    int new_edge() {
+        if (!free_edges.empty()) {
+            int e = free_edges.back();
+            free_edges.pop_back();
+            return e;
+        }
+        edges.emplace_back();
+        return static_cast<int>(edges.size()) - 1;
+    }
+    void free_edge(int e) {
+        edges[e] = HalfEdge{};
+        free_edges.push_back(e);
+    }
+    int new_face() {
+        if (!free_faces.empty()) {
+            int f = free_faces.back();
+            free_faces.pop_back();
+            faces[f] = Face{};
+            return f;
+        }
+        faces.emplace_back();
+        return static_cast<int>(faces.size()) - 1;
+    }
+    int tail(int e) const { return edges[e].vert; }
+    int head(int e) const { return edges[edges[e].next].vert; }
+    int twin_face(int e) const { return edges[edges[e].twin].face; }
+    bool alive(int f) const { return faces[f].state == FaceState::Live; }
+    int vertex_count(int f) const {
+        int n = 0, e = faces[f].edge;
+        do { ++n; e = edges[e].next; } while (e != faces[f].edge);
+        return n;
+    }
+    void clear() { edges.clear(); faces.clear(); free_edges.clear(); free_faces.clear(); }
+};
+
+}  // namespace hullscope

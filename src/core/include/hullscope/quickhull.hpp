@@ -1,0 +1,98 @@
+// The instrumented 3-D QuickHull.
+//
+//   QuickHull3D qh;
+//   Hull hull = qh.build(points);              // no listener: nothing is recorded
+//   EventLog log; qh.build(points, {}, &log);  // every step narrated
+//
+// Or step by step (what --check does): start(), then step() until it returns false, then hull().
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hullscope/events.hpp"
+#include "hullscope/mesh.hpp"
+#include "hullscope/vec3.hpp"
+
+namespace hullscope {
+
+struct HullOptions {
+    // Distance below which a point counts as on a plane. <= 0: derived from the data,
+    // 3 * (max|x| + max|y| + max|z|) * DBL_EPSILON.
+    double tolerance = 0;
+};
+
+enum class HullStatus : std::uint8_t {
+    Ok,
+    TooFewPoints,  // fewer than 4 input points
+    Degenerate,    // coincident, collinear or coplanar within tolerance: no 3-D hull
+    Invalid,       // NaN or infinite coordinates
+    Failed,        // the mesh could not be kept consistent (reported, never silent)
+};
+
+struct HullFace {
+    std::vector<int> vertices;  // indices into Hull::vertices, CCW seen from outside
+    Plane plane;
+};
+
+struct HullEdge {         // a compact half-edge of the output
+    int vert = kNone;     // index into Hull::vertices (tail)
+    int next = kNone, twin = kNone, face = kNone;
+};
+
+struct Hull {
+    HullStatus status = HullStatus::Ok;
+    std::string message;     // one plain sentence when status != Ok
+    int dimension = 3;       // affine dimension found (0..3)
+    std::vector<int> vertices;    // input index of each hull vertex, ascending
+    std::vector<Vec3> positions;  // coordinates of each hull vertex
+    std::vector<HullFace> faces;
+    std::vector<HullEdge> edges;
+    double tolerance = 0;
+    int iterations = 0;
+    int merges = 0;
+    int inverted_repairs = 0;
+    std::size_t edge_count() const { return edges.size() / 2; }
+};
+
+class QuickHull3D {
+public:
+    QuickHull3D();
+    ~QuickHull3D();
+    QuickHull3D(const QuickHull3D&) = delete;
+    QuickHull3D& operator=(const QuickHull3D&) = delete;
+
+    Hull build(std::span<const Vec3> points, const HullOptions& options = {},
+               HullListener* listener = nullptr);
+
+    // Step-wise use. The points must outlive the steps.
+    HullStatus start(std::span<const Vec3> points, const HullOptions& options = {},
+                     HullListener* listener = nullptr);
+    bool step();  // one iteration; false when no outside point is left (or on failure)
+    Hull hull() const;
+
+    // State between steps, for the validator and the viewer.
+    const HalfEdgeMesh& mesh() const;
+    std::span<const Vec3> points() const;
+    double tolerance() const;
+    int iteration() const;
+    HullStatus status() const;
+    // The conflict list of a live face (input indices), empty when none.
+    std::vector<int> conflict_points(int face) const;
+    // The interior reference point (average of the initial simplex).
+    Vec3 reference_point() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The tolerance the builder derives from the data when none is given.
+double derived_tolerance(std::span<const Vec3> points);
+
+const char* hull_status_name(HullStatus status);
+
+}  // namespace hullscope

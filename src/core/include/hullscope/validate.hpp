@@ -1,0 +1,42 @@
+// Invariant checks on the hull, callable between any two iterations of QuickHull3D.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hullscope/quickhull.hpp"
+
+namespace hullscope {
+
+struct ValidationIssue {
+    std::string invariant;  // short name: "twin", "next", "face_loop", "euler", "convex",
+                            // "flat", "outside", "conflict"
+    std::string detail;     // one sentence with the ids and numbers
+};
+
+struct ValidationReport {
+    std::vector<ValidationIssue> issues;
+    double max_outside = 0;     // largest distance of a processed point above a live face
+    double max_concavity = 0;   // largest distance of a neighbour's vertex above a face's plane
+    double max_unflatness = 0;  // largest distance of a face's vertex off its own plane
+    bool ok() const { return issues.empty(); }
+};
+
+struct ValidationLimits {
+    // Distances are judged against tolerance * factor: merged polygons are fitted planes, so
+    // their vertices sit up to a few tolerances off them.
+    double factor = 4.0;
+    int max_issues = 20;
+};
+
+// Checks the builder's current state: twin/next/prev/face consistency, every face a closed loop
+// of at least three edges, Euler's V - E + F = 2, convexity of every edge, flatness of every
+// face, every processed point (not in a conflict list) on or behind every face, and every
+// conflict-list point above its face.
+ValidationReport validate(const QuickHull3D& builder, const ValidationLimits& limits = {});
+
+// The same geometric checks on a finished hull against all of its input points.
+ValidationReport validate(const Hull& hull, std::span<const Vec3> points,
+                          const ValidationLimits& limits = {});
+
+}  // namespace hullscope

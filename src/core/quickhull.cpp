@@ -1,0 +1,1054 @@
+// The instrumented 3-D QuickHull.
+//
+// Structure follows the seed (Randy Gaul, "Convex Hull Generation with Quick Hull") and the
+// merging scheme of John Lloyd's QuickHull3D: after each cone is built, new faces are merged with
+// neighbours that are coplanar or concave within the tolerance, first judged against the larger
+// face, then against either, so the hull stays convex and its faces become true polygons.
+//
+// Hot-path notes: conflict lists hold copies of the points' coordinates, so redistributing
+// orphans streams through contiguous memory instead of gathering from the input; lists are
+// pooled and keep their capacity; nothing is allocated for events unless a listener is attached.
+
+#include "hullscope/quickhull.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <tuple>
+
+namespace hullscope {
+
+namespace {
+
+struct ConflictPoint {
+    Vec3 p;
+    int index;
+};
+
+// Plane through a triangle, from the two edges that meet at the vertex opposite the longest
+// edge: the cross product of the two shorter edges loses the least precision.
+void triangle_plane(Vec3 a, Vec3 b, Vec3 c, Face& face) {
+    Vec3 ab = b - a, bc = c - b, ca = a - c;
+    double lab = length_squared(ab), lbc = length_squared(bc), lca = length_squared(ca);
+    Vec3 n;
+    if (lab >= lbc && lab >= lca) n = cross(bc, ca);       // longest ab: use the edges at c
+    else if (lbc >= lab && lbc >= lca) n = cross(ca, ab);  // longest bc: edges at a
+    else n = cross(ab, bc);                                // longest ca: edges at b
+    double len = length(n);
+    face.area = 0.5 * len;
+    face.centroid = (a + b + c) * (1.0 / 3.0);
+    face.plane.normal = len > 0 ? n * (1.0 / len) : Vec3{};
+    face.plane.offset = dot(face.plane.normal, face.centroid);
+}
+
+}  // namespace
+
+const char* hull_status_name(HullStatus status) {
+    switch (status) {
+        case HullStatus::Ok: return "ok";
+        case HullStatus::TooFewPoints: return "too_few_points";
+        case HullStatus::Degenerate: return "degenerate";
+        case HullStatus::Invalid: return "invalid";
+        case HullStatus::Failed: return "failed";
+    }
+    return "unknown";
+}
+
+double derived_tolerance(std::span<const Vec3> points) {
+    double mx = 0, my = 0, mz = 0;
+    for (const Vec3& p : points) {
+        mx = std::max(mx, std::fabs(p.x));
+        my = std::max(my, std::fabs(p.y));
+        mz = std::max(mz, std::fabs(p.z));
+    }
+    return 3.0 * (mx + my + mz) * DBL_EPSILON;
+}
+
+struct QuickHull3D::Impl {
+    std::span<const Vec3> pts;
+    HullListener* listener = nullptr;
+    double eps = 0;
+    Vec3 reference;
+    HullStatus status = HullStatus::Ok;
+    std::string message;
+    int dimension = 3;
+    int iteration = 0;
+    bool finished = false;
+    HalfEdgeMesh mesh;
+    std::vector<std::vector<ConflictPoint>> lists;  // pool, indexed by Face::conflict
+    std::vector<int> free_lists;
+    int next_face_id = 0;
+    // Faces given outside points, in two queues (see pick_face): big lists by farthest
+    // distance, small lists last in, first out. Entries go stale when a face dies; they are
+    // skipped by checking the id, because slots are reused.
+    std::vector<std::tuple<double, int, int>> big;  // (farthest distance, -id, slot), a heap
+    std::vector<std::pair<int, int>> small;         // (slot, id), a stack
+    int visit_stamp = 0;
+    int merges = 0, repairs = 0;
+
+    // Per-iteration scratch, kept to reuse its capacity.
+    std::vector<int> visible, stack, new_faces, horizon;  // horizon: half-edges of visible faces
+    std::vector<double> visible_dist;
+    std::vector<HorizonEdge> horizon_out;
+    std::vector<ConflictPoint> orphans;  // points dropped by a refitted face
+    std::vector<int> orphan_lists;       // lists of deleted faces, still to distribute
+    std::vector<Plane> cand_planes;
+    std::vector<int> cand_count, cand_best_at;
+    std::vector<double> cand_best;
+    std::vector<std::vector<ConflictPoint>*> cand_list;
+    std::vector<std::int8_t> target;  // per point being distributed: candidate index or -1
+    std::vector<int> ev_points, ev_faces, ev_discarded, ev_removed, ev_polygon, ev_also,
+        ev_face_vertices, cone_outer, ev_ids, ev_deleted;
+
+    void to_ids(std::span<const int> slots, std::vector<int>& out) const {
+        out.clear();
+        for (int f : slots) out.push_back(mesh.faces[f].id);
+    }
+    int id_of(int slot) const { return slot == kNone ? kNone : mesh.faces[slot].id; }
+
+    // ---- conflict lists -------------------------------------------------------------------
+
+    int acquire_list() {
+        if (!free_lists.empty()) {
+            int l = free_lists.back();
+            free_lists.pop_back();
+            return l;
+        }
+        lists.emplace_back();
+        return static_cast<int>(lists.size()) - 1;
+    }
+    void release_list(Face& f) {
+        if (f.conflict == kNone) return;
+        lists[f.conflict].clear();
+        free_lists.push_back(f.conflict);
+        f.conflict = kNone;
+        f.farthest = kNone;
+        f.farthest_distance = 0;
+    }
+    void assign(int face, const ConflictPoint& cp, double d) {
+        Face& f = mesh.faces[face];
+        if (f.conflict == kNone) {
+            f.conflict = acquire_list();
+            queue_face(face, 1);
+        }
+        auto& list = lists[f.conflict];
+        if (f.farthest == kNone || d > f.farthest_distance) {
+            f.farthest = static_cast<int>(list.size());
+            f.farthest_distance = d;
+        }
+        list.push_back(cp);
+    }
+    // The face's outside points become orphans; the list itself is read once more when they
+    // are distributed, and only then returned to the pool.
+    void orphan_list(Face& f) {
+        if (f.conflict == kNone) return;
+        orphan_lists.push_back(f.conflict);
+        f.conflict = kNone;
+        f.farthest = kNone;
+        f.farthest_distance = 0;
+    }
+
+    // Distributes points to the candidate faces: each goes to the face it is farthest above
+    // (by more than the tolerance) or is discarded as interior. Two passes, a counting sort:
+    // the first finds each point's face, the second copies it into a list sized exactly, so
+    // lists never regrow. visit(fn) calls fn(ConflictPoint) for every point, in the same order.
+    template <class Visit> void distribute(Visit&& visit, std::span<const int> candidates) {
+        const int k = static_cast<int>(candidates.size());
+        cand_planes.resize(k);
+        cand_count.assign(k, 0);
+        cand_best.assign(k, -1.0);
+        cand_best_at.assign(k, -1);
+        for (int j = 0; j < k; ++j) cand_planes[j] = mesh.faces[candidates[j]].plane;
+        target.clear();
+        const Plane* planes = cand_planes.data();
+        const double tol = eps;
+        visit([&](const ConflictPoint& cp) {
+            int best_j = -1;
+            double best = tol;
+            for (int j = 0; j < k; ++j) {
+                double d = planes[j].distance(cp.p);
+                if (d > best) { best = d; best_j = j; }
+            }
+            if (best_j >= 0) {
+                if (best > cand_best[best_j]) {
+                    cand_best[best_j] = best;
+                    cand_best_at[best_j] = cand_count[best_j];
+                }
+                ++cand_count[best_j];
+                if (listener) {
+                    ev_points.push_back(cp.index);
+                    ev_faces.push_back(mesh.faces[candidates[best_j]].id);
+                }
+            } else if (listener) {
+                ev_discarded.push_back(cp.index);
+            }
+            target.push_back(static_cast<std::int8_t>(best_j));
+        });
+        cand_list.assign(k, nullptr);
+        for (int j = 0; j < k; ++j) {
+            if (cand_count[j] == 0) continue;
+            Face& f = mesh.faces[candidates[j]];
+            f.conflict = acquire_list();
+            f.farthest = cand_best_at[j];
+            f.farthest_distance = cand_best[j];
+            queue_face(candidates[j], cand_count[j]);
+        }
+        for (int j = 0; j < k; ++j) {  // pointers only once the pool has stopped growing
+            if (cand_count[j] == 0) continue;
+            cand_list[j] = &lists[mesh.faces[candidates[j]].conflict];
+            cand_list[j]->reserve(cand_count[j]);
+        }
+        const std::int8_t* t = target.data();
+        visit([&](const ConflictPoint& cp) {
+            int j = *t++;
+            if (j >= 0) cand_list[j]->push_back(cp);
+        });
+        emit_assignment();
+    }
+
+    // ---- mesh -----------------------------------------------------------------------------
+
+    // A face from a closed loop of points; twins are left unset.
+    int add_face(std::span<const int> loop) {
+        int f = mesh.new_face();
+        mesh.faces[f].id = next_face_id++;
+        int first = kNone, prev = kNone;
+        for (int v : loop) {
+            int e = mesh.new_edge();
+            mesh.edges[e].vert = v;
+            mesh.edges[e].face = f;
+            if (prev == kNone) first = e;
+            else { mesh.edges[prev].next = e; mesh.edges[e].prev = prev; }
+            prev = e;
+        }
+        mesh.edges[prev].next = first;
+        mesh.edges[first].prev = prev;
+        Face& face = mesh.faces[f];
+        face.edge = first;
+        face.created = iteration;
+        return f;
+    }
+
+    void compute_plane(int f) {
+        Face& face = mesh.faces[f];
+        int e0 = face.edge;
+        int e1 = mesh.edges[e0].next, e2 = mesh.edges[e1].next;
+        if (mesh.edges[e2].next == e0) {
+            triangle_plane(pts[mesh.edges[e0].vert], pts[mesh.edges[e1].vert],
+                           pts[mesh.edges[e2].vert], face);
+            return;
+        }
+        // A polygon: centroid of its vertices, then the area vector of the fan around it
+        // (Newell's method, centred for precision far from the origin).
+        Vec3 c;
+        int n = 0, e = e0;
+        do { c += pts[mesh.edges[e].vert]; ++n; e = mesh.edges[e].next; } while (e != e0);
+        c = c * (1.0 / n);
+        Vec3 area;
+        e = e0;
+        do {
+            Vec3 a = pts[mesh.edges[e].vert] - c, b = pts[mesh.head(e)] - c;
+            area += cross(a, b);
+            e = mesh.edges[e].next;
+        } while (e != e0);
+        double len = length(area);
+        face.area = 0.5 * len;
+        face.centroid = c;
+        face.plane.normal = len > 0 ? area * (1.0 / len) : Vec3{};
+        face.plane.offset = dot(face.plane.normal, c);
+    }
+
+    double distance(int f, Vec3 p) const { return mesh.faces[f].plane.distance(p); }
+
+    void fail(const std::string& why) {
+        status = HullStatus::Failed;
+        message = "the hull could not be kept consistent at iteration " +
+                  std::to_string(iteration) + ": " + why;
+        finished = true;
+    }
+
+    // ---- start: checks, tolerance, initial simplex ----------------------------------------
+
+    HullStatus start(std::span<const Vec3> points, const HullOptions& options, HullListener* l) {
+        *this = Impl{};  // keeps nothing of a previous run but is cheap: vectors are empty
+        pts = points;
+        listener = l;
+        const int n = static_cast<int>(points.size());
+        if (points.size() > static_cast<std::size_t>(INT32_MAX / 4)) {
+            return degenerate(HullStatus::Invalid, 3, "too many points (the limit is 2^29)");
+        }
+        if (n < 4) {
+            return degenerate(HullStatus::TooFewPoints, 3,
+                              "a 3-D hull needs at least 4 points; the input has " +
+                                  std::to_string(n));
+        }
+        // One pass: finiteness, extreme points on the axes, scale for the tolerance.
+        int ext[6] = {0, 0, 0, 0, 0, 0};  // min x, max x, min y, max y, min z, max z
+        double mx = 0, my = 0, mz = 0;
+        for (int i = 0; i < n; ++i) {
+            const Vec3& p = points[i];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+                return degenerate(HullStatus::Invalid, 3,
+                                  "point " + std::to_string(i) + " has a coordinate that is not "
+                                  "finite (NaN or infinity)");
+            }
+            if (p.x < points[ext[0]].x) ext[0] = i;
+            if (p.x > points[ext[1]].x) ext[1] = i;
+            if (p.y < points[ext[2]].y) ext[2] = i;
+            if (p.y > points[ext[3]].y) ext[3] = i;
+            if (p.z < points[ext[4]].z) ext[4] = i;
+            if (p.z > points[ext[5]].z) ext[5] = i;
+            mx = std::max(mx, std::fabs(p.x));
+            my = std::max(my, std::fabs(p.y));
+            mz = std::max(mz, std::fabs(p.z));
+        }
+        eps = options.tolerance > 0 ? options.tolerance : 3.0 * (mx + my + mz) * DBL_EPSILON;
+
+        // The farthest pair among the extreme points.
+        int a = ext[0], b = ext[1];
+        double best = -1;
+        for (int i = 0; i < 6; ++i)
+            for (int j = i + 1; j < 6; ++j) {
+                double d = length_squared(points[ext[i]] - points[ext[j]]);
+                if (d > best) { best = d; a = ext[i]; b = ext[j]; }
+            }
+        double pair_distance = std::sqrt(best);
+        if (pair_distance <= eps) {
+            return degenerate(HullStatus::Degenerate, 0,
+                              "all points coincide within the tolerance");
+        }
+        // The point farthest from the line a-b.
+        Vec3 pa = points[a], ab = points[b] - pa;
+        int c = -1;
+        best = -1;
+        for (int i = 0; i < n; ++i) {
+            double d = length_squared(cross(points[i] - pa, ab));
+            if (d > best) { best = d; c = i; }
+        }
+        double line_distance = std::sqrt(best) / pair_distance;
+        if (line_distance <= eps) {
+            return degenerate(HullStatus::Degenerate, 1,
+                              "the points are collinear within the tolerance");
+        }
+        // The point farthest from the plane a-b-c.
+        Vec3 normal = cross(ab, points[c] - pa);
+        normal = normal * (1.0 / length(normal));
+        int d = -1;
+        double signed_best = 0;
+        best = -1;
+        for (int i = 0; i < n; ++i) {
+            double s = dot(normal, points[i] - pa);
+            if (std::fabs(s) > best) { best = std::fabs(s); signed_best = s; d = i; }
+        }
+        double plane_distance = best;
+        if (plane_distance <= eps) {
+            return degenerate(HullStatus::Degenerate, 2,
+                              "the points are coplanar within the tolerance");
+        }
+        dimension = 3;
+        reference = (points[a] + points[b] + points[c] + points[d]) * 0.25;
+
+        // The base faces away from d; each side face holds the reverse of a base edge.
+        int base[3] = {a, b, c};
+        if (signed_best > 0) std::swap(base[1], base[2]);
+        const int tris[4][3] = {{base[0], base[1], base[2]},
+                                {base[1], base[0], d},
+                                {base[2], base[1], d},
+                                {base[0], base[2], d}};
+        mesh.edges.reserve(64);
+        mesh.faces.reserve(64);
+        for (const auto& t : tris) compute_plane(add_face(t));
+        for (int e = 0; e < 12; ++e)  // pair twins: the edge with swapped ends
+            for (int t = 0; t < 12; ++t)
+                if (mesh.tail(e) == mesh.head(t) && mesh.head(e) == mesh.tail(t))
+                    mesh.edges[e].twin = t;
+
+        if (listener) {
+            const int simplex[4] = {a, b, c, d};
+            const int face_ids[4] = {0, 1, 2, 3};
+            int verts[12];
+            for (int f = 0; f < 4; ++f)
+                for (int k = 0; k < 3; ++k) verts[3 * f + k] = tris[f][k];
+            InitialSimplexEvent ev;
+            ev.points = simplex;
+            ev.pair_distance = pair_distance;
+            ev.line_distance = line_distance;
+            ev.plane_distance = plane_distance;
+            ev.faces = face_ids;
+            ev.face_vertices = verts;
+            ev.tolerance = eps;
+            listener->on_event(ev);
+        }
+
+        // Every other point goes to the face it is farthest above, or is inside the simplex.
+        const int simplex_faces[4] = {0, 1, 2, 3};
+        distribute([&](auto&& fn) {
+            for (int i = 0; i < n; ++i)
+                if (i != a && i != b && i != c && i != d) fn(ConflictPoint{points[i], i});
+        }, simplex_faces);
+        return status;
+    }
+
+    HullStatus degenerate(HullStatus s, int dim, std::string why) {
+        status = s;
+        dimension = dim;
+        message = std::move(why);
+        finished = true;
+        return status;
+    }
+
+    void emit_assignment() {
+        if (!listener) return;
+        if (!ev_points.empty()) {
+            PointsReassignedEvent ev;
+            ev.iteration = iteration;
+            ev.points = ev_points;
+            ev.faces = ev_faces;
+            listener->on_event(ev);
+        }
+        if (!ev_discarded.empty()) {
+            PointsDiscardedEvent ev;
+            ev.iteration = iteration;
+            ev.points = ev_discarded;
+            listener->on_event(ev);
+        }
+        ev_points.clear();
+        ev_faces.clear();
+        ev_discarded.clear();
+    }
+
+    // ---- one iteration ----------------------------------------------------------------------
+
+    bool step() {
+        if (finished) return false;
+        const int start_face = pick_face();
+        if (start_face == kNone) {
+            finish();
+            return false;
+        }
+        ++iteration;
+        Face& sf = mesh.faces[start_face];
+        auto& slist = lists[sf.conflict];
+        const ConflictPoint ep = slist[sf.farthest];
+        const double ep_distance = sf.farthest_distance;
+        slist[sf.farthest] = slist.back();
+        slist.pop_back();
+        if (listener) {
+            ExtremePointEvent ev;
+            ev.iteration = iteration;
+            ev.face = sf.id;
+            ev.point = ep.index;
+            ev.distance = ep_distance;
+            listener->on_event(ev);
+        }
+
+        find_visible(start_face, ep.p);
+        if (!find_horizon()) return false;
+        build_cone(ep);
+        repair_inverted();
+        merge_new_faces();
+        if (finished) return false;
+        reassign_orphans();
+        for (int f : new_faces) mesh.faces[f].is_new = false;
+        return true;
+    }
+
+    // Faces with many outside points are served first, the farthest point first: early
+    // extreme points cut away the most interior points. The rest, last in first out: the face
+    // just made is next to the work just done, so the mesh stays hot in cache.
+    static constexpr std::size_t kBigList = 256;
+
+    void queue_face(int slot, std::size_t points) {
+        const Face& f = mesh.faces[slot];
+        if (points >= kBigList) {
+            big.emplace_back(f.farthest_distance, -f.id, slot);
+            std::push_heap(big.begin(), big.end());
+        } else {
+            small.emplace_back(slot, f.id);
+        }
+    }
+
+    bool has_points(int slot, int id) const {
+        const Face& f = mesh.faces[slot];
+        return f.id == id && f.state == FaceState::Live && f.conflict != kNone &&
+               !lists[f.conflict].empty();
+    }
+
+    int pick_face() {
+        while (!big.empty()) {
+            auto [distance, neg_id, slot] = big.front();
+            if (has_points(slot, -neg_id)) return slot;
+            std::pop_heap(big.begin(), big.end());
+            big.pop_back();
+        }
+        while (!small.empty()) {
+            auto [slot, id] = small.back();
+            if (has_points(slot, id)) return slot;
+            small.pop_back();
+        }
+        return kNone;
+    }
+
+    // Depth-first walk from the start face over faces that see the point.
+    void find_visible(int start_face, Vec3 p) {
+        visible.clear();
+        visible_dist.clear();
+        ++visit_stamp;
+        mesh.faces[start_face].visit = visit_stamp;
+        mesh.faces[start_face].state = FaceState::Visible;
+        stack.clear();
+        stack.push_back(start_face);
+        visible_dist.push_back(mesh.faces[start_face].plane.distance(p));
+        visible.push_back(start_face);
+        while (!stack.empty()) {
+            int f = stack.back();
+            stack.pop_back();
+            int e0 = mesh.faces[f].edge, e = e0;
+            do {
+                int g = mesh.twin_face(e);
+                Face& gf = mesh.faces[g];
+                if (gf.visit != visit_stamp) {
+                    gf.visit = visit_stamp;
+                    double d = gf.plane.distance(p);
+                    if (d > eps) {
+                        gf.state = FaceState::Visible;
+                        visible.push_back(g);
+                        visible_dist.push_back(d);
+                        stack.push_back(g);
+                    }
+                }
+                e = mesh.edges[e].next;
+            } while (e != e0);
+        }
+        if (listener) {
+            VisibleFacesEvent ev;
+            ev.iteration = iteration;
+            to_ids(visible, ev_ids);
+            ev.faces = ev_ids;
+            ev.distances = visible_dist;
+            listener->on_event(ev);
+        }
+    }
+
+    // The boundary of the visible region as one loop, in the visible faces' edge direction.
+    bool find_horizon() {
+        horizon.clear();
+        int first = kNone, boundary = 0;
+        for (int f : visible) {
+            int e0 = mesh.faces[f].edge, e = e0;
+            do {
+                if (mesh.faces[mesh.twin_face(e)].state != FaceState::Visible) {
+                    if (first == kNone) first = e;
+                    ++boundary;
+                }
+                e = mesh.edges[e].next;
+            } while (e != e0);
+        }
+        if (first == kNone) {
+            fail("every face sees the extreme point");
+            return false;
+        }
+        int e = first;
+        do {
+            horizon.push_back(e);
+            if (static_cast<int>(horizon.size()) > boundary) break;
+            // The next boundary edge leaves this edge's head: turn through visible faces.
+            int c = mesh.edges[e].next;
+            while (mesh.faces[mesh.twin_face(c)].state == FaceState::Visible)
+                c = mesh.edges[mesh.edges[c].twin].next;
+            e = c;
+        } while (e != first);
+        if (static_cast<int>(horizon.size()) != boundary || !horizon_is_simple()) {
+            fail("the faces that see the extreme point do not form a disc (the horizon has " +
+                 std::to_string(boundary) + " edges but its loop " +
+                 std::to_string(horizon.size()) + ")");
+            return false;
+        }
+        if (listener) {
+            horizon_out.clear();
+            for (int h : horizon)
+                horizon_out.push_back({mesh.tail(h), mesh.head(h), id_of(mesh.edges[h].face),
+                                       id_of(mesh.twin_face(h))});
+            HorizonEvent ev;
+            ev.iteration = iteration;
+            ev.edges = horizon_out;
+            listener->on_event(ev);
+        }
+        return true;
+    }
+
+    bool horizon_is_simple() {
+        ev_removed.clear();  // borrowed as scratch
+        for (int h : horizon) ev_removed.push_back(mesh.tail(h));
+        std::sort(ev_removed.begin(), ev_removed.end());
+        return std::adjacent_find(ev_removed.begin(), ev_removed.end()) == ev_removed.end();
+    }
+
+    // Deletes the visible faces and joins each horizon edge to the extreme point.
+    void build_cone(const ConflictPoint& ep) {
+        ev_removed.clear();
+        if (listener) {
+            // Vertices of the visible region that are not on the horizon leave the hull.
+            std::vector<int>& on_horizon = ev_polygon;  // scratch
+            on_horizon.clear();
+            for (int h : horizon) on_horizon.push_back(mesh.tail(h));
+            std::sort(on_horizon.begin(), on_horizon.end());
+            for (int f : visible) {
+                int e0 = mesh.faces[f].edge, e = e0;
+                do {
+                    int v = mesh.edges[e].vert;
+                    if (!std::binary_search(on_horizon.begin(), on_horizon.end(), v))
+                        ev_removed.push_back(v);
+                    e = mesh.edges[e].next;
+                } while (e != e0);
+            }
+            std::sort(ev_removed.begin(), ev_removed.end());
+            ev_removed.erase(std::unique(ev_removed.begin(), ev_removed.end()), ev_removed.end());
+        }
+        // Remember each horizon edge's ends and the edge across it before freeing.
+        const int h = static_cast<int>(horizon.size());
+        cone_outer.resize(3 * h);
+        for (int i = 0; i < h; ++i) {
+            int e = horizon[i];
+            cone_outer[3 * i] = mesh.tail(e);
+            cone_outer[3 * i + 1] = mesh.head(e);
+            cone_outer[3 * i + 2] = mesh.edges[e].twin;
+        }
+        for (int f : visible) {
+            Face& face = mesh.faces[f];
+            orphan_list(face);
+            int e0 = face.edge, e = e0;
+            do {
+                int next = mesh.edges[e].next;
+                mesh.free_edge(e);
+                e = next;
+            } while (e != e0);
+            face.edge = kNone;
+        }
+        if (listener) to_ids(visible, ev_deleted);
+        for (int f : visible) mesh.free_faces.push_back(f);
+        new_faces.clear();
+        for (int i = 0; i < h; ++i) {
+            const int tri[3] = {cone_outer[3 * i], cone_outer[3 * i + 1], ep.index};
+            int f = add_face(tri);
+            int e = mesh.faces[f].edge;
+            int outer = cone_outer[3 * i + 2];
+            mesh.edges[e].twin = outer;
+            mesh.edges[outer].twin = e;
+            mesh.faces[f].is_new = true;
+            compute_plane(f);
+            new_faces.push_back(f);
+        }
+        for (int i = 0; i < h; ++i) {  // face i's edge head->apex is face i+1's apex->tail
+            int ei = mesh.edges[mesh.faces[new_faces[i]].edge].next;
+            int ej = mesh.edges[mesh.edges[mesh.faces[new_faces[(i + 1) % h]].edge].next].next;
+            mesh.edges[ei].twin = ej;
+            mesh.edges[ej].twin = ei;
+        }
+        if (listener) {
+            ev_face_vertices.clear();
+            for (int i = 0; i < h; ++i) {
+                ev_face_vertices.push_back(cone_outer[3 * i]);
+                ev_face_vertices.push_back(cone_outer[3 * i + 1]);
+                ev_face_vertices.push_back(ep.index);
+            }
+            NewFacesEvent ev;
+            ev.iteration = iteration;
+            ev.apex = ep.index;
+            to_ids(new_faces, ev_ids);
+            ev.faces = ev_ids;
+            ev.face_vertices = ev_face_vertices;
+            ev.deleted_faces = ev_deleted;
+            ev.removed_vertices = ev_removed;
+            listener->on_event(ev);
+        }
+    }
+
+    // A new face whose normal does not point away from the interior, or whose apex lies
+    // within tolerance of its horizon edge's line, is merged into the face across that edge.
+    void repair_inverted() {
+        for (int f : new_faces) {
+            Face& face = mesh.faces[f];
+            if (face.state != FaceState::Live) continue;
+            // The edge across the horizon (an earlier repair may have moved face.edge).
+            int e = face.edge;
+            while (mesh.faces[mesh.twin_face(e)].is_new && mesh.edges[e].next != face.edge)
+                e = mesh.edges[e].next;
+            if (mesh.faces[mesh.twin_face(e)].is_new) continue;
+            Vec3 a = pts[mesh.tail(e)], b = pts[mesh.head(e)];
+            double base = length(b - a);
+            double height = base > 0 ? 2 * face.area / base : 0;
+            double ref_distance = face.plane.distance(reference);
+            if (ref_distance < 0 && height > eps) continue;
+            int neighbor = mesh.twin_face(e);
+            if (listener) {
+                InvertedFaceEvent ev;
+                ev.iteration = iteration;
+                ev.face = face.id;
+                ev.reference_distance = ref_distance;
+                ev.area = face.area;
+                ev.neighbor = id_of(neighbor);
+                listener->on_event(ev);
+            }
+            ++repairs;
+            merge(f, e, MergeReason::Inverted, ref_distance);
+            if (finished) return;
+        }
+    }
+
+    enum class MergeTest { AgainstLarger, Either };
+
+    void merge_new_faces() {
+        for (int f : new_faces)
+            while (mesh.faces[f].state == FaceState::Live && merge_adjacent(f, MergeTest::AgainstLarger))
+                if (finished) return;
+        for (int f : new_faces) {
+            if (mesh.faces[f].state != FaceState::Live || !mesh.faces[f].flagged) continue;
+            while (mesh.faces[f].state == FaceState::Live && merge_adjacent(f, MergeTest::Either))
+                if (finished) return;
+        }
+    }
+
+    // Looks for one neighbour of f to merge with; merges it and returns true, or returns false.
+    bool merge_adjacent(int f, MergeTest test) {
+        int e0 = mesh.faces[f].edge, e = e0;
+        do {
+            int g = mesh.twin_face(e);
+            const Face& a = mesh.faces[f];
+            const Face& b = mesh.faces[g];
+            double g_above_f = a.plane.distance(b.centroid);
+            double f_above_g = b.plane.distance(a.centroid);
+            bool do_merge = false;
+            double measured = 0;
+            if (test == MergeTest::Either) {
+                measured = std::max(g_above_f, f_above_g);
+                do_merge = measured > -eps;
+            } else {
+                // Judge the smaller face against the larger face's plane, which is more
+                // reliable; a doubt the other way only flags f for the second pass.
+                bool f_larger = a.area > b.area;
+                measured = f_larger ? g_above_f : f_above_g;
+                double other = f_larger ? f_above_g : g_above_f;
+                if (measured > -eps) do_merge = true;
+                else if (other > -eps) mesh.faces[f].flagged = true;
+            }
+            if (do_merge) {
+                MergeReason reason = measured > eps ? MergeReason::Concave : MergeReason::Coplanar;
+                if (merge(f, e, reason, measured)) return true;
+                if (finished) return false;
+            }
+            e = mesh.edges[e].next;
+        } while (e != e0);
+        return false;
+    }
+
+    // f absorbs the face across its edge e. Returns false (and changes nothing) when the two
+    // faces touch along more than one chain of edges, which no convex pair does.
+    bool merge(int f, int e, MergeReason reason, double measured) {
+        const int g = mesh.twin_face(e);
+        auto& E = mesh.edges;
+        // The maximal chain of f's edges bordering g, first..last in f's order.
+        int first = e, last = e;
+        int guard = 0;
+        while (mesh.twin_face(E[first].prev) == g && E[first].prev != e) {
+            first = E[first].prev;
+            if (++guard > 1 << 20) break;
+        }
+        while (mesh.twin_face(E[last].next) == g && E[last].next != first) last = E[last].next;
+        if (E[last].next == first) {
+            fail("faces " + std::to_string(f) + " and " + std::to_string(g) +
+                 " share every edge");
+            return false;
+        }
+        for (int x = E[last].next; x != first; x = E[x].next)
+            if (mesh.twin_face(x) == g) return false;
+
+        ev_removed.clear();
+        ev_also.clear();
+        // Vertices strictly inside the chain belong only to f and g: they leave the hull.
+        for (int x = first; x != last; x = E[x].next) ev_removed.push_back(mesh.head(x));
+
+        const int f_before = E[first].prev, f_after = E[last].next;
+        const int g_first = E[last].twin, g_last = E[first].twin;  // g's chain, in g's order
+        const int g_after = E[g_last].next, g_before = E[g_first].prev;
+        for (int x = g_after; x != g_first; x = E[x].next) E[x].face = f;
+        E[f_before].next = g_after;
+        E[g_after].prev = f_before;
+        E[g_before].next = f_after;
+        E[f_after].prev = g_before;
+        for (int x = first;;) {  // free both sides of the chain
+            int next = E[x].next;
+            mesh.free_edge(E[x].twin);
+            mesh.free_edge(x);
+            if (x == last) break;
+            x = next;
+        }
+        Face& gf = mesh.faces[g];
+        const int g_id = gf.id;
+        gf.state = FaceState::Merged;
+        gf.edge = kNone;
+        orphan_list(gf);
+        mesh.free_faces.push_back(g);
+        mesh.faces[f].edge = f_after;
+        ++merges;
+
+        if (!remove_redundant_vertices(f)) return true;  // failed; finished is set
+        compute_plane(f);
+        if (listener) {
+            ev_polygon.clear();
+            int x0 = mesh.faces[f].edge, x = x0;
+            do { ev_polygon.push_back(E[x].vert); x = E[x].next; } while (x != x0);
+            MergeEvent ev;
+            ev.iteration = iteration;
+            ev.face = mesh.faces[f].id;
+            ev.absorbed = g_id;
+            ev.reason = reason;
+            ev.distance = measured;
+            ev.tolerance = eps;
+            ev.also_absorbed = ev_also;
+            ev.polygon = ev_polygon;
+            ev.removed_vertices = ev_removed;
+            listener->on_event(ev);
+        }
+        return true;
+    }
+
+    // After a merge, a vertex of f whose two edges border the same face h has degree two.
+    // It is removed from h, or, if h is a triangle (which would collapse), h is absorbed.
+    bool remove_redundant_vertices(int f) {
+        auto& E = mesh.edges;
+        for (bool changed = true; changed;) {
+            changed = false;
+            int e0 = mesh.faces[f].edge, a = e0;
+            do {
+                int b = E[a].next;
+                int h = mesh.twin_face(a);
+                if (h == mesh.twin_face(b)) {
+                    fix_degree_two(f, a, b, h);
+                    changed = true;
+                    break;
+                }
+                a = b;
+            } while (a != e0);
+            if (finished) return false;
+            if (mesh.vertex_count(f) < 3) {
+                fail("face " + std::to_string(f) + " collapsed to fewer than three vertices");
+                return false;
+            }
+        }
+        return true;
+    }
+
+    void fix_degree_two(int f, int a, int b, int h) {
+        auto& E = mesh.edges;
+        const int ta = E[a].twin, tb = E[b].twin;
+        if (E[tb].next != ta) {
+            fail("faces " + std::to_string(f) + " and " + std::to_string(h) +
+                 " meet at a vertex in an inconsistent order");
+            return;
+        }
+        ev_removed.push_back(E[b].vert);
+        Face& hf = mesh.faces[h];
+        if (mesh.vertex_count(h) == 3) {
+            // h = (tb, ta, c); c runs from tail(a) to head(b), exactly what f needs.
+            int c = E[ta].next;
+            if (mesh.twin_face(c) == f) {
+                fail("face " + std::to_string(h) + " is enclosed by face " + std::to_string(f));
+                return;
+            }
+            int before = E[a].prev, after = E[b].next;
+            E[c].face = f;
+            E[before].next = c; E[c].prev = before;
+            E[c].next = after; E[after].prev = c;
+            mesh.faces[f].edge = c;
+            for (int x : {a, b, ta, tb}) mesh.free_edge(x);
+            hf.state = FaceState::Merged;
+            hf.edge = kNone;
+            orphan_list(hf);
+            ev_also.push_back(hf.id);
+            mesh.free_faces.push_back(h);
+            return;
+        }
+        // Drop the vertex: b starts where a did, tb skips ta.
+        int before = E[a].prev;
+        E[b].vert = E[a].vert;
+        E[before].next = b; E[b].prev = before;
+        if (mesh.faces[f].edge == a) mesh.faces[f].edge = b;
+        int after = E[ta].next;
+        E[tb].next = after; E[after].prev = tb;
+        if (hf.edge == ta) hf.edge = tb;
+        mesh.free_edge(a);
+        mesh.free_edge(ta);
+        compute_plane(h);
+        // Points of h's list that the refitted plane no longer has outside go to the orphans.
+        if (hf.conflict != kNone) {
+            auto& list = lists[hf.conflict];
+            hf.farthest = kNone;
+            hf.farthest_distance = 0;
+            std::size_t keep = 0;
+            for (std::size_t i = 0; i < list.size(); ++i) {
+                double d = hf.plane.distance(list[i].p);
+                if (d > eps) {
+                    if (hf.farthest == kNone || d > hf.farthest_distance) {
+                        hf.farthest = static_cast<int>(keep);
+                        hf.farthest_distance = d;
+                    }
+                    list[keep++] = list[i];
+                } else {
+                    orphans.push_back(list[i]);
+                }
+            }
+            list.resize(keep);
+            if (keep == 0) release_list(hf);
+        }
+    }
+
+    // Orphans go to the new face they are farthest above, or are inside the hull.
+    void reassign_orphans() {
+        std::size_t live = 0;
+        for (int f : new_faces)
+            if (mesh.faces[f].state == FaceState::Live) new_faces[live++] = f;
+        new_faces.resize(live);
+        if (new_faces.size() > 127) {  // candidate indices are kept in a byte
+            distribute_in_groups();
+        } else {
+            distribute([&](auto&& fn) {
+                for (int l : orphan_lists)
+                    for (const ConflictPoint& cp : lists[l]) fn(cp);
+                for (const ConflictPoint& cp : orphans) fn(cp);
+            }, new_faces);
+        }
+        for (int l : orphan_lists) {
+            lists[l].clear();
+            free_lists.push_back(l);
+        }
+        orphan_lists.clear();
+        orphans.clear();
+    }
+
+    // Rare: a horizon of more than 127 edges. Gather the orphans and distribute them with a
+    // plain loop instead.
+    void distribute_in_groups() {
+        std::vector<ConflictPoint> all;
+        for (int l : orphan_lists) all.insert(all.end(), lists[l].begin(), lists[l].end());
+        all.insert(all.end(), orphans.begin(), orphans.end());
+        for (const ConflictPoint& cp : all) {
+            int best_face = kNone;
+            double best = eps;
+            for (int f : new_faces) {
+                double d = mesh.faces[f].plane.distance(cp.p);
+                if (d > best) { best = d; best_face = f; }
+            }
+            if (best_face != kNone) {
+                assign(best_face, cp, best);
+                if (listener) { ev_points.push_back(cp.index); ev_faces.push_back(id_of(best_face)); }
+            } else if (listener) {
+                ev_discarded.push_back(cp.index);
+            }
+        }
+        emit_assignment();
+    }
+
+    void finish() {
+        finished = true;
+        if (listener) {
+            Hull h = make_hull();
+            DoneEvent ev;
+            ev.iterations = iteration;
+            ev.vertices = static_cast<int>(h.vertices.size());
+            ev.faces = static_cast<int>(h.faces.size());
+            ev.edges = static_cast<int>(h.edge_count());
+            ev.merges = merges;
+            ev.inverted_repairs = repairs;
+            ev.tolerance = eps;
+            listener->on_event(ev);
+        }
+    }
+
+    Hull make_hull() const {
+        Hull h;
+        h.status = status;
+        h.message = message;
+        h.dimension = dimension;
+        h.tolerance = eps;
+        h.iterations = iteration;
+        h.merges = merges;
+        h.inverted_repairs = repairs;
+        if (status != HullStatus::Ok) return h;
+        // Hull vertices in ascending input order, and each point's vertex number.
+        std::vector<int> vertex_of(pts.size(), kNone);
+        for (const HalfEdge& e : mesh.edges)
+            if (e.face != kNone) vertex_of[e.vert] = 0;
+        for (std::size_t p = 0; p < pts.size(); ++p)
+            if (vertex_of[p] == 0) {
+                vertex_of[p] = static_cast<int>(h.vertices.size());
+                h.vertices.push_back(static_cast<int>(p));
+                h.positions.push_back(pts[p]);
+            }
+        // Compact ids for faces and half-edges, in face order.
+        std::vector<int> edge_id(mesh.edges.size(), kNone);
+        int next_edge = 0;
+        for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+            const Face& face = mesh.faces[f];
+            if (face.state != FaceState::Live) continue;
+            int e = face.edge;
+            do { edge_id[e] = next_edge++; e = mesh.edges[e].next; } while (e != face.edge);
+        }
+        h.edges.resize(next_edge);
+        h.faces.reserve(mesh.faces.size());
+        for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+            const Face& face = mesh.faces[f];
+            if (face.state != FaceState::Live) continue;
+            HullFace out;
+            out.plane = face.plane;
+            const int fid = static_cast<int>(h.faces.size());
+            int e = face.edge;
+            do {
+                const HalfEdge& he = mesh.edges[e];
+                int v = vertex_of[he.vert];
+                out.vertices.push_back(v);
+                h.edges[edge_id[e]] = {v, edge_id[he.next], edge_id[he.twin], fid};
+                e = he.next;
+            } while (e != face.edge);
+            h.faces.push_back(std::move(out));
+        }
+        return h;
+    }
+};
+
+QuickHull3D::QuickHull3D() : impl_(std::make_unique<Impl>()) {}
+QuickHull3D::~QuickHull3D() = default;
+
+Hull QuickHull3D::build(std::span<const Vec3> points, const HullOptions& options,
+                        HullListener* listener) {
+    if (start(points, options, listener) == HullStatus::Ok)
+        while (step()) {}
+    return hull();
+}
+
+HullStatus QuickHull3D::start(std::span<const Vec3> points, const HullOptions& options,
+                              HullListener* listener) {
+    return impl_->start(points, options, listener);
+}
+bool QuickHull3D::step() { return impl_->step(); }
+Hull QuickHull3D::hull() const { return impl_->make_hull(); }
+const HalfEdgeMesh& QuickHull3D::mesh() const { return impl_->mesh; }
+std::span<const Vec3> QuickHull3D::points() const { return impl_->pts; }
+double QuickHull3D::tolerance() const { return impl_->eps; }
+int QuickHull3D::iteration() const { return impl_->iteration; }
+HullStatus QuickHull3D::status() const { return impl_->status; }
+Vec3 QuickHull3D::reference_point() const { return impl_->reference; }
+
+std::vector<int> QuickHull3D::conflict_points(int face) const {
+    std::vector<int> out;
+    const auto& faces = impl_->mesh.faces;
+    if (face < 0 || face >= static_cast<int>(faces.size())) return out;
+    int l = faces[face].conflict;
+    if (faces[face].state != FaceState::Live || l == kNone) return out;
+    for (const auto& cp : impl_->lists[l]) out.push_back(cp.index);
+    return out;
+}
+
+}  // namespace hullscope

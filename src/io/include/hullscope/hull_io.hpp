@@ -1,0 +1,22 @@
+// Writing hulls: OFF, OBJ and JSON.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "hullscope/quickhull.hpp"
+
+namespace hullscope {
+
+void write_off(std::ostream& out, const Hull& hull);   // hull vertices only, faces CCW outward
+void write_obj(std::ostream& out, const Hull& hull);   // 1-based, one "f" per polygon
+nlohmann::json hull_to_json(const Hull& hull);         // vertices, faces, planes, half-edges
+
+// Writes by extension (.off, .obj, .json); throws std::runtime_error naming the path.
+void write_hull_file(const std::string& path, const Hull& hull);
+// Whether write_hull_file knows the path's extension (case-insensitive), to refuse early.
+bool hull_file_extension_known(const std::string& path);
+
+}  // namespace hullscope

@@ -1,0 +1,4 @@
+add_library(hullscope_replay hull_state.cpp)
+target_include_directories(hullscope_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hullscope_replay PUBLIC hullscope_core)
+hullscope_warnings(hullscope_replay)

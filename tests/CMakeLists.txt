@@ -1,0 +1,40 @@
+find_package(GTest REQUIRED)
+find_package(Qhull REQUIRED)
+include(GoogleTest)
+
+# The corpus beside the checkout (../shared/corpus); tests skip with a message when it is absent.
+set(HULLSCOPE_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Shared test corpus")
+
+# Qhull, as the reference every hull is compared against.
+add_library(hullscope_test_support STATIC support/qhull_reference.cpp)
+target_include_directories(hullscope_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(hullscope_test_support PUBLIC hullscope_core Qhull::qhull_r)
+hullscope_warnings(hullscope_test_support)
+
+function(hullscope_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hullscope_core hullscope_gen hullscope_io hullscope_replay
+                        hullscope_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HULLSCOPE_CORPUS_DIR="${HULLSCOPE_CORPUS_DIR}"
+    HULLSCOPE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  hullscope_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hullscope_test(test_quickhull test_quickhull.cpp)      # builder, events, validator, replay
+hullscope_test(test_shapes test_shapes.cpp)            # exact hulls of lattices, cubes, ...
+hullscope_test(test_qhull_compare test_qhull_compare.cpp)  # same extreme points as Qhull
+hullscope_test(test_corpus test_corpus.cpp)            # ../shared/corpus cases and Jolt clouds
+hullscope_test(test_io test_io.cpp)                    # readers, writers, event JSON
+
+# The command line, run as a user would (exit codes, messages, output files).
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:hullscope>
+                          ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Speed against Qhull: built here, run by hand (README "Benchmarks"); a quick pass in ctest
+# only proves it still runs.
+add_executable(bench_hull bench_hull.cpp)
+target_link_libraries(bench_hull PRIVATE hullscope_core hullscope_gen hullscope_test_support)
+hullscope_warnings(bench_hull)
+add_test(NAME bench_smoke COMMAND bench_hull --quick)
