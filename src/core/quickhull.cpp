@@ -98,7 +98,7 @@ struct QuickHull3D::Impl {
     std::vector<int> cand_count, cand_best_at;
     std::vector<double> cand_best;
     std::vector<std::vector<ConflictPoint>*> cand_list;
-    std::vector<std::int8_t> target;  // per point being distributed: candidate index or -1
+    std::vector<int> target;  // per point being distributed: candidate index or -1
     std::vector<int> ev_points, ev_faces, ev_discarded, ev_removed, ev_polygon, ev_also,
         ev_face_vertices, cone_outer, ev_ids, ev_deleted;
 
@@ -126,19 +126,6 @@ struct QuickHull3D::Impl {
         f.conflict = kNone;
         f.farthest = kNone;
         f.farthest_distance = 0;
-    }
-    void assign(int face, const ConflictPoint& cp, double d) {
-        Face& f = mesh.faces[face];
-        if (f.conflict == kNone) {
-            f.conflict = acquire_list();
-            queue_face(face, 1);
-        }
-        auto& list = lists[f.conflict];
-        if (f.farthest == kNone || d > f.farthest_distance) {
-            f.farthest = static_cast<int>(list.size());
-            f.farthest_distance = d;
-        }
-        list.push_back(cp);
     }
     // The face's outside points become orphans; the list itself is read once more when they
     // are distributed, and only then returned to the pool.
@@ -184,7 +171,7 @@ struct QuickHull3D::Impl {
             } else if (listener) {
                 ev_discarded.push_back(cp.index);
             }
-            target.push_back(static_cast<std::int8_t>(best_j));
+            target.push_back(best_j);
         });
         cand_list.assign(k, nullptr);
         for (int j = 0; j < k; ++j) {
@@ -200,7 +187,7 @@ struct QuickHull3D::Impl {
             cand_list[j] = &lists[mesh.faces[candidates[j]].conflict];
             cand_list[j]->reserve(cand_count[j]);
         }
-        const std::int8_t* t = target.data();
+        const int* t = target.data();
         visit([&](const ConflictPoint& cp) {
             int j = *t++;
             if (j >= 0) cand_list[j]->push_back(cp);
@@ -911,44 +898,17 @@ struct QuickHull3D::Impl {
         for (int f : new_faces)
             if (mesh.faces[f].state == FaceState::Live) new_faces[live++] = f;
         new_faces.resize(live);
-        if (new_faces.size() > 127) {  // candidate indices are kept in a byte
-            distribute_in_groups();
-        } else {
-            distribute([&](auto&& fn) {
-                for (int l : orphan_lists)
-                    for (const ConflictPoint& cp : lists[l]) fn(cp);
-                for (const ConflictPoint& cp : orphans) fn(cp);
-            }, new_faces);
-        }
+        distribute([&](auto&& fn) {
+            for (int l : orphan_lists)
+                for (const ConflictPoint& cp : lists[l]) fn(cp);
+            for (const ConflictPoint& cp : orphans) fn(cp);
+        }, new_faces);
         for (int l : orphan_lists) {
             lists[l].clear();
             free_lists.push_back(l);
         }
         orphan_lists.clear();
         orphans.clear();
-    }
-
-    // Rare: a horizon of more than 127 edges. Gather the orphans and distribute them with a
-    // plain loop instead.
-    void distribute_in_groups() {
-        std::vector<ConflictPoint> all;
-        for (int l : orphan_lists) all.insert(all.end(), lists[l].begin(), lists[l].end());
-        all.insert(all.end(), orphans.begin(), orphans.end());
-        for (const ConflictPoint& cp : all) {
-            int best_face = kNone;
-            double best = eps;
-            for (int f : new_faces) {
-                double d = mesh.faces[f].plane.distance(cp.p);
-                if (d > best) { best = d; best_face = f; }
-            }
-            if (best_face != kNone) {
-                assign(best_face, cp, best);
-                if (listener) { ev_points.push_back(cp.index); ev_faces.push_back(id_of(best_face)); }
-            } else if (listener) {
-                ev_discarded.push_back(cp.index);
-            }
-        }
-        emit_assignment();
     }
 
     void finish() {

@@ -1,0 +1,310 @@
+// The builder, its event stream, the validator and the replay state.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "hullscope/event_json.hpp"
+#include "hullscope/generators.hpp"
+#include "hullscope/hull_state.hpp"
+#include "hullscope/quickhull.hpp"
+#include "hullscope/validate.hpp"
+
+using namespace hullscope;
+
+namespace {
+
+// A polygon as a canonical cycle of input indices: rotated to start at its smallest index, so
+// two polygons compare equal exactly when they are the same cycle in the same direction.
+std::vector<int> canonical(std::vector<int> cycle) {
+    auto smallest = std::min_element(cycle.begin(), cycle.end());
+    std::rotate(cycle.begin(), smallest, cycle.end());
+    return cycle;
+}
+
+std::set<std::vector<int>> hull_polygons(const Hull& hull) {
+    std::set<std::vector<int>> out;
+    for (const HullFace& f : hull.faces) {
+        std::vector<int> cycle;
+        for (int v : f.vertices) cycle.push_back(hull.vertices[v]);
+        out.insert(canonical(cycle));
+    }
+    return out;
+}
+
+std::vector<std::string> as_json_lines(const EventLog& log) {
+    std::vector<std::string> lines;
+    for (const Event& e : log.events()) lines.push_back(event_to_json(e).dump());
+    return lines;
+}
+
+std::vector<Vec3> jittered_cube() {
+    std::vector<Vec3> pts = gen::lattice(4);
+    for (Vec3 p : gen::uniform_cube(200, 11)) pts.push_back(p * 1.4 + Vec3{1.5, 1.5, 1.5});
+    return pts;
+}
+
+}  // namespace
+
+TEST(QuickHull, TetrahedronIsItself) {
+    std::vector<Vec3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.1, 0.1, 0.1}};
+    Hull hull = QuickHull3D().build(pts);
+    ASSERT_EQ(hull.status, HullStatus::Ok) << hull.message;
+    EXPECT_EQ(hull.vertices, (std::vector<int>{0, 1, 2, 3}));
+    EXPECT_EQ(hull.faces.size(), 4u);
+    EXPECT_EQ(hull.edge_count(), 6u);
+    // Every face's normal points away from the interior point.
+    for (const HullFace& f : hull.faces) EXPECT_LT(f.plane.distance(pts[4]), 0);
+}
+
+TEST(QuickHull, DerivedToleranceFollowsTheDataScale) {
+    std::vector<Vec3> pts = gen::uniform_cube(100, 1);
+    for (Vec3& p : pts) p = p * 1000.0 + Vec3{5000, 0, 0};
+    double mx = 0, my = 0, mz = 0;
+    for (Vec3 p : pts) {
+        mx = std::max(mx, std::fabs(p.x));
+        my = std::max(my, std::fabs(p.y));
+        mz = std::max(mz, std::fabs(p.z));
+    }
+    Hull hull = QuickHull3D().build(pts);
+    EXPECT_DOUBLE_EQ(hull.tolerance, 3 * (mx + my + mz) * DBL_EPSILON);
+    EXPECT_DOUBLE_EQ(derived_tolerance(pts), hull.tolerance);
+    HullOptions options;
+    options.tolerance = 1e-3;
+    EXPECT_EQ(QuickHull3D().build(pts, options).tolerance, 1e-3);
+}
+
+TEST(QuickHull, ReportsInputItCannotHull) {
+    QuickHull3D qh;
+    std::vector<Vec3> three = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    EXPECT_EQ(qh.build(three).status, HullStatus::TooFewPoints);
+
+    std::vector<Vec3> nan = gen::uniform_cube(10, 2);
+    nan[5].y = std::numeric_limits<double>::quiet_NaN();
+    Hull h = qh.build(nan);
+    EXPECT_EQ(h.status, HullStatus::Invalid);
+    EXPECT_NE(h.message.find("point 5"), std::string::npos) << h.message;
+    nan[5].y = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(qh.build(nan).status, HullStatus::Invalid);
+
+    std::vector<Vec3> same(10, Vec3{1, 2, 3});
+    h = qh.build(same);
+    EXPECT_EQ(h.status, HullStatus::Degenerate);
+    EXPECT_EQ(h.dimension, 0);
+
+    std::vector<Vec3> line;
+    for (int i = 0; i < 10; ++i) line.push_back({i * 0.1, i * 0.2, i * 0.3});
+    h = qh.build(line);
+    EXPECT_EQ(h.status, HullStatus::Degenerate);
+    EXPECT_EQ(h.dimension, 1);
+
+    std::vector<Vec3> plane;
+    for (Vec3 p : gen::uniform_cube(50, 3)) plane.push_back({p.x, p.y, 2.0});
+    h = qh.build(plane);
+    EXPECT_EQ(h.status, HullStatus::Degenerate);
+    EXPECT_EQ(h.dimension, 2);
+    EXPECT_FALSE(h.message.empty());
+}
+
+TEST(QuickHull, LatticeIsExactlyTheCube) {
+    std::vector<Vec3> pts = gen::lattice(5);
+    Hull hull = QuickHull3D().build(pts);
+    ASSERT_EQ(hull.status, HullStatus::Ok);
+    EXPECT_EQ(hull.vertices.size(), 8u);
+    ASSERT_EQ(hull.faces.size(), 6u);
+    for (const HullFace& f : hull.faces) EXPECT_EQ(f.vertices.size(), 4u);
+    for (Vec3 p : hull.positions)
+        for (double c : {p.x, p.y, p.z}) EXPECT_TRUE(c == 0 || c == 4);
+    EXPECT_GT(hull.merges, 0);
+}
+
+TEST(QuickHull, ListenerChangesNothing) {
+    std::vector<Vec3> pts = jittered_cube();
+    QuickHull3D qh;
+    Hull quiet = qh.build(pts);
+    EventLog log;
+    Hull heard = qh.build(pts, {}, &log);
+    EXPECT_EQ(quiet.vertices, heard.vertices);
+    EXPECT_EQ(hull_polygons(quiet), hull_polygons(heard));
+    EXPECT_GT(log.size(), 10u);
+}
+
+TEST(Events, SameInputSameStream) {
+    std::vector<Vec3> pts = jittered_cube();
+    EventLog a, b;
+    QuickHull3D().build(pts, {}, &a);
+    QuickHull3D().build(pts, {}, &b);
+    EXPECT_EQ(as_json_lines(a), as_json_lines(b));
+}
+
+TEST(Events, StreamHasTheDocumentedShape) {
+    std::vector<Vec3> pts = jittered_cube();
+    EventLog log;
+    Hull hull = QuickHull3D().build(pts, {}, &log);
+    const auto& ev = log.events();
+    ASSERT_FALSE(ev.empty());
+    ASSERT_TRUE(std::holds_alternative<InitialSimplexEvent>(ev.front()));
+    ASSERT_TRUE(std::holds_alternative<DoneEvent>(ev.back()));
+    const auto& simplex = std::get<InitialSimplexEvent>(ev.front());
+    EXPECT_EQ(std::set<int>(simplex.points.begin(), simplex.points.end()).size(), 4u);
+    EXPECT_GT(simplex.pair_distance, 0);
+    EXPECT_GT(simplex.line_distance, 0);
+    EXPECT_GT(simplex.plane_distance, hull.tolerance);
+    EXPECT_EQ(simplex.tolerance, hull.tolerance);
+
+    int iterations = 0, merges = 0;
+    for (std::size_t i = 0; i < ev.size(); ++i) {
+        if (const auto* ep = std::get_if<ExtremePointEvent>(&ev[i])) {
+            ++iterations;
+            EXPECT_EQ(ep->iteration, iterations);
+            EXPECT_GT(ep->distance, hull.tolerance);
+            // An iteration is narrated in order: visible faces, horizon, cone.
+            ASSERT_LT(i + 3, ev.size());
+            const auto* vis = std::get_if<VisibleFacesEvent>(&ev[i + 1]);
+            const auto* hor = std::get_if<HorizonEvent>(&ev[i + 2]);
+            const auto* cone = std::get_if<NewFacesEvent>(&ev[i + 3]);
+            ASSERT_TRUE(vis && hor && cone);
+            EXPECT_EQ(vis->faces.front(), ep->face);  // the walk starts at the picked face
+            for (double d : vis->distances) EXPECT_GT(d, hull.tolerance);
+            // The horizon is one closed loop: each edge starts where the previous ended.
+            for (std::size_t k = 0; k < hor->edges.size(); ++k)
+                EXPECT_EQ(hor->edges[k].head, hor->edges[(k + 1) % hor->edges.size()].tail);
+            EXPECT_EQ(cone->faces.size(), hor->edges.size());
+            EXPECT_EQ(cone->apex, ep->point);
+        }
+        if (const auto* m = std::get_if<MergeEvent>(&ev[i])) {
+            ++merges;
+            EXPECT_EQ(m->tolerance, hull.tolerance);
+            if (m->reason == MergeReason::Coplanar) {
+                EXPECT_LE(std::fabs(m->distance), m->tolerance);
+            }
+            if (m->reason == MergeReason::Concave) {
+                EXPECT_GT(m->distance, m->tolerance);
+            }
+            EXPECT_GE(m->polygon.size(), 3u);
+        }
+    }
+    EXPECT_EQ(iterations, hull.iterations);
+    EXPECT_EQ(merges, hull.merges);
+    const auto& done = std::get<DoneEvent>(ev.back());
+    EXPECT_EQ(done.vertices, static_cast<int>(hull.vertices.size()));
+    EXPECT_EQ(done.faces, static_cast<int>(hull.faces.size()));
+}
+
+// The replay contract: the events alone rebuild the hull, face by face.
+class Rebuild : public ::testing::TestWithParam<int> {};
+
+TEST_P(Rebuild, FinalHullFromEventsAlone) {
+    std::vector<Vec3> pts;
+    switch (GetParam()) {
+        case 0: pts = jittered_cube(); break;
+        case 1: pts = gen::on_sphere(2000, 5); break;
+        case 2: pts = gen::cylinder(20, 48); break;
+        case 3: pts = gen::cube_surface(3000, 8); break;
+        case 4: pts = gen::uniform_ball(20000, 9); break;
+    }
+    EventLog log;
+    Hull hull = QuickHull3D().build(pts, {}, &log);
+    ASSERT_EQ(hull.status, HullStatus::Ok);
+    HullState state(pts.size());
+    for (const Event& e : log.events()) state.apply(e);
+    EXPECT_TRUE(state.done());
+    std::set<std::vector<int>> replayed;
+    for (int f : state.live_faces()) replayed.insert(canonical(state.polygon(f)));
+    EXPECT_EQ(replayed, hull_polygons(hull));
+    EXPECT_EQ(state.vertices(), hull.vertices);
+    // Every other point ended inside: nothing is left assigned or unprocessed.
+    for (std::size_t p = 0; p < pts.size(); ++p) {
+        PointStatus s = state.status(static_cast<int>(p));
+        bool vertex = std::binary_search(hull.vertices.begin(), hull.vertices.end(), static_cast<int>(p));
+        EXPECT_EQ(s, vertex ? PointStatus::Vertex : PointStatus::Interior) << "point " << p;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, Rebuild, ::testing::Range(0, 5));
+
+TEST(Events, ReplayMatchesTheBuilderAfterEveryIteration) {
+    std::vector<Vec3> pts = jittered_cube();
+    EventLog log;
+    QuickHull3D qh;
+    ASSERT_EQ(qh.start(pts, {}, &log), HullStatus::Ok);
+    HullState state(pts.size());
+    std::size_t applied = 0;
+    auto catch_up = [&] {
+        for (; applied < log.size(); ++applied) state.apply(log.events()[applied]);
+    };
+    do {
+        catch_up();
+        Hull now = qh.hull();
+        std::set<std::vector<int>> replayed;
+        for (int f : state.live_faces()) replayed.insert(canonical(state.polygon(f)));
+        ASSERT_EQ(replayed, hull_polygons(now)) << "iteration " << qh.iteration();
+        // Points in a conflict list are exactly those the replay shows as assigned there.
+        const HalfEdgeMesh& m = qh.mesh();
+        for (std::size_t slot = 0; slot < m.faces.size(); ++slot) {
+            if (!m.alive(static_cast<int>(slot))) continue;
+            for (int p : qh.conflict_points(static_cast<int>(slot))) {
+                EXPECT_EQ(state.status(p), PointStatus::Assigned);
+                EXPECT_EQ(state.assigned_face(p), m.faces[slot].id);
+            }
+        }
+    } while (qh.step());
+}
+
+TEST(Validator, PassesAfterEveryIteration) {
+    for (auto pts : {jittered_cube(), gen::on_sphere(500, 3), gen::cube_surface(2000, 4)}) {
+        QuickHull3D qh;
+        ASSERT_EQ(qh.start(pts), HullStatus::Ok);
+        do {
+            ValidationReport report = validate(qh);
+            ASSERT_TRUE(report.ok()) << "iteration " << qh.iteration() << ": "
+                                     << report.issues[0].invariant << ": " << report.issues[0].detail;
+        } while (qh.step());
+        EXPECT_TRUE(validate(qh.hull(), pts).ok());
+    }
+}
+
+TEST(Validator, CatchesAPointOutside) {
+    std::vector<Vec3> pts = gen::uniform_cube(300, 6);
+    Hull hull = QuickHull3D().build(pts);
+    pts.push_back({3, 0, 0});
+    ValidationReport report = validate(hull, pts);
+    ASSERT_FALSE(report.ok());
+    EXPECT_EQ(report.issues[0].invariant, "outside");
+    EXPECT_NE(report.issues[0].detail.find("point 300"), std::string::npos);
+}
+
+TEST(Validator, CatchesBrokenTopology) {
+    std::vector<Vec3> pts = gen::uniform_cube(300, 6);
+    Hull hull = QuickHull3D().build(pts);
+    Hull broken = hull;
+    std::swap(broken.edges[0].twin, broken.edges[1].twin);
+    EXPECT_FALSE(validate(broken, pts).ok());
+
+    Hull missing = hull;  // drop one face and its half-edges: Euler's formula breaks
+    missing.faces.pop_back();
+    std::erase_if(missing.edges, [&](const HullEdge& e) {
+        return e.face == static_cast<int>(missing.faces.size());
+    });
+    EXPECT_FALSE(validate(missing, pts).ok());
+}
+
+TEST(Validator, CatchesAConcaveEdge) {
+    std::vector<Vec3> pts = gen::uniform_cube(300, 6);
+    Hull hull = QuickHull3D().build(pts);
+    // Push one vertex far outward: faces around it stay, so some edge turns concave or the
+    // moved point's faces are no longer flat.
+    hull.positions[0] = hull.positions[0] * 3.0;
+    ValidationReport report = validate(hull, {});
+    ASSERT_FALSE(report.ok());
+    std::set<std::string> kinds;
+    for (const auto& i : report.issues) kinds.insert(i.invariant);
+    EXPECT_TRUE(kinds.count("convex") || kinds.count("flat"));
+}
