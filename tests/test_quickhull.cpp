@@ -148,7 +148,7 @@ TEST(Events, StreamHasTheDocumentedShape) {
     std::vector<Vec3> pts = jittered_cube();
     EventLog log;
     Hull hull = QuickHull3D().build(pts, {}, &log);
-    const auto& ev = log.events();
+    const auto ev = log.events();
     ASSERT_FALSE(ev.empty());
     ASSERT_TRUE(std::holds_alternative<InitialSimplexEvent>(ev.front()));
     ASSERT_TRUE(std::holds_alternative<DoneEvent>(ev.back()));

@@ -1,4 +1,6 @@
 add_executable(hullscope main.cpp)
 target_link_libraries(hullscope PRIVATE hullscope_core hullscope_io hullscope_gen hullscope_replay CLI11::CLI11)
 hullscope_warnings(hullscope)
+# At the top of the build folder, where the README's commands look for it.
+set_target_properties(hullscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS hullscope RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -63,7 +63,8 @@ EventLog::EventLog(EventLog&&) noexcept = default;
 EventLog& EventLog::operator=(EventLog&&) noexcept = default;
 
 void EventLog::clear() {
-    events_.clear();
+    blocks_.clear();
+    count_ = 0;
     arena_ = std::make_unique<Arena>();
 }
 
@@ -96,7 +97,12 @@ void EventLog::on_event(const Event& event) {
         [&](PointsDiscardedEvent& e) { e.points = keep(e.points); },
         [](DoneEvent&) {},
     }, copy);
-    events_.push_back(copy);
+    if ((count_ & (kBlockSize - 1)) == 0) {
+        blocks_.emplace_back();
+        blocks_.back().reserve(kBlockSize);
+    }
+    blocks_.back().push_back(copy);
+    ++count_;
 }
 
 }  // namespace hullscope

@@ -22,9 +22,38 @@ namespace hullscope {
 
 namespace {
 
+// Trivial on purpose: lists are allocated without being zeroed, then written once.
 struct ConflictPoint {
-    Vec3 p;
+    double x, y, z;
     int index;
+    Vec3 p() const { return {x, y, z}; }
+};
+
+// A face's outside points: a buffer sized exactly before it is filled (see distribute), kept
+// with its capacity in a pool.
+class PointList {
+public:
+    std::size_t size() const { return size_; }
+    bool empty() const { return size_ == 0; }
+    ConflictPoint& operator[](std::size_t i) { return data_[i]; }
+    const ConflictPoint* begin() const { return data_.get(); }
+    const ConflictPoint* end() const { return data_.get() + size_; }
+    void clear() { size_ = 0; }
+    void start_fill(std::size_t n) {  // drops the content; room for n points
+        if (n > capacity_) {
+            data_ = std::make_unique_for_overwrite<ConflictPoint[]>(n);
+            capacity_ = n;
+        }
+        size_ = 0;
+    }
+    void push_back(const ConflictPoint& cp) { data_[size_++] = cp; }  // within start_fill's n
+    void pop_back() { --size_; }
+    ConflictPoint& back() { return data_[size_ - 1]; }
+    void shrink_to(std::size_t n) { size_ = n; }
+
+private:
+    std::unique_ptr<ConflictPoint[]> data_;
+    std::size_t size_ = 0, capacity_ = 0;
 };
 
 // Plane through a triangle, from the two edges that meet at the vertex opposite the longest
@@ -37,6 +66,7 @@ void triangle_plane(Vec3 a, Vec3 b, Vec3 c, Face& face) {
     else if (lbc >= lab && lbc >= lca) n = cross(ca, ab);  // longest bc: edges at a
     else n = cross(ab, bc);                                // longest ca: edges at b
     double len = length(n);
+    face.area_vector = n;
     face.area = 0.5 * len;
     face.centroid = (a + b + c) * (1.0 / 3.0);
     face.plane.normal = len > 0 ? n * (1.0 / len) : Vec3{};
@@ -77,7 +107,7 @@ struct QuickHull3D::Impl {
     int iteration = 0;
     bool finished = false;
     HalfEdgeMesh mesh;
-    std::vector<std::vector<ConflictPoint>> lists;  // pool, indexed by Face::conflict
+    std::vector<PointList> lists;  // pool, indexed by Face::conflict
     std::vector<int> free_lists;
     int next_face_id = 0;
     // Faces given outside points, in two queues (see pick_face): big lists by farthest
@@ -97,7 +127,7 @@ struct QuickHull3D::Impl {
     std::vector<Plane> cand_planes;
     std::vector<int> cand_count, cand_best_at;
     std::vector<double> cand_best;
-    std::vector<std::vector<ConflictPoint>*> cand_list;
+    std::vector<PointList*> cand_list;
     std::vector<int> target;  // per point being distributed: candidate index or -1
     std::vector<int> ev_points, ev_faces, ev_discarded, ev_removed, ev_polygon, ev_also,
         ev_face_vertices, cone_outer, ev_ids, ev_deleted;
@@ -155,7 +185,7 @@ struct QuickHull3D::Impl {
             int best_j = -1;
             double best = tol;
             for (int j = 0; j < k; ++j) {
-                double d = planes[j].distance(cp.p);
+                double d = planes[j].distance(cp.p());
                 if (d > best) { best = d; best_j = j; }
             }
             if (best_j >= 0) {
@@ -185,7 +215,7 @@ struct QuickHull3D::Impl {
         for (int j = 0; j < k; ++j) {  // pointers only once the pool has stopped growing
             if (cand_count[j] == 0) continue;
             cand_list[j] = &lists[mesh.faces[candidates[j]].conflict];
-            cand_list[j]->reserve(cand_count[j]);
+            cand_list[j]->start_fill(cand_count[j]);
         }
         const int* t = target.data();
         visit([&](const ConflictPoint& cp) {
@@ -227,23 +257,18 @@ struct QuickHull3D::Impl {
                            pts[mesh.edges[e2].vert], face);
             return;
         }
-        // A polygon: centroid of its vertices, then the area vector of the fan around it
-        // (Newell's method, centred for precision far from the origin).
+        // A polygon made by merging: its area vector is the sum of its parts' (kept by merge()),
+        // which is Newell's vector of the polygon, but summed from triangles whose normals were
+        // computed accurately. Newell's sum over the polygon itself loses all precision on a
+        // sliver between two pairs of near-duplicate points.
         Vec3 c;
         int n = 0, e = e0;
         do { c += pts[mesh.edges[e].vert]; ++n; e = mesh.edges[e].next; } while (e != e0);
         c = c * (1.0 / n);
-        Vec3 area;
-        e = e0;
-        do {
-            Vec3 a = pts[mesh.edges[e].vert] - c, b = pts[mesh.head(e)] - c;
-            area += cross(a, b);
-            e = mesh.edges[e].next;
-        } while (e != e0);
-        double len = length(area);
+        double len = length(face.area_vector);
         face.area = 0.5 * len;
         face.centroid = c;
-        face.plane.normal = len > 0 ? area * (1.0 / len) : Vec3{};
+        face.plane.normal = len > 0 ? face.area_vector * (1.0 / len) : Vec3{};
         face.plane.offset = dot(face.plane.normal, c);
     }
 
@@ -266,11 +291,8 @@ struct QuickHull3D::Impl {
         if (points.size() > static_cast<std::size_t>(INT32_MAX / 4)) {
             return degenerate(HullStatus::Invalid, 3, "too many points (the limit is 2^29)");
         }
-        if (n < 4) {
-            return degenerate(HullStatus::TooFewPoints, 3,
-                              "a 3-D hull needs at least 4 points; the input has " +
-                                  std::to_string(n));
-        }
+        if (n == 0) return degenerate(HullStatus::TooFewPoints, -1, "the input has no points");
+        // Fewer than four points still go through the tests below, which find their dimension.
         // One pass: finiteness, extreme points on the axes, scale for the tolerance.
         int ext[6] = {0, 0, 0, 0, 0, 0};  // min x, max x, min y, max y, min z, max z
         double mx = 0, my = 0, mz = 0;
@@ -304,7 +326,7 @@ struct QuickHull3D::Impl {
         double pair_distance = std::sqrt(best);
         if (pair_distance <= eps) {
             return degenerate(HullStatus::Degenerate, 0,
-                              "all points coincide within the tolerance");
+                              "coincide within the tolerance");
         }
         // The point farthest from the line a-b.
         Vec3 pa = points[a], ab = points[b] - pa;
@@ -317,7 +339,7 @@ struct QuickHull3D::Impl {
         double line_distance = std::sqrt(best) / pair_distance;
         if (line_distance <= eps) {
             return degenerate(HullStatus::Degenerate, 1,
-                              "the points are collinear within the tolerance");
+                              "are collinear within the tolerance");
         }
         // The point farthest from the plane a-b-c.
         Vec3 normal = cross(ab, points[c] - pa);
@@ -332,7 +354,7 @@ struct QuickHull3D::Impl {
         double plane_distance = best;
         if (plane_distance <= eps) {
             return degenerate(HullStatus::Degenerate, 2,
-                              "the points are coplanar within the tolerance");
+                              "are coplanar within the tolerance");
         }
         dimension = 3;
         reference = (points[a] + points[b] + points[c] + points[d]) * 0.25;
@@ -373,12 +395,19 @@ struct QuickHull3D::Impl {
         const int simplex_faces[4] = {0, 1, 2, 3};
         distribute([&](auto&& fn) {
             for (int i = 0; i < n; ++i)
-                if (i != a && i != b && i != c && i != d) fn(ConflictPoint{points[i], i});
+                if (i != a && i != b && i != c && i != d) fn(ConflictPoint{points[i].x, points[i].y, points[i].z, i});
         }, simplex_faces);
         return status;
     }
 
     HullStatus degenerate(HullStatus s, int dim, std::string why) {
+        if (s == HullStatus::Degenerate && pts.size() < 4) {
+            s = HullStatus::TooFewPoints;
+            why = "a 3-D hull needs at least 4 points; the input has " +
+                  std::to_string(pts.size()) + " and they " + why;
+        } else if (s == HullStatus::Degenerate) {
+            why = "the points " + why;
+        }
         status = s;
         dimension = dim;
         message = std::move(why);
@@ -431,7 +460,7 @@ struct QuickHull3D::Impl {
             listener->on_event(ev);
         }
 
-        find_visible(start_face, ep.p);
+        find_visible(start_face, ep.p());
         if (!find_horizon()) return false;
         build_cone(ep);
         repair_inverted();
@@ -653,34 +682,39 @@ struct QuickHull3D::Impl {
         }
     }
 
-    // A new face whose normal does not point away from the interior, or whose apex lies
-    // within tolerance of its horizon edge's line, is merged into the face across that edge.
+    // A new face whose normal does not point away from the interior reference point, or that
+    // is flat within tolerance (its height over its longest edge), has no trustworthy plane. It
+    // is merged across its longest edge: into the old face when the apex lies on the horizon
+    // edge's line, into the next cone face when the horizon edge itself is tiny (an apex next to
+    // a near-duplicate of a horizon vertex).
     void repair_inverted() {
         for (int f : new_faces) {
             Face& face = mesh.faces[f];
             if (face.state != FaceState::Live) continue;
-            // The edge across the horizon (an earlier repair may have moved face.edge).
+            int longest = face.edge;
+            double longest_length = 0;
             int e = face.edge;
-            while (mesh.faces[mesh.twin_face(e)].is_new && mesh.edges[e].next != face.edge)
+            do {
+                double len = length(pts[mesh.head(e)] - pts[mesh.tail(e)]);
+                if (len > longest_length) { longest_length = len; longest = e; }
                 e = mesh.edges[e].next;
-            if (mesh.faces[mesh.twin_face(e)].is_new) continue;
-            Vec3 a = pts[mesh.tail(e)], b = pts[mesh.head(e)];
-            double base = length(b - a);
-            double height = base > 0 ? 2 * face.area / base : 0;
+            } while (e != face.edge);
+            double height = longest_length > 0 ? 2 * face.area / longest_length : 0;
             double ref_distance = face.plane.distance(reference);
             if (ref_distance < 0 && height > eps) continue;
-            int neighbor = mesh.twin_face(e);
             if (listener) {
                 InvertedFaceEvent ev;
                 ev.iteration = iteration;
                 ev.face = face.id;
                 ev.reference_distance = ref_distance;
                 ev.area = face.area;
-                ev.neighbor = id_of(neighbor);
+                ev.neighbor = id_of(mesh.twin_face(longest));
                 listener->on_event(ev);
             }
             ++repairs;
-            merge(f, e, MergeReason::Inverted, ref_distance);
+            if (!merge(f, longest, MergeReason::Inverted, ref_distance) && !finished)
+                fail("inverted face " + std::to_string(face.id) +
+                     " cannot be merged across its longest edge");
             if (finished) return;
         }
     }
@@ -774,6 +808,7 @@ struct QuickHull3D::Impl {
         }
         Face& gf = mesh.faces[g];
         const int g_id = gf.id;
+        mesh.faces[f].area_vector += gf.area_vector;
         gf.state = FaceState::Merged;
         gf.edge = kNone;
         orphan_list(gf);
@@ -851,6 +886,7 @@ struct QuickHull3D::Impl {
             E[c].next = after; E[after].prev = c;
             mesh.faces[f].edge = c;
             for (int x : {a, b, ta, tb}) mesh.free_edge(x);
+            mesh.faces[f].area_vector += hf.area_vector;
             hf.state = FaceState::Merged;
             hf.edge = kNone;
             orphan_list(hf);
@@ -876,7 +912,7 @@ struct QuickHull3D::Impl {
             hf.farthest_distance = 0;
             std::size_t keep = 0;
             for (std::size_t i = 0; i < list.size(); ++i) {
-                double d = hf.plane.distance(list[i].p);
+                double d = hf.plane.distance(list[i].p());
                 if (d > eps) {
                     if (hf.farthest == kNone || d > hf.farthest_distance) {
                         hf.farthest = static_cast<int>(keep);
@@ -887,7 +923,7 @@ struct QuickHull3D::Impl {
                     orphans.push_back(list[i]);
                 }
             }
-            list.resize(keep);
+            list.shrink_to(keep);
             if (keep == 0) release_list(hf);
         }
     }

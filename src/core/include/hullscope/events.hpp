@@ -139,10 +139,38 @@ public:
     virtual void on_event(const Event& event) = 0;
 };
 
-// A listener that keeps every event, deep-copied into a chunked arena whose blocks never move,
-// so the stored spans stay valid for the log's lifetime.
+// A listener that keeps every event. Events are stored in fixed-size blocks and their spans
+// deep-copied into a chunked arena, so nothing ever moves: recording a million events never
+// copies the ones already kept, and the spans stay valid for the log's lifetime.
 class EventLog final : public HullListener {
 public:
+    static constexpr std::size_t kBlockShift = 12;
+    static constexpr std::size_t kBlockSize = std::size_t(1) << kBlockShift;
+
+    // A random-access view of the recorded events (range-for, [], front, back).
+    class Events {
+    public:
+        struct iterator {
+            const Events* events;
+            std::size_t index;
+            const Event& operator*() const { return (*events)[index]; }
+            iterator& operator++() { ++index; return *this; }
+            bool operator==(const iterator& o) const { return index == o.index; }
+        };
+        explicit Events(const EventLog& log) : log_(&log) {}
+        std::size_t size() const { return log_->count_; }
+        bool empty() const { return log_->count_ == 0; }
+        const Event& operator[](std::size_t i) const {
+            return log_->blocks_[i >> kBlockShift][i & (kBlockSize - 1)];
+        }
+        const Event& front() const { return (*this)[0]; }
+        const Event& back() const { return (*this)[size() - 1]; }
+        iterator begin() const { return {this, 0}; }
+        iterator end() const { return {this, size()}; }
+    private:
+        const EventLog* log_;
+    };
+
     EventLog();
     ~EventLog() override;
     EventLog(const EventLog&) = delete;
@@ -151,14 +179,15 @@ public:
     EventLog& operator=(EventLog&&) noexcept;
 
     void on_event(const Event& event) override;
-    const std::vector<Event>& events() const { return events_; }
-    std::size_t size() const { return events_.size(); }
+    Events events() const { return Events(*this); }
+    std::size_t size() const { return count_; }
     void clear();
 
 private:
     template <class T> std::span<const T> keep(std::span<const T> data);
     struct Arena;
-    std::vector<Event> events_;
+    std::vector<std::vector<Event>> blocks_;  // each reserved to kBlockSize, never regrown
+    std::size_t count_ = 0;
     std::unique_ptr<Arena> arena_;
 };
 

@@ -28,6 +28,7 @@ struct Face {
     Plane plane;          // unit normal pointing outward
     int id = kNone;       // unique within the run (slots are reused, ids are not)
     Vec3 centroid;        // of the polygon's vertices
+    Vec3 area_vector;     // twice the area along the normal (Newell's vector)
     double area = 0;
     int edge = kNone;     // any half-edge of the polygon
     int conflict = kNone; // index of its conflict list in the pool, or kNone

@@ -12,7 +12,10 @@ namespace hullscope {
 
 void write_off(std::ostream& out, const Hull& hull);   // hull vertices only, faces CCW outward
 void write_obj(std::ostream& out, const Hull& hull);   // 1-based, one "f" per polygon
-nlohmann::json hull_to_json(const Hull& hull);         // vertices, faces, planes, half-edges
+// {"status", "dimension", "tolerance", "vertices": [{"index": input index, "position"}],
+//  "faces": [{"vertices": indices into "vertices", "normal", "offset"}],
+//  "half_edges": [{"vert", "next", "twin", "face"}], "counts": {...}, "message" when not ok}
+nlohmann::json hull_to_json(const Hull& hull);
 
 // Writes by extension (.off, .obj, .json); throws std::runtime_error naming the path.
 void write_hull_file(const std::string& path, const Hull& hull);

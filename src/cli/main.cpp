@@ -1,0 +1,321 @@
+// The hullscope command: hulls, event streams and a demo, from the shell.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <new>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "hullscope/event_json.hpp"
+#include "hullscope/events.hpp"
+#include "hullscope/generators.hpp"
+#include "hullscope/hull_io.hpp"
+#include "hullscope/point_io.hpp"
+#include "hullscope/quickhull.hpp"
+#include "hullscope/validate.hpp"
+
+namespace {
+
+using namespace hullscope;
+
+enum Exit : int { kDone = 0, kCheckFailed = 1, kUsage = 2, kBadInput = 3, kNoHull = 4 };
+
+constexpr const char* kFooter = R"(Input: "-" reads standard input. Two formats, told apart by content:
+  qhull/rbox   the dimension (an optional comment may follow it, as rbox writes
+               "3 rbox 100 D3"), the point count, then one point a line
+  plain text   one point a line, 2 or 3 coordinates separated by spaces and/or
+               commas; '#' starts a comment
+2-D points are read with z = 0 (and so have no 3-D hull).
+
+Exit codes:
+  0  done
+  1  --check found a broken invariant, an output file could not be written, or
+     an internal error
+  2  bad usage: unknown subcommand or option, missing FILE, --eps negative or
+     not finite, --repeat below 1, --out with an unknown extension
+  3  the input cannot be read or is malformed (the message names the line)
+  4  no hull: fewer than 4 points, all points coincident, collinear or coplanar
+     within tolerance, non-finite coordinates, or the build failed; the
+     message says which)";
+
+struct Options {
+    std::string input;
+    double eps = 0;
+    std::string out;
+    bool check = false;
+    int repeat = 1;
+};
+
+HullOptions hull_options(const Options& o) {
+    HullOptions h;
+    h.tolerance = o.eps;  // 0 keeps the tolerance derived from the data
+    return h;
+}
+
+// The one-line summary that `hull` and `demo` print, in a fixed key order.
+nlohmann::ordered_json summary(const Hull& hull, std::size_t points, int dimension, double ms) {
+    return {{"points", points},
+            {"dimension", dimension},
+            {"affine_dimension", hull.dimension},
+            {"vertices", hull.vertices.size()},
+            {"faces", hull.faces.size()},
+            {"edges", hull.edge_count()},
+            {"merges", hull.merges},
+            {"inverted_repairs", hull.inverted_repairs},
+            {"iterations", hull.iterations},
+            {"tolerance", hull.tolerance},
+            {"ms", ms},
+            {"status", hull_status_name(hull.status)}};
+}
+
+// Builds `repeat` times; the median wall time, not the mean, so one slow run does not count.
+Hull timed_build(std::span<const Vec3> points, const HullOptions& options, int repeat, double& ms) {
+    QuickHull3D qh;
+    Hull hull;
+    std::vector<double> times;
+    for (int i = 0; i < repeat; ++i) {
+        auto t0 = std::chrono::steady_clock::now();
+        hull = qh.build(points, options);
+        auto t1 = std::chrono::steady_clock::now();
+        times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
+    std::sort(times.begin(), times.end());
+    std::size_t n = times.size();
+    ms = n % 2 ? times[n / 2] : (times[n / 2 - 1] + times[n / 2]) / 2;
+    return hull;
+}
+
+void print_issues(const std::string& where, const ValidationReport& report) {
+    for (const ValidationIssue& issue : report.issues)
+        std::cerr << "check failed " << where << ": " << issue.invariant << ": " << issue.detail << '\n';
+}
+
+// Step-wise build with the validator after every iteration. Returns the number of iterations
+// checked, or nothing after printing what failed.
+std::optional<int> checked_build(std::span<const Vec3> points, const HullOptions& options) {
+    QuickHull3D qh;
+    auto failed = [&](const char* what) {
+        std::cerr << "check failed at iteration " << qh.iteration() << ": status: " << what << ' '
+                  << hull_status_name(qh.status()) << ": " << qh.hull().message << '\n';
+        return std::nullopt;
+    };
+    if (qh.start(points, options) != HullStatus::Ok) return failed("start() gave");
+    auto check = [&] {
+        ValidationReport report = validate(qh);
+        if (!report.ok()) print_issues("at iteration " + std::to_string(qh.iteration()), report);
+        return report.ok();
+    };
+    if (!check()) return std::nullopt;  // the initial simplex
+    int steps = 0;
+    while (qh.step()) {
+        ++steps;
+        if (!check()) return std::nullopt;
+    }
+    if (qh.status() != HullStatus::Ok) return failed("step() ended with");
+    ValidationReport final_report = validate(qh.hull(), points);
+    if (!final_report.ok()) {
+        print_issues("on the finished hull", final_report);
+        return std::nullopt;
+    }
+    return steps;
+}
+
+int no_hull(const Hull& hull) {
+    std::cerr << "hullscope: " << (hull.message.empty() ? hull_status_name(hull.status) : hull.message)
+              << '\n';
+    return kNoHull;
+}
+
+int run_hull(const Options& o) {
+    PointSet set = read_points(o.input);
+    HullOptions options = hull_options(o);
+    double ms = 0;
+    Hull hull = timed_build(set.points, options, o.repeat, ms);
+    auto line = summary(hull, set.points.size(), set.dimension, ms);
+    if (hull.status != HullStatus::Ok) {
+        std::cout << line.dump() << std::endl;
+        return no_hull(hull);
+    }
+    if (o.check) {
+        std::optional<int> steps = checked_build(set.points, options);
+        if (!steps) return kCheckFailed;
+        line["check"] = "passed";
+        line["checked_iterations"] = *steps;
+    }
+    if (!o.out.empty()) write_hull_file(o.out, hull);
+    std::cout << line.dump() << std::endl;
+    return kDone;
+}
+
+int run_events(const Options& o) {
+    PointSet set = read_points(o.input);
+    EventLog log;
+    QuickHull3D qh;
+    Hull hull = qh.build(set.points, hull_options(o), &log);
+    for (const Event& event : log.events()) std::cout << event_to_json(event).dump() << '\n';
+    std::cout.flush();
+    return hull.status == HullStatus::Ok ? kDone : no_hull(hull);
+}
+
+// A cube that makes the algorithm work: a 5x5x5 lattice on [-1,1]^3, whose faces are full of
+// coplanar points (merges), plus random points strictly inside.
+std::vector<Vec3> demo_points() {
+    std::vector<Vec3> points;
+    for (Vec3 p : gen::lattice(5)) points.push_back((p - Vec3{2, 2, 2}) * 0.5);
+    for (Vec3 p : gen::uniform_cube(64, 7)) points.push_back(p * 0.9);
+    return points;
+}
+
+std::string format_vec(Vec3 v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x, v.y, v.z);
+    return buf;
+}
+
+int run_demo() {
+    std::vector<Vec3> points = demo_points();
+    double ms = 0;
+    Hull hull = timed_build(points, {}, 1, ms);
+    std::cout << "hullscope demo: the hull of " << points.size()
+              << " points, a 5x5x5 lattice on [-1,1]^3 plus 64 random points inside it\n";
+    if (hull.status != HullStatus::Ok) return no_hull(hull);
+    std::cout << "hull: " << hull.vertices.size() << " vertices, " << hull.faces.size() << " faces, "
+              << hull.edge_count() << " edges after " << hull.iterations << " iterations, "
+              << hull.merges << " merges, " << hull.inverted_repairs << " inverted repairs\n";
+    char tolerance[32];
+    std::snprintf(tolerance, sizeof tolerance, "%.3g", hull.tolerance);
+    std::cout << "tolerance: " << tolerance << '\n';
+    std::cout << "vertices (input index: position):\n";
+    for (std::size_t i = 0; i < hull.vertices.size(); ++i)
+        std::cout << "  " << hull.vertices[i] << ": " << format_vec(hull.positions[i]) << '\n';
+    std::cout << "faces (input indices, counter-clockwise seen from outside):\n";
+    for (std::size_t f = 0; f < hull.faces.size(); ++f) {
+        std::cout << "  face " << f << ":";
+        for (int v : hull.faces[f].vertices) std::cout << ' ' << hull.vertices[v];
+        std::cout << "   normal " << format_vec(hull.faces[f].plane.normal) << '\n';
+    }
+    std::cout << summary(hull, points.size(), 3, ms).dump() << std::endl;
+    return kDone;
+}
+
+std::string check_eps(const std::string& text) {
+    double v = 0;
+    try {
+        std::size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) return "'" + text + "' is not a number";
+    } catch (const std::exception&) {
+        return "'" + text + "' is not a number";
+    }
+    if (!std::isfinite(v) || v < 0) return "must be a finite number >= 0, not '" + text + "'";
+    return "";
+}
+
+std::string check_out(const std::string& path) {
+    if (hull_file_extension_known(path)) return "";
+    return "'" + path + "': the extension must be .off, .obj or .json";
+}
+
+constexpr const char* kHullDetail = R"(Prints one JSON line:
+  points, dimension (of the input: 2 or 3), affine_dimension (of the points:
+  0 to 3), vertices, faces, edges, merges, inverted_repairs, iterations,
+  tolerance, ms (median build time, reading and writing excluded), status
+  ("ok", or why there is no hull); with --check also "check": "passed" and
+  checked_iterations.
+)";
+
+constexpr const char* kEventsDetail = R"(Each line is one event, in the order the algorithm makes them: the initial
+simplex, then per iteration the extreme point, visible faces, horizon, new
+faces, merges, inverted faces and reassigned or discarded points, then done.
+The same input gives the same lines, byte for byte.
+)";
+
+constexpr const char* kDemoDetail = R"(The points: a 5x5x5 lattice on [-1,1]^3, whose faces are full of coplanar
+points, and 64 random points inside. Prints the hull's vertices and faces,
+then the JSON line of `hull`.
+)";
+
+void add_file_and_eps(CLI::App* sub, Options& o) {
+    sub->add_option("FILE", o.input, "point file, or - for standard input")->required();
+    sub->add_option("--eps", o.eps, "distance below which a point counts as on a plane;\n"
+                                    "0 (the default) derives it from the coordinates")
+        ->check(CLI::Validator(check_eps, ""))
+        ->option_text("E");
+}
+
+int run(int argc, char** argv) {
+    // CLI11 would call an unknown subcommand an unexpected argument; say what was meant.
+    if (argc > 1 && argv[1][0] != '-') {
+        std::string sub = argv[1];
+        if (sub != "hull" && sub != "events" && sub != "demo") {
+            std::cerr << "hullscope: unknown subcommand '" << sub
+                      << "' (expected hull, events or demo; see hullscope --help)\n";
+            return kUsage;
+        }
+    }
+
+    CLI::App app{"hullscope: a step-through debugger for the QuickHull convex hull algorithm.\n"
+                 "Without a subcommand it runs `demo`.",
+                 "hullscope"};
+    app.footer(kFooter);
+    app.require_subcommand(0, 1);
+
+    Options o;
+    CLI::App* hull = app.add_subcommand("hull", "Build the hull of FILE, print one JSON line of counts and time");
+    hull->footer(std::string(kHullDetail) + "\n" + kFooter);
+    add_file_and_eps(hull, o);
+    hull->add_option("--out", o.out, "also write the hull to PATH: .off, .obj or .json")
+        ->check(CLI::Validator(check_out, ""))
+        ->option_text("PATH");
+    hull->add_flag("--check", o.check,
+                   "build step by step, validate every invariant after each\n"
+                   "iteration and the finished hull against all points;\n"
+                   "exit 1 on the first failure");
+    hull->add_option("--repeat", o.repeat, "build N times, report the median time (default 1)")
+        ->check(CLI::Range(1, 1000000))
+        ->option_text("N");
+
+    CLI::App* events = app.add_subcommand("events", "Print every event of the build, one JSON object a line");
+    events->footer(std::string(kEventsDetail) + "\n" + kFooter);
+    add_file_and_eps(events, o);
+
+    CLI::App* demo = app.add_subcommand("demo", "Show the hull of a built-in point set (the default)");
+    demo->footer(std::string(kDemoDetail) + "\n" + kFooter);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // Help is a success; every other parse error is bad usage, whatever CLI11's own code.
+        return app.exit(e) == 0 ? kDone : kUsage;
+    }
+
+    try {
+        if (hull->parsed()) return run_hull(o);
+        if (events->parsed()) return run_events(o);
+        return run_demo();
+    } catch (const ReadError& e) {
+        std::cerr << "hullscope: " << e.what() << '\n';
+        return kBadInput;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // Nothing a user feeds in may crash the program: whatever escapes is reported, with a code.
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "hullscope: out of memory\n";
+    } catch (const std::exception& e) {
+        std::cerr << "hullscope: " << e.what() << '\n';
+    }
+    return kCheckFailed;
+}

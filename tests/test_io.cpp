@@ -1,0 +1,579 @@
+// Point readers, hull writers and the event stream as JSON.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hullscope/event_json.hpp"
+#include "hullscope/hull_io.hpp"
+#include "hullscope/point_io.hpp"
+#include "hullscope/quickhull.hpp"
+
+using namespace hullscope;
+using nlohmann::json;
+
+namespace {
+
+// The ReadError message for `text`, or "" when it parses.
+std::string read_error(const std::string& text, const std::string& source = "t.txt") {
+    try {
+        parse_points(text, source);
+    } catch (const ReadError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+#define EXPECT_READ_ERROR(text, where, reason)                       \
+    do {                                                             \
+        std::string message_ = read_error(text);                     \
+        EXPECT_NE(message_.find(where), std::string::npos) << message_; \
+        EXPECT_NE(message_.find(reason), std::string::npos) << message_; \
+    } while (0)
+
+std::filesystem::path temp_dir() {
+    auto dir = std::filesystem::temp_directory_path() /
+               ("hullscope_test_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+std::string slurp(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Newell's method: the polygon's normal from its vertices alone, robust for any planar polygon.
+Vec3 newell_normal(const std::vector<Vec3>& poly) {
+    Vec3 n;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        Vec3 a = poly[i], b = poly[(i + 1) % poly.size()];
+        n.x += (a.y - b.y) * (a.z + b.z);
+        n.y += (a.z - b.z) * (a.x + b.x);
+        n.z += (a.x - b.x) * (a.y + b.y);
+    }
+    return n;
+}
+
+// A hull put together by hand: planes from Newell, half-edges with twins found by endpoints.
+Hull make_hull(std::vector<int> inputs, std::vector<Vec3> positions, std::vector<std::vector<int>> faces) {
+    Hull hull;
+    hull.vertices = std::move(inputs);
+    hull.positions = std::move(positions);
+    hull.tolerance = 1e-12;
+    hull.iterations = 3;
+    hull.merges = 2;
+    std::map<std::pair<int, int>, int> by_ends;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+        HullFace face;
+        face.vertices = faces[f];
+        std::vector<Vec3> poly;
+        for (int v : faces[f]) poly.push_back(hull.positions[v]);
+        Vec3 n = newell_normal(poly);
+        n = n * (1 / length(n));
+        face.plane = {n, dot(n, poly[0])};
+        int base = static_cast<int>(hull.edges.size());
+        int k = static_cast<int>(faces[f].size());
+        for (int i = 0; i < k; ++i) {
+            hull.edges.push_back({faces[f][i], base + (i + 1) % k, kNone, static_cast<int>(f)});
+            by_ends[{faces[f][i], faces[f][(i + 1) % k]}] = base + i;
+        }
+        hull.faces.push_back(face);
+    }
+    for (auto& e : hull.edges) e.twin = by_ends.at({hull.edges[e.next].vert, e.vert});
+    return hull;
+}
+
+// A cube of side 0.1 at 1/3: coordinates that need all 17 digits to read back. Its vertices are
+// input points 10..17, its faces quads.
+Hull cube_hull() {
+    std::vector<Vec3> p;
+    for (int i = 0; i < 8; ++i)
+        p.push_back(Vec3{double(i & 1), double((i >> 1) & 1), double(i >> 2)} * 0.1 +
+                    Vec3{1.0 / 3, 1.0 / 3, 1.0 / 3});
+    return make_hull({10, 11, 12, 13, 14, 15, 16, 17}, p,
+                     {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}});
+}
+
+struct Off {
+    std::vector<Vec3> vertices;
+    std::vector<std::vector<int>> faces;
+};
+
+Off parse_off(const std::string& text) {
+    std::istringstream in(text);
+    std::string magic;
+    std::size_t v = 0, f = 0, e = 0;
+    in >> magic >> v >> f >> e;
+    EXPECT_EQ(magic, "OFF");
+    EXPECT_EQ(e, 0u);
+    Off off;
+    for (std::size_t i = 0; i < v; ++i) {
+        // strtod, not >>: stream extraction may round differently from the text.
+        std::string x, y, z;
+        in >> x >> y >> z;
+        off.vertices.push_back({std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr),
+                                std::strtod(z.c_str(), nullptr)});
+    }
+    for (std::size_t i = 0; i < f; ++i) {
+        std::size_t k = 0;
+        in >> k;
+        std::vector<int> face(k);
+        for (auto& idx : face) in >> idx;
+        off.faces.push_back(face);
+    }
+    EXPECT_FALSE(in.fail());
+    std::string rest;
+    in >> rest;
+    EXPECT_TRUE(rest.empty()) << "trailing text: " << rest;
+    return off;
+}
+
+// Every face of an OFF reads counter-clockwise from outside: Newell agrees with the plane.
+void expect_ccw(const Off& off, const Hull& hull) {
+    ASSERT_EQ(off.faces.size(), hull.faces.size());
+    Vec3 center;  // inside a convex hull: the mean of its vertices
+    for (Vec3 v : off.vertices) center += v * (1.0 / static_cast<double>(off.vertices.size()));
+    for (std::size_t f = 0; f < off.faces.size(); ++f) {
+        std::vector<Vec3> poly;
+        for (int v : off.faces[f]) {
+            ASSERT_GE(v, 0);
+            ASSERT_LT(v, static_cast<int>(off.vertices.size()));
+            poly.push_back(off.vertices[v]);
+        }
+        Vec3 n = newell_normal(poly);
+        EXPECT_GT(dot(n, hull.faces[f].plane.normal), 0.5 * length(n)) << "face " << f;
+        EXPECT_GT(dot(n, poly[0] - center), 0) << "face " << f << " faces inward";
+    }
+}
+
+std::set<std::string> keys(const json& j) {
+    std::set<std::string> out;
+    for (auto it = j.begin(); it != j.end(); ++it) out.insert(it.key());
+    return out;
+}
+
+}  // namespace
+
+// ---- readers ------------------------------------------------------------------------------
+
+TEST(ReadPoints, PlainWhitespace) {
+    PointSet s = parse_points("0 0 0\n1 0 0\n0 1 0\n0 0 1\n", "t.txt");
+    EXPECT_EQ(s.dimension, 3);
+    EXPECT_EQ(s.source, "t.txt");
+    ASSERT_EQ(s.points.size(), 4u);
+    EXPECT_EQ(s.points[3], (Vec3{0, 0, 1}));
+}
+
+TEST(ReadPoints, PlainCommasCommentsBlankLinesCrlf) {
+    PointSet s = parse_points("# x, y, z\n\n1, 2, 3\n4,5,6   # trailing comment\r\n\t7 ,8, 9\r\n  \n", "t");
+    ASSERT_EQ(s.points.size(), 3u);
+    EXPECT_EQ(s.points[0], (Vec3{1, 2, 3}));
+    EXPECT_EQ(s.points[1], (Vec3{4, 5, 6}));
+    EXPECT_EQ(s.points[2], (Vec3{7, 8, 9}));
+}
+
+TEST(ReadPoints, NoFinalNewlineAndByteOrderMark) {
+    PointSet s = parse_points("\xEF\xBB\xBF" "1 2 3\n4 5 6", "t");
+    ASSERT_EQ(s.points.size(), 2u);
+    EXPECT_EQ(s.points[1], (Vec3{4, 5, 6}));
+}
+
+TEST(ReadPoints, Plain2D) {
+    PointSet s = parse_points("1 2\n3,4\n", "t");
+    EXPECT_EQ(s.dimension, 2);
+    ASSERT_EQ(s.points.size(), 2u);
+    EXPECT_EQ(s.points[1], (Vec3{3, 4, 0}));
+}
+
+TEST(ReadPoints, NumbersRoundTripExactly) {
+    PointSet s = parse_points("0.1 -1e-300 2.5E+10\n+7 .5 -0.\n1e-320 1 1\n", "t");
+    ASSERT_EQ(s.points.size(), 3u);
+    EXPECT_EQ(s.points[0].x, 0.1);
+    EXPECT_EQ(s.points[0].y, -1e-300);
+    EXPECT_EQ(s.points[0].z, 2.5e10);
+    EXPECT_EQ(s.points[1], (Vec3{7, 0.5, 0}));
+    EXPECT_EQ(s.points[2].x, 1e-320);  // subnormal: read, not refused
+}
+
+TEST(ReadPoints, RboxOutputWithComment) {
+    // Verbatim `rbox 5 D3` output, trailing spaces included.
+    PointSet s = parse_points("3 rbox 5 D3\n5\n"
+                              "-0.3362074101680959 0.3620560233127847 0.0755770714726085 \n"
+                              "0.2238357357902785 0.007205762441461649 0.1072453843497162 \n"
+                              "0.473170013607638 -0.4315889127846704 0.285142292999795 \n"
+                              "0.38651230315353 0.1122721634919496 -0.04175298245786968 \n"
+                              "0.2576202445268819 -0.176556165960204 -0.3794838244835695 \n",
+                              "rbox");
+    EXPECT_EQ(s.dimension, 3);
+    ASSERT_EQ(s.points.size(), 5u);
+    EXPECT_EQ(s.points[0].x, -0.3362074101680959);
+    EXPECT_EQ(s.points[4].z, -0.3794838244835695);
+}
+
+TEST(ReadPoints, QhullFormat2DAndBareHeader) {
+    PointSet s = parse_points("2 rbox 3 D2\n3\n0.5 0.25\n-1 2\n3 4\n", "t");
+    EXPECT_EQ(s.dimension, 2);
+    ASSERT_EQ(s.points.size(), 3u);
+    EXPECT_EQ(s.points[0], (Vec3{0.5, 0.25, 0}));
+
+    PointSet bare = parse_points("3\n2\n1 2 3\n4 5 6\n", "t");
+    EXPECT_EQ(bare.dimension, 3);
+    EXPECT_EQ(bare.points.size(), 2u);
+
+    PointSet none = parse_points("3\n0\n", "t");  // a valid, empty point set
+    EXPECT_TRUE(none.points.empty());
+}
+
+TEST(ReadPoints, CommittedFiles) {
+    PointSet cube = read_points(HULLSCOPE_TEST_DATA_DIR "/cube8.xyz");
+    EXPECT_EQ(cube.points.size(), 12u);
+    EXPECT_EQ(cube.dimension, 3);
+    PointSet oct = read_points(HULLSCOPE_TEST_DATA_DIR "/octahedron.qhull");
+    EXPECT_EQ(oct.points.size(), 9u);
+    EXPECT_EQ(oct.points[5], (Vec3{0, 0, -1}));
+    EXPECT_EQ(oct.source, HULLSCOPE_TEST_DATA_DIR "/octahedron.qhull");
+}
+
+TEST(ReadPoints, ManyPointsRoundTrip) {
+    std::string text;
+    std::vector<Vec3> expected;
+    char buf[128];
+    for (int i = 0; i < 100000; ++i) {
+        Vec3 p{i * 0.1, -i / 3.0, 1e-5 * i * i};
+        expected.push_back(p);
+        std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g\n", p.x, p.y, p.z);
+        text += buf;
+    }
+    PointSet s = parse_points(text, "big");
+    ASSERT_EQ(s.points.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) ASSERT_EQ(s.points[i], expected[i]) << i;
+}
+
+// ---- reader errors: each names the source, the line and the problem -------------------------
+
+TEST(ReadErrors, MissingFileAndDirectory) {
+    try {
+        read_points("/no/such/dir/points.txt");
+        FAIL() << "no error";
+    } catch (const ReadError& e) {
+        std::string m = e.what();
+        EXPECT_NE(m.find("/no/such/dir/points.txt"), std::string::npos) << m;
+        EXPECT_NE(m.find("No such file"), std::string::npos) << m;
+    }
+    auto dir = temp_dir();
+    try {
+        read_points(dir.string());
+        FAIL() << "no error";
+    } catch (const ReadError& e) {
+        std::string m = e.what();
+        EXPECT_NE(m.find(dir.string()), std::string::npos) << m;
+        EXPECT_NE(m.find("cannot read"), std::string::npos) << m;
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ReadErrors, EmptyOrOnlyComments) {
+    EXPECT_READ_ERROR("", "t.txt", "empty");
+    EXPECT_READ_ERROR("# nothing\n\n   \n", "t.txt", "no points");
+    auto dir = temp_dir();
+    std::ofstream(dir / "empty.xyz").close();
+    try {
+        read_points((dir / "empty.xyz").string());
+        FAIL() << "no error";
+    } catch (const ReadError& e) {
+        EXPECT_NE(std::string(e.what()).find("empty.xyz: the input is empty"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ReadErrors, MalformedNumber) {
+    EXPECT_READ_ERROR("1 2 3\n1.2.3 0 0\n", "t.txt:2:", "'1.2.3' is not a number");
+    EXPECT_READ_ERROR("1 2 3\n1 2 3x\n", "t.txt:2:", "'3x' is not a number");
+    EXPECT_READ_ERROR("x,y,z\n1,2,3\n", "t.txt:1:", "'x' is not a number");
+    // Line numbers count comment and blank lines too.
+    EXPECT_READ_ERROR("# c\n\n1 2 3\n\n1 2 abc # c\n", "t.txt:5:", "'abc' is not a number");
+    // Binary junk is escaped in the message, not copied raw.
+    EXPECT_READ_ERROR(std::string("1 2 3\n\x01\x02\xff 0 0\n"), "t.txt:2:", "'\\x01\\x02\\xff' is not a number");
+}
+
+TEST(ReadErrors, NotFinite) {
+    EXPECT_READ_ERROR("1 2 3\n0 nan 0\n", "t.txt:2:", "coordinate 2 is 'nan': not finite");
+    EXPECT_READ_ERROR("1 2 3\n0 0 -inf\n", "t.txt:2:", "coordinate 3 is '-inf': not finite");
+    EXPECT_READ_ERROR("1e999 2 3\n", "t.txt:1:", "coordinate 1 is '1e999': not finite");
+    EXPECT_READ_ERROR("3 rbox\n1\nNaN 0 0\n", "t.txt:3:", "not finite");
+}
+
+TEST(ReadErrors, WrongNumberOfCoordinates) {
+    EXPECT_READ_ERROR("1 2 3\n4 5\n", "t.txt:2:", "found 2 coordinates but line 1 has 3");
+    EXPECT_READ_ERROR("1 2\n4 5 6\n", "t.txt:2:", "found 3 coordinates but line 1 has 2");
+    EXPECT_READ_ERROR("1 2 3 4\n", "t.txt:1:", "expected 2 or 3 coordinates, found 4");
+    EXPECT_READ_ERROR("3 rbox 2 D3\n2\n0 0 0\n1 1\n", "t.txt:4:", "expected 3 coordinates, found 2");
+    EXPECT_READ_ERROR("2\n1\n0 0 0\n", "t.txt:3:", "expected 2 coordinates, found 3");
+}
+
+TEST(ReadErrors, HeaderCountMismatch) {
+    EXPECT_READ_ERROR("3 rbox 1000 D3\n1000\n0 0 0\n1 1 1\n", "t.txt:2:",
+                      "header says 1000 points but the file holds 2");
+    EXPECT_READ_ERROR("3\n1\n0 0 0\n1 1 1\n\n2 2 2\n", "t.txt:4:", "header says 1 point but the file holds 3");
+    EXPECT_READ_ERROR("3 rbox\n", "t.txt:1:", "point count is missing");
+    EXPECT_READ_ERROR("3\n-5\n", "t.txt:2:", "expected the point count");
+    EXPECT_READ_ERROR("3\n1 2 3\n", "t.txt:2:", "expected the point count");
+}
+
+TEST(ReadErrors, HugeHeaderCountDoesNotAllocate) {
+    // A lying header must give a ReadError, not a bad_alloc or a long wait.
+    EXPECT_READ_ERROR("3\n1000000000\n0 0 0\n", "t.txt:2:", "header says 1000000000 points but the file holds 1");
+    EXPECT_READ_ERROR("3\n999999999999999999\n0 0 0\n", "t.txt:2:", "the file holds 1");
+}
+
+TEST(ReadErrors, UnsupportedDimension) {
+    EXPECT_READ_ERROR("4\n1\n1 2 3 4\n", "t.txt:1:", "dimension 4 is not supported");
+    EXPECT_READ_ERROR("1 rbox\n1\n5\n", "t.txt:1:", "dimension 1 is not supported");
+    EXPECT_READ_ERROR("5\n", "t.txt:1:", "dimension 5 is not supported");
+}
+
+// ---- writers ----------------------------------------------------------------------------------
+
+TEST(WriteHull, OffParsesBackCcw) {
+    Hull hull = cube_hull();
+    std::ostringstream out;
+    write_off(out, hull);
+    std::string text = out.str();
+    EXPECT_EQ(text.rfind("OFF\n8 6 0\n", 0), 0u) << text;
+    Off off = parse_off(text);
+    ASSERT_EQ(off.vertices.size(), 8u);
+    for (std::size_t i = 0; i < 8; ++i) EXPECT_EQ(off.vertices[i], hull.positions[i]) << i;
+    for (std::size_t f = 0; f < 6; ++f) EXPECT_EQ(off.faces[f], hull.faces[f].vertices);
+    expect_ccw(off, hull);
+}
+
+TEST(WriteHull, ObjOneBased) {
+    Hull hull = cube_hull();
+    std::ostringstream out;
+    write_obj(out, hull);
+    std::istringstream in(out.str());
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line[0], '#');
+    int v = 0, f = 0;
+    while (std::getline(in, line)) {
+        std::istringstream ls(line);
+        std::string tag;
+        ls >> tag;
+        if (tag == "v") {
+            std::string x, y, z;
+            ls >> x >> y >> z;
+            EXPECT_EQ((Vec3{std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr),
+                            std::strtod(z.c_str(), nullptr)}),
+                      hull.positions[v]);
+            ++v;
+        } else if (tag == "f") {
+            std::vector<int> face;
+            for (int i; ls >> i;) face.push_back(i - 1);
+            EXPECT_EQ(face, hull.faces[f].vertices);
+            ++f;
+        } else {
+            EXPECT_EQ(tag[0], '#') << line;
+        }
+    }
+    EXPECT_EQ(v, 8);
+    EXPECT_EQ(f, 6);
+}
+
+TEST(WriteHull, JsonHasEverything) {
+    Hull hull = cube_hull();
+    json j = json::parse(hull_to_json(hull).dump());
+    EXPECT_EQ(j["status"], hull_status_name(HullStatus::Ok));
+    EXPECT_EQ(j["dimension"], 3);
+    EXPECT_EQ(j["tolerance"].get<double>(), hull.tolerance);
+    ASSERT_EQ(j["vertices"].size(), 8u);
+    EXPECT_EQ(j["vertices"][3]["index"], 13);
+    EXPECT_EQ(j["vertices"][5]["position"][2].get<double>(), hull.positions[5].z);
+    ASSERT_EQ(j["faces"].size(), 6u);
+    EXPECT_EQ(j["faces"][1]["vertices"].get<std::vector<int>>(), hull.faces[1].vertices);
+    EXPECT_EQ(j["faces"][1]["normal"][2].get<double>(), hull.faces[1].plane.normal.z);
+    EXPECT_EQ(j["faces"][1]["offset"].get<double>(), hull.faces[1].plane.offset);
+    ASSERT_EQ(j["half_edges"].size(), 24u);
+    EXPECT_EQ(keys(j["half_edges"][0]), (std::set<std::string>{"vert", "next", "twin", "face"}));
+    EXPECT_EQ(j["half_edges"][7]["twin"], hull.edges[7].twin);
+    EXPECT_EQ(j["counts"]["vertices"], 8);
+    EXPECT_EQ(j["counts"]["faces"], 6);
+    EXPECT_EQ(j["counts"]["edges"], 12);
+    EXPECT_EQ(j["counts"]["merges"], 2);
+    EXPECT_FALSE(j.contains("message"));
+}
+
+TEST(WriteHull, JsonOfNoHull) {
+    Hull hull;
+    hull.status = HullStatus::Degenerate;
+    hull.message = "the points are coplanar";
+    hull.dimension = 2;
+    json j = hull_to_json(hull);
+    EXPECT_EQ(j["status"], hull_status_name(HullStatus::Degenerate));
+    EXPECT_EQ(j["message"], "the points are coplanar");
+    EXPECT_TRUE(j["faces"].empty());
+    std::ostringstream off;
+    write_off(off, hull);
+    EXPECT_EQ(off.str(), "OFF\n0 0 0\n");
+}
+
+TEST(WriteHull, FileByExtension) {
+    Hull hull = cube_hull();
+    auto dir = temp_dir();
+    write_hull_file((dir / "h.off").string(), hull);
+    write_hull_file((dir / "h.OBJ").string(), hull);
+    write_hull_file((dir / "h.json").string(), hull);
+    EXPECT_EQ(parse_off(slurp(dir / "h.off")).faces.size(), 6u);
+    EXPECT_NE(slurp(dir / "h.OBJ").find("\nf "), std::string::npos);
+    EXPECT_EQ(json::parse(slurp(dir / "h.json"))["counts"]["faces"], 6);
+    EXPECT_TRUE(hull_file_extension_known("a/b.Off"));
+    EXPECT_FALSE(hull_file_extension_known("a.d/b"));
+
+    try {
+        write_hull_file((dir / "h.stl").string(), hull);
+        FAIL() << "no error";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("h.stl"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("'.stl'"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "h.stl"));
+    EXPECT_THROW(write_hull_file((dir / "no" / "such" / "h.off").string(), hull), std::runtime_error);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(WriteHull, BuiltHullIsCcw) {
+    PointSet set = read_points(HULLSCOPE_TEST_DATA_DIR "/cube8.xyz");
+    QuickHull3D qh;
+    Hull hull = qh.build(set.points);
+    ASSERT_EQ(hull.status, HullStatus::Ok) << hull.message;
+    std::ostringstream out;
+    write_off(out, hull);
+    Off off = parse_off(out.str());
+    EXPECT_EQ(off.vertices.size(), 8u);
+    EXPECT_EQ(off.faces.size(), 6u);
+    expect_ccw(off, hull);
+    json j = hull_to_json(hull);
+    EXPECT_EQ(j["vertices"].size(), 8u);
+    EXPECT_EQ(j["half_edges"].size(), 24u);
+}
+
+// ---- event JSON -----------------------------------------------------------------------------
+
+TEST(EventJson, EveryTypeHasItsFields) {
+    const std::map<std::string, std::set<std::string>> expected = {
+        {"initial_simplex", {"points", "pair_distance", "line_distance", "plane_distance", "faces",
+                             "face_vertices", "tolerance"}},
+        {"extreme_point", {"iteration", "face", "point", "distance"}},
+        {"visible_faces", {"iteration", "faces", "distances"}},
+        {"horizon", {"iteration", "edges"}},
+        {"new_faces", {"iteration", "apex", "faces", "face_vertices", "deleted_faces", "removed_vertices"}},
+        {"merge", {"iteration", "face", "absorbed", "reason", "distance", "tolerance", "also_absorbed",
+                   "polygon", "removed_vertices"}},
+        {"inverted_face", {"iteration", "face", "reference_distance", "area", "neighbor"}},
+        {"points_reassigned", {"iteration", "points", "faces"}},
+        {"points_discarded", {"iteration", "points"}},
+        {"done", {"iterations", "vertices", "faces", "edges", "merges", "inverted_repairs", "tolerance"}},
+    };
+    std::vector<Event> events = {InitialSimplexEvent{}, ExtremePointEvent{}, VisibleFacesEvent{},
+                                 HorizonEvent{},        NewFacesEvent{},     MergeEvent{},
+                                 InvertedFaceEvent{},   PointsReassignedEvent{},
+                                 PointsDiscardedEvent{}, DoneEvent{}};
+    ASSERT_EQ(events.size(), std::variant_size_v<Event>);
+    for (const Event& e : events) {
+        json j = event_to_json(e);
+        std::string type = j["type"];
+        EXPECT_EQ(type, event_type_name(e));
+        ASSERT_TRUE(expected.count(type)) << type;
+        std::set<std::string> want = expected.at(type);
+        want.insert("type");
+        EXPECT_EQ(keys(j), want) << type;
+    }
+}
+
+TEST(EventJson, SpansDoublesAndReasons) {
+    const int points[] = {4, 9, 2, 7};
+    const int faces[] = {0, 1, 2, 3};
+    const int tris[] = {4, 9, 2, 4, 2, 7, 4, 7, 9, 9, 7, 2};
+    InitialSimplexEvent simplex;
+    simplex.points = points;
+    simplex.faces = faces;
+    simplex.face_vertices = tris;
+    simplex.pair_distance = 0.1 + 0.2;  // 0.30000000000000004: must survive the text
+    simplex.tolerance = 3.3306690738754696e-16;
+    json j = json::parse(event_to_json(simplex).dump());
+    EXPECT_EQ(j["type"], "initial_simplex");
+    EXPECT_EQ(j["points"], json({4, 9, 2, 7}));
+    EXPECT_EQ(j["face_vertices"].size(), 12u);
+    EXPECT_EQ(j["pair_distance"].get<double>(), 0.1 + 0.2);
+    EXPECT_EQ(j["tolerance"].get<double>(), 3.3306690738754696e-16);
+
+    const HorizonEdge edges[] = {{1, 2, 10, 11}, {2, 3, 12, 13}};
+    HorizonEvent horizon;
+    horizon.iteration = 5;
+    horizon.edges = edges;
+    j = event_to_json(horizon);
+    EXPECT_EQ(j["iteration"], 5);
+    EXPECT_EQ(j["edges"][1], json({{"tail", 2}, {"head", 3}, {"inside", 12}, {"outside", 13}}));
+
+    const int polygon[] = {1, 2, 3, 4};
+    const int removed[] = {8};
+    const int also[] = {12};
+    MergeEvent merge;
+    merge.iteration = 2;
+    merge.face = 6;
+    merge.absorbed = 7;
+    merge.reason = MergeReason::Concave;
+    merge.distance = -1e-17;
+    merge.polygon = polygon;
+    merge.removed_vertices = removed;
+    merge.also_absorbed = also;
+    j = event_to_json(merge);
+    EXPECT_EQ(j["reason"], "concave");
+    EXPECT_EQ(j["polygon"], json({1, 2, 3, 4}));
+    EXPECT_EQ(j["removed_vertices"], json({8}));
+    EXPECT_EQ(j["also_absorbed"], json({12}));
+    EXPECT_EQ(j["distance"].get<double>(), -1e-17);
+    merge.reason = MergeReason::Inverted;
+    EXPECT_EQ(event_to_json(merge)["reason"], "inverted");
+
+    const double distances[] = {0.5, 1.0 / 3.0};
+    const int visible[] = {3, 9};
+    VisibleFacesEvent vis;
+    vis.faces = visible;
+    vis.distances = distances;
+    j = json::parse(event_to_json(vis).dump());
+    EXPECT_EQ(j["distances"][1].get<double>(), 1.0 / 3.0);
+
+    PointsDiscardedEvent discarded;  // empty spans are empty arrays, not null
+    j = event_to_json(discarded);
+    EXPECT_TRUE(j["points"].is_array());
+    EXPECT_TRUE(j["points"].empty());
+}
+
+TEST(EventJson, RealRunRoundTrips) {
+    PointSet set = read_points(HULLSCOPE_TEST_DATA_DIR "/cube8.xyz");
+    EventLog log;
+    QuickHull3D qh;
+    ASSERT_EQ(qh.build(set.points, {}, &log).status, HullStatus::Ok);
+    ASSERT_GT(log.size(), 2u);
+    for (const Event& e : log.events()) {
+        json j = event_to_json(e);
+        EXPECT_EQ(j["type"], event_type_name(e));
+        EXPECT_EQ(json::parse(j.dump()), j);  // nothing lost in the text, doubles included
+    }
+    EXPECT_EQ(event_to_json(log.events().front())["type"], "initial_simplex");
+    EXPECT_EQ(event_to_json(log.events().back())["type"], "done");
+}

@@ -1,0 +1,360 @@
+// Shapes whose hull is known exactly (lattices, cubes, prisms), and the same shapes made hard:
+// duplicated, far from the origin, tiny. Each hull is checked by hullscope::validate and again
+// by the independent checks of hull_checks.hpp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <iostream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "hull_checks.hpp"
+#include "hullscope/generators.hpp"
+#include "hullscope/quickhull.hpp"
+#include "hullscope/validate.hpp"
+#include "qhull_reference.hpp"
+
+namespace hullscope {
+namespace {
+
+using test::check_hull;
+using test::join_lines;
+
+// Distances are judged against hull.tolerance times this, as validate() does by default.
+constexpr double kFactor = 4.0;
+
+Hull build(std::span<const Vec3> points) {
+    QuickHull3D qh;
+    return qh.build(points);
+}
+
+std::string issues_text(const ValidationReport& r) {
+    std::string s;
+    for (const auto& i : r.issues) s += "  " + i.invariant + ": " + i.detail + "\n";
+    return s;
+}
+
+// A built hull that both validate() and the independent checks accept.
+void expect_valid(const Hull& hull, std::span<const Vec3> points) {
+    ASSERT_EQ(hull.status, HullStatus::Ok) << hull_status_name(hull.status) << ": " << hull.message;
+    const ValidationReport report = validate(hull, points, ValidationLimits{kFactor, 20});
+    EXPECT_TRUE(report.ok()) << "validate():\n" << issues_text(report);
+    const auto problems = check_hull(hull, points, kFactor);
+    EXPECT_TRUE(problems.empty()) << "independent checks:\n" << join_lines(problems);
+}
+
+// Exactly the box [lo, hi]^3: its 8 corners, 6 quadrilaterals with axis normals, 12 edges.
+void expect_box(const Hull& hull, Vec3 lo, Vec3 hi) {
+    ASSERT_EQ(hull.vertices.size(), 8u);
+    for (const Vec3& p : hull.positions) {
+        EXPECT_TRUE((p.x == lo.x || p.x == hi.x) && (p.y == lo.y || p.y == hi.y) &&
+                    (p.z == lo.z || p.z == hi.z))
+            << "vertex (" << p.x << ", " << p.y << ", " << p.z << ") is not a corner";
+    }
+    ASSERT_EQ(hull.faces.size(), 6u);
+    std::set<std::pair<int, int>> normals;  // (axis, sign)
+    for (const HullFace& f : hull.faces) {
+        EXPECT_EQ(f.vertices.size(), 4u);
+        const Vec3 n = f.plane.normal;
+        const double c[3] = {n.x, n.y, n.z};
+        for (int axis = 0; axis < 3; ++axis)
+            if (std::abs(c[axis]) > 0.999) normals.insert({axis, c[axis] > 0 ? 1 : -1});
+    }
+    EXPECT_EQ(normals.size(), 6u) << "the faces' normals are not the six axis directions";
+    EXPECT_EQ(hull.edge_count(), 12u);
+}
+
+std::vector<Vec3> corners(double lo, double hi) {
+    std::vector<Vec3> c;
+    for (double x : {lo, hi})
+        for (double y : {lo, hi})
+            for (double z : {lo, hi}) c.push_back({x, y, z});
+    return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The generators themselves: the properties the tests below rely on, and reproducibility.
+
+TEST(Generators, SameSeedSamePoints) {
+    EXPECT_EQ(gen::uniform_cube(100, 5), gen::uniform_cube(100, 5));
+    EXPECT_EQ(gen::gaussian(100, 5), gen::gaussian(100, 5));
+    EXPECT_NE(gen::uniform_cube(100, 5), gen::uniform_cube(100, 6));
+    // Pinned values: a change here changes every seeded input of every test and benchmark.
+    // (Uniform values are exact integer arithmetic; Gaussian ones go through libm's log, so
+    // they are not pinned to the bit.)
+    const auto p = gen::uniform_cube(1, 42);
+    EXPECT_EQ(p[0].x, -0x1.aa1fd347cf45p-1);
+    EXPECT_EQ(p[0].y, -0x1.efb267992eec8p-3);
+    EXPECT_EQ(p[0].z, 0x1.70ba9991cf24cp-2);
+    gen::Rng rng(0);
+    EXPECT_EQ(rng.next(), 0x99ec5f36cb75f2b4ULL);
+}
+
+TEST(Generators, Shapes) {
+    for (const Vec3& p : gen::uniform_cube(1000, 1))
+        EXPECT_TRUE(std::abs(p.x) <= 1 && std::abs(p.y) <= 1 && std::abs(p.z) <= 1);
+    for (const Vec3& p : gen::uniform_ball(1000, 1)) EXPECT_LE(length_squared(p), 1.0);
+    for (const Vec3& p : gen::on_sphere(1000, 1)) EXPECT_NEAR(length(p), 1.0, 1e-15);
+    for (const Vec3& p : gen::cube_surface(1000, 1)) {
+        const int on = (std::abs(p.x) == 1) + (std::abs(p.y) == 1) + (std::abs(p.z) == 1);
+        EXPECT_GE(on, 1) << "not exactly on a face";
+    }
+    const auto l = gen::lattice(3);
+    ASSERT_EQ(l.size(), 27u);
+    EXPECT_EQ(l[5], (Vec3{2, 1, 0}));  // x fastest
+    const auto c = gen::cylinder(3, 8);
+    ASSERT_EQ(c.size(), 24u);
+    EXPECT_EQ(c[0].z, 0.0);
+    EXPECT_EQ(c[8].z, 0.5);
+    EXPECT_EQ(c[23].z, 1.0);
+    for (const Vec3& p : c) EXPECT_NEAR(p.x * p.x + p.y * p.y, 1.0, 1e-15);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Lattices: all k^3 integer points of a cube; the hull is the cube, with every other point on
+// a face, an edge or inside.
+
+class LatticeTest : public testing::TestWithParam<int> {};
+
+TEST_P(LatticeTest, IsTheCube) {
+    const int k = GetParam();
+    const auto pts = gen::lattice(k);
+    const Hull hull = build(pts);
+    expect_valid(hull, pts);
+    expect_box(hull, {0, 0, 0}, {double(k - 1), double(k - 1), double(k - 1)});
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, LatticeTest, testing::Values(2, 3, 4, 5, 6, 50));
+
+// ---------------------------------------------------------------------------------------------
+// Points exactly on the faces of [-1,1]^3 plus its corners: no face point may become a vertex.
+
+class CubeSurfaceTest : public testing::TestWithParam<int> {};
+
+TEST_P(CubeSurfaceTest, IsTheCube) {
+    auto pts = gen::cube_surface(static_cast<std::size_t>(GetParam()), 11);
+    for (const Vec3& c : corners(-1, 1)) pts.push_back(c);
+    const Hull hull = build(pts);
+    expect_valid(hull, pts);
+    expect_box(hull, {-1, -1, -1}, {1, 1, 1});
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, CubeSurfaceTest, testing::Values(1000, 10000, 100000));
+
+// ---------------------------------------------------------------------------------------------
+// Duplicates.
+
+std::vector<Vec3> random_set(int which, std::size_t n, std::uint64_t seed) {
+    return which == 0 ? gen::uniform_cube(n, seed) : gen::uniform_ball(n, seed);
+}
+
+class DuplicateTest : public testing::TestWithParam<int> {};  // 0: cube, 1: ball
+
+// Every point three times: each hull vertex once, the same vertices as without the copies.
+TEST_P(DuplicateTest, ExactCopies) {
+    const std::size_t n = 1000;
+    const auto base = random_set(GetParam(), n, 21);
+    std::vector<Vec3> pts;
+    for (int copy = 0; copy < 3; ++copy) pts.insert(pts.end(), base.begin(), base.end());
+    const Hull ref = build(base);
+    ASSERT_EQ(ref.status, HullStatus::Ok) << ref.message;
+    const Hull hull = build(pts);
+    expect_valid(hull, pts);
+    EXPECT_EQ(hull.vertices.size(), ref.vertices.size());
+    std::set<int> from_base;
+    for (int v : hull.vertices) from_base.insert(v % static_cast<int>(n));
+    EXPECT_EQ(std::vector<int>(from_base.begin(), from_base.end()), ref.vertices)
+        << "the hull of the copies has other points than the hull of the originals";
+}
+
+// Copies moved by a quarter of the tolerance: within the tolerance of the original, so they
+// must collapse into it exactly as exact copies do.
+TEST_P(DuplicateTest, CopiesWithinTolerance) {
+    const std::size_t n = 1000;
+    const auto base = random_set(GetParam(), n, 22);
+    const double shift = 0.25 * derived_tolerance(base) / std::sqrt(3.0);
+    gen::Rng rng(99);
+    std::vector<Vec3> pts = base;
+    for (int copy = 0; copy < 2; ++copy)
+        for (const Vec3& p : base)
+            pts.push_back(p + Vec3{rng.uniform11(), rng.uniform11(), rng.uniform11()} * shift);
+    const Hull ref = build(base);
+    ASSERT_EQ(ref.status, HullStatus::Ok) << ref.message;
+    const Hull hull = build(pts);
+    expect_valid(hull, pts);
+    EXPECT_EQ(hull.vertices.size(), ref.vertices.size());
+    std::set<int> from_base;
+    for (int v : hull.vertices) from_base.insert(v % static_cast<int>(n));
+    EXPECT_EQ(std::vector<int>(from_base.begin(), from_base.end()), ref.vertices);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, DuplicateTest, testing::Values(0, 1),
+                         [](const auto& test_info) {
+                             return test_info.param == 0 ? "Cube" : "Ball";
+                         });
+
+// Copies moved by 1e-14 .. 1e-12 relative, far more than the tolerance (about 2e-15 here):
+// such a copy can be truly outside the original hull, so the exact hull may have a few
+// vertices more (Qhull too keeps them). What must hold: a valid hull, no two vertices at one
+// place (checked by expect_valid), every vertex a copy of an original vertex, every original
+// vertex represented.
+class NearCopyTest : public testing::TestWithParam<std::tuple<int, double>> {};
+
+TEST_P(NearCopyTest, ValidAndSameCorners) {
+    const auto [which, rel] = GetParam();
+    const std::size_t n = 1000;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const auto base = random_set(which, n, seed);
+        gen::Rng rng(seed + 100);
+        std::vector<Vec3> pts = base;
+        for (int copy = 0; copy < 2; ++copy)
+            for (const Vec3& p : base)
+                pts.push_back({p.x * (1 + rel * rng.uniform11()),
+                               p.y * (1 + rel * rng.uniform11()),
+                               p.z * (1 + rel * rng.uniform11())});
+        const Hull ref = build(base);
+        ASSERT_EQ(ref.status, HullStatus::Ok) << ref.message;
+        const Hull hull = build(pts);
+        expect_valid(hull, pts);
+        std::set<int> from_base;
+        for (int v : hull.vertices) from_base.insert(v % static_cast<int>(n));
+        EXPECT_EQ(std::vector<int>(from_base.begin(), from_base.end()), ref.vertices);
+        const auto qh = test::qhull_hull(pts, test::kQhullOptions, false);
+        std::cout << "[ info ] near-copies " << rel << " seed " << seed << ": "
+                  << ref.vertices.size() << " original vertices, " << hull.vertices.size()
+                  << " with copies (Qhull: " << qh.vertices.size() << ")\n";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, NearCopyTest,
+                         testing::Combine(testing::Values(0, 1),
+                                          testing::Values(1e-14, 1e-13, 1e-12)),
+                         [](const auto& test_info) {
+                             const int which = std::get<0>(test_info.param);
+                             const double rel = std::get<1>(test_info.param);
+                             return std::string(which == 0 ? "Cube" : "Ball") + "_rel1em" +
+                                    std::to_string(static_cast<int>(std::lround(-std::log10(rel))));
+                         });
+
+// ---------------------------------------------------------------------------------------------
+// Cylinders: a prism over a regular polygon.
+
+// Two rings: the hull is the prism itself, two per_ring-gons and per_ring rectangles.
+TEST(Cylinder, TwoRingsIsAPrism) {
+    const int m = 1000;
+    const auto pts = gen::cylinder(2, m);
+    const Hull hull = build(pts);
+    expect_valid(hull, pts);
+    EXPECT_EQ(hull.vertices.size(), 2u * m);
+    EXPECT_EQ(hull.faces.size(), std::size_t(m) + 2);
+    EXPECT_EQ(hull.edge_count(), 3u * m);
+    int caps = 0, sides = 0;
+    for (const HullFace& f : hull.faces) {
+        if (f.vertices.size() == std::size_t(m)) ++caps;
+        if (f.vertices.size() == 4) ++sides;
+    }
+    EXPECT_EQ(caps, 2) << "top and bottom must each be one face of " << m << " vertices";
+    EXPECT_EQ(sides, m);
+}
+
+// Fine rings: containment, convexity, every end-ring point a vertex, and agreement with Qhull.
+TEST(Cylinder, FineRingsValid) {
+    const int rings = 50, m = 64;
+    const auto pts = gen::cylinder(rings, m);
+    const Hull hull = build(pts);
+    expect_valid(hull, pts);
+    const std::set<int> vs(hull.vertices.begin(), hull.vertices.end());
+    for (int j = 0; j < m; ++j) {
+        EXPECT_TRUE(vs.count(j)) << "bottom ring point " << j << " is not a vertex";
+        EXPECT_TRUE(vs.count((rings - 1) * m + j)) << "top ring point " << j << " is not a vertex";
+    }
+    const auto qh = test::qhull_hull(pts, test::kQhullOptions, false);
+    ASSERT_TRUE(qh.ok) << qh.message;
+    EXPECT_EQ(hull.vertices, qh.vertices);
+}
+
+// The middle rings' points lie exactly on the vertical edges (same x, y as the end rings), so
+// the exact hull is the same prism as with two rings: they must not be vertices.
+TEST(Cylinder, FineRingsExactPrism) {
+    const int rings = 50, m = 64;
+    const auto pts = gen::cylinder(rings, m);
+    const Hull hull = build(pts);
+    ASSERT_EQ(hull.status, HullStatus::Ok) << hull.message;
+    EXPECT_EQ(hull.vertices.size(), 2u * m);
+    EXPECT_EQ(hull.faces.size(), std::size_t(m) + 2);
+    EXPECT_EQ(hull.edge_count(), 3u * m);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Far from the origin and tiny: the tolerance grows (shrinks) with the coordinates.
+
+struct Placement {
+    const char* name;
+    double scale;
+    double shift;
+    bool same_vertices;  // well conditioned: the vertex set must match the unmoved input's
+};
+
+// For gtest's test names and messages (else it prints the struct's bytes).
+void PrintTo(const Placement& where, std::ostream* os) { *os << where.name; }
+
+std::vector<Vec3> place(std::vector<Vec3> pts, const Placement& where) {
+    for (Vec3& p : pts)
+        p = Vec3{p.x * where.scale + where.shift, p.y * where.scale + where.shift,
+                 p.z * where.scale + where.shift};
+    return pts;
+}
+
+class PlacementTest : public testing::TestWithParam<Placement> {};
+
+// The cube's face coordinates stay exact under these moves (1e9 + 1 is a double; all the points
+// of a face scale to the same value), so the hull is still exactly the box.
+TEST_P(PlacementTest, CubeSurface) {
+    const Placement where = GetParam();
+    auto base = gen::cube_surface(10000, 31);
+    for (const Vec3& c : corners(-1, 1)) base.push_back(c);
+    const auto pts = place(base, where);
+    const Hull hull = build(pts);
+    expect_valid(hull, pts);
+    const double lo = -1 * where.scale + where.shift, hi = 1 * where.scale + where.shift;
+    expect_box(hull, {lo, lo, lo}, {hi, hi, hi});
+}
+
+TEST_P(PlacementTest, RandomClouds) {
+    const Placement where = GetParam();
+    for (int which : {0, 1}) {
+        SCOPED_TRACE(which == 0 ? "uniform cube" : "uniform ball");
+        const auto base = random_set(which, 2000, 32);
+        const auto pts = place(base, where);
+        const Hull ref = build(base);
+        ASSERT_EQ(ref.status, HullStatus::Ok) << ref.message;
+        const Hull hull = build(pts);
+        expect_valid(hull, pts);
+        if (where.same_vertices) {
+            EXPECT_EQ(hull.vertices, ref.vertices);
+        } else {
+            // Rounding the moved coordinates may flip points that were within a tolerance of
+            // the boundary, but no point deep inside may become a vertex.
+            const double limit = 2 * kFactor * hull.tolerance / where.scale;
+            for (int v : hull.vertices) {
+                const double d = test::distance_above(ref, base[static_cast<std::size_t>(v)]);
+                EXPECT_GE(d, -limit) << "vertex " << v << " lies " << -d
+                                     << " inside the unmoved hull (in unmoved units)";
+            }
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, PlacementTest,
+                         testing::Values(Placement{"Shift1e6", 1, 1e6, true},
+                                         Placement{"Shift1e9", 1, 1e9, false},
+                                         Placement{"Scale1em9", 1e-9, 0, true},
+                                         Placement{"Scale1em9Shift1em3", 1e-9, 1e-3, false}),
+                         [](const auto& test_info) { return std::string(test_info.param.name); });
+
+}  // namespace
+}  // namespace hullscope
