@@ -485,12 +485,13 @@ TEST(EventJson, EveryTypeHasItsFields) {
         {"inverted_face", {"iteration", "face", "reference_distance", "area", "neighbor"}},
         {"points_reassigned", {"iteration", "points", "faces"}},
         {"points_discarded", {"iteration", "points"}},
+        {"points_coplanar", {"iteration", "points", "faces"}},
         {"done", {"iterations", "vertices", "faces", "edges", "merges", "inverted_repairs", "tolerance"}},
     };
     std::vector<Event> events = {InitialSimplexEvent{}, ExtremePointEvent{}, VisibleFacesEvent{},
                                  HorizonEvent{},        NewFacesEvent{},     MergeEvent{},
                                  InvertedFaceEvent{},   PointsReassignedEvent{},
-                                 PointsDiscardedEvent{}, DoneEvent{}};
+                                 PointsDiscardedEvent{}, PointsCoplanarEvent{}, DoneEvent{}};
     ASSERT_EQ(events.size(), std::variant_size_v<Event>);
     for (const Event& e : events) {
         json j = event_to_json(e);

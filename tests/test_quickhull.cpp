@@ -220,11 +220,19 @@ TEST_P(Rebuild, FinalHullFromEventsAlone) {
     for (int f : state.live_faces()) replayed.insert(canonical(state.polygon(f)));
     EXPECT_EQ(replayed, hull_polygons(hull));
     EXPECT_EQ(state.vertices(), hull.vertices);
-    // Every other point ended inside: nothing is left assigned or unprocessed.
+    // Every other point ended inside or on a live face within tolerance: nothing is left
+    // assigned or unprocessed.
     for (std::size_t p = 0; p < pts.size(); ++p) {
         PointStatus s = state.status(static_cast<int>(p));
         bool vertex = std::binary_search(hull.vertices.begin(), hull.vertices.end(), static_cast<int>(p));
-        EXPECT_EQ(s, vertex ? PointStatus::Vertex : PointStatus::Interior) << "point " << p;
+        if (vertex) {
+            EXPECT_EQ(s, PointStatus::Vertex) << "point " << p;
+        } else if (s == PointStatus::Coplanar) {
+            int f = state.assigned_face(static_cast<int>(p));
+            ASSERT_TRUE(state.face_live(f)) << "point " << p << " is coplanar to dead face " << f;
+        } else {
+            EXPECT_EQ(s, PointStatus::Interior) << "point " << p;
+        }
     }
 }
 

@@ -21,6 +21,7 @@ std::string_view event_type_name(const Event& event) {
         [](const InvertedFaceEvent&) { return std::string_view("inverted_face"); },
         [](const PointsReassignedEvent&) { return std::string_view("points_reassigned"); },
         [](const PointsDiscardedEvent&) { return std::string_view("points_discarded"); },
+        [](const PointsCoplanarEvent&) { return std::string_view("points_coplanar"); },
         [](const DoneEvent&) { return std::string_view("done"); },
     }, event);
 }
@@ -95,6 +96,7 @@ void EventLog::on_event(const Event& event) {
         [](InvertedFaceEvent&) {},
         [&](PointsReassignedEvent& e) { e.points = keep(e.points); e.faces = keep(e.faces); },
         [&](PointsDiscardedEvent& e) { e.points = keep(e.points); },
+        [&](PointsCoplanarEvent& e) { e.points = keep(e.points); e.faces = keep(e.faces); },
         [](DoneEvent&) {},
     }, copy);
     if ((count_ & (kBlockSize - 1)) == 0) {

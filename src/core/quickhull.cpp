@@ -123,13 +123,14 @@ struct QuickHull3D::Impl {
     std::vector<double> visible_dist;
     std::vector<HorizonEdge> horizon_out;
     std::vector<ConflictPoint> orphans;  // points dropped by a refitted face
+    std::vector<ConflictPoint> refit_scratch;
     std::vector<int> orphan_lists;       // lists of deleted faces, still to distribute
     std::vector<Plane> cand_planes;
     std::vector<int> cand_count, cand_best_at;
     std::vector<double> cand_best;
     std::vector<PointList*> cand_list;
     std::vector<int> target;  // per point being distributed: candidate index or -1
-    std::vector<int> ev_points, ev_faces, ev_discarded, ev_removed, ev_polygon, ev_also,
+    std::vector<int> ev_points, ev_faces, ev_discarded, ev_coplanar, ev_coplanar_faces, ev_removed, ev_polygon, ev_also,
         ev_face_vertices, cone_outer, ev_ids, ev_deleted;
 
     void to_ids(std::span<const int> slots, std::vector<int>& out) const {
@@ -157,24 +158,29 @@ struct QuickHull3D::Impl {
         f.farthest = kNone;
         f.farthest_distance = 0;
     }
-    // The face's outside points become orphans; the list itself is read once more when they
-    // are distributed, and only then returned to the pool.
+    // The face's outside and coplanar points become orphans; the lists themselves are read once
+    // more when the points are distributed, and only then returned to the pool.
     void orphan_list(Face& f) {
-        if (f.conflict == kNone) return;
-        orphan_lists.push_back(f.conflict);
+        if (f.conflict != kNone) orphan_lists.push_back(f.conflict);
+        if (f.coplanar != kNone) orphan_lists.push_back(f.coplanar);
         f.conflict = kNone;
+        f.coplanar = kNone;
         f.farthest = kNone;
         f.farthest_distance = 0;
     }
 
-    // Distributes points to the candidate faces: each goes to the face it is farthest above
-    // (by more than the tolerance) or is discarded as interior. Two passes, a counting sort:
-    // the first finds each point's face, the second copies it into a list sized exactly, so
-    // lists never regrow. visit(fn) calls fn(ConflictPoint) for every point, in the same order.
+    // Distributes points to the candidate faces. A point more than the tolerance above some face
+    // goes to the conflict list of the face it is farthest above; a point within the tolerance
+    // of its nearest plane is coplanar and kept in that face's coplanar list, to be looked at
+    // again if the face is deleted or refitted (merges move planes by up to a tolerance, and
+    // would otherwise leave such points outside); any other point is interior, for good.
+    // Two passes, a counting sort: the first finds each point's list, the second copies it
+    // into a list sized exactly, so lists never regrow. visit(fn) calls fn(ConflictPoint) for
+    // every point, in the same order both times.
     template <class Visit> void distribute(Visit&& visit, std::span<const int> candidates) {
         const int k = static_cast<int>(candidates.size());
         cand_planes.resize(k);
-        cand_count.assign(k, 0);
+        cand_count.assign(2 * k, 0);  // [0, k): conflict lists, [k, 2k): coplanar lists
         cand_best.assign(k, -1.0);
         cand_best_at.assign(k, -1);
         for (int j = 0; j < k; ++j) cand_planes[j] = mesh.faces[candidates[j]].plane;
@@ -182,45 +188,61 @@ struct QuickHull3D::Impl {
         const Plane* planes = cand_planes.data();
         const double tol = eps;
         visit([&](const ConflictPoint& cp) {
-            int best_j = -1;
-            double best = tol;
+            int best_j = 0;
+            double best = -HUGE_VAL;
             for (int j = 0; j < k; ++j) {
                 double d = planes[j].distance(cp.p());
                 if (d > best) { best = d; best_j = j; }
             }
-            if (best_j >= 0) {
+            int slot = -1;
+            if (best > tol) {
+                slot = best_j;
                 if (best > cand_best[best_j]) {
                     cand_best[best_j] = best;
                     cand_best_at[best_j] = cand_count[best_j];
                 }
-                ++cand_count[best_j];
                 if (listener) {
                     ev_points.push_back(cp.index);
                     ev_faces.push_back(mesh.faces[candidates[best_j]].id);
                 }
+            } else if (best > -tol) {
+                slot = k + best_j;
+                if (listener) {
+                    ev_coplanar.push_back(cp.index);
+                    ev_coplanar_faces.push_back(mesh.faces[candidates[best_j]].id);
+                }
             } else if (listener) {
                 ev_discarded.push_back(cp.index);
             }
-            target.push_back(best_j);
+            if (slot >= 0) ++cand_count[slot];
+            target.push_back(slot);
         });
-        cand_list.assign(k, nullptr);
+        cand_list.assign(2 * k, nullptr);
         for (int j = 0; j < k; ++j) {
-            if (cand_count[j] == 0) continue;
             Face& f = mesh.faces[candidates[j]];
-            f.conflict = acquire_list();
-            f.farthest = cand_best_at[j];
-            f.farthest_distance = cand_best[j];
-            queue_face(candidates[j], cand_count[j]);
+            if (cand_count[j] > 0) {
+                f.conflict = acquire_list();
+                f.farthest = cand_best_at[j];
+                f.farthest_distance = cand_best[j];
+                queue_face(candidates[j], cand_count[j]);
+            }
+            if (cand_count[k + j] > 0) f.coplanar = acquire_list();
         }
         for (int j = 0; j < k; ++j) {  // pointers only once the pool has stopped growing
-            if (cand_count[j] == 0) continue;
-            cand_list[j] = &lists[mesh.faces[candidates[j]].conflict];
-            cand_list[j]->start_fill(cand_count[j]);
+            const Face& f = mesh.faces[candidates[j]];
+            if (cand_count[j] > 0) {
+                cand_list[j] = &lists[f.conflict];
+                cand_list[j]->start_fill(cand_count[j]);
+            }
+            if (cand_count[k + j] > 0) {
+                cand_list[k + j] = &lists[f.coplanar];
+                cand_list[k + j]->start_fill(cand_count[k + j]);
+            }
         }
         const int* t = target.data();
         visit([&](const ConflictPoint& cp) {
-            int j = *t++;
-            if (j >= 0) cand_list[j]->push_back(cp);
+            int slot = *t++;
+            if (slot >= 0) cand_list[slot]->push_back(cp);
         });
         emit_assignment();
     }
@@ -430,9 +452,18 @@ struct QuickHull3D::Impl {
             ev.points = ev_discarded;
             listener->on_event(ev);
         }
+        if (!ev_coplanar.empty()) {
+            PointsCoplanarEvent ev;
+            ev.iteration = iteration;
+            ev.points = ev_coplanar;
+            ev.faces = ev_coplanar_faces;
+            listener->on_event(ev);
+        }
         ev_points.clear();
         ev_faces.clear();
         ev_discarded.clear();
+        ev_coplanar.clear();
+        ev_coplanar_faces.clear();
     }
 
     // ---- one iteration ----------------------------------------------------------------------
@@ -905,27 +936,55 @@ struct QuickHull3D::Impl {
         mesh.free_edge(a);
         mesh.free_edge(ta);
         compute_plane(h);
-        // Points of h's list that the refitted plane no longer has outside go to the orphans.
-        if (hf.conflict != kNone) {
-            auto& list = lists[hf.conflict];
-            hf.farthest = kNone;
-            hf.farthest_distance = 0;
-            std::size_t keep = 0;
-            for (std::size_t i = 0; i < list.size(); ++i) {
-                double d = hf.plane.distance(list[i].p());
-                if (d > eps) {
-                    if (hf.farthest == kNone || d > hf.farthest_distance) {
-                        hf.farthest = static_cast<int>(keep);
-                        hf.farthest_distance = d;
-                    }
-                    list[keep++] = list[i];
-                } else {
-                    orphans.push_back(list[i]);
-                }
-            }
-            list.shrink_to(keep);
-            if (keep == 0) release_list(hf);
+        refit_lists(h);
+    }
+
+    // h's plane moved (it lost a vertex): its outside and coplanar points are sorted again
+    // against the new plane. Points now below it by more than the tolerance become orphans.
+    void refit_lists(int h) {
+        Face& hf = mesh.faces[h];
+        refit_scratch.clear();
+        for (int* l : {&hf.conflict, &hf.coplanar}) {
+            if (*l == kNone) continue;
+            refit_scratch.insert(refit_scratch.end(), lists[*l].begin(), lists[*l].end());
+            lists[*l].clear();
+            free_lists.push_back(*l);
+            *l = kNone;
         }
+        hf.farthest = kNone;
+        hf.farthest_distance = 0;
+        std::size_t outside = 0, coplanar = 0;
+        for (const ConflictPoint& cp : refit_scratch) {
+            double d = hf.plane.distance(cp.p());
+            if (d > eps) ++outside;
+            else if (d > -eps) ++coplanar;
+        }
+        if (outside > 0) {
+            hf.conflict = acquire_list();
+            lists[hf.conflict].start_fill(outside);
+        }
+        if (coplanar > 0) {
+            hf.coplanar = acquire_list();
+            lists[hf.coplanar].start_fill(coplanar);
+        }
+        for (const ConflictPoint& cp : refit_scratch) {
+            double d = hf.plane.distance(cp.p());
+            if (d > eps) {
+                PointList& list = lists[hf.conflict];
+                if (hf.farthest == kNone || d > hf.farthest_distance) {
+                    hf.farthest = static_cast<int>(list.size());
+                    hf.farthest_distance = d;
+                }
+                list.push_back(cp);
+                if (listener) { ev_points.push_back(cp.index); ev_faces.push_back(hf.id); }
+            } else if (d > -eps) {
+                lists[hf.coplanar].push_back(cp);
+                if (listener) { ev_coplanar.push_back(cp.index); ev_coplanar_faces.push_back(hf.id); }
+            } else {
+                orphans.push_back(cp);
+            }
+        }
+        if (outside > 0) queue_face(h, outside);
     }
 
     // Orphans go to the new face they are farthest above, or are inside the hull.

@@ -80,6 +80,10 @@ json fields(const Event& event) {
         [](const PointsDiscardedEvent& e) {
             return json{{"iteration", e.iteration}, {"points", array(e.points)}};
         },
+        [](const PointsCoplanarEvent& e) {
+            return json{{"iteration", e.iteration}, {"points", array(e.points)},
+                        {"faces", array(e.faces)}};
+        },
         [](const DoneEvent& e) {
             return json{{"iterations", e.iterations},
                         {"vertices", e.vertices},

@@ -90,6 +90,12 @@ void HullState::apply(const Event& event) {
                 assigned_[p] = -1;
             }
         },
+        [&](const PointsCoplanarEvent& e) {
+            for (std::size_t i = 0; i < e.points.size(); ++i) {
+                status_[e.points[i]] = PointStatus::Coplanar;
+                assigned_[e.points[i]] = e.faces[i];
+            }
+        },
         [&](const DoneEvent&) { done_ = true; },
     }, event);
 }

@@ -109,10 +109,20 @@ struct PointsReassignedEvent {
     std::span<const int> faces;
 };
 
-// Points found on or behind every candidate face: inside the hull, never looked at again.
+// Points below every candidate face by more than the tolerance: inside the hull, never looked
+// at again.
 struct PointsDiscardedEvent {
     int iteration = 0;
     std::span<const int> points;
+};
+
+// Points within the tolerance of the plane of faces[i] (and above no face): on the hull's
+// surface as far as the tolerance can tell, so not vertices. They are looked at again when
+// their face is deleted or refitted, since merges move planes.
+struct PointsCoplanarEvent {
+    int iteration = 0;
+    std::span<const int> points;
+    std::span<const int> faces;
 };
 
 struct DoneEvent {
@@ -127,7 +137,7 @@ struct DoneEvent {
 
 using Event = std::variant<InitialSimplexEvent, ExtremePointEvent, VisibleFacesEvent, HorizonEvent,
                            NewFacesEvent, MergeEvent, InvertedFaceEvent, PointsReassignedEvent,
-                           PointsDiscardedEvent, DoneEvent>;
+                           PointsDiscardedEvent, PointsCoplanarEvent, DoneEvent>;
 
 // The `type` name of an event as written in JSON ("initial_simplex", "merge", ...).
 std::string_view event_type_name(const Event& event);

@@ -31,7 +31,8 @@ struct Face {
     Vec3 area_vector;     // twice the area along the normal (Newell's vector)
     double area = 0;
     int edge = kNone;     // any half-edge of the polygon
-    int conflict = kNone; // index of its conflict list in the pool, or kNone
+    int conflict = kNone; // index of its conflict list (outside points) in the pool, or kNone
+    int coplanar = kNone; // index of its list of points within tolerance of its plane
     int farthest = kNone; // position of the farthest point in that list
     double farthest_distance = 0;
     int created = 0;      // iteration that made it (0: the initial simplex)

@@ -9,7 +9,9 @@
 
 namespace hullscope {
 
-enum class PointStatus : std::uint8_t { Unprocessed, Assigned, Interior, Vertex };
+// Assigned: in a face's conflict list (outside it). Coplanar: within tolerance of a face's
+// plane, on the surface but not a vertex.
+enum class PointStatus : std::uint8_t { Unprocessed, Assigned, Coplanar, Interior, Vertex };
 
 class HullState {
 public:
@@ -26,7 +28,7 @@ public:
     std::vector<int> vertices() const;
 
     PointStatus status(int point) const { return status_[point]; }
-    int assigned_face(int point) const { return assigned_[point]; }
+    int assigned_face(int point) const { return assigned_[point]; }  // Assigned or Coplanar
     bool done() const { return done_; }
 
 private:
