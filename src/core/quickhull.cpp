@@ -47,6 +47,19 @@ public:
         size_ = 0;
     }
     void push_back(const ConflictPoint& cp) { data_[size_++] = cp; }  // within start_fill's n
+    void grow(std::size_t extra) {  // room for `extra` more, keeping the content
+        if (size_ + extra <= capacity_) return;
+        std::size_t cap = std::max(size_ + extra, 2 * capacity_);
+        auto bigger = std::make_unique_for_overwrite<ConflictPoint[]>(cap);
+        std::copy(begin(), end(), bigger.get());
+        data_ = std::move(bigger);
+        capacity_ = cap;
+    }
+    void append(const PointList& other) {
+        grow(other.size_);
+        std::copy(other.begin(), other.end(), data_.get() + size_);
+        size_ += other.size_;
+    }
     void pop_back() { --size_; }
     ConflictPoint& back() { return data_[size_ - 1]; }
     void shrink_to(std::size_t n) { size_ = n; }
@@ -169,6 +182,24 @@ struct QuickHull3D::Impl {
         f.farthest_distance = 0;
     }
 
+    // When f absorbs g in a merge, g's outside points are orphans (they may be above other new
+    // faces), while its coplanar points stay coplanar, now to f: a merge moves the plane by
+    // less than a tolerance, and sorting them all again at every merge would make inputs with
+    // many points on flat sides quadratic. (As in Qhull, they are sorted again only when their
+    // face is deleted or refitted.)
+    void absorb_lists(int f, Face& g) {
+        Face& keep = mesh.faces[f];
+        int from = g.coplanar;
+        g.coplanar = kNone;
+        orphan_list(g);
+        if (from == kNone) return;
+        if (keep.coplanar == kNone) { keep.coplanar = from; return; }
+        if (lists[from].size() > lists[keep.coplanar].size()) std::swap(from, keep.coplanar);
+        lists[keep.coplanar].append(lists[from]);
+        lists[from].clear();
+        free_lists.push_back(from);
+    }
+
     // Distributes points to the candidate faces. A point more than the tolerance above some face
     // goes to the conflict list of the face it is farthest above; a point within the tolerance
     // of its nearest plane is coplanar and kept in that face's coplanar list, to be looked at
@@ -226,7 +257,7 @@ struct QuickHull3D::Impl {
                 f.farthest_distance = cand_best[j];
                 queue_face(candidates[j], cand_count[j]);
             }
-            if (cand_count[k + j] > 0) f.coplanar = acquire_list();
+            if (cand_count[k + j] > 0 && f.coplanar == kNone) f.coplanar = acquire_list();
         }
         for (int j = 0; j < k; ++j) {  // pointers only once the pool has stopped growing
             const Face& f = mesh.faces[candidates[j]];
@@ -234,9 +265,9 @@ struct QuickHull3D::Impl {
                 cand_list[j] = &lists[f.conflict];
                 cand_list[j]->start_fill(cand_count[j]);
             }
-            if (cand_count[k + j] > 0) {
+            if (cand_count[k + j] > 0) {  // may hold points inherited in merges
                 cand_list[k + j] = &lists[f.coplanar];
-                cand_list[k + j]->start_fill(cand_count[k + j]);
+                cand_list[k + j]->grow(cand_count[k + j]);
             }
         }
         const int* t = target.data();
@@ -842,7 +873,7 @@ struct QuickHull3D::Impl {
         mesh.faces[f].area_vector += gf.area_vector;
         gf.state = FaceState::Merged;
         gf.edge = kNone;
-        orphan_list(gf);
+        absorb_lists(f, gf);
         mesh.free_faces.push_back(g);
         mesh.faces[f].edge = f_after;
         ++merges;
@@ -920,7 +951,7 @@ struct QuickHull3D::Impl {
             mesh.faces[f].area_vector += hf.area_vector;
             hf.state = FaceState::Merged;
             hf.edge = kNone;
-            orphan_list(hf);
+            absorb_lists(f, hf);
             ev_also.push_back(hf.id);
             mesh.free_faces.push_back(h);
             return;

@@ -65,6 +65,15 @@ void HullState::apply(const Event& event) {
             for (int v : e.removed_vertices) status_[v] = PointStatus::Interior;
         },
         [&](const MergeEvent& e) {
+            // The absorbed faces' coplanar points pass to the survivor.
+            auto absorbed = [&](int f) {
+                return f == e.absorbed ||
+                       std::find(e.also_absorbed.begin(), e.also_absorbed.end(), f) !=
+                           e.also_absorbed.end();
+            };
+            for (std::size_t p = 0; p < status_.size(); ++p)
+                if (status_[p] == PointStatus::Coplanar && absorbed(assigned_[p]))
+                    assigned_[p] = e.face;
             remove_face(e.absorbed);
             for (int f : e.also_absorbed) remove_face(f);
             create(e.face, e.polygon);

@@ -78,7 +78,9 @@ enum class MergeReason : std::uint8_t {
 // `face` absorbs `absorbed` by deleting the edges they share. A vertex left with only two faces
 // around it is then removed: from the neighbouring polygon, or, when that neighbour is a
 // triangle, by absorbing the triangle too (`also_absorbed`). To apply: delete the absorbed
-// faces, set the survivor's polygon, and drop removed_vertices from every polygon.
+// faces, set the survivor's polygon, and drop removed_vertices from every polygon. The absorbed
+// faces' coplanar points become the survivor's; their outside points are sorted again with the
+// iteration's orphans (a points_reassigned, points_coplanar or points_discarded event).
 struct MergeEvent {
     int iteration = 0;
     int face = -1;
