@@ -18,6 +18,14 @@
 #include <string>
 #include <tuple>
 
+// The per-point lambdas of distribute() must be inlined into its loops; GCC otherwise calls
+// them once a point through a closure, which halves the speed of the hottest loop.
+#if defined(__GNUC__)
+#define HULLSCOPE_INLINE __attribute__((always_inline))
+#else
+#define HULLSCOPE_INLINE
+#endif
+
 namespace hullscope {
 
 namespace {
@@ -47,6 +55,9 @@ public:
         size_ = 0;
     }
     void push_back(const ConflictPoint& cp) { data_[size_++] = cp; }  // within start_fill's n
+    // Bulk writing: the caller writes n points from end_for_writing() on, then commits them.
+    ConflictPoint* end_for_writing() { return data_.get() + size_; }
+    void commit(std::size_t n) { size_ += n; }
     void grow(std::size_t extra) {  // room for `extra` more, keeping the content
         if (size_ + extra <= capacity_) return;
         std::size_t cap = std::max(size_ + extra, 2 * capacity_);
@@ -142,6 +153,7 @@ struct QuickHull3D::Impl {
     std::vector<int> cand_count, cand_best_at;
     std::vector<double> cand_best;
     std::vector<PointList*> cand_list;
+    std::vector<ConflictPoint*> cand_out;
     std::vector<int> target;  // per point being distributed: candidate index or -1
     std::vector<int> ev_points, ev_faces, ev_discarded, ev_coplanar, ev_coplanar_faces, ev_removed, ev_polygon, ev_also,
         ev_face_vertices, cone_outer, ev_ids, ev_deleted;
@@ -208,22 +220,28 @@ struct QuickHull3D::Impl {
     // Two passes, a counting sort: the first finds each point's list, the second copies it
     // into a list sized exactly, so lists never regrow. visit(fn) calls fn(ConflictPoint) for
     // every point, in the same order both times.
-    template <class Visit> void distribute(Visit&& visit, std::span<const int> candidates) {
+    template <class Visit>
+    void distribute(Visit&& visit, std::size_t expected, std::span<const int> candidates) {
         const int k = static_cast<int>(candidates.size());
         cand_planes.resize(k);
         cand_count.assign(2 * k, 0);  // [0, k): conflict lists, [k, 2k): coplanar lists
         cand_best.assign(k, -1.0);
         cand_best_at.assign(k, -1);
         for (int j = 0; j < k; ++j) cand_planes[j] = mesh.faces[candidates[j]].plane;
-        target.clear();
+        target.resize(expected);
+        int* slot_of = target.data();
         const Plane* planes = cand_planes.data();
         const double tol = eps;
-        visit([&](const ConflictPoint& cp) {
+        visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
+            // Branch-free maximum: which plane wins is random, so branches would mispredict.
             int best_j = 0;
             double best = -HUGE_VAL;
             for (int j = 0; j < k; ++j) {
-                double d = planes[j].distance(cp.p());
-                if (d > best) { best = d; best_j = j; }
+                const Plane& pl = planes[j];
+                double d = pl.normal.x * cp.x + pl.normal.y * cp.y + pl.normal.z * cp.z - pl.offset;
+                bool better = d > best;
+                best = better ? d : best;
+                best_j = better ? j : best_j;
             }
             int slot = -1;
             if (best > tol) {
@@ -246,7 +264,7 @@ struct QuickHull3D::Impl {
                 ev_discarded.push_back(cp.index);
             }
             if (slot >= 0) ++cand_count[slot];
-            target.push_back(slot);
+            *slot_of++ = slot;
         });
         cand_list.assign(2 * k, nullptr);
         for (int j = 0; j < k; ++j) {
@@ -259,6 +277,7 @@ struct QuickHull3D::Impl {
             }
             if (cand_count[k + j] > 0 && f.coplanar == kNone) f.coplanar = acquire_list();
         }
+        cand_out.assign(2 * k, nullptr);
         for (int j = 0; j < k; ++j) {  // pointers only once the pool has stopped growing
             const Face& f = mesh.faces[candidates[j]];
             if (cand_count[j] > 0) {
@@ -270,11 +289,16 @@ struct QuickHull3D::Impl {
                 cand_list[k + j]->grow(cand_count[k + j]);
             }
         }
+        for (int slot = 0; slot < 2 * k; ++slot)
+            if (cand_list[slot]) cand_out[slot] = cand_list[slot]->end_for_writing();
         const int* t = target.data();
-        visit([&](const ConflictPoint& cp) {
+        ConflictPoint** out = cand_out.data();
+        visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
             int slot = *t++;
-            if (slot >= 0) cand_list[slot]->push_back(cp);
+            if (slot >= 0) *out[slot]++ = cp;
         });
+        for (int slot = 0; slot < 2 * k; ++slot)
+            if (cand_list[slot]) cand_list[slot]->commit(cand_count[slot]);
         emit_assignment();
     }
 
@@ -346,26 +370,32 @@ struct QuickHull3D::Impl {
         }
         if (n == 0) return degenerate(HullStatus::TooFewPoints, -1, "the input has no points");
         // Fewer than four points still go through the tests below, which find their dimension.
-        // One pass: finiteness, extreme points on the axes, scale for the tolerance.
+        // One pass: extreme points on the axes (whose values also give the scale for the
+        // tolerance) and finiteness, summed as x - x, which is NaN only for NaN or infinity.
         int ext[6] = {0, 0, 0, 0, 0, 0};  // min x, max x, min y, max y, min z, max z
-        double mx = 0, my = 0, mz = 0;
+        double lo_x = points[0].x, hi_x = lo_x, lo_y = points[0].y, hi_y = lo_y;
+        double lo_z = points[0].z, hi_z = lo_z, finite = 0;
         for (int i = 0; i < n; ++i) {
-            const Vec3& p = points[i];
-            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-                return degenerate(HullStatus::Invalid, 3,
-                                  "point " + std::to_string(i) + " has a coordinate that is not "
-                                  "finite (NaN or infinity)");
-            }
-            if (p.x < points[ext[0]].x) ext[0] = i;
-            if (p.x > points[ext[1]].x) ext[1] = i;
-            if (p.y < points[ext[2]].y) ext[2] = i;
-            if (p.y > points[ext[3]].y) ext[3] = i;
-            if (p.z < points[ext[4]].z) ext[4] = i;
-            if (p.z > points[ext[5]].z) ext[5] = i;
-            mx = std::max(mx, std::fabs(p.x));
-            my = std::max(my, std::fabs(p.y));
-            mz = std::max(mz, std::fabs(p.z));
+            const Vec3 p = points[i];
+            finite += (p.x - p.x) + (p.y - p.y) + (p.z - p.z);
+            if (p.x < lo_x) { lo_x = p.x; ext[0] = i; }
+            if (p.x > hi_x) { hi_x = p.x; ext[1] = i; }
+            if (p.y < lo_y) { lo_y = p.y; ext[2] = i; }
+            if (p.y > hi_y) { hi_y = p.y; ext[3] = i; }
+            if (p.z < lo_z) { lo_z = p.z; ext[4] = i; }
+            if (p.z > hi_z) { hi_z = p.z; ext[5] = i; }
         }
+        if (finite != 0) {  // NaN: name the first offending point
+            int bad = 0;
+            while (std::isfinite(points[bad].x) && std::isfinite(points[bad].y) &&
+                   std::isfinite(points[bad].z))
+                ++bad;
+            return degenerate(HullStatus::Invalid, 3,
+                              "point " + std::to_string(bad) + " has a coordinate that is not "
+                              "finite (NaN or infinity)");
+        }
+        const double mx = std::max(-lo_x, hi_x), my = std::max(-lo_y, hi_y);
+        const double mz = std::max(-lo_z, hi_z);
         eps = options.tolerance > 0 ? options.tolerance : 3.0 * (mx + my + mz) * DBL_EPSILON;
 
         // The farthest pair among the extreme points.
@@ -446,10 +476,10 @@ struct QuickHull3D::Impl {
 
         // Every other point goes to the face it is farthest above, or is inside the simplex.
         const int simplex_faces[4] = {0, 1, 2, 3};
-        distribute([&](auto&& fn) {
+        distribute([&](auto&& fn) HULLSCOPE_INLINE {
             for (int i = 0; i < n; ++i)
                 if (i != a && i != b && i != c && i != d) fn(ConflictPoint{points[i].x, points[i].y, points[i].z, i});
-        }, simplex_faces);
+        }, n - 4, simplex_faces);
         return status;
     }
 
@@ -1024,11 +1054,13 @@ struct QuickHull3D::Impl {
         for (int f : new_faces)
             if (mesh.faces[f].state == FaceState::Live) new_faces[live++] = f;
         new_faces.resize(live);
-        distribute([&](auto&& fn) {
+        std::size_t total = orphans.size();
+        for (int l : orphan_lists) total += lists[l].size();
+        distribute([&](auto&& fn) HULLSCOPE_INLINE {
             for (int l : orphan_lists)
                 for (const ConflictPoint& cp : lists[l]) fn(cp);
             for (const ConflictPoint& cp : orphans) fn(cp);
-        }, new_faces);
+        }, total, new_faces);
         for (int l : orphan_lists) {
             lists[l].clear();
             free_lists.push_back(l);
