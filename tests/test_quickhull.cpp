@@ -316,3 +316,40 @@ TEST(Validator, CatchesAConcaveEdge) {
     for (const auto& i : report.issues) kinds.insert(i.invariant);
     EXPECT_TRUE(kinds.count("convex") || kinds.count("flat"));
 }
+
+// The incremental validator (what --check runs) agrees with the full one after every iteration.
+// Every (point, face) pair of the end state was measured by some incremental check while that
+// face already stood, so the incremental maximum covers the final full one.
+TEST(Validator, IncrementalAgreesWithFull) {
+    for (auto pts : {jittered_cube(), gen::on_sphere(800, 13), gen::cube_surface(3000, 14),
+                     gen::gaussian(2000, 15)}) {
+        QuickHull3D qh;
+        ASSERT_EQ(qh.start(pts), HullStatus::Ok);
+        IncrementalValidator incremental(qh);
+        double seen_outside = -1;
+        do {
+            ValidationReport full = validate(qh);
+            ValidationReport step = incremental.check();
+            ASSERT_EQ(full.ok(), step.ok()) << "iteration " << qh.iteration();
+            seen_outside = std::max(seen_outside, step.max_outside);
+        } while (qh.step());
+        EXPECT_GE(seen_outside, validate(qh).max_outside);
+    }
+}
+
+TEST(Validator, IncrementalCatchesPointsOffThePlanes) {
+    // A tolerance of 1e-2 on a sphere: points up to 1e-2 inside the hull's planes are taken as
+    // coplanar and merged away. Checked against a limit a million times smaller, both
+    // validators must object.
+    std::vector<Vec3> pts = gen::on_sphere(2000, 16);
+    HullOptions options;
+    options.tolerance = 1e-2;
+    QuickHull3D qh;
+    ASSERT_EQ(qh.start(pts, options), HullStatus::Ok);
+    while (qh.step()) {}
+    ValidationLimits strict;
+    strict.factor = 1e-6;
+    IncrementalValidator incremental(qh, strict);
+    EXPECT_FALSE(incremental.check().ok());
+    EXPECT_FALSE(validate(qh, strict).ok());
+}

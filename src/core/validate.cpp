@@ -121,37 +121,60 @@ ValidationReport validate(const Hull& hull, std::span<const Vec3> points,
     return report;
 }
 
-ValidationReport validate(const QuickHull3D& builder, const ValidationLimits& limits) {
-    ValidationReport report;
-    Reporter r{report, limits};
-    if (builder.status() != HullStatus::Ok) {
-        r.add("status", std::string("the builder stopped: ") + hull_status_name(builder.status()));
-        return report;
-    }
-    // The working mesh itself: the compact hull below hides free slots and dead faces.
-    const HalfEdgeMesh& m = builder.mesh();
+namespace {
+
+// One live face of the working mesh: a closed loop of at least three edges that name it,
+// next/prev pointing back, twins pointing back from live faces. Appends its vertices to loop.
+bool check_face(const HalfEdgeMesh& m, int f, Reporter& r, std::vector<int>& loop) {
     const int ne = static_cast<int>(m.edges.size());
+    const std::string name = "face " + std::to_string(m.faces[f].id);
+    int e0 = m.faces[f].edge, e = e0, n = 0;
+    do {
+        if (e < 0 || e >= ne) { r.add("next", name + " reaches a bad edge"); return false; }
+        const HalfEdge& he = m.edges[e];
+        if (he.face != f) { r.add("face_loop", "half-edge " + std::to_string(e) + " in the loop of " + name + " names another face"); return false; }
+        if (he.next < 0 || he.next >= ne || m.edges[he.next].prev != e) { r.add("next", "half-edge " + std::to_string(e) + "'s next does not point back"); return false; }
+        if (he.twin < 0 || he.twin >= ne || m.edges[he.twin].twin != e || !m.alive(m.edges[he.twin].face)) {
+            r.add("twin", "half-edge " + std::to_string(e) + " of " + name + " has no live twin pointing back");
+            return false;
+        }
+        loop.push_back(he.vert);
+        ++n;
+        e = he.next;
+    } while (e != e0 && n <= ne);
+    if (n < 3 || e != e0) { r.add("face_loop", name + " is not a closed loop of at least three edges"); return false; }
+    return true;
+}
+
+void check_euler(long v, long half_edges, long faces, Reporter& r) {
+    if (half_edges % 2 != 0 || v - half_edges / 2 + faces != 2)
+        r.add("euler", "V - E + F = " + std::to_string(v) + " - " + std::to_string(half_edges / 2) +
+                           " + " + std::to_string(faces) + " = " +
+                           std::to_string(v - half_edges / 2 + faces) + ", not 2");
+}
+
+// The working mesh itself (the compact hull hides free slots and dead faces), and Euler's
+// formula over its live faces, their edges and vertices.
+void check_mesh(const QuickHull3D& builder, Reporter& r) {
+    const HalfEdgeMesh& m = builder.mesh();
+    long faces = 0, half_edges = 0, v = 0;
+    std::vector<char> is_vertex(builder.points().size(), 0);
+    std::vector<int> loop;
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
         if (!m.alive(static_cast<int>(f))) continue;
-        int e0 = m.faces[f].edge, e = e0, n = 0;
-        do {
-            if (e < 0 || e >= ne) { r.add("next", "face " + std::to_string(f) + " reaches a bad edge"); break; }
-            const HalfEdge& he = m.edges[e];
-            if (he.face != static_cast<int>(f))
-                r.add("face_loop", "half-edge " + std::to_string(e) + " in the loop of face " +
-                                       std::to_string(f) + " names face " + std::to_string(he.face));
-            if (he.next < 0 || m.edges[he.next].prev != e)
-                r.add("next", "half-edge " + std::to_string(e) + "'s next does not point back");
-            if (he.twin < 0 || he.twin >= ne || m.edges[he.twin].twin != e ||
-                !m.alive(m.edges[he.twin].face))
-                r.add("twin", "half-edge " + std::to_string(e) + " of face " + std::to_string(f) +
-                                  " has no live twin pointing back");
-            e = he.next;
-        } while (e != e0 && ++n <= ne);
-        if (!report.issues.empty()) return report;
+        loop.clear();
+        if (!check_face(m, static_cast<int>(f), r, loop)) return;
+        ++faces;
+        half_edges += static_cast<long>(loop.size());
+        for (int p : loop)
+            if (!is_vertex[p]) { is_vertex[p] = 1; ++v; }
     }
-    Hull hull = builder.hull();
-    // Points still in a conflict list are not yet processed: they are checked to be above.
+    check_euler(v, half_edges, faces, r);
+}
+
+// Marks the points in conflict lists, and checks that each is above its face.
+std::vector<char> pending_points(const QuickHull3D& builder, Reporter& r) {
+    const HalfEdgeMesh& m = builder.mesh();
     std::vector<char> pending(builder.points().size(), 0);
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
         if (!m.alive(static_cast<int>(f))) continue;
@@ -160,11 +183,128 @@ ValidationReport validate(const QuickHull3D& builder, const ValidationLimits& li
             double d = m.faces[f].plane.distance(builder.points()[p]);
             if (!(d > builder.tolerance()))
                 r.add("conflict", "point " + std::to_string(p) + " is in the conflict list of face " +
-                                      std::to_string(f) + " but " + num(d) + " above it (tolerance " +
-                                      num(builder.tolerance()) + ")");
+                                      std::to_string(m.faces[f].id) + " but " + num(d) +
+                                      " above it (tolerance " + num(builder.tolerance()) + ")");
         }
     }
+    return pending;
+}
+
+}  // namespace
+
+ValidationReport validate(const QuickHull3D& builder, const ValidationLimits& limits) {
+    ValidationReport report;
+    Reporter r{report, limits};
+    if (builder.status() != HullStatus::Ok) {
+        r.add("status", std::string("the builder stopped: ") + hull_status_name(builder.status()));
+        return report;
+    }
+    check_mesh(builder, r);
+    if (!report.issues.empty()) return report;
+    std::vector<char> pending = pending_points(builder, r);
+    Hull hull = builder.hull();
     check_hull(hull, builder.points(), pending, r);
+    return report;
+}
+
+IncrementalValidator::IncrementalValidator(const QuickHull3D& builder, ValidationLimits limits)
+    : builder_(builder), limits_(limits) {}
+
+ValidationReport IncrementalValidator::check() {
+    ValidationReport report;
+    Reporter r{report, limits_};
+    if (builder_.status() != HullStatus::Ok) {
+        r.add("status", std::string("the builder stopped: ") + hull_status_name(builder_.status()));
+        return report;
+    }
+    const HalfEdgeMesh& m = builder_.mesh();
+    const auto pts = builder_.points();
+    const double limit = builder_.tolerance() * limits_.factor;
+    if (pending_before_.empty()) {  // nothing checked yet
+        pending_before_.assign(pts.size(), 1);
+        corners_.assign(pts.size(), 0);
+    }
+    auto forget = [&](Seen& s) {  // take a face's last checked loop out of the counts
+        if (s.id < 0) return;
+        --faces_;
+        half_edges_ -= static_cast<long>(s.loop.size());
+        for (int p : s.loop)
+            if (--corners_[p] == 0) --vertices_;
+        s = Seen{};
+    };
+    std::vector<int> live, changed;
+    seen_.resize(m.faces.size());
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        Seen& s = seen_[f];
+        if (!m.alive(static_cast<int>(f))) { forget(s); continue; }
+        live.push_back(static_cast<int>(f));
+        const Face& face = m.faces[f];
+        if (s.id == face.id && s.edge == face.edge && s.plane.normal == face.plane.normal &&
+            s.plane.offset == face.plane.offset)
+            continue;
+        forget(s);
+        if (!check_face(m, static_cast<int>(f), r, s.loop)) return report;
+        s.id = face.id;
+        s.edge = face.edge;
+        s.plane = face.plane;
+        ++faces_;
+        half_edges_ += static_cast<long>(s.loop.size());
+        for (int p : s.loop)
+            if (corners_[p]++ == 0) ++vertices_;
+        changed.push_back(static_cast<int>(f));
+    }
+    check_euler(vertices_, half_edges_, faces_, r);
+    std::vector<char> pending = pending_points(builder_, r);
+    auto each_vertex = [&](int f, auto&& fn) {
+        int e0 = m.faces[f].edge, e = e0;
+        do { fn(m.edges[e].vert); e = m.edges[e].next; } while (e != e0);
+    };
+    for (int f : changed) {
+        const Face& face = m.faces[f];
+        each_vertex(f, [&](int v) {
+            double d = std::fabs(face.plane.distance(pts[v]));
+            report.max_unflatness = std::max(report.max_unflatness, d);
+            if (d > limit)
+                r.add("flat", "vertex of point " + std::to_string(v) + " is " + num(d) +
+                                  " off the plane of face " + std::to_string(face.id) +
+                                  " (limit " + num(limit) + ")");
+        });
+        // Both sides of each edge: the neighbour may be unchanged but border a new face.
+        int e0 = face.edge, e = e0;
+        do {
+            const int g = m.edges[m.edges[e].twin].face;
+            for (auto [a, b] : {std::pair{f, g}, std::pair{g, f}}) {
+                bool bad = false;
+                each_vertex(b, [&](int v) {
+                    double d = m.faces[a].plane.distance(pts[v]);
+                    report.max_concavity = std::max(report.max_concavity, d);
+                    if (d > limit && !bad) {
+                        bad = true;
+                        r.add("convex", "the edge between faces " + std::to_string(m.faces[a].id) +
+                                            " and " + std::to_string(m.faces[b].id) +
+                                            " is concave: point " + std::to_string(v) + " is " +
+                                            num(d) + " above (limit " + num(limit) + ")");
+                    }
+                });
+            }
+            e = m.edges[e].next;
+        } while (e != e0);
+    }
+    // Processed points: against changed faces if checked before, against every face if new.
+    for (std::size_t p = 0; p < pts.size(); ++p) {
+        if (pending[p]) continue;
+        const bool fresh = pending_before_[p];
+        for (int f : fresh ? live : changed) {
+            double d = m.faces[f].plane.distance(pts[p]);
+            report.max_outside = std::max(report.max_outside, d);
+            if (d > limit) {
+                r.add("outside", "point " + std::to_string(p) + " is " + num(d) + " above face " +
+                                     std::to_string(m.faces[f].id) + " (limit " + num(limit) + ")");
+                break;
+            }
+        }
+    }
+    pending_before_ = std::move(pending);
     return report;
 }
 

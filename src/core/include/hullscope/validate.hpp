@@ -1,6 +1,7 @@
 // Invariant checks on the hull, callable between any two iterations of QuickHull3D.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,31 @@ struct ValidationLimits {
 // face, every processed point (not in a conflict list) on or behind every face, and every
 // conflict-list point above its face.
 ValidationReport validate(const QuickHull3D& builder, const ValidationLimits& limits = {});
+
+// The checks of validate(builder), run after every iteration at a cost that grows with what
+// the iteration changed rather than with the whole hull. A face is changed when its slot holds
+// a new id, plane or first edge since the last check. Changed faces get the topology checks
+// (loop, next/prev, twins both ways) and are tested against every processed point and across
+// each of their edges for convexity; points processed since the last check are tested against
+// every face; Euler's formula is kept from per-face counts. What --check uses.
+class IncrementalValidator {
+public:
+    explicit IncrementalValidator(const QuickHull3D& builder, ValidationLimits limits = {});
+    ValidationReport check();
+
+private:
+    struct Seen {
+        int id = -1, edge = -1;
+        Plane plane;
+        std::vector<int> loop;  // the vertices as last checked
+    };
+    const QuickHull3D& builder_;
+    ValidationLimits limits_;
+    std::vector<Seen> seen_;            // per face slot
+    std::vector<char> pending_before_;  // per point: in a conflict list at the last check
+    std::vector<int> corners_;          // per point: how many face corners it is
+    long faces_ = 0, half_edges_ = 0, vertices_ = 0;
+};
 
 // The same geometric checks on a finished hull against all of its input points.
 ValidationReport validate(const Hull& hull, std::span<const Vec3> points,
