@@ -148,6 +148,8 @@ struct QuickHull3D::Impl {
     std::vector<HorizonEdge> horizon_out;
     std::vector<ConflictPoint> orphans;  // points dropped by a refitted face
     std::vector<ConflictPoint> refit_scratch;
+    std::vector<int> vertex_stamp;  // per point, only with a listener (see build_cone)
+    int stamp = 0;
     std::vector<int> orphan_lists;       // lists of deleted faces, still to distribute
     std::vector<Plane> cand_planes;
     std::vector<int> cand_count, cand_best_at;
@@ -698,22 +700,23 @@ struct QuickHull3D::Impl {
     void build_cone(const ConflictPoint& ep) {
         ev_removed.clear();
         if (listener) {
-            // Vertices of the visible region that are not on the horizon leave the hull.
-            std::vector<int>& on_horizon = ev_polygon;  // scratch
-            on_horizon.clear();
-            for (int h : horizon) on_horizon.push_back(mesh.tail(h));
-            std::sort(on_horizon.begin(), on_horizon.end());
+            // Vertices of the visible region that are not on the horizon leave the hull. A
+            // per-point stamp marks the horizon, then each removed vertex once.
+            if (vertex_stamp.empty()) vertex_stamp.assign(pts.size(), 0);
+            const int on_horizon = ++stamp, taken = ++stamp;
+            for (int h : horizon) vertex_stamp[mesh.tail(h)] = on_horizon;
             for (int f : visible) {
                 int e0 = mesh.faces[f].edge, e = e0;
                 do {
                     int v = mesh.edges[e].vert;
-                    if (!std::binary_search(on_horizon.begin(), on_horizon.end(), v))
+                    if (vertex_stamp[v] != on_horizon && vertex_stamp[v] != taken) {
+                        vertex_stamp[v] = taken;
                         ev_removed.push_back(v);
+                    }
                     e = mesh.edges[e].next;
                 } while (e != e0);
             }
             std::sort(ev_removed.begin(), ev_removed.end());
-            ev_removed.erase(std::unique(ev_removed.begin(), ev_removed.end()), ev_removed.end());
         }
         // Remember each horizon edge's ends and the edge across it before freeing.
         const int h = static_cast<int>(horizon.size());
@@ -1072,12 +1075,19 @@ struct QuickHull3D::Impl {
     void finish() {
         finished = true;
         if (listener) {
-            Hull h = make_hull();
+            int faces = 0, half_edges = 0, vertices = 0;
+            std::vector<char> seen(pts.size(), 0);
+            for (const HalfEdge& e : mesh.edges) {
+                if (e.face == kNone) continue;
+                ++half_edges;
+                if (!seen[e.vert]) { seen[e.vert] = 1; ++vertices; }
+            }
+            for (const Face& f : mesh.faces) faces += f.state == FaceState::Live;
             DoneEvent ev;
             ev.iterations = iteration;
-            ev.vertices = static_cast<int>(h.vertices.size());
-            ev.faces = static_cast<int>(h.faces.size());
-            ev.edges = static_cast<int>(h.edge_count());
+            ev.vertices = vertices;
+            ev.faces = faces;
+            ev.edges = half_edges / 2;
             ev.merges = merges;
             ev.inverted_repairs = repairs;
             ev.tolerance = eps;
