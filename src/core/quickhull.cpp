@@ -231,9 +231,15 @@ struct QuickHull3D::Impl {
         cand_best_at.assign(k, -1);
         for (int j = 0; j < k; ++j) cand_planes[j] = mesh.faces[candidates[j]].plane;
         target.resize(expected);
+        // Everything the loop touches in locals, and the loop compiled twice: without a
+        // listener it makes no calls, so nothing has to be reloaded from memory a point.
         int* slot_of = target.data();
+        int* count = cand_count.data();
+        double* farthest = cand_best.data();
+        int* farthest_at = cand_best_at.data();
         const Plane* planes = cand_planes.data();
         const double tol = eps;
+        auto first_pass = [&]<bool kListening>() {
         visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
             // Branch-free maximum: which plane wins is random, so branches would mispredict.
             int best_j = 0;
@@ -248,26 +254,29 @@ struct QuickHull3D::Impl {
             int slot = -1;
             if (best > tol) {
                 slot = best_j;
-                if (best > cand_best[best_j]) {
-                    cand_best[best_j] = best;
-                    cand_best_at[best_j] = cand_count[best_j];
+                if (best > farthest[best_j]) {
+                    farthest[best_j] = best;
+                    farthest_at[best_j] = count[best_j];
                 }
-                if (listener) {
+                if constexpr (kListening) {
                     ev_points.push_back(cp.index);
                     ev_faces.push_back(mesh.faces[candidates[best_j]].id);
                 }
             } else if (best > -tol) {
                 slot = k + best_j;
-                if (listener) {
+                if constexpr (kListening) {
                     ev_coplanar.push_back(cp.index);
                     ev_coplanar_faces.push_back(mesh.faces[candidates[best_j]].id);
                 }
-            } else if (listener) {
+            } else if constexpr (kListening) {
                 ev_discarded.push_back(cp.index);
             }
-            if (slot >= 0) ++cand_count[slot];
+            if (slot >= 0) ++count[slot];
             *slot_of++ = slot;
         });
+        };
+        if (listener) first_pass.template operator()<true>();
+        else first_pass.template operator()<false>();
         cand_list.assign(2 * k, nullptr);
         for (int j = 0; j < k; ++j) {
             Face& f = mesh.faces[candidates[j]];
