@@ -239,12 +239,15 @@ struct QuickHull3D::Impl {
         int* farthest_at = cand_best_at.data();
         const Plane* planes = cand_planes.data();
         const double tol = eps;
-        auto first_pass = [&]<bool kListening>() {
+        // kPlanes > 0 fixes the number of candidates at compile time (the simplex's four),
+        // so the plane loop unrolls.
+        auto first_pass = [&]<bool kListening, int kPlanes>() {
+        const int planes_count = kPlanes > 0 ? kPlanes : k;
         visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
             // Branch-free maximum: which plane wins is random, so branches would mispredict.
             int best_j = 0;
             double best = -HUGE_VAL;
-            for (int j = 0; j < k; ++j) {
+            for (int j = 0; j < planes_count; ++j) {
                 const Plane& pl = planes[j];
                 double d = pl.normal.x * cp.x + pl.normal.y * cp.y + pl.normal.z * cp.z - pl.offset;
                 bool better = d > best;
@@ -275,8 +278,9 @@ struct QuickHull3D::Impl {
             *slot_of++ = slot;
         });
         };
-        if (listener) first_pass.template operator()<true>();
-        else first_pass.template operator()<false>();
+        if (listener) first_pass.template operator()<true, 0>();
+        else if (k == 4) first_pass.template operator()<false, 4>();
+        else first_pass.template operator()<false, 0>();
         cand_list.assign(2 * k, nullptr);
         for (int j = 0; j < k; ++j) {
             Face& f = mesh.faces[candidates[j]];
