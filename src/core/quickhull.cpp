@@ -30,6 +30,11 @@ namespace hullscope {
 
 namespace {
 
+// Dirk Gregorius' (GDC 2014) tolerance: the rounding error of a plane distance at this scale.
+double tolerance_for_scale(double max_x, double max_y, double max_z) {
+    return 3.0 * (max_x + max_y + max_z) * DBL_EPSILON;
+}
+
 // Trivial on purpose: lists are allocated without being zeroed, then written once.
 struct ConflictPoint {
     double x, y, z;
@@ -73,7 +78,6 @@ public:
     }
     void pop_back() { --size_; }
     ConflictPoint& back() { return data_[size_ - 1]; }
-    void shrink_to(std::size_t n) { size_ = n; }
 
 private:
     std::unique_ptr<ConflictPoint[]> data_;
@@ -117,8 +121,11 @@ double derived_tolerance(std::span<const Vec3> points) {
         my = std::max(my, std::fabs(p.y));
         mz = std::max(mz, std::fabs(p.z));
     }
-    return 3.0 * (mx + my + mz) * DBL_EPSILON;
+    return tolerance_for_scale(mx, my, mz);
 }
+
+// The magnitude of the largest coordinate must lie in this range (see start()).
+constexpr double kMaxCoordinate = 1e70, kMinCoordinate = 1e-70;
 
 struct QuickHull3D::Impl {
     std::span<const Vec3> pts;
@@ -148,6 +155,8 @@ struct QuickHull3D::Impl {
     std::vector<HorizonEdge> horizon_out;
     std::vector<ConflictPoint> orphans;  // points dropped by a refitted face
     std::vector<ConflictPoint> refit_scratch;
+    static constexpr std::uint8_t kRequeues = 3;
+    std::vector<std::uint8_t> requeued;  // per point: times merged away and sorted again
     std::vector<int> vertex_stamp;  // per point, only with a listener (see build_cone)
     int stamp = 0;
     std::vector<int> orphan_lists;       // lists of deleted faces, still to distribute
@@ -176,14 +185,6 @@ struct QuickHull3D::Impl {
         }
         lists.emplace_back();
         return static_cast<int>(lists.size()) - 1;
-    }
-    void release_list(Face& f) {
-        if (f.conflict == kNone) return;
-        lists[f.conflict].clear();
-        free_lists.push_back(f.conflict);
-        f.conflict = kNone;
-        f.farthest = kNone;
-        f.farthest_distance = 0;
     }
     // The face's outside and coplanar points become orphans; the lists themselves are read once
     // more when the points are distributed, and only then returned to the pool.
@@ -285,9 +286,17 @@ struct QuickHull3D::Impl {
         for (int j = 0; j < k; ++j) {
             Face& f = mesh.faces[candidates[j]];
             if (cand_count[j] > 0) {
-                f.conflict = acquire_list();
-                f.farthest = cand_best_at[j];
-                f.farthest_distance = cand_best[j];
+                // A face refitted during this iteration's merges may hold outside points
+                // already: the new ones are appended.
+                if (f.conflict == kNone) {
+                    f.conflict = acquire_list();
+                    f.farthest = kNone;
+                }
+                const int base = static_cast<int>(lists[f.conflict].size());
+                if (f.farthest == kNone || cand_best[j] > f.farthest_distance) {
+                    f.farthest = base + cand_best_at[j];
+                    f.farthest_distance = cand_best[j];
+                }
                 queue_face(candidates[j], cand_count[j]);
             }
             if (cand_count[k + j] > 0 && f.coplanar == kNone) f.coplanar = acquire_list();
@@ -297,7 +306,7 @@ struct QuickHull3D::Impl {
             const Face& f = mesh.faces[candidates[j]];
             if (cand_count[j] > 0) {
                 cand_list[j] = &lists[f.conflict];
-                cand_list[j]->start_fill(cand_count[j]);
+                cand_list[j]->grow(cand_count[j]);
             }
             if (cand_count[k + j] > 0) {  // may hold points inherited in merges
                 cand_list[k + j] = &lists[f.coplanar];
@@ -380,8 +389,10 @@ struct QuickHull3D::Impl {
         pts = points;
         listener = l;
         const int n = static_cast<int>(points.size());
-        if (points.size() > static_cast<std::size_t>(INT32_MAX / 4)) {
-            return degenerate(HullStatus::Invalid, 3, "too many points (the limit is 2^29)");
+        // Indices are ints: a hull of n points has up to 6n half-edge slots and face ids.
+        if (points.size() > static_cast<std::size_t>(INT32_MAX / 8)) {
+            return degenerate(HullStatus::Invalid, 3,
+                              "too many points (the limit is " + std::to_string(INT32_MAX / 8) + ")");
         }
         if (n == 0) return degenerate(HullStatus::TooFewPoints, -1, "the input has no points");
         // Fewer than four points still go through the tests below, which find their dimension.
@@ -411,7 +422,18 @@ struct QuickHull3D::Impl {
         }
         const double mx = std::max(-lo_x, hi_x), my = std::max(-lo_y, hi_y);
         const double mz = std::max(-lo_z, hi_z);
-        eps = options.tolerance > 0 ? options.tolerance : 3.0 * (mx + my + mz) * DBL_EPSILON;
+        // Plane normals are cross products whose squared lengths go as the fourth power of the
+        // coordinates: beyond this range they overflow or vanish in double precision.
+        const double scale = std::max({mx, my, mz});
+        if (scale > kMaxCoordinate || (scale > 0 && scale < kMinCoordinate)) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "the largest coordinate magnitude is %.3g, outside the supported range "
+                          "%.0e to %.0e (the squares of areas would overflow or underflow)",
+                          scale, kMinCoordinate, kMaxCoordinate);
+            return degenerate(HullStatus::Invalid, 3, buf);
+        }
+        eps = options.tolerance > 0 ? options.tolerance : tolerance_for_scale(mx, my, mz);
 
         // The farthest pair among the extreme points.
         int a = ext[0], b = ext[1];
@@ -574,7 +596,6 @@ struct QuickHull3D::Impl {
         merge_new_faces();
         if (finished) return false;
         reassign_orphans();
-        for (int f : new_faces) mesh.faces[f].is_new = false;
         return true;
     }
 
@@ -761,7 +782,6 @@ struct QuickHull3D::Impl {
             int outer = cone_outer[3 * i + 2];
             mesh.edges[e].twin = outer;
             mesh.edges[outer].twin = e;
-            mesh.faces[f].is_new = true;
             compute_plane(f);
             new_faces.push_back(f);
         }
@@ -887,7 +907,7 @@ struct QuickHull3D::Impl {
         }
         while (mesh.twin_face(E[last].next) == g && E[last].next != first) last = E[last].next;
         if (E[last].next == first) {
-            fail("faces " + std::to_string(f) + " and " + std::to_string(g) +
+            fail("faces " + std::to_string(id_of(f)) + " and " + std::to_string(id_of(g)) +
                  " share every edge");
             return false;
         }
@@ -942,6 +962,16 @@ struct QuickHull3D::Impl {
             ev.removed_vertices = ev_removed;
             listener->on_event(ev);
         }
+        // A vertex merged away lies within about a tolerance of the merged planes, but as
+        // merges follow one another the planes drift, so it is sorted again with the orphans
+        // (as Qhull re-tests the vertices of merged facets). At most kRequeues times a point,
+        // so that it cannot cycle between vertex and orphan for ever.
+        for (int v : ev_removed) {
+            if (requeued.empty()) requeued.assign(pts.size(), 0);
+            if (requeued[v] >= kRequeues) continue;
+            ++requeued[v];
+            orphans.push_back({pts[v].x, pts[v].y, pts[v].z, v});
+        }
         return true;
     }
 
@@ -964,7 +994,7 @@ struct QuickHull3D::Impl {
             } while (a != e0);
             if (finished) return false;
             if (mesh.vertex_count(f) < 3) {
-                fail("face " + std::to_string(f) + " collapsed to fewer than three vertices");
+                fail("face " + std::to_string(id_of(f)) + " collapsed to fewer than three vertices");
                 return false;
             }
         }
@@ -975,7 +1005,7 @@ struct QuickHull3D::Impl {
         auto& E = mesh.edges;
         const int ta = E[a].twin, tb = E[b].twin;
         if (E[tb].next != ta) {
-            fail("faces " + std::to_string(f) + " and " + std::to_string(h) +
+            fail("faces " + std::to_string(id_of(f)) + " and " + std::to_string(id_of(h)) +
                  " meet at a vertex in an inconsistent order");
             return;
         }
@@ -985,7 +1015,7 @@ struct QuickHull3D::Impl {
             // h = (tb, ta, c); c runs from tail(a) to head(b), exactly what f needs.
             int c = E[ta].next;
             if (mesh.twin_face(c) == f) {
-                fail("face " + std::to_string(h) + " is enclosed by face " + std::to_string(f));
+                fail("face " + std::to_string(id_of(h)) + " is enclosed by face " + std::to_string(id_of(f)));
                 return;
             }
             int before = E[a].prev, after = E[b].next;
@@ -1002,7 +1032,14 @@ struct QuickHull3D::Impl {
             mesh.free_faces.push_back(h);
             return;
         }
-        // Drop the vertex: b starts where a did, tb skips ta.
+        // Drop the vertex: b starts where a did, tb skips ta. The triangle (u, v, w) cut off
+        // at the vertex moves from f's area to h's (it bulged into f; now h covers it).
+        {
+            const Vec3 u = pts[E[a].vert], v = pts[E[b].vert], w = pts[mesh.head(b)];
+            const Vec3 cut = cross(v - u, w - u);
+            mesh.faces[f].area_vector = mesh.faces[f].area_vector - cut;
+            hf.area_vector += cut;
+        }
         int before = E[a].prev;
         E[b].vert = E[a].vert;
         E[before].next = b; E[b].prev = before;
@@ -1062,6 +1099,7 @@ struct QuickHull3D::Impl {
             }
         }
         if (outside > 0) queue_face(h, outside);
+        emit_assignment();  // now, so the replay sees the moves in the order they happened
     }
 
     // Orphans go to the new face they are farthest above, or are inside the hull.

@@ -146,6 +146,23 @@ bool check_face(const HalfEdgeMesh& m, int f, Reporter& r, std::vector<int>& loo
     return true;
 }
 
+// Whether face f's loop still has exactly the vertices last checked, in order (it may start
+// at another edge). Bounded by the stored loop, so a broken loop cannot make it run forever.
+bool same_loop(const HalfEdgeMesh& m, int f, const std::vector<int>& loop) {
+    const int ne = static_cast<int>(m.edges.size());
+    const int first = m.faces[f].edge;
+    if (loop.empty() || first < 0 || first >= ne) return false;
+    auto at = std::find(loop.begin(), loop.end(), m.edges[first].vert);
+    if (at == loop.end()) return false;
+    const std::size_t start = static_cast<std::size_t>(at - loop.begin());
+    int e = first;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+        if (e < 0 || e >= ne || m.edges[e].vert != loop[(start + k) % loop.size()]) return false;
+        e = m.edges[e].next;
+    }
+    return e == first;
+}
+
 void check_euler(long v, long half_edges, long faces, Reporter& r) {
     if (half_edges % 2 != 0 || v - half_edges / 2 + faces != 2)
         r.add("euler", "V - E + F = " + std::to_string(v) + " - " + std::to_string(half_edges / 2) +
@@ -239,13 +256,12 @@ ValidationReport IncrementalValidator::check() {
         if (!m.alive(static_cast<int>(f))) { forget(s); continue; }
         live.push_back(static_cast<int>(f));
         const Face& face = m.faces[f];
-        if (s.id == face.id && s.edge == face.edge && s.plane.normal == face.plane.normal &&
-            s.plane.offset == face.plane.offset)
+        if (s.id == face.id && s.plane.normal == face.plane.normal &&
+            s.plane.offset == face.plane.offset && same_loop(m, static_cast<int>(f), s.loop))
             continue;
         forget(s);
         if (!check_face(m, static_cast<int>(f), r, s.loop)) return report;
         s.id = face.id;
-        s.edge = face.edge;
         s.plane = face.plane;
         ++faces_;
         half_edges_ += static_cast<long>(s.loop.size());

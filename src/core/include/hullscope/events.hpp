@@ -29,7 +29,7 @@ struct InitialSimplexEvent {
     double tolerance = 0;                // the tolerance in force for the whole run
 };
 
-// An iteration starts: the face picked (lowest live id with outside points) and its farthest point.
+// An iteration starts: the face picked (see README, "Which face next") and its farthest point.
 struct ExtremePointEvent {
     int iteration = 0;
     int face = -1;
@@ -162,10 +162,12 @@ public:
     // A random-access view of the recorded events (range-for, [], front, back).
     class Events {
     public:
-        struct iterator {
-            const Events* events;
+        struct iterator {  // holds the log, so it outlives the Events view it came from
+            const EventLog* log;
             std::size_t index;
-            const Event& operator*() const { return (*events)[index]; }
+            const Event& operator*() const {
+                return log->blocks_[index >> kBlockShift][index & (kBlockSize - 1)];
+            }
             iterator& operator++() { ++index; return *this; }
             bool operator==(const iterator& o) const { return index == o.index; }
         };
@@ -177,8 +179,8 @@ public:
         }
         const Event& front() const { return (*this)[0]; }
         const Event& back() const { return (*this)[size() - 1]; }
-        iterator begin() const { return {this, 0}; }
-        iterator end() const { return {this, size()}; }
+        iterator begin() const { return {log_, 0}; }
+        iterator end() const { return {log_, size()}; }
     private:
         const EventLog* log_;
     };
@@ -187,7 +189,7 @@ public:
     ~EventLog() override;
     EventLog(const EventLog&) = delete;
     EventLog& operator=(const EventLog&) = delete;
-    EventLog(EventLog&&) noexcept;
+    EventLog(EventLog&&) noexcept;  // a moved-from log may only be destroyed or assigned to
     EventLog& operator=(EventLog&&) noexcept;
 
     void on_event(const Event& event) override;

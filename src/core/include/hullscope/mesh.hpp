@@ -35,10 +35,9 @@ struct Face {
     int coplanar = kNone; // index of its list of points within tolerance of its plane
     int farthest = kNone; // position of the farthest point in that list
     double farthest_distance = 0;
-    int created = 0;      // iteration that made it (0: the initial simplex)
+    int created = 0;      // iteration that made it (0: the initial simplex), for the viewer
     int visit = 0;        // walk stamp, private to the builder
     FaceState state = FaceState::Live;
-    bool is_new = false;  // made in the current iteration (the merge candidates)
     bool flagged = false; // seen non-convex during the first merge pass
 };
 

@@ -36,9 +36,9 @@ struct ValidationLimits {
 // conflict-list point above its face.
 ValidationReport validate(const QuickHull3D& builder, const ValidationLimits& limits = {});
 
-// The checks of validate(builder), run after every iteration at a cost that grows with what
-// the iteration changed rather than with the whole hull. A face is changed when its slot holds
-// a new id, plane or first edge since the last check. Changed faces get the topology checks
+// The checks of validate(builder), run after every iteration in O(n + F) rather than the full
+// check's O(n * F). A face is changed when its slot holds a new id or plane, or a different
+// loop of vertices, since the last check. Changed faces get the topology checks
 // (loop, next/prev, twins both ways) and are tested against every processed point and across
 // each of their edges for convexity; points processed since the last check are tested against
 // every face; Euler's formula is kept from per-face counts. What --check uses.
@@ -49,7 +49,7 @@ public:
 
 private:
     struct Seen {
-        int id = -1, edge = -1;
+        int id = -1;
         Plane plane;
         std::vector<int> loop;  // the vertices as last checked
     };
