@@ -238,8 +238,35 @@ TEST_P(Rebuild, FinalHullFromEventsAlone) {
 
 INSTANTIATE_TEST_SUITE_P(Inputs, Rebuild, ::testing::Range(0, 5));
 
-TEST(Events, ReplayMatchesTheBuilderAfterEveryIteration) {
-    std::vector<Vec3> pts = jittered_cube();
+// A thin slab (7 tolerances thick) and near-duplicates: inputs where faces are refitted and
+// vertices merged away within one iteration, which is where the replay once fell out of step
+// and outside points were lost.
+std::vector<Vec3> thin_slab(std::uint64_t seed) {
+    gen::Rng rng(seed);
+    std::vector<Vec3> pts;
+    for (int i = 0; i < 1000; ++i) pts.push_back({rng.uniform11(), rng.uniform11(), 1e-14 * rng.uniform11()});
+    return pts;
+}
+
+std::vector<Vec3> jittered_copies(std::uint64_t seed) {
+    gen::Rng rng(seed);
+    std::vector<Vec3> pts;
+    for (Vec3 p : gen::on_sphere(30, seed))
+        for (int copy = 0; copy < 30; ++copy)
+            pts.push_back({p.x * (1 + 1e-14 * rng.uniform11()), p.y * (1 + 1e-14 * rng.uniform11()),
+                           p.z * (1 + 1e-14 * rng.uniform11())});
+    return pts;
+}
+
+class ReplayEveryIteration : public ::testing::TestWithParam<int> {};
+
+TEST_P(ReplayEveryIteration, MatchesTheBuilder) {
+    std::vector<Vec3> pts;
+    switch (GetParam()) {
+        case 0: pts = jittered_cube(); break;
+        case 1: pts = thin_slab(1); break;
+        case 2: pts = jittered_copies(1); break;
+    }
     EventLog log;
     QuickHull3D qh;
     ASSERT_EQ(qh.start(pts, {}, &log), HullStatus::Ok);
@@ -256,14 +283,42 @@ TEST(Events, ReplayMatchesTheBuilderAfterEveryIteration) {
         ASSERT_EQ(replayed, hull_polygons(now)) << "iteration " << qh.iteration();
         // Points in a conflict list are exactly those the replay shows as assigned there.
         const HalfEdgeMesh& m = qh.mesh();
+        std::vector<char> listed(pts.size(), 0);
         for (std::size_t slot = 0; slot < m.faces.size(); ++slot) {
             if (!m.alive(static_cast<int>(slot))) continue;
             for (int p : qh.conflict_points(static_cast<int>(slot))) {
-                EXPECT_EQ(state.status(p), PointStatus::Assigned);
-                EXPECT_EQ(state.assigned_face(p), m.faces[slot].id);
+                listed[p] = 1;
+                ASSERT_EQ(state.status(p), PointStatus::Assigned) << "point " << p << ", iteration " << qh.iteration();
+                ASSERT_EQ(state.assigned_face(p), m.faces[slot].id);
             }
         }
+        for (std::size_t p = 0; p < pts.size(); ++p) {
+            if (state.status(static_cast<int>(p)) != PointStatus::Assigned) continue;
+            ASSERT_TRUE(listed[p]) << "the replay has point " << p << " assigned to face "
+                                   << state.assigned_face(static_cast<int>(p))
+                                   << " but no conflict list holds it, iteration " << qh.iteration();
+        }
     } while (qh.step());
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, ReplayEveryIteration, ::testing::Range(0, 3));
+
+TEST(QuickHull, CoordinateRange) {
+    for (double scale : {1e-60, 1e-20, 1e20, 1e60}) {
+        std::vector<Vec3> pts = gen::on_sphere(300, 1);
+        for (Vec3& p : pts) p = p * scale;
+        Hull hull = QuickHull3D().build(pts);
+        ASSERT_EQ(hull.status, HullStatus::Ok) << scale << ": " << hull.message;
+        EXPECT_EQ(hull.vertices.size(), pts.size()) << scale;
+        EXPECT_TRUE(validate(hull, pts).ok()) << scale;
+    }
+    for (double scale : {1e-80, 1e80, 1e300}) {
+        std::vector<Vec3> pts = gen::on_sphere(300, 1);
+        for (Vec3& p : pts) p = p * scale;
+        Hull hull = QuickHull3D().build(pts);
+        EXPECT_EQ(hull.status, HullStatus::Invalid) << scale;
+        EXPECT_NE(hull.message.find("supported range"), std::string::npos) << hull.message;
+    }
 }
 
 TEST(Validator, PassesAfterEveryIteration) {
