@@ -27,6 +27,7 @@ hullscope_test(test_shapes test_shapes.cpp)            # exact hulls of lattices
 hullscope_test(test_qhull_compare test_qhull_compare.cpp)  # same extreme points as Qhull
 hullscope_test(test_corpus test_corpus.cpp)            # ../shared/corpus cases and Jolt clouds
 hullscope_test(test_io test_io.cpp)                    # readers, writers, event JSON
+hullscope_test(test_gen test_gen.cpp)                  # the generators behind `hullscope gen`
 
 # The command line, run as a user would (exit codes, messages, output files).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:hullscope>

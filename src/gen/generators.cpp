@@ -4,8 +4,10 @@
 // (correctly rounded by IEEE 754), log (Gaussian) and cos/sin (cylinder, not random).
 #include "hullscope/generators.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace hullscope::gen {
 
@@ -154,6 +156,120 @@ std::vector<Vec3> cylinder(int rings, int per_ring) {
             pts.push_back({std::cos(a), std::sin(a), h});
         }
     }
+    return pts;
+}
+
+namespace {
+
+// A uniform point of the unit disc (z = 0), by rejection from the square.
+Vec3 disc_point(Rng& rng) {
+    Vec3 p;
+    do {
+        p = {rng.uniform11(), rng.uniform11(), 0.0};
+    } while (length_squared(p) > 1.0);
+    return p;
+}
+
+// A uniform point of the unit ball, by rejection from the cube.
+Vec3 ball_point(Rng& rng) {
+    Vec3 p;
+    do {
+        p = {rng.uniform11(), rng.uniform11(), rng.uniform11()};
+    } while (length_squared(p) > 1.0);
+    return p;
+}
+
+// A uniform unit vector in the plane (z = 0) or in space: a disc or ball point scaled to length
+// 1. Points near the centre are rejected too, so the division never magnifies much; only sqrt is
+// used, which IEEE 754 rounds correctly, so the values are the same on every machine.
+Vec3 unit_vector(Rng& rng, bool planar) {
+    Vec3 p;
+    double s;
+    do {
+        p = planar ? Vec3{rng.uniform11(), rng.uniform11(), 0.0}
+                   : Vec3{rng.uniform11(), rng.uniform11(), rng.uniform11()};
+        s = length_squared(p);
+    } while (s > 1.0 || s < 1e-4);
+    const double len = std::sqrt(s);
+    return {p.x / len, p.y / len, p.z / len};
+}
+
+}  // namespace
+
+std::vector<Vec3> uniform_disc(std::size_t n, std::uint64_t seed) {
+    Rng rng(seed);
+    std::vector<Vec3> pts(n);
+    for (auto& p : pts) p = disc_point(rng);
+    return pts;
+}
+
+std::vector<Vec3> uniform_square(std::size_t n, std::uint64_t seed) {
+    Rng rng(seed);
+    std::vector<Vec3> pts(n);
+    for (auto& p : pts) {
+        p.x = rng.uniform11();
+        p.y = rng.uniform11();
+    }
+    return pts;
+}
+
+std::vector<Vec3> on_circle(std::size_t n, std::uint64_t seed) {
+    Rng rng(seed);
+    std::vector<Vec3> pts(n);
+    for (auto& p : pts) p = unit_vector(rng, true);
+    return pts;
+}
+
+std::vector<Vec3> on_segment(std::size_t n, std::uint64_t seed) {
+    Rng rng(seed);
+    std::vector<Vec3> pts(n);
+    for (auto& p : pts) {
+        const double t = rng.uniform11();
+        p = {t, 0.5 * t, -0.25 * t};  // exact: scaling by a power of two does not round
+    }
+    return pts;
+}
+
+std::vector<Vec3> clusters(std::size_t n, std::uint64_t seed, double spread, std::size_t centres) {
+    Rng rng(seed);
+    const std::size_t c = std::min(n, std::max<std::size_t>(centres, 1));
+    std::vector<Vec3> pts;
+    pts.reserve(n);
+    for (std::size_t i = 0; i < c; ++i) pts.push_back({rng.uniform11(), rng.uniform11(), rng.uniform11()});
+    // Round r of the remaining points visits every centre once: exact copies in even rounds,
+    // near-duplicates in odd ones.
+    for (std::size_t j = 0; pts.size() < n; ++j) {
+        const Vec3 centre = pts[j % c];
+        if ((j / c) % 2 == 0) {
+            pts.push_back(centre);
+        } else {
+            const double m = std::max({std::abs(centre.x), std::abs(centre.y), std::abs(centre.z)});
+            const double r = spread * m;
+            const double dx = rng.uniform11(), dy = rng.uniform11(), dz = rng.uniform11();
+            pts.push_back({centre.x + r * dx, centre.y + r * dy, centre.z + r * dz});
+        }
+    }
+    // Fisher-Yates, so copies of a centre are scattered through the input.
+    for (std::size_t i = n; i > 1; --i) std::swap(pts[i - 1], pts[rng.below(i)]);
+    return pts;
+}
+
+std::vector<Vec3> spherical_shell(std::size_t n, std::uint64_t seed, double width) {
+    Rng rng(seed);
+    std::vector<Vec3> pts(n);
+    for (auto& p : pts) {
+        const Vec3 d = unit_vector(rng, false);
+        const double r = 1.0 + width * (rng.uniform01() - 0.5);
+        p = d * r;
+    }
+    return pts;
+}
+
+std::vector<Vec3> far_ball(std::size_t n, std::uint64_t seed, double offset) {
+    Rng rng(seed);
+    std::vector<Vec3> pts(n);
+    const Vec3 centre{offset, offset, offset};
+    for (auto& p : pts) p = centre + ball_point(rng);
     return pts;
 }
 

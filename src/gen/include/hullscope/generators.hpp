@@ -38,4 +38,22 @@ std::vector<Vec3> cube_surface(std::size_t n, std::uint64_t seed);    // on the 
 // `rings` rings of `per_ring` points on a cylinder of radius 1, height 1.
 std::vector<Vec3> cylinder(int rings, int per_ring);
 
+// Degenerate and hard inputs (`hullscope gen`). Every one is a pure function of its arguments.
+std::vector<Vec3> uniform_disc(std::size_t n, std::uint64_t seed);    // in the unit disc, z = 0
+std::vector<Vec3> uniform_square(std::size_t n, std::uint64_t seed);  // in [-1, 1]^2, z = 0
+std::vector<Vec3> on_circle(std::size_t n, std::uint64_t seed);       // on the unit circle, z = 0
+// Exactly collinear: t * (1, 1/2, -1/4) with t uniform in [-1, 1) (the factors are powers of
+// two, so no rounding), on the segment from (-1, -1/2, 1/4) to (1, 1/2, -1/4).
+std::vector<Vec3> on_segment(std::size_t n, std::uint64_t seed);
+// min(n, centres) centres uniform in [-1, 1]^3, each present exactly; the other points are, in
+// equal shares, exact copies of a centre and near-duplicates c + spread * m * u (m = the
+// centre's largest |coordinate|, u uniform in [-1, 1)^3), dealt round the centres and then
+// shuffled. With n >= 3 * centres every centre has an exact copy and a near-duplicate.
+std::vector<Vec3> clusters(std::size_t n, std::uint64_t seed, double spread = 1e-13,
+                           std::size_t centres = 32);
+// Uniform direction, radius uniform in [1 - width / 2, 1 + width / 2); width in [0, 2].
+std::vector<Vec3> spherical_shell(std::size_t n, std::uint64_t seed, double width = 1e-3);
+// Uniform in the unit ball centred at (offset, offset, offset).
+std::vector<Vec3> far_ball(std::size_t n, std::uint64_t seed, double offset = 1e6);
+
 }  // namespace hullscope::gen

@@ -1,0 +1,384 @@
+// `hullscope gen KIND`: the generators of src/gen as files in the qhull/rbox format, so that a
+// demonstration or a bug report can name its input by a command line instead of attaching it.
+#include "gen_command.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "hullscope/generators.hpp"
+
+namespace hullscope::cli {
+
+namespace {
+
+enum Exit : int { kDone = 0, kWriteFailed = 1, kUsage = 2 };
+
+constexpr long long kMaxPoints = 100'000'000;  // 2.4 GB of points in memory, a few GB of text
+
+// What a kind needs from the command line, after checking.
+struct Params {
+    std::size_t n = 1000;
+    std::uint64_t seed = 1;
+    int k = 0;                  // lattice
+    int rings = 0, per_ring = 0;  // cylinder
+    double width = 1e-3;        // shell
+    double spread = 1e-13;      // clusters
+    std::size_t centres = 32;   // clusters
+    double offset = 1e6;        // far
+};
+
+struct Kind {
+    const char* name;
+    int dimension;  // of the file: 2 or 3
+    const char* what;
+    std::function<std::vector<Vec3>(const Params&)> make;
+};
+
+const std::vector<Kind>& kinds() {
+    static const std::vector<Kind> all = {
+        {"cube", 3, "uniform in the cube [-1,1]^3",
+         [](const Params& p) { return gen::uniform_cube(p.n, p.seed); }},
+        {"ball", 3, "uniform in the unit ball",
+         [](const Params& p) { return gen::uniform_ball(p.n, p.seed); }},
+        {"sphere", 3, "on the unit sphere",
+         [](const Params& p) { return gen::on_sphere(p.n, p.seed); }},
+        {"gauss", 3, "standard Gaussian in each coordinate",
+         [](const Params& p) { return gen::gaussian(p.n, p.seed); }},
+        {"lattice", 3, "the k^3 integer points {0..k-1}^3, k = round(cbrt(n)) or --k (no seed)",
+         [](const Params& p) { return gen::lattice(p.k); }},
+        {"cube-surface", 3, "uniform on the six faces of [-1,1]^3",
+         [](const Params& p) { return gen::cube_surface(p.n, p.seed); }},
+        {"cylinder", 3,
+         "--rings rings of --per-ring points on a cylinder of radius 1 and height 1,\n"
+         "               about n points unless both are given (no seed)",
+         [](const Params& p) { return gen::cylinder(p.rings, p.per_ring); }},
+        {"disc", 3, "flat: uniform in the unit disc in the plane z = 0",
+         [](const Params& p) { return gen::uniform_disc(p.n, p.seed); }},
+        {"line", 3, "collinear: uniform on the segment (-1,-1/2,1/4)-(1,1/2,-1/4)",
+         [](const Params& p) { return gen::on_segment(p.n, p.seed); }},
+        {"clusters", 3,
+         "--centres centres (32) in [-1,1]^3, each repeated exactly and as\n"
+         "               near-duplicates at relative distance --spread (1e-13)",
+         [](const Params& p) { return gen::clusters(p.n, p.seed, p.spread, p.centres); }},
+        {"shell", 3, "on the unit sphere with radial noise: radius in 1 +- --width/2 (1e-3)",
+         [](const Params& p) { return gen::spherical_shell(p.n, p.seed, p.width); }},
+        {"far", 3, "the unit ball centred at (--offset, --offset, --offset) (1e6)",
+         [](const Params& p) { return gen::far_ball(p.n, p.seed, p.offset); }},
+        {"square", 2, "2-D: uniform in the square [-1,1]^2",
+         [](const Params& p) { return gen::uniform_square(p.n, p.seed); }},
+        {"disk", 2, "2-D: uniform in the unit disk",
+         [](const Params& p) { return gen::uniform_disc(p.n, p.seed); }},
+        {"circle", 2, "2-D: on the unit circle",
+         [](const Params& p) { return gen::on_circle(p.n, p.seed); }},
+    };
+    return all;
+}
+
+const Kind* find_kind(const std::string& name) {
+    for (const Kind& k : kinds())
+        if (name == k.name) return &k;
+    return nullptr;
+}
+
+// Shortest text that reads back as the same double ("0.001", "1e-13", "1e+06").
+std::string shortest(double v) {
+    char buf[32];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+// A whole number: digits, or a number like 1e6 whose value is a whole number.
+bool parse_whole(const std::string& text, long long& out) {
+    const char* end = text.data() + text.size();
+    auto r = std::from_chars(text.data(), end, out);
+    if (r.ec == std::errc() && r.ptr == end) return true;
+    double d = 0;
+    auto rd = std::from_chars(text.data(), end, d);
+    if (rd.ec != std::errc() || rd.ptr != end || !std::isfinite(d) || d != std::floor(d) ||
+        std::abs(d) > 9e18)
+        return false;
+    out = static_cast<long long>(d);
+    return true;
+}
+
+bool parse_real(const std::string& text, double& out) {
+    const char* end = text.data() + text.size();
+    auto r = std::from_chars(text.data(), end, out);
+    return r.ec == std::errc() && r.ptr == end;
+}
+
+// Buffered output: numbers formatted by std::to_chars into a block, written a block at a time.
+class Writer {
+public:
+    explicit Writer(std::FILE* file) : file_(file), buf_(1 << 20) {}
+
+    void text(std::string_view s) {
+        reserve(s.size());
+        std::memcpy(buf_.data() + used_, s.data(), s.size());
+        used_ += s.size();
+    }
+    void number(double v) {  // as printf's %.17g: round-trips every double
+        reserve(32);
+        auto r = std::to_chars(buf_.data() + used_, buf_.data() + buf_.size(), v,
+                               std::chars_format::general, 17);
+        used_ = static_cast<std::size_t>(r.ptr - buf_.data());
+    }
+    void put(char c) {
+        reserve(1);
+        buf_[used_++] = c;
+    }
+    // False, with errno kept in error(), once any write has failed.
+    bool flush() {
+        if (ok_ && used_ > 0 && std::fwrite(buf_.data(), 1, used_, file_) != used_) fail();
+        used_ = 0;
+        if (ok_ && std::fflush(file_) != 0) fail();
+        return ok_;
+    }
+    int error() const { return error_; }
+
+private:
+    void reserve(std::size_t bytes) {
+        if (used_ + bytes <= buf_.size()) return;
+        if (ok_ && std::fwrite(buf_.data(), 1, used_, file_) != used_) fail();
+        used_ = 0;
+        if (bytes > buf_.size()) buf_.resize(bytes);
+    }
+    void fail() {
+        ok_ = false;
+        error_ = errno;
+    }
+
+    std::FILE* file_;
+    std::vector<char> buf_;
+    std::size_t used_ = 0;
+    bool ok_ = true;
+    int error_ = 0;
+};
+
+void write_points(Writer& w, const std::string& header, const std::vector<Vec3>& points, int dim) {
+    w.text(header);
+    w.put('\n');
+    w.text(std::to_string(points.size()));
+    w.put('\n');
+    for (const Vec3& p : points) {
+        w.number(p.x);
+        w.put(' ');
+        w.number(p.y);
+        if (dim == 3) {
+            w.put(' ');
+            w.number(p.z);
+        }
+        w.put('\n');
+    }
+}
+
+int usage(const std::string& message) {
+    std::cerr << "hullscope gen: " << message << '\n';
+    return kUsage;
+}
+
+int cannot_write(const std::string& name, int err) {
+    std::cerr << "hullscope gen: cannot write " << name << ": "
+              << (err ? std::strerror(err) : "write error") << '\n';
+    return kWriteFailed;
+}
+
+constexpr const char* kGenDetail = R"(Writes KIND's points in the qhull/rbox format that `hullscope hull` and qhull
+read: the dimension followed by the command that makes the same file (as rbox
+does, e.g. "3 hullscope gen ball --n 1000 --seed 7"), the point count, then one
+point a line, each coordinate printed as %.17g so that it reads back exactly.
+The same arguments give the same file, byte for byte. `hullscope gen --list`
+names the kinds; --k, --rings, --per-ring, --width, --spread, --centres and
+--offset belong to one kind each.
+
+Exit codes:
+  0  done
+  1  FILE could not be written (the message names it)
+  2  bad usage: unknown KIND or option, KIND missing, --n below 1 or above
+     10^8 (also as k^3 or rings x per-ring), an option KIND does not take,
+     --width outside [0, 2], --spread outside [0, 1] or --offset not finite)";
+
+}  // namespace
+
+struct GenCommand::Options {
+    std::string kind;
+    bool list = false;
+    std::string n, seed, out, k, rings, per_ring, width, spread, centres, offset;
+    CLI::Option *n_opt, *seed_opt, *k_opt, *rings_opt, *per_ring_opt, *width_opt, *spread_opt,
+        *centres_opt, *offset_opt;
+};
+
+GenCommand::GenCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
+    sub_ = app.add_subcommand("gen", "Write a reproducible point set (cube, ball, sphere, ...; see --list)");
+    sub_->footer(kGenDetail);
+    Options& o = *o_;
+    sub_->add_option("KIND", o.kind, "what to make; --list names the kinds");
+    sub_->add_flag("--list", o.list, "print each kind with a line saying what it makes");
+    o.n_opt = sub_->add_option("-n,--n", o.n, "number of points (default 1000, at most 10^8)")
+                  ->option_text("N");
+    o.seed_opt = sub_->add_option("--seed", o.seed, "seed of the generator, 0 to 2^64-1 (default 1)")
+                     ->option_text("S");
+    sub_->add_option("--out", o.out, "write to FILE (default: standard output, also -)")->option_text("FILE");
+    o.k_opt = sub_->add_option("--k", o.k, "lattice: k points a side (default round(cbrt(n)))")
+                  ->option_text("K");
+    o.rings_opt = sub_->add_option("--rings", o.rings, "cylinder: number of rings")->option_text("R");
+    o.per_ring_opt =
+        sub_->add_option("--per-ring", o.per_ring, "cylinder: points on each ring")->option_text("P");
+    o.width_opt = sub_->add_option("--width", o.width, "shell: radial width, in [0, 2] (default 1e-3)")
+                      ->option_text("W");
+    o.spread_opt =
+        sub_->add_option("--spread", o.spread,
+                         "clusters: relative distance of near-duplicates,\nin [0, 1] (default 1e-13)")
+            ->option_text("X");
+    o.centres_opt =
+        sub_->add_option("--centres", o.centres, "clusters: number of centres (default 32)")
+            ->option_text("C");
+    o.offset_opt = sub_->add_option("--offset", o.offset, "far: the centre's coordinates (default 1e6)")
+                       ->option_text("D");
+}
+
+GenCommand::~GenCommand() = default;
+
+bool GenCommand::parsed() const { return sub_->parsed(); }
+
+int GenCommand::run() const {
+    const Options& o = *o_;
+    if (o.list) {
+        for (const Kind& k : kinds()) {
+            std::string name = k.name;
+            name.resize(std::max<std::size_t>(name.size() + 2, 15), ' ');
+            std::cout << name << k.what << '\n';
+        }
+        std::cout.flush();
+        return kDone;
+    }
+    if (o.kind.empty()) return usage("KIND is missing (hullscope gen --list names the kinds)");
+    const Kind* kind = find_kind(o.kind);
+    if (!kind)
+        return usage("unknown kind '" + o.kind + "' (hullscope gen --list names the kinds)");
+    const std::string name = kind->name;
+
+    // Options that belong to one kind only.
+    struct Owned {
+        const CLI::Option* option;
+        const char* owner;
+    };
+    for (Owned own : {Owned{o.k_opt, "lattice"}, Owned{o.rings_opt, "cylinder"},
+                      Owned{o.per_ring_opt, "cylinder"}, Owned{o.width_opt, "shell"},
+                      Owned{o.spread_opt, "clusters"}, Owned{o.centres_opt, "clusters"},
+                      Owned{o.offset_opt, "far"}}) {
+        if (own.option->count() > 0 && name != own.owner)
+            return usage(own.option->get_name() + " applies to " + own.owner + " only, not " + name);
+    }
+
+    Params p;
+    auto whole = [&](const std::string& text, const char* option, long long lo, long long hi,
+                     long long& out) -> std::string {
+        if (!parse_whole(text, out))
+            return std::string(option) + " must be a whole number, not '" + text + "'";
+        if (out < lo || out > hi)
+            return std::string(option) + " must be from " + std::to_string(lo) + " to " +
+                   std::to_string(hi) + ", not '" + text + "'";
+        return "";
+    };
+    long long v = 0;
+    if (o.n_opt->count() > 0) {
+        if (auto e = whole(o.n, "--n", 1, kMaxPoints, v); !e.empty()) return usage(e);
+        p.n = static_cast<std::size_t>(v);
+    }
+    if (o.seed_opt->count() > 0) {
+        const char* end = o.seed.data() + o.seed.size();
+        auto r = std::from_chars(o.seed.data(), end, p.seed);
+        if (r.ec != std::errc() || r.ptr != end)
+            return usage("--seed must be a whole number from 0 to 18446744073709551615, not '" + o.seed + "'");
+    }
+
+    std::string header = std::to_string(kind->dimension) + " hullscope gen " + name;
+    if (name == "lattice") {
+        if (o.k_opt->count() > 0) {
+            if (o.n_opt->count() > 0) return usage("lattice takes --n or --k, not both");
+            if (auto e = whole(o.k, "--k", 1, 464, v); !e.empty()) return usage(e + " (464^3 is about 10^8)");
+            p.k = static_cast<int>(v);
+        } else {
+            p.k = std::max(1, static_cast<int>(std::lround(std::cbrt(static_cast<double>(p.n)))));
+        }
+        header += " --k " + std::to_string(p.k);
+    } else if (name == "cylinder") {
+        const bool has_rings = o.rings_opt->count() > 0, has_per_ring = o.per_ring_opt->count() > 0;
+        if (has_rings && has_per_ring && o.n_opt->count() > 0)
+            return usage("cylinder takes --n or both --rings and --per-ring, not all three");
+        if (has_rings) {
+            if (auto e = whole(o.rings, "--rings", 1, kMaxPoints, v); !e.empty()) return usage(e);
+            p.rings = static_cast<int>(v);
+        }
+        if (has_per_ring) {
+            if (auto e = whole(o.per_ring, "--per-ring", 1, kMaxPoints, v); !e.empty()) return usage(e);
+            p.per_ring = static_cast<int>(v);
+        }
+        const double n = static_cast<double>(p.n);
+        // Rings 1 apart in height, points 2 pi / per_ring apart round: about square cells when
+        // per_ring = 2 pi rings, so rings = sqrt(n / (2 pi)).
+        if (!has_rings && !has_per_ring)
+            p.rings = std::max(2, static_cast<int>(std::lround(std::sqrt(n / (2 * 3.141592653589793)))));
+        if (!has_rings && has_per_ring)
+            p.rings = std::max(1, static_cast<int>(std::lround(n / p.per_ring)));
+        if (!has_per_ring) p.per_ring = std::max(3, static_cast<int>(std::lround(n / p.rings)));
+        if (static_cast<long long>(p.rings) * p.per_ring > kMaxPoints)
+            return usage("cylinder: --rings x --per-ring is " +
+                         std::to_string(static_cast<long long>(p.rings) * p.per_ring) +
+                         " points, more than 10^8");
+        header += " --rings " + std::to_string(p.rings) + " --per-ring " + std::to_string(p.per_ring);
+    } else {
+        header += " --n " + std::to_string(p.n) + " --seed " + std::to_string(p.seed);
+    }
+    if (name == "shell") {
+        if (o.width_opt->count() > 0 &&
+            (!parse_real(o.width, p.width) || !std::isfinite(p.width) || p.width < 0 || p.width > 2))
+            return usage("--width must be a finite number from 0 to 2, not '" + o.width + "'");
+        header += " --width " + shortest(p.width);
+    } else if (name == "clusters") {
+        if (o.spread_opt->count() > 0 &&
+            (!parse_real(o.spread, p.spread) || !std::isfinite(p.spread) || p.spread < 0 || p.spread > 1))
+            return usage("--spread must be a finite number from 0 to 1, not '" + o.spread + "'");
+        if (o.centres_opt->count() > 0) {
+            if (auto e = whole(o.centres, "--centres", 1, kMaxPoints, v); !e.empty()) return usage(e);
+            p.centres = static_cast<std::size_t>(v);
+        }
+        header += " --spread " + shortest(p.spread) + " --centres " + std::to_string(p.centres);
+    } else if (name == "far") {
+        if (o.offset_opt->count() > 0 && (!parse_real(o.offset, p.offset) || !std::isfinite(p.offset)))
+            return usage("--offset must be a finite number, not '" + o.offset + "'");
+        header += " --offset " + shortest(p.offset);
+    }
+
+    const std::vector<Vec3> points = kind->make(p);
+
+    const bool to_stdout = o.out.empty() || o.out == "-";
+    const std::string target = to_stdout ? std::string("standard output") : "'" + o.out + "'";
+    std::FILE* file = to_stdout ? stdout : std::fopen(o.out.c_str(), "wb");
+    if (!file) return cannot_write(target, errno);
+    Writer w(file);
+    write_points(w, header, points, kind->dimension);
+    bool ok = w.flush();
+    int err = w.error();
+    if (!to_stdout && std::fclose(file) != 0 && ok) {
+        ok = false;
+        err = errno;
+    }
+    return ok ? kDone : cannot_write(target, err);
+}
+
+}  // namespace hullscope::cli
