@@ -1,9 +1,13 @@
 // Point readers, hull writers and the event stream as JSON.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -343,6 +347,368 @@ TEST(ReadErrors, UnsupportedDimension) {
     EXPECT_READ_ERROR("4\n1\n1 2 3 4\n", "t.txt:1:", "dimension 4 is not supported");
     EXPECT_READ_ERROR("1 rbox\n1\n5\n", "t.txt:1:", "dimension 1 is not supported");
     EXPECT_READ_ERROR("5\n", "t.txt:1:", "dimension 5 is not supported");
+}
+
+// ---- OFF, OBJ and PLY readers -------------------------------------------------------------------
+
+namespace {
+
+// The ReadError message for `data` read as `format`, or "" when it parses.
+std::string format_error(const std::string& data, PointFormat format, const std::string& source = "t") {
+    try {
+        parse_points(data, source, format);
+    } catch (const ReadError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+#define EXPECT_FORMAT_ERROR(data, format, ...)                                       \
+    do {                                                                             \
+        std::string message_ = format_error(data, format);                           \
+        for (const std::string& part_ : std::initializer_list<std::string>{__VA_ARGS__}) \
+            EXPECT_NE(message_.find(part_), std::string::npos) << part_ << " not in: " << message_; \
+    } while (0)
+
+// Appends v's bytes, little-endian (the test hosts are).
+template <class T>
+void put(std::string& s, T v) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof v);
+    s.append(b, sizeof v);
+}
+
+const std::vector<Vec3> kCube = {{-1, -1, -1}, {1, -1, -1}, {-1, 1, -1}, {1, 1, -1},
+                                 {-1, -1, 1},  {1, -1, 1},  {-1, 1, 1},  {1, 1, 1}};
+
+// "ply\nformat binary_little_endian 1.0\nelement vertex N\n" + three float properties.
+std::string ply_float_header(long long n, const std::string& more = "") {
+    return "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(n) +
+           "\nproperty float x\nproperty float y\nproperty float z\n" + more + "end_header\n";
+}
+
+}  // namespace
+
+TEST(ReadOff, CubeWithCommentsAndFaces) {
+    std::string text = "# made by hand\nOFF\n# counts next\n8 6 12\n";
+    for (Vec3 p : kCube) text += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+    text += "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+    PointSet s = parse_points(text, "c.off");  // by content
+    EXPECT_EQ(s.dimension, 3);
+    EXPECT_EQ(s.source, "c.off");
+    EXPECT_EQ(s.points, kCube);
+    EXPECT_EQ(parse_points(text, "c", PointFormat::Off).points, kCube);  // forced
+}
+
+TEST(ReadOff, CountLayouts) {
+    // Counts on the header line; the edge count left out; numbers that need every digit.
+    PointSet s = parse_points("OFF 2 0 0\n0.1 -1e-300 2.5E+10\n+7 .5 -0.\n", "t");
+    ASSERT_EQ(s.points.size(), 2u);
+    EXPECT_EQ(s.points[0], (Vec3{0.1, -1e-300, 2.5e10}));
+    EXPECT_EQ(s.points[1], (Vec3{7, 0.5, 0}));
+    EXPECT_EQ(parse_points("OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "t").points.size(), 3u);
+    EXPECT_EQ(parse_points("OFF\n0 0 0\n", "t").points.size(), 0u);
+    EXPECT_EQ(parse_points("OFF\r\n1 0 0\r\n1 2 3\r\n", "t").points, (std::vector<Vec3>{{1, 2, 3}}));
+}
+
+TEST(ReadOff, VariantsSkipExtraNumbers) {
+    // COFF: RGB or RGBA after x y z; NOFF: a normal; STCNOFF: texture, colour and normal.
+    PointSet c = parse_points("COFF\n2 0 0\n1 2 3 255 0 0 255\n4 5 6 0.5 0.5 0.5\n", "t");
+    EXPECT_EQ(c.points, (std::vector<Vec3>{{1, 2, 3}, {4, 5, 6}}));
+    PointSet n = parse_points("NOFF\n1 0 0\n1 2 3 0 0 1\n", "t");
+    EXPECT_EQ(n.points, (std::vector<Vec3>{{1, 2, 3}}));
+    PointSet all = parse_points("STCNOFF\n1 0 0\n1 2 3 0 0 1 1 1 1 1 0.5 0.5\n", "t");
+    EXPECT_EQ(all.points, (std::vector<Vec3>{{1, 2, 3}}));
+    PointSet dims = parse_points("nOFF\n3\n1 0 0\n1 2 3\n", "t");  // a dimension line, 3
+    EXPECT_EQ(dims.points, (std::vector<Vec3>{{1, 2, 3}}));
+}
+
+TEST(ReadOff, Errors) {
+    const auto Off = PointFormat::Detect;
+    std::string body;
+    for (int i = 0; i < 998; ++i) body += "1 2 3\n";
+    EXPECT_FORMAT_ERROR("OFF\n1000 0 0\n" + body, Off, "t:2:", "header says 1000 vertices but the body holds 998");
+    EXPECT_FORMAT_ERROR("OFF\n2 0 0\n1 2 3\n4 5 6\n7 8 9\n", Off, "t:2:", "header says 2 vertices and no faces but the body holds 3 lines");
+    // A vertex missing: the faces would be read as vertices, but the lines do not add up.
+    EXPECT_FORMAT_ERROR("OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Off, "t:2:",
+                        "header says 4 vertices and 1 face (5 lines) but the body holds 4");
+    EXPECT_FORMAT_ERROR("OFF\n2 0 0\n1 2 3\n# c\n4 nan 6\n", Off, "t:5:", "coordinate 2 is 'nan': not finite");
+    EXPECT_FORMAT_ERROR("OFF\n2 0 0\n1 2 3\n4 5 -inf\n", Off, "t:4:", "coordinate 3 is '-inf': not finite");
+    EXPECT_FORMAT_ERROR("OFF\n1 0 0\n1 2.x 3\n", Off, "t:3:", "'2.x' is not a number");
+    EXPECT_FORMAT_ERROR("OFF\n1 0 0\n1 2\n", Off, "t:3:", "expected 3 coordinates, found 2");
+    EXPECT_FORMAT_ERROR("OFF\n", Off, "t:1:", "the vertex count is missing");
+    EXPECT_FORMAT_ERROR("OFF\n8\n", Off, "t:2:", "the face count is missing");
+    EXPECT_FORMAT_ERROR("OFF\n-8 6 0\n", Off, "t:2:", "expected the vertex count, found '-8'");
+    EXPECT_FORMAT_ERROR("OFF\n8 6 0 x\n", Off, "t:2:", "unexpected 'x' after the counts");
+    EXPECT_FORMAT_ERROR("OFF BINARY\n", Off, "t:1:", "binary OFF", "not supported");
+    EXPECT_FORMAT_ERROR("4OFF\n1 0 0\n1 2 3 4\n", Off, "t:1:", "'4OFF' (4-D vertices) is not supported");
+    EXPECT_FORMAT_ERROR("nOFF\n4\n1 0 0\n1 2 3 4\n", Off, "t:2:", "dimension 4 is not supported");
+    EXPECT_FORMAT_ERROR("1 2 3\n", PointFormat::Off, "t:1:", "expected the OFF header", "'1'");
+    EXPECT_FORMAT_ERROR("", PointFormat::Off, "t: the input is empty");
+}
+
+TEST(ReadOff, HugeHeaderCountDoesNotAllocate) {
+    EXPECT_FORMAT_ERROR("OFF\n1000000000 0 0\n0 0 0\n", PointFormat::Detect, "t:2:",
+                        "header says 1000000000 vertices but the body holds 1");
+    EXPECT_FORMAT_ERROR("OFF\n999999999999999999 0 0\n0 0 0\n", PointFormat::Detect, "the body holds 1");
+}
+
+TEST(ReadObj, VerticesOnlyEverythingElseIgnored) {
+    std::string text = "# comment\nmtllib m.mtl\no thing\ng part\n"
+                       "v 1 2 3\n"
+                       "vt 0.5 0.5\nvn 0 0 1\n"
+                       "v\t-4 5e-1 6 1.0   # with w and a comment\n"
+                       "  v 7 8 9 0.1 0.2 0.3\n"  // vertex colours after x y z
+                       "usemtl red\ns 1\nf 1/1/1 2/1/1 3/1/1\nl 1 2\np 3\n"
+                       "v 0.1 -1e-300 2.5E+10\r\n";
+    PointSet s = parse_points(text, "t");
+    EXPECT_EQ(s.dimension, 3);
+    EXPECT_EQ(s.points, (std::vector<Vec3>{{1, 2, 3}, {-4, 0.5, 6}, {7, 8, 9}, {0.1, -1e-300, 2.5e10}}));
+    EXPECT_EQ(parse_points("v 1 2 3\nf 1 1 1\n", "t").points.size(), 1u);           // "v " first
+    EXPECT_EQ(parse_points("# c\n\no x\nv 1 2 3\n", "t").points.size(), 1u);        // "o" first
+    EXPECT_EQ(parse_points("vn 0 0 1\nv 1 2 3\n", "t", PointFormat::Obj).points.size(), 1u);
+}
+
+TEST(ReadObj, Errors) {
+    const auto Obj = PointFormat::Detect;
+    EXPECT_FORMAT_ERROR("v 1 2 3\n\nv 1 2\n", Obj, "t:3:", "a 'v' line needs 3 coordinates, found 2");
+    EXPECT_FORMAT_ERROR("v 1 2 3\nv 1 NaN 3\n", Obj, "t:2:", "coordinate 2 is 'NaN': not finite");
+    EXPECT_FORMAT_ERROR("v 1 2 3\nv 1 2 z\n", Obj, "t:2:", "'z' is not a number");
+    EXPECT_FORMAT_ERROR("o empty\nf 1 2 3\n", Obj, "t: no vertices");
+    EXPECT_FORMAT_ERROR("1 2 3\n", PointFormat::Obj, "t: no vertices");
+}
+
+TEST(ReadPly, AsciiColumnsInAnyOrderWithFaces) {
+    std::string text = "ply\r\nformat ascii 1.0\r\ncomment hi\r\nobj_info by hand\r\n"
+                       "element vertex 3\r\nproperty uchar red\r\nproperty float32 z\r\nproperty double x\r\n"
+                       "property int tag\r\nproperty float y\r\n"
+                       "element face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n"
+                       "255 3 1 -7 2\r\n0 6 4 8 5\r\n1 2.5E+10 0.1 9 -1e-300\r\n3 0 1 2\r\n";
+    PointSet s = parse_points(text, "t");
+    EXPECT_EQ(s.dimension, 3);
+    EXPECT_EQ(s.points, (std::vector<Vec3>{{1, 2, 3}, {4, 5, 6}, {0.1, -1e-300, 2.5e10}}));
+}
+
+TEST(ReadPly, AsciiElementBeforeVertices) {
+    std::string text = "ply\nformat ascii 1.0\nelement camera 2\nproperty list uchar float k\n"
+                       "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+                       "2 1 1\n0\n1 2 3\n";
+    EXPECT_EQ(parse_points(text, "t").points, (std::vector<Vec3>{{1, 2, 3}}));
+}
+
+TEST(ReadPly, AsciiErrors) {
+    const auto Ply = PointFormat::Detect;
+    std::string h = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+    EXPECT_FORMAT_ERROR(h + "end_header\n1 2 3\n4 5 6\n", Ply, "t:3:", "header says 3 vertices but the body holds 2");
+    EXPECT_FORMAT_ERROR(h + "end_header\n1 2 3\n4 5 6\n7 8 9\n1 1 1\n", Ply, "t:3:",
+                        "header says 3 vertices but the body holds 4 lines");
+    EXPECT_FORMAT_ERROR(h + "element face 2\nproperty list uchar int v\nend_header\n1 2 3\n4 5 6\n7 8 9\n3 0 1 2\n",
+                        Ply, "t:3:", "header says 3 vertices then 2 faces (5 lines) but the body holds 4");
+    EXPECT_FORMAT_ERROR(h + "end_header\n1 2 3\n4 nan 6\n7 8 9\n", Ply, "t:9:", "coordinate 2 is 'nan': not finite");
+    EXPECT_FORMAT_ERROR(h + "end_header\n1 2 3\n4 5 6 7\n7 8 9\n", Ply, "t:9:",
+                        "expected 3 values (the vertex properties), found 4");
+    EXPECT_FORMAT_ERROR(h + "end_header\n1 2 3\n4 5 6\n7 8 9e\n", Ply, "t:10:", "'9e' is not a number");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int v\nend_header\n3 0 1 2\n",
+                        Ply, "t:5:", "no 'vertex' element");
+}
+
+TEST(ReadPly, BinaryEveryScalarTypeAroundDoubleAndFloatCoordinates) {
+    std::string ply = "ply\nformat binary_little_endian 1.0\ncomment all types\n"
+                      "element camera 1\nproperty float f\nproperty list uchar int ids\n"
+                      "element vertex 2\n"
+                      "property char a\nproperty double x\nproperty uchar b\nproperty float y\n"
+                      "property short c\nproperty ushort d\nproperty float64 z\nproperty int e\n"
+                      "property uint f\nproperty int8 g\nproperty uint8 h\nproperty int16 i\n"
+                      "property uint16 j\nproperty int32 k\nproperty uint32 l\nproperty float32 m\n"
+                      "element face 1\nproperty list int short vertex_indices\nend_header\n";
+    put(ply, 1.5f);
+    put(ply, std::uint8_t{2});
+    put(ply, std::int32_t{7});
+    put(ply, std::int32_t{8});
+    const Vec3 in[2] = {{0.1, 0, -1e-300}, {1.0 / 3, 0, 2.5e10}};
+    const float ys[2] = {0.1f, -3.25f};
+    for (int i = 0; i < 2; ++i) {
+        put(ply, std::int8_t{-1});
+        put(ply, in[i].x);
+        put(ply, std::uint8_t{255});
+        put(ply, ys[i]);
+        put(ply, std::int16_t{-2});
+        put(ply, std::uint16_t{65535});
+        put(ply, in[i].z);
+        put(ply, std::int32_t{-3});
+        put(ply, std::uint32_t{4000000000u});
+        put(ply, std::int8_t{-4});
+        put(ply, std::uint8_t{5});
+        put(ply, std::int16_t{-6});
+        put(ply, std::uint16_t{7});
+        put(ply, std::int32_t{-8});
+        put(ply, std::uint32_t{9});
+        put(ply, 1e30f);
+    }
+    put(ply, std::int32_t{3});
+    for (std::int16_t v : {0, 1, 0}) put(ply, v);
+    PointSet s = parse_points(ply, "b");  // by content, as from standard input
+    ASSERT_EQ(s.points.size(), 2u);
+    EXPECT_EQ(s.points[0], (Vec3{0.1, double(0.1f), -1e-300}));  // the float widened, not rounded again
+    EXPECT_EQ(s.points[1], (Vec3{1.0 / 3, -3.25, 2.5e10}));
+    EXPECT_EQ(parse_points(ply, "b.ply", PointFormat::Ply).points, s.points);
+}
+
+TEST(ReadPly, BinaryErrors) {
+    const auto Ply = PointFormat::Detect;
+    // 1000 vertices of 12 bytes promised, 400 bytes of them missing.
+    std::string header = ply_float_header(1000);
+    std::string ply = header + std::string(1000 * 12 - 400, '\0');
+    std::string at = "t: byte " + std::to_string(ply.size()) + ":";
+    EXPECT_FORMAT_ERROR(ply, Ply, at,
+                        "binary body ends at byte " + std::to_string(ply.size()) + ", 400 bytes short of 1000 vertices");
+
+    // A NaN in vertex 2's z, an infinity in vertex 1's x: named with their byte offsets.
+    std::string nan = ply_float_header(2);
+    std::size_t body = nan.size();
+    for (float v : {1.f, 2.f, 3.f, 4.f, 5.f, std::numeric_limits<float>::quiet_NaN()}) put(nan, v);
+    EXPECT_FORMAT_ERROR(nan, Ply, "t: byte " + std::to_string(body + 20) + ":",
+                        "vertex 2 coordinate 3 is nan: not finite");
+    std::string inf = ply_float_header(1);
+    for (float v : {-std::numeric_limits<float>::infinity(), 2.f, 3.f}) put(inf, v);
+    EXPECT_FORMAT_ERROR(inf, Ply, "t: byte " + std::to_string(inf.size() - 12) + ":",
+                        "vertex 1 coordinate 1 is -inf: not finite");
+
+    // Faces after the vertices are stepped over; cut short, they say where.
+    std::string faces = ply_float_header(1, "element face 2\nproperty list uchar int vertex_indices\n");
+    for (float v : {1.f, 2.f, 3.f}) put(faces, v);
+    put(faces, std::uint8_t{3});
+    for (std::int32_t v : {0, 0, 0}) put(faces, v);
+    EXPECT_EQ(format_error(faces + std::string(13, '\0'), Ply), "");
+    EXPECT_FORMAT_ERROR(faces, Ply, "t: byte " + std::to_string(faces.size()) + ":",
+                        "binary body ends at byte", "inside face 2 of 2");
+    faces += '\x05';  // 5 indices, none of them there
+    EXPECT_FORMAT_ERROR(faces, Ply, "inside face 2 of 2");
+    std::string negative = ply_float_header(1, "element face 1\nproperty list char int vertex_indices\n");
+    for (float v : {1.f, 2.f, 3.f}) put(negative, v);
+    put(negative, std::int8_t{-1});
+    EXPECT_FORMAT_ERROR(negative, Ply, "t: byte " + std::to_string(negative.size() - 1) + ":",
+                        "a negative list count in face 1");
+}
+
+TEST(ReadPly, HugeHeaderCountDoesNotAllocate) {
+    std::string ply = ply_float_header(1000000000) + std::string(12, '\0');
+    EXPECT_FORMAT_ERROR(ply, PointFormat::Detect, "t: byte 136: binary body ends at byte 136, 11999999988 bytes short of 1000000000 vertices");
+    EXPECT_FORMAT_ERROR(ply_float_header(999999999999999999) + std::string(12, '\0'), PointFormat::Detect,
+                        "11999999999999999976 bytes short of 999999999999999999 vertices");
+    std::string ascii = "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+                        "property float z\nend_header\n1 2 3\n";
+    EXPECT_FORMAT_ERROR(ascii, PointFormat::Detect, "t:3:", "header says 1000000000 vertices but the body holds 1");
+}
+
+TEST(ReadPly, UnsupportedVariants) {
+    const auto Ply = PointFormat::Detect;
+    std::string xyz = "element vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    EXPECT_FORMAT_ERROR("ply\nformat binary_big_endian 1.0\n" + xyz, Ply, "t:2:",
+                        "format binary_big_endian is not supported (only ascii and binary_little_endian)");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 2.0\n" + xyz, Ply, "t:2:", "PLY version '2.0' is not supported");
+    EXPECT_FORMAT_ERROR("ply\nformat utf8 1.0\n" + xyz, Ply, "t:2:", "unknown PLY format 'utf8'");
+    EXPECT_FORMAT_ERROR("ply\n" + xyz, Ply, "t:6:", "no 'format' line");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n", Ply, "t:4:",
+                        "the header ends without an 'end_header' line");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nelement vertex 1\nproperty list uchar float x\nproperty float y\n"
+                        "property float z\nend_header\n1 1 2 3\n",
+                        Ply, "t:4:", "list property 'x' in the vertex element is not supported");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty int y\n"
+                        "property float z\nend_header\n1 2 3\n",
+                        Ply, "t:5:", "vertex property 'y' is 'int': only float or double coordinates are supported");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                        "end_header\n1 2\n",
+                        Ply, "t:3:", "the vertex element has no 'z' property");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty half y\n", Ply,
+                        "t:5:", "unknown property type 'half'");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nproperty float x\n", Ply, "t:3:", "a property before any element");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nelement vertex -1\n", Ply, "t:3:", "expected 'element NAME COUNT'");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nelement face 1\nproperty list float int v\n", Ply, "t:4:",
+                        "must be an integer type");
+    EXPECT_FORMAT_ERROR("ply\nformat ascii 1.0\nwhatever\n", Ply, "t:3:", "unknown PLY header line 'whatever'");
+    EXPECT_FORMAT_ERROR("1 2 3\n", PointFormat::Ply, "t:1:", "expected 'ply' on the first line, found '1 2 3'");
+}
+
+TEST(ReadFormats, ChosenByExtensionThenContent) {
+    EXPECT_EQ(format_for_path("a/b.off"), PointFormat::Off);
+    EXPECT_EQ(format_for_path("B.OFF"), PointFormat::Off);
+    EXPECT_EQ(format_for_path("x.Obj"), PointFormat::Obj);
+    EXPECT_EQ(format_for_path("scan.PLY"), PointFormat::Ply);
+    EXPECT_EQ(format_for_path("pts.xyz"), PointFormat::Detect);
+    EXPECT_EQ(format_for_path("a.ply/points"), PointFormat::Detect);
+    EXPECT_EQ(format_for_path("-"), PointFormat::Detect);
+    EXPECT_EQ(format_for_path("off"), PointFormat::Detect);
+
+    // By content: each format as it would come from standard input.
+    EXPECT_EQ(parse_points("OFF\n1 0 0\n1 2 3\n", "<stdin>").points.size(), 1u);
+    EXPECT_EQ(parse_points("COFF\n1 0 0\n1 2 3 1 1 1\n", "<stdin>").points.size(), 1u);
+    EXPECT_EQ(parse_points("v 1 2 3\n", "<stdin>").points.size(), 1u);
+    std::string ply = ply_float_header(1);
+    for (float v : {1.f, 2.f, 3.f}) put(ply, v);
+    EXPECT_EQ(parse_points(ply, "<stdin>").points, (std::vector<Vec3>{{1, 2, 3}}));
+    // ... and the old formats as before.
+    EXPECT_EQ(parse_points("3 rbox 1 D3\n1\n1 2 3\n", "<stdin>").points.size(), 1u);
+    EXPECT_EQ(parse_points("1 2 3\n", "<stdin>").dimension, 3);
+    EXPECT_READ_ERROR("plyx\n1 2 3\n", "t.txt:1:", "'plyx' is not a number");  // not PLY: a bad point line
+    EXPECT_READ_ERROR("vx 1 2 3\n", "t.txt:1:", "'vx' is not a number");
+
+    // read_points: the extension wins over the content; other names go by content.
+    auto dir = temp_dir();
+    std::ofstream(dir / "cube.OFF") << "OFF\n1 0 0\n1 2 3\n";
+    std::ofstream(dir / "cube.dat", std::ios::binary) << ply;
+    std::ofstream(dir / "xyz.ply") << "1 2 3\n";
+    EXPECT_EQ(read_points((dir / "cube.OFF").string()).points.size(), 1u);
+    EXPECT_EQ(read_points((dir / "cube.dat").string()).points, (std::vector<Vec3>{{1, 2, 3}}));
+    try {
+        read_points((dir / "xyz.ply").string());
+        FAIL() << "no error";
+    } catch (const ReadError& e) {
+        EXPECT_NE(std::string(e.what()).find("xyz.ply:1: expected 'ply'"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ReadFormats, CommittedFiles) {
+    PointSet off = read_points(HULLSCOPE_TEST_DATA_DIR "/cube.off");
+    PointSet obj = read_points(HULLSCOPE_TEST_DATA_DIR "/cube.obj");
+    PointSet ply = read_points(HULLSCOPE_TEST_DATA_DIR "/cube_ascii.ply");
+    EXPECT_EQ(off.points, kCube);
+    ASSERT_EQ(obj.points.size(), 9u);
+    EXPECT_EQ(std::vector<Vec3>(obj.points.begin(), obj.points.begin() + 8), kCube);
+    EXPECT_EQ(obj.points[8], (Vec3{0.25, 0.5, -0.125}));
+    EXPECT_EQ(ply.points, kCube);
+    for (const PointSet* s : {&off, &obj, &ply}) {
+        Hull hull = QuickHull3D().build(s->points);
+        ASSERT_EQ(hull.status, HullStatus::Ok) << s->source;
+        EXPECT_EQ(hull.vertices.size(), 8u) << s->source;
+        EXPECT_EQ(hull.faces.size(), 6u) << s->source;
+    }
+}
+
+TEST(ReadFormats, ManyPointsRoundTripInEveryFormat) {
+    std::vector<Vec3> expected;
+    for (int i = 0; i < 20000; ++i) expected.push_back({i * 0.1, -i / 3.0, 1e-5 * i * i});
+    std::string off = "OFF\n" + std::to_string(expected.size()) + " 0 0\n", obj, ascii, binary;
+    ascii = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(expected.size()) +
+            "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+    binary = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(expected.size()) +
+             "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+    char buf[128];
+    for (Vec3 p : expected) {
+        std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", p.x, p.y, p.z);
+        off += buf;
+        ascii += buf;
+        obj += std::string("v ") + buf;
+        put(binary, p.x);
+        put(binary, p.y);
+        put(binary, p.z);
+    }
+    for (const std::string* text : {&off, &obj, &ascii, &binary}) {
+        PointSet s = parse_points(*text, "big");
+        ASSERT_EQ(s.points.size(), expected.size());
+        for (std::size_t i = 0; i < expected.size(); ++i) ASSERT_EQ(s.points[i], expected[i]) << i;
+    }
 }
 
 // ---- writers ----------------------------------------------------------------------------------

@@ -2,14 +2,18 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <utility>
 
 namespace hullscope {
 
@@ -50,7 +54,7 @@ bool is_separator(char c) { return kSeparators[static_cast<unsigned char>(c)]; }
 // Physical lines with '#' comments cut off; blank ones are skipped, numbers count them all.
 class Lines {
 public:
-    explicit Lines(std::string_view text) : rest_(text) {}
+    explicit Lines(std::string_view text, int lines_before = 0) : rest_(text), number_(lines_before) {}
 
     // The next line holding anything but separators; false at the end.
     bool next(std::string_view& line, int& number) {
@@ -72,7 +76,7 @@ public:
 
 private:
     std::string_view rest_;
-    int number_ = 0;
+    int number_;
 };
 
 // Splits a line at separators, at most `max` tokens kept; returns the total count.
@@ -224,6 +228,534 @@ PointSet parse_plain(Lines& lines, std::string_view first, int first_line, std::
     return set;
 }
 
+[[noreturn]] void fail_at_byte(const std::string& source, std::size_t byte, const std::string& problem) {
+    throw ReadError(source + ": byte " + std::to_string(byte) + ": " + problem);
+}
+
+// "1 vertex", "8 vertices": element names as the formats spell them.
+std::string count_of(long long n, std::string_view name) {
+    std::string word(name);
+    if (n != 1) word = name == "vertex" ? "vertices" : word + "s";
+    return std::to_string(n) + " " + word;
+}
+
+// The first token of a line, or "" when it has none.
+std::string_view first_token(std::string_view line) {
+    std::string_view tokens[1];
+    return split(line, tokens, 1) ? tokens[0] : std::string_view{};
+}
+
+// ---- OFF --------------------------------------------------------------------------------------
+
+// Geomview's OFF keyword: [ST][C][N][4][n]OFF (texture coordinates, colour, normal, 4-D,
+// n-D). False when `token` is none; `dims` is set when the n prefix asks for a dimension line,
+// `unsupported` names a variant that is recognised but refused.
+bool off_keyword(std::string_view token, bool& dims, std::string& unsupported) {
+    if (token.size() < 3 || token.substr(token.size() - 3) != "OFF") return false;
+    std::string_view prefix = token.substr(0, token.size() - 3);
+    if (prefix.substr(0, 2) == "ST") prefix.remove_prefix(2);
+    bool colour = false, normal = false;
+    while (!prefix.empty() && (prefix[0] == 'C' || prefix[0] == 'N')) {
+        bool& seen = prefix[0] == 'C' ? colour : normal;
+        if (seen) return false;
+        seen = true;
+        prefix.remove_prefix(1);
+    }
+    dims = false;
+    if (!prefix.empty() && prefix[0] == '4') {
+        unsupported = quoted(token) + " (4-D vertices) is not supported";
+        prefix.remove_prefix(1);
+    }
+    if (prefix == "n") {
+        dims = true;
+        prefix.remove_prefix(1);
+    }
+    return prefix.empty();
+}
+
+// Integers of an OFF header, read across lines as the format allows ("OFF 8 6 0" or "OFF" /
+// "8 6 0"); `line` is where the last one came from.
+class HeaderInts {
+public:
+    HeaderInts(Lines& lines, std::string_view rest, int line, const std::string& source)
+        : lines_(lines), rest_(rest), line_(line), source_(source) {}
+
+    long long next(const std::string& what) {
+        while (!skip_separators())
+            if (!lines_.next(rest_, line_)) fail(source_, line_, what + " is missing");
+        return take(what);
+    }
+
+    // The next integer if this line has one more token, else -1.
+    long long optional(const std::string& what) { return skip_separators() ? take(what) : -1; }
+
+    void expect_end() {
+        if (skip_separators())
+            fail(source_, line_, "unexpected " + quoted(first_token(rest_)) + " after the counts");
+    }
+
+    int line() const { return line_; }
+
+private:
+    bool skip_separators() {
+        while (!rest_.empty() && is_separator(rest_[0])) rest_.remove_prefix(1);
+        return !rest_.empty();
+    }
+
+    long long take(const std::string& what) {
+        std::size_t end = 0;
+        while (end < rest_.size() && !is_separator(rest_[end])) ++end;
+        std::string_view token = rest_.substr(0, end);
+        rest_.remove_prefix(end);
+        long long value = -1;
+        if (!parse_integer(token, value) || value < 0)
+            fail(source_, line_, "expected " + what + ", found " + quoted(token));
+        return value;
+    }
+
+    Lines& lines_;
+    std::string_view rest_;
+    int line_;
+    const std::string& source_;
+};
+
+// Counts the lines `lines` still holds.
+long long count_rest(Lines& lines) {
+    long long held = 0;
+    std::string_view line;
+    int ignored = 0;
+    while (lines.next(line, ignored)) ++held;
+    return held;
+}
+
+PointSet parse_off(Lines& lines, std::string_view first, int first_line, std::size_t bytes,
+                   const std::string& source) {
+    std::string_view tokens[2];
+    int n = split(first, tokens, 2);
+    bool dims = false;
+    std::string unsupported;
+    if (!off_keyword(tokens[0], dims, unsupported))
+        fail(source, first_line, "expected the OFF header ('OFF', 'COFF', 'NOFF', ...), found " +
+                                     quoted(tokens[0]));
+    if (!unsupported.empty()) fail(source, first_line, unsupported);
+    if (n > 1 && tokens[1] == "BINARY")
+        fail(source, first_line, "binary OFF ('" + std::string(tokens[0]) + " BINARY') is not supported");
+
+    std::string_view after = first.substr(static_cast<std::size_t>(tokens[0].data() + tokens[0].size() - first.data()));
+    HeaderInts header(lines, after, first_line, source);
+    if (dims) {
+        long long dim = header.next("the dimension after " + quoted(tokens[0]));
+        if (dim != 3)
+            fail(source, header.line(), "dimension " + std::to_string(dim) + " is not supported (expected 3)");
+    }
+    long long nv = header.next("the vertex count");
+    int count_line = header.line();
+    long long nf = header.next("the face count");
+    header.optional("the edge count");  // often 0, sometimes left out; never used
+    header.expect_end();
+
+    PointSet set;
+    set.source = source;
+    set.points.reserve(std::min(static_cast<std::size_t>(nv), bytes / 6));  // "0 0 0\n" at least
+    std::string_view line;
+    int number = 0;
+    for (long long i = 0; i < nv; ++i) {
+        if (!lines.next(line, number))
+            fail(source, count_line, "header says " + count_of(nv, "vertex") + " but the body holds " +
+                                         std::to_string(i));
+        double c[3] = {0, 0, 0};
+        int k = read_line(line, c, source, number);
+        if (k < 3) fail(source, number, "expected 3 coordinates, found " + std::to_string(k));
+        set.points.push_back({c[0], c[1], c[2]});
+    }
+    // Faces are not read, but counted: a vertex count too large would read them as vertices.
+    long long rest = count_rest(lines);
+    if (nf == 0 && rest > 0)
+        fail(source, count_line, "header says " + count_of(nv, "vertex") + " and no faces but the body holds " +
+                                     std::to_string(nv + rest) + " lines");
+    if (rest < nf)
+        fail(source, count_line, "header says " + count_of(nv, "vertex") + " and " + count_of(nf, "face") +
+                                     " (" + std::to_string(nv + nf) + " lines) but the body holds " +
+                                     std::to_string(nv + rest));
+    return set;
+}
+
+// ---- OBJ --------------------------------------------------------------------------------------
+
+// Statements that may open an OBJ file.
+bool obj_statement(std::string_view token) {
+    for (std::string_view s : {"v", "vt", "vn", "vp", "f", "l", "p", "o", "g", "s", "mtllib", "usemtl"})
+        if (token == s) return true;
+    return false;
+}
+
+PointSet parse_obj(Lines& lines, std::string_view first, int first_line, const std::string& source) {
+    PointSet set;
+    set.source = source;
+    std::string_view line = first;
+    int number = first_line;
+    do {
+        std::size_t i = 0;
+        while (i < line.size() && is_separator(line[i])) ++i;
+        if (i + 1 < line.size() && line[i] == 'v' && (line[i + 1] == ' ' || line[i + 1] == '\t')) {
+            double c[3] = {0, 0, 0};
+            int k = read_line(line.substr(i + 2), c, source, number);
+            if (k < 3) fail(source, number, "a 'v' line needs 3 coordinates, found " + std::to_string(k));
+            set.points.push_back({c[0], c[1], c[2]});  // a 4th (w) or colours are ignored
+        }
+    } while (lines.next(line, number));
+    if (set.points.empty()) throw ReadError(source + ": no vertices (no 'v x y z' lines)");
+    return set;
+}
+
+// ---- PLY --------------------------------------------------------------------------------------
+
+enum class PlyType { Int8, Uint8, Int16, Uint16, Int32, Uint32, Float32, Float64 };
+
+bool ply_type(std::string_view name, PlyType& type) {
+    static constexpr std::pair<std::string_view, PlyType> kNames[] = {
+        {"char", PlyType::Int8},     {"int8", PlyType::Int8},       {"uchar", PlyType::Uint8},
+        {"uint8", PlyType::Uint8},   {"short", PlyType::Int16},     {"int16", PlyType::Int16},
+        {"ushort", PlyType::Uint16}, {"uint16", PlyType::Uint16},   {"int", PlyType::Int32},
+        {"int32", PlyType::Int32},   {"uint", PlyType::Uint32},     {"uint32", PlyType::Uint32},
+        {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64},
+        {"float64", PlyType::Float64}};
+    for (auto [n, t] : kNames)
+        if (n == name) {
+            type = t;
+            return true;
+        }
+    return false;
+}
+
+std::size_t ply_size(PlyType t) {
+    switch (t) {
+        case PlyType::Int8: case PlyType::Uint8: return 1;
+        case PlyType::Int16: case PlyType::Uint16: return 2;
+        case PlyType::Int32: case PlyType::Uint32: case PlyType::Float32: return 4;
+        case PlyType::Float64: return 8;
+    }
+    return 0;
+}
+
+struct PlyProperty {
+    std::string name;
+    std::string type_name;
+    PlyType type = PlyType::Float32;  // of the items, for a list
+    bool list = false;
+    PlyType count_type = PlyType::Uint8;
+    int line = 0;
+};
+
+struct PlyElement {
+    std::string name;
+    long long count = 0;
+    int line = 0;
+    std::vector<PlyProperty> properties;
+};
+
+// Little-endian loads, byte by byte: correct on any host, one instruction on x86.
+std::uint64_t load_le(const unsigned char* p, std::size_t size) {
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < size; ++i) v |= std::uint64_t{p[i]} << (8 * i);
+    return v;
+}
+
+double load_float(const unsigned char* p, PlyType t) {
+    if (t == PlyType::Float32) return std::bit_cast<float>(static_cast<std::uint32_t>(load_le(p, 4)));
+    return std::bit_cast<double>(load_le(p, 8));
+}
+
+// A list count: any integer type; false when negative.
+bool load_count(const unsigned char* p, PlyType t, std::uint64_t& count) {
+    std::uint64_t raw = load_le(p, ply_size(t));
+    std::int64_t value = 0;
+    switch (t) {
+        case PlyType::Int8: value = static_cast<std::int8_t>(raw); break;
+        case PlyType::Int16: value = static_cast<std::int16_t>(raw); break;
+        case PlyType::Int32: value = static_cast<std::int32_t>(raw); break;
+        default: value = static_cast<std::int64_t>(raw); break;
+    }
+    count = static_cast<std::uint64_t>(value);
+    return value >= 0;
+}
+
+class PlyReader {
+public:
+    PlyReader(std::string_view data, const std::string& source) : data_(data), source_(source) {}
+
+    PointSet read() {
+        read_header();
+        std::size_t v = vertex_element();
+        PointSet set;
+        set.source = source_;
+        if (binary_)
+            read_binary(v, set);
+        else
+            read_ascii(v, set);
+        return set;
+    }
+
+private:
+    // The next header line without its line end; false at the end of the data.
+    bool header_line(std::string_view& line) {
+        if (pos_ >= data_.size()) return false;
+        std::size_t end = data_.find('\n', pos_);
+        if (end == std::string_view::npos) end = data_.size();
+        line = data_.substr(pos_, end - pos_);
+        pos_ = std::min(end + 1, data_.size());
+        ++line_;
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        return true;
+    }
+
+    void read_header() {
+        std::string_view line;
+        if (!header_line(line) || first_token(line) != "ply" || split(line, tokens_, 1) != 1)
+            fail(source_, 1, "expected 'ply' on the first line, found " + quoted(line));
+        bool format = false;
+        while (true) {
+            if (!header_line(line)) fail(source_, line_, "the header ends without an 'end_header' line");
+            int n = split(line, tokens_, kTokens);
+            if (n == 0) continue;
+            std::string_view key = tokens_[0];
+            if (key == "comment" || key == "obj_info") continue;
+            if (key == "end_header") break;
+            if (key == "format") {
+                if (n != 3) fail(source_, line_, "expected 'format ascii 1.0', found " + quoted(line));
+                if (tokens_[2] != "1.0")
+                    fail(source_, line_, "PLY version " + quoted(tokens_[2]) + " is not supported (only 1.0)");
+                if (tokens_[1] == "ascii") {
+                    binary_ = false;
+                } else if (tokens_[1] == "binary_little_endian") {
+                    binary_ = true;
+                } else if (tokens_[1] == "binary_big_endian") {
+                    fail(source_, line_, "format binary_big_endian is not supported (only ascii and binary_little_endian)");
+                } else {
+                    fail(source_, line_, "unknown PLY format " + quoted(tokens_[1]));
+                }
+                format = true;
+            } else if (key == "element") {
+                PlyElement e;
+                if (n != 3 || !parse_integer(tokens_[2], e.count) || e.count < 0)
+                    fail(source_, line_, "expected 'element NAME COUNT', found " + quoted(line));
+                e.name = tokens_[1];
+                e.line = line_;
+                elements_.push_back(std::move(e));
+            } else if (key == "property") {
+                if (elements_.empty()) fail(source_, line_, "a property before any element");
+                PlyProperty p;
+                p.line = line_;
+                if (n >= 2 && tokens_[1] == "list") {
+                    if (n != 5) fail(source_, line_, "expected 'property list COUNT_TYPE TYPE NAME', found " + quoted(line));
+                    if (!ply_type(tokens_[2], p.count_type)) fail(source_, line_, "unknown property type " + quoted(tokens_[2]));
+                    if (p.count_type == PlyType::Float32 || p.count_type == PlyType::Float64)
+                        fail(source_, line_, "a list count of type " + quoted(tokens_[2]) + " (must be an integer type)");
+                    p.list = true;
+                    p.type_name = tokens_[3];
+                    p.name = tokens_[4];
+                } else {
+                    if (n != 3) fail(source_, line_, "expected 'property TYPE NAME', found " + quoted(line));
+                    p.type_name = tokens_[1];
+                    p.name = tokens_[2];
+                }
+                if (!ply_type(p.type_name, p.type)) fail(source_, line_, "unknown property type " + quoted(std::string_view(p.type_name)));
+                elements_.back().properties.push_back(std::move(p));
+            } else {
+                fail(source_, line_, "unknown PLY header line " + quoted(line));
+            }
+        }
+        if (!format) fail(source_, line_, "the header has no 'format' line");
+    }
+
+    // Checks the vertex element and finds its x, y, z; returns its index.
+    std::size_t vertex_element() {
+        auto it = std::find_if(elements_.begin(), elements_.end(), [](const PlyElement& e) { return e.name == "vertex"; });
+        if (it == elements_.end()) fail(source_, line_, "the header declares no 'vertex' element");
+        const PlyElement& v = *it;
+        const char* names[3] = {"x", "y", "z"};
+        int found[3] = {-1, -1, -1};
+        std::size_t offset = 0;
+        for (std::size_t i = 0; i < v.properties.size(); ++i) {
+            const PlyProperty& p = v.properties[i];
+            if (p.list)
+                fail(source_, p.line, "list property " + quoted(std::string_view(p.name)) + " in the vertex element is not supported");
+            for (int k = 0; k < 3; ++k)
+                if (p.name == names[k] && found[k] < 0) {
+                    if (p.type != PlyType::Float32 && p.type != PlyType::Float64)
+                        fail(source_, p.line, "vertex property " + quoted(std::string_view(p.name)) + " is " + quoted(std::string_view(p.type_name)) +
+                                                  ": only float or double coordinates are supported");
+                    found[k] = static_cast<int>(i);
+                    xyz_offset_[k] = offset;
+                    xyz_type_[k] = p.type;
+                }
+            offset += ply_size(p.type);
+        }
+        for (int k = 0; k < 3; ++k) {
+            if (found[k] < 0)
+                fail(source_, v.line, std::string("the vertex element has no '") + names[k] + "' property");
+            xyz_column_[k] = found[k];
+        }
+        stride_ = offset;
+        return static_cast<std::size_t>(it - elements_.begin());
+    }
+
+    // ---- binary
+
+    // Steps over element e's data from pos_, or says where it runs out.
+    void skip_binary(const PlyElement& e) {
+        const auto* bytes = reinterpret_cast<const unsigned char*>(data_.data());
+        std::size_t size = data_.size();
+        bool lists = std::any_of(e.properties.begin(), e.properties.end(), [](const PlyProperty& p) { return p.list; });
+        if (!lists) {
+            std::size_t stride = 0;
+            for (const PlyProperty& p : e.properties) stride += ply_size(p.type);
+            check_fits(e, stride);
+            pos_ += static_cast<std::size_t>(e.count) * stride;
+            return;
+        }
+        for (long long i = 0; i < e.count; ++i) {
+            for (const PlyProperty& p : e.properties) {
+                std::size_t need = ply_size(p.list ? p.count_type : p.type);
+                if (size - pos_ < need) short_inside(e, i);
+                if (p.list) {
+                    std::uint64_t count = 0;
+                    if (!load_count(bytes + pos_, p.count_type, count))
+                        fail_at_byte(source_, pos_, "a negative list count in " + e.name + " " + std::to_string(i + 1));
+                    pos_ += need;
+                    std::size_t item = ply_size(p.type);
+                    if (count > (size - pos_) / item) short_inside(e, i);
+                    need = static_cast<std::size_t>(count) * item;
+                }
+                pos_ += need;
+            }
+        }
+    }
+
+    [[noreturn]] void short_inside(const PlyElement& e, long long i) {
+        fail_at_byte(source_, data_.size(), "binary body ends at byte " + std::to_string(data_.size()) + ", inside " +
+                                                 e.name + " " + std::to_string(i + 1) + " of " + std::to_string(e.count));
+    }
+
+    // Element e of fixed size `stride` fits in what is left, or the error says by how much not.
+    void check_fits(const PlyElement& e, std::size_t stride) {
+        std::size_t left = data_.size() - pos_;
+        if (stride == 0 || static_cast<std::uint64_t>(e.count) <= left / stride) return;
+        std::string by = static_cast<std::uint64_t>(e.count) <= SIZE_MAX / stride
+                             ? std::to_string(static_cast<std::size_t>(e.count) * stride - left) + " bytes"
+                             : "far";
+        fail_at_byte(source_, data_.size(), "binary body ends at byte " + std::to_string(data_.size()) + ", " + by +
+                                                 " short of " + count_of(e.count, e.name));
+    }
+
+    void read_binary(std::size_t v, PointSet& set) {
+        for (std::size_t i = 0; i < v; ++i) skip_binary(elements_[i]);
+        const PlyElement& e = elements_[v];
+        check_fits(e, stride_);  // before any allocation: a header cannot make us reserve more
+        const auto* bytes = reinterpret_cast<const unsigned char*>(data_.data());
+        set.points.resize(static_cast<std::size_t>(e.count));
+        for (std::size_t i = 0; i < set.points.size(); ++i, pos_ += stride_) {
+            double c[3];
+            for (int k = 0; k < 3; ++k) {
+                c[k] = load_float(bytes + pos_ + xyz_offset_[k], xyz_type_[k]);
+                if (!std::isfinite(c[k]))
+                    fail_at_byte(source_, pos_ + xyz_offset_[k],
+                                 "vertex " + std::to_string(i + 1) + " coordinate " + std::to_string(k + 1) + " is " +
+                                     (std::isnan(c[k]) ? "nan" : c[k] > 0 ? "inf" : "-inf") + ": not finite");
+            }
+            set.points[i] = {c[0], c[1], c[2]};
+        }
+        for (std::size_t i = v + 1; i < elements_.size(); ++i) skip_binary(elements_[i]);
+    }
+
+    // ---- ascii: one element instance a line
+
+    void read_ascii(std::size_t v, PointSet& set) {
+        Lines lines(data_.substr(pos_), line_);
+        std::string_view line;
+        int number = 0;
+        for (std::size_t i = 0; i < v; ++i) {
+            const PlyElement& e = elements_[i];
+            for (long long k = 0; k < e.count; ++k)
+                if (!lines.next(line, number))
+                    fail(source_, e.line, "header says " + count_of(e.count, e.name) + " but the body holds " + std::to_string(k));
+        }
+        const PlyElement& e = elements_[v];
+        std::vector<signed char> coordinate(e.properties.size(), -1);  // column -> 0, 1, 2 or none
+        for (int k = 0; k < 3; ++k) coordinate[static_cast<std::size_t>(xyz_column_[k])] = static_cast<signed char>(k);
+        int columns = static_cast<int>(e.properties.size());
+        set.points.reserve(std::min(static_cast<std::size_t>(e.count), data_.size() / (2 * e.properties.size())));
+        for (long long i = 0; i < e.count; ++i) {
+            if (!lines.next(line, number))
+                fail(source_, e.line, "header says " + count_of(e.count, e.name) + " but the body holds " + std::to_string(i));
+            double c[3] = {0, 0, 0};
+            int n = read_columns(line, coordinate.data(), columns, c, number);
+            if (n != columns)
+                fail(source_, number, "expected " + plural(columns, "value") + " (the vertex properties), found " +
+                                          std::to_string(n));
+            set.points.push_back({c[0], c[1], c[2]});
+        }
+        // Later elements are not read, but counted: a vertex count too large would take their lines.
+        long long want = 0;
+        std::string what;
+        for (std::size_t i = v + 1; i < elements_.size(); ++i) {
+            want += elements_[i].count;
+            what += (what.empty() ? "" : " and ") + count_of(elements_[i].count, elements_[i].name);
+        }
+        long long rest = count_rest(lines);
+        if (want == 0 && rest > 0)
+            fail(source_, e.line, "header says " + count_of(e.count, e.name) + " but the body holds " +
+                                      std::to_string(e.count + rest) + " lines");
+        if (rest < want)
+            fail(source_, e.line, "header says " + count_of(e.count, e.name) + " then " + what + " (" +
+                                      std::to_string(e.count + want) + " lines) but the body holds " +
+                                      std::to_string(e.count + rest));
+    }
+
+    // Reads the columns `coordinate` marks into c; returns the number of columns on the line.
+    int read_columns(std::string_view line, const signed char* coordinate, int columns, double* c, int number) {
+        const char* p = line.data();
+        const char* end = p + line.size();
+        int n = 0;
+        while (true) {
+            while (p != end && is_separator(*p)) ++p;
+            if (p == end) return n;
+            int k = n < columns ? coordinate[n] : -1;
+            const char* start = p;
+            if (k >= 0) {
+                auto [stop, ec] = std::from_chars(p, end, c[k]);
+                if (ec == std::errc{} && (stop == end || is_separator(*stop)) && std::isfinite(c[k])) {
+                    p = stop;
+                    ++n;
+                    continue;
+                }
+            }
+            while (p != end && !is_separator(*p)) ++p;
+            if (k >= 0) c[k] = parse_coordinate({start, static_cast<std::size_t>(p - start)}, k, source_, number);
+            ++n;
+        }
+    }
+
+    static constexpr int kTokens = 6;
+    std::string_view data_;
+    const std::string& source_;
+    std::size_t pos_ = 0;  // the next byte to read
+    int line_ = 0;         // header lines read
+    bool binary_ = false;
+    std::string_view tokens_[kTokens];
+    std::vector<PlyElement> elements_;
+    std::size_t stride_ = 0;  // bytes a binary vertex takes
+    std::size_t xyz_offset_[3] = {0, 0, 0};
+    PlyType xyz_type_[3] = {PlyType::Float32, PlyType::Float32, PlyType::Float32};
+    int xyz_column_[3] = {0, 1, 2};
+};
+
+bool starts_ply(std::string_view data) {
+    std::string_view line = data.substr(0, data.find('\n'));
+    while (!line.empty() && is_separator(line.back())) line.remove_suffix(1);
+    return line == "ply" && line.size() < data.size();
+}
+
 // The whole input in one buffer; `size_hint` (the file's size, when known) saves regrowing it.
 std::string read_all(std::FILE* file, const std::string& source, std::size_t size_hint = 0) {
     std::string data;
@@ -244,7 +776,21 @@ std::string read_all(std::FILE* file, const std::string& source, std::size_t siz
 
 }  // namespace
 
-PointSet parse_points(std::string_view text, const std::string& source) {
+PointFormat format_for_path(const std::string& path) {
+    if (path == "-") return PointFormat::Detect;
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".off") return PointFormat::Off;
+    if (ext == ".obj") return PointFormat::Obj;
+    if (ext == ".ply") return PointFormat::Ply;
+    return PointFormat::Detect;
+}
+
+PointSet parse_points(std::string_view text, const std::string& source, PointFormat format) {
+    if (text.empty()) throw ReadError(source + ": the input is empty");
+    if (format == PointFormat::Ply || (format == PointFormat::Detect && starts_ply(text)))
+        return PlyReader(text, source).read();  // binary: offsets count from the first byte
+
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
     if (text.empty()) throw ReadError(source + ": the input is empty");
 
@@ -253,6 +799,17 @@ PointSet parse_points(std::string_view text, const std::string& source) {
     int first_line = 0;
     if (!lines.next(first, first_line))
         throw ReadError(source + ": no points, only comments and blank lines");
+
+    if (format == PointFormat::Detect) {
+        std::string_view token = first_token(first);
+        bool dims = false;
+        std::string unsupported;
+        format = off_keyword(token, dims, unsupported) ? PointFormat::Off
+                 : obj_statement(token)                ? PointFormat::Obj
+                                                       : PointFormat::Text;
+    }
+    if (format == PointFormat::Off) return parse_off(lines, first, first_line, text.size(), source);
+    if (format == PointFormat::Obj) return parse_obj(lines, first, first_line, source);
 
     // A qhull header is a lone integer (the dimension), or one followed by a comment as rbox
     // writes it ("3 rbox 1000 D3"); a plain point line is all numbers.
@@ -265,6 +822,7 @@ PointSet parse_points(std::string_view text, const std::string& source) {
 }
 
 PointSet read_points(const std::string& path) {
+    // Standard input is read as bytes, like a file: POSIX has no text mode, so binary PLY works.
     if (path == "-") return parse_points(read_all(stdin, "<stdin>"), "<stdin>");
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) {
@@ -273,7 +831,8 @@ PointSet read_points(const std::string& path) {
     }
     std::error_code ec;
     std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
-    return parse_points(read_all(file.get(), path, ec ? 0 : static_cast<std::size_t>(size)), path);
+    return parse_points(read_all(file.get(), path, ec ? 0 : static_cast<std::size_t>(size)), path,
+                        format_for_path(path));
 }
 
 }  // namespace hullscope
