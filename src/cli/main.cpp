@@ -21,13 +21,22 @@
 #include "hullscope/quickhull.hpp"
 #include "hullscope/validate.hpp"
 
+#include "gen_command.hpp"
+
 namespace {
 
 using namespace hullscope;
 
 enum Exit : int { kDone = 0, kCheckFailed = 1, kUsage = 2, kBadInput = 3, kNoHull = 4 };
 
-constexpr const char* kFooter = R"(Input: "-" reads standard input. Two formats, told apart by content:
+constexpr const char* kFooter = R"(Input: "-" reads standard input. The format is chosen by the extension (.off,
+.obj, .ply, any case), else by content:
+  OFF          OFF, COFF, NOFF, ...: "nv nf ne", then one vertex a line; numbers
+               after x y z (colours, normals) are skipped, faces ignored
+  OBJ          the "v x y z [w]" lines; every other line is ignored
+  PLY          format ascii 1.0 or binary_little_endian 1.0: the vertex
+               element's x, y, z (float or double); other properties and
+               elements are skipped; big-endian is not supported
   qhull/rbox   the dimension (an optional comment may follow it, as rbox writes
                "3 rbox 100 D3"), the point count, then one point a line
   plain text   one point a line, 2 or 3 coordinates separated by spaces and/or
@@ -252,9 +261,9 @@ int run(int argc, char** argv) {
     // CLI11 would call an unknown subcommand an unexpected argument; say what was meant.
     if (argc > 1 && argv[1][0] != '-') {
         std::string sub = argv[1];
-        if (sub != "hull" && sub != "events" && sub != "demo") {
+        if (sub != "hull" && sub != "events" && sub != "gen" && sub != "demo") {
             std::cerr << "hullscope: unknown subcommand '" << sub
-                      << "' (expected hull, events or demo; see hullscope --help)\n";
+                      << "' (expected hull, events, gen or demo; see hullscope --help)\n";
             return kUsage;
         }
     }
@@ -284,6 +293,8 @@ int run(int argc, char** argv) {
     events->footer(std::string(kEventsDetail) + "\n" + kFooter);
     add_file_and_eps(events, o);
 
+    cli::GenCommand gen_command(app);  // hullscope gen: src/cli/gen_command.cpp
+
     CLI::App* demo = app.add_subcommand("demo", "Show the hull of a built-in point set (the default)");
     demo->footer(std::string(kDemoDetail) + "\n" + kFooter);
 
@@ -297,6 +308,7 @@ int run(int argc, char** argv) {
     try {
         if (hull->parsed()) return run_hull(o);
         if (events->parsed()) return run_events(o);
+        if (gen_command.parsed()) return gen_command.run();
         return run_demo();
     } catch (const ReadError& e) {
         std::cerr << "hullscope: " << e.what() << '\n';

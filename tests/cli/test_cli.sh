@@ -84,6 +84,78 @@ else
     echo "skip rbox not found: the rbox pipe cases did not run"
 fi
 
+# ---- OFF, OBJ and PLY -------------------------------------------------------------------------
+
+cube='(last["vertices"], last["faces"], last["edges"]) == (8, 6, 12) and last["status"] == "ok"'
+run "hull cube.off" 0 "$HS" hull "$DATA/cube.off" && expect "cube.off: the cube" "last['points'] == 8 and $cube"
+run "hull cube.obj" 0 "$HS" hull "$DATA/cube.obj" && expect "cube.obj: the cube and its interior point" "last['points'] == 9 and $cube"
+run "hull cube_ascii.ply" 0 "$HS" hull "$DATA/cube_ascii.ply" && expect "cube_ascii.ply: the cube" "last['points'] == 8 and $cube"
+run "hull - <cube.off (by content)" 0 "$HS" hull - <"$DATA/cube.off" && expect "stdin OFF: the cube" "last['points'] == 8 and $cube"
+run "hull - <cube.obj (by content)" 0 "$HS" hull - <"$DATA/cube.obj" && expect "stdin OBJ: the cube" "last['points'] == 9 and $cube"
+run "events cube_ascii.ply" 0 "$HS" events "$DATA/cube_ascii.ply" &&
+    expect "events of a PLY: simplex first, done last" 'json.loads(lines[0])["type"] == "initial_simplex" and last["type"] == "done"'
+
+# A binary PLY written here: a double x, float y and z, scalar properties of every other type
+# around them, an element before the vertices and faces after them; the cube plus a point inside.
+# Usage: ply_binary PATH [FORMAT] [VERTEX_COUNT_IN_HEADER] [BODY_BYTES_TO_DROP]
+ply_binary() {
+    python3 - "$@" <<'PY'
+import struct, sys
+path = sys.argv[1]
+fmt = sys.argv[2] if len(sys.argv) > 2 else "binary_little_endian"
+verts = [(x, y, z) for z in (-1, 1) for y in (-1, 1) for x in (-1, 1)] + [(0.5, 0.25, -0.125)]
+count = int(sys.argv[3]) if len(sys.argv) > 3 else len(verts)
+header = ("ply\nformat %s 1.0\ncomment made by test_cli.sh\n"
+          "element camera 1\nproperty float focal\nproperty list uchar int pixels\n"
+          "element vertex %d\nproperty char a\nproperty double x\nproperty uchar b\nproperty float32 y\n"
+          "property short c\nproperty ushort d\nproperty float z\nproperty int e\nproperty uint f\n"
+          "property int8 g\nproperty uint8 h\nproperty int16 i\nproperty uint16 j\nproperty int32 k\n"
+          "property uint32 l\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n") % (fmt, count)
+body = struct.pack("<fB2i", 35.0, 2, 640, 480)
+for i, (x, y, z) in enumerate(verts):
+    body += struct.pack("<bdBfhHfiIbBhHiI", -i, x, i, y, -i, i, z, -i, i, -i, i, -i, i, -i, i)
+body += struct.pack("<B3i", 3, 0, 1, 2) + struct.pack("<B3i", 3, 0, 2, 3)
+drop = int(sys.argv[4]) if len(sys.argv) > 4 else 0
+open(path, "wb").write(header.encode() + body[:len(body) - drop])
+PY
+}
+ply_binary "$TMP/cube.ply"
+run "hull cube.ply (binary)" 0 "$HS" hull "$TMP/cube.ply" && expect "binary PLY: the cube and a point inside" "last['points'] == 9 and $cube"
+run "hull - <cube.ply (binary on stdin)" 0 "$HS" hull - <"$TMP/cube.ply" && expect "binary PLY on stdin: the cube" "last['points'] == 9 and $cube"
+cp "$TMP/cube.ply" "$TMP/cube.points"
+run "hull cube.points (binary PLY by content)" 0 "$HS" hull "$TMP/cube.points" && expect "PLY by content: the cube" "last['points'] == 9 and $cube"
+cp "$TMP/cube.ply" "$TMP/CUBE.PLY"
+run "hull CUBE.PLY (extension in capitals)" 0 "$HS" hull "$TMP/CUBE.PLY" && expect "CUBE.PLY: the cube" "last['points'] == 9 and $cube"
+
+ply_binary "$TMP/short.ply" binary_little_endian 9 100
+run "binary PLY cut short" 3 "$HS" hull "$TMP/short.ply" &&
+    expect "cut short: says where and by how much" '"short.ply: byte " in err and "short of 9 vertices" in err'
+ply_binary "$TMP/huge.ply" binary_little_endian 1000000000
+run "binary PLY claiming 10^9 vertices" 3 "$HS" hull "$TMP/huge.ply" &&
+    expect "10^9 vertices: refused before allocating" '"short of 1000000000 vertices" in err and "out of memory" not in err'
+ply_binary "$TMP/big.ply" binary_big_endian
+run "big-endian PLY" 3 "$HS" hull "$TMP/big.ply" &&
+    expect "big-endian: line and reason" '"big.ply:2:" in err and "binary_big_endian is not supported" in err'
+sed 's/^property float y$/property int y/' "$DATA/cube_ascii.ply" >"$TMP/inty.ply"
+run "PLY with an int coordinate" 3 "$HS" hull "$TMP/inty.ply" &&
+    expect "int y: line and reason" '"inty.ply:7:" in err and "only float or double" in err'
+
+head -n 10 "$DATA/cube.off" >"$TMP/short.off"
+run "OFF cut short in its vertices" 3 "$HS" hull "$TMP/short.off" &&
+    expect "short OFF: line and counts" '"short.off:3:" in err and "header says 8 vertices but the body holds 7" in err'
+sed '/^-1  1  1$/d' "$DATA/cube.off" >"$TMP/missing.off"
+run "OFF with a vertex line missing before its faces" 3 "$HS" hull "$TMP/missing.off" &&
+    expect "missing vertex: counts" '"missing.off:3:" in err and "header says 8 vertices and 6 faces (14 lines) but the body holds 13" in err'
+sed 's/^ 1  1  1$/ 1 nan 1/' "$DATA/cube.off" >"$TMP/nan.off"
+run "OFF with a NaN" 3 "$HS" hull "$TMP/nan.off" && expect "NaN in OFF: line" '"nan.off:11:" in err and "not finite" in err'
+cp "$DATA/cube8.xyz" "$TMP/points.OFF"
+run "the extension wins: cube8.xyz named .OFF" 3 "$HS" hull "$TMP/points.OFF" &&
+    expect "not OFF: says what it expected" '"points.OFF:3:" in err and "expected the OFF header" in err'
+printf 'v 0 0 0\nv 1 0\n' >"$TMP/bad.obj"
+run "OBJ with a short v line" 3 "$HS" hull "$TMP/bad.obj" && expect "short v: line" '"bad.obj:2:" in err and "3 coordinates" in err'
+run "hull --help names the input formats" 0 "$HS" hull --help &&
+    expect "--help: every format" 'all(w in out for w in ["OFF", "COFF", "OBJ", "PLY", "binary_little_endian", "qhull/rbox"])'
+
 # ---- output files -----------------------------------------------------------------------------
 
 run "hull --out x.off" 0 "$HS" hull "$DATA/cube8.xyz" --out "$TMP/x.off"
@@ -199,6 +271,104 @@ run "coincident points" 4 "$HS" hull "$TMP/same.xyz"
 
 FILE=line.xyz points "0 0 0" "1 1 1" "2 2 2" "3 3 3" "4 4 4"
 run "collinear points --check" 4 "$HS" hull "$TMP/line.xyz" --check
+
+# ---- gen: reproducible inputs -----------------------------------------------------------------
+
+GEN_KINDS="cube ball sphere gauss lattice cube-surface cylinder disc line clusters shell far square disk circle"
+run "gen --list" 0 "$HS" gen --list &&
+    expect "gen --list: one line for each kind, saying what it makes" \
+        'all(any(l.split()[:1] == [k] and len(l.split()) > 2 for l in lines) for k in "'"$GEN_KINDS"'".split())'
+run "--help names gen" 0 "$HS" --help && expect "--help: gen" '"gen" in out'
+run "gen --help" 0 "$HS" gen --help &&
+    expect "gen --help lists its options" 'all(w in out for w in ["--n", "--seed", "--out", "--list", "--width", "Exit codes"])'
+
+for kind in $GEN_KINDS; do
+    case $kind in square | disk | circle) dim=2 ;; *) dim=3 ;; esac
+    f="$TMP/gen-$kind.txt"
+    run "gen $kind --out" 0 "$HS" gen "$kind" --n 300 --seed 5 --out "$f" || continue
+    python3 - "$f" "$kind" "$dim" <<'EOF' && pass "gen $kind: qhull format, %.17g coordinates" ||
+import sys
+path, kind, dim = sys.argv[1], sys.argv[2], int(sys.argv[3])
+lines = open(path).read().split("\n")
+assert lines[0].split()[:4] == [str(dim), "hullscope", "gen", kind], lines[0]
+count = int(lines[1])
+assert lines[-1] == "" and len(lines) == count + 3, (count, len(lines))
+assert 250 <= count <= 350, count  # about --n (exactly --n for the random kinds)
+for line in lines[2:-1]:
+    t = line.split(" ")
+    assert len(t) == dim and all("%.17g" % float(x) == x for x in t), line
+EOF
+        fail "gen $kind: qhull format, %.17g coordinates" "$(head -c 300 "$f")"
+    count=$(sed -n 2p "$f")
+    case $kind in
+    disc | square | disk | circle)
+        run "hull of gen $kind: no 3-D hull (flat)" 4 "$HS" hull "$f" &&
+            expect "gen $kind: says coplanar" '"coplanar" in err' ;;
+    line)
+        run "hull of gen $kind: no 3-D hull (collinear)" 4 "$HS" hull "$f" &&
+            expect "gen $kind: says collinear" '"collinear" in err' ;;
+    *)
+        run "hull of gen $kind --check" 0 "$HS" hull "$f" --check &&
+            expect "gen $kind: a checked hull of every point" \
+                'last["status"] == "ok" and last["check"] == "passed" and last["points"] == '"$count" ;;
+    esac
+    # The same arguments on standard output: the same bytes. The command in the header makes
+    # the same file again.
+    "$HS" gen "$kind" --n 300 --seed 5 >"$TMP/gen-again" 2>/dev/null
+    cmp -s "$f" "$TMP/gen-again" && pass "gen $kind: byte-identical again, on standard output" ||
+        fail "gen $kind: byte-identical again, on standard output"
+    read -r -a header <"$f"
+    "$HS" "${header[@]:2}" >"$TMP/gen-header" 2>/dev/null
+    cmp -s "$f" "$TMP/gen-header" && pass "gen $kind: the header's command remakes the file" ||
+        fail "gen $kind: the header's command remakes the file" "header: ${header[*]}"
+    case $kind in lattice | cylinder) continue ;; esac  # not random
+    "$HS" gen "$kind" --n 300 --seed 6 >"$TMP/gen-other" 2>/dev/null
+    [[ -s "$TMP/gen-other" ]] && ! cmp -s "$f" "$TMP/gen-other" && pass "gen $kind: another seed, other points" ||
+        fail "gen $kind: another seed, other points"
+done
+
+run "gen ball --n 1000 --seed 7" 0 "$HS" gen ball --n 1000 --seed 7 &&
+    expect "gen ball: header, count, 1000 points" \
+        'lines[0] == "3 hullscope gen ball --n 1000 --seed 7" and lines[1] == "1000" and len(lines) == 1002'
+run "gen defaults: --n 1000 --seed 1" 0 "$HS" gen cube &&
+    expect "gen cube: the defaults in the header" 'lines[0] == "3 hullscope gen cube --n 1000 --seed 1" and len(lines) == 1002'
+run "gen lattice --k 3" 0 "$HS" gen lattice --k 3 && expect "lattice --k 3: 27 points" 'lines[1] == "27"'
+run "gen lattice --n 1000" 0 "$HS" gen lattice --n 1000 && expect "lattice --n 1000: k = 10" 'lines[1] == "1000"'
+run "gen cylinder --rings 4 --per-ring 10" 0 "$HS" gen cylinder --rings 4 --per-ring 10 &&
+    expect "cylinder 4 x 10: 40 points" 'lines[1] == "40"'
+run "gen shell --width 0.25" 0 "$HS" gen shell --width 0.25 --n 500 &&
+    expect "shell --width 0.25: radii within 1 +- 0.125" \
+        'abs(max(abs(sum(float(x) ** 2 for x in l.split()) ** 0.5 - 1) for l in lines[2:]) - 0.125) < 0.01'
+run "gen far --offset -5e9" 0 "$HS" gen far --offset -5e9 --n 200 &&
+    expect "far --offset -5e9: around (-5e9, -5e9, -5e9)" \
+        'all(abs(float(x) + 5e9) <= 1.001 for l in lines[2:] for x in l.split())'
+run "gen clusters --spread 0 --centres 5" 0 "$HS" gen clusters --spread 0 --centres 5 --n 100 &&
+    expect "clusters --spread 0: 5 distinct points" 'len(set(lines[2:])) == 5'
+
+run "gen without KIND" 2 "$HS" gen && expect "gen without KIND: says so" '"KIND" in err and "--list" in err'
+run "gen unknown kind" 2 "$HS" gen frob && expect "gen unknown kind: named" '"frob" in err'
+run "gen --n 0" 2 "$HS" gen cube --n 0 --out "$TMP/gen-bad.txt" && expect "gen --n 0: says --n" '"--n" in err'
+[[ ! -e "$TMP/gen-bad.txt" ]] && pass "gen: nothing written on bad usage" || fail "gen: nothing written on bad usage"
+run "gen --n -3" 2 "$HS" gen cube --n -3
+run "gen --n above 10^8" 2 "$HS" gen cube --n 100000001
+run "gen --n abc" 2 "$HS" gen cube --n abc
+run "gen --seed -1" 2 "$HS" gen cube --seed -1
+run "gen --width -0.1" 2 "$HS" gen shell --width -0.1 && expect "gen --width: says --width" '"--width" in err'
+run "gen --width nan" 2 "$HS" gen shell --width nan
+run "gen --width inf" 2 "$HS" gen shell --width inf
+run "gen --offset inf" 2 "$HS" gen far --offset inf
+run "gen --spread nan" 2 "$HS" gen clusters --spread nan
+run "gen --width for another kind" 2 "$HS" gen cube --width 0.1 &&
+    expect "gen --width for cube: says whose option it is" '"shell" in err'
+run "gen --k 0" 2 "$HS" gen lattice --k 0
+run "gen --k above 10^8 points" 2 "$HS" gen lattice --k 1000
+run "gen cylinder above 10^8 points" 2 "$HS" gen cylinder --rings 100000 --per-ring 10000
+run "gen unknown option" 2 "$HS" gen cube --frob
+run "gen --out into a missing folder" 1 "$HS" gen cube --out "$TMP/no-such-dir/pts.txt" &&
+    expect "gen --out: the file named" '"no-such-dir/pts.txt" in err'
+if [[ -w /dev/full ]]; then
+    run "gen --out /dev/full" 1 "$HS" gen cube --out /dev/full && expect "gen /dev/full: named" '"/dev/full" in err'
+fi
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
