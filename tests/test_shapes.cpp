@@ -153,21 +153,28 @@ std::vector<Vec3> random_set(int which, std::size_t n, std::uint64_t seed) {
 
 class DuplicateTest : public testing::TestWithParam<int> {};  // 0: cube, 1: ball
 
-// Every point three times: each hull vertex once, the same vertices as without the copies.
-TEST_P(DuplicateTest, ExactCopies) {
-    const std::size_t n = 1000;
-    const auto base = random_set(GetParam(), n, 21);
-    std::vector<Vec3> pts;
-    for (int copy = 0; copy < 3; ++copy) pts.insert(pts.end(), base.begin(), base.end());
+// pts is base followed by copies of it (point i's copies at i + k * base.size()): the hull must
+// be valid, with as many vertices as base's hull, each a copy of one of base's hull vertices.
+void expect_copies_collapse(const std::vector<Vec3>& base, const std::vector<Vec3>& pts) {
+    const int n = static_cast<int>(base.size());
     const Hull ref = build(base);
     ASSERT_EQ(ref.status, HullStatus::Ok) << ref.message;
     const Hull hull = build(pts);
     expect_valid(hull, pts);
     EXPECT_EQ(hull.vertices.size(), ref.vertices.size());
     std::set<int> from_base;
-    for (int v : hull.vertices) from_base.insert(v % static_cast<int>(n));
+    for (int v : hull.vertices) from_base.insert(v % n);
     EXPECT_EQ(std::vector<int>(from_base.begin(), from_base.end()), ref.vertices)
         << "the hull of the copies has other points than the hull of the originals";
+}
+
+// Every point three times: each hull vertex once, the same vertices as without the copies.
+TEST_P(DuplicateTest, ExactCopies) {
+    const std::size_t n = 1000;
+    const auto base = random_set(GetParam(), n, 21);
+    std::vector<Vec3> pts;
+    for (int copy = 0; copy < 3; ++copy) pts.insert(pts.end(), base.begin(), base.end());
+    expect_copies_collapse(base, pts);
 }
 
 // Copies moved by a quarter of the tolerance: within the tolerance of the original, so they
@@ -181,14 +188,7 @@ TEST_P(DuplicateTest, CopiesWithinTolerance) {
     for (int copy = 0; copy < 2; ++copy)
         for (const Vec3& p : base)
             pts.push_back(p + Vec3{rng.uniform11(), rng.uniform11(), rng.uniform11()} * shift);
-    const Hull ref = build(base);
-    ASSERT_EQ(ref.status, HullStatus::Ok) << ref.message;
-    const Hull hull = build(pts);
-    expect_valid(hull, pts);
-    EXPECT_EQ(hull.vertices.size(), ref.vertices.size());
-    std::set<int> from_base;
-    for (int v : hull.vertices) from_base.insert(v % static_cast<int>(n));
-    EXPECT_EQ(std::vector<int>(from_base.begin(), from_base.end()), ref.vertices);
+    expect_copies_collapse(base, pts);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, DuplicateTest, testing::Values(0, 1),

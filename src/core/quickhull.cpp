@@ -151,6 +151,7 @@ struct QuickHull3D::Impl {
 
     // Per-iteration scratch, kept to reuse its capacity.
     std::vector<int> visible, stack, new_faces, horizon;  // horizon: half-edges of visible faces
+    std::vector<int> horizon_tails;
     std::vector<double> visible_dist;
     std::vector<HorizonEdge> horizon_out;
     std::vector<ConflictPoint> orphans;  // points dropped by a refitted face
@@ -372,8 +373,6 @@ struct QuickHull3D::Impl {
         face.plane.normal = len > 0 ? face.area_vector * (1.0 / len) : Vec3{};
         face.plane.offset = dot(face.plane.normal, c);
     }
-
-    double distance(int f, Vec3 p) const { return mesh.faces[f].plane.distance(p); }
 
     void fail(const std::string& why) {
         status = HullStatus::Failed;
@@ -723,11 +722,12 @@ struct QuickHull3D::Impl {
         return true;
     }
 
+    // No vertex twice on the loop: a pinched horizon would give the cone a non-manifold apex.
     bool horizon_is_simple() {
-        ev_removed.clear();  // borrowed as scratch
-        for (int h : horizon) ev_removed.push_back(mesh.tail(h));
-        std::sort(ev_removed.begin(), ev_removed.end());
-        return std::adjacent_find(ev_removed.begin(), ev_removed.end()) == ev_removed.end();
+        horizon_tails.clear();
+        for (int h : horizon) horizon_tails.push_back(mesh.tail(h));
+        std::sort(horizon_tails.begin(), horizon_tails.end());
+        return std::adjacent_find(horizon_tails.begin(), horizon_tails.end()) == horizon_tails.end();
     }
 
     // Deletes the visible faces and joins each horizon edge to the extreme point.
