@@ -12,6 +12,7 @@ template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
 
 std::string_view event_type_name(const Event& event) {
     return std::visit(Overloaded{
+        [](const DimensionEvent&) { return std::string_view("dimension"); },
         [](const InitialSimplexEvent&) { return std::string_view("initial_simplex"); },
         [](const ExtremePointEvent&) { return std::string_view("extreme_point"); },
         [](const VisibleFacesEvent&) { return std::string_view("visible_faces"); },
@@ -31,6 +32,16 @@ std::string_view merge_reason_name(MergeReason reason) {
         case MergeReason::Coplanar: return "coplanar";
         case MergeReason::Concave: return "concave";
         case MergeReason::Inverted: return "inverted";
+    }
+    return "unknown";
+}
+
+std::string_view fallback_name(Fallback fallback) {
+    switch (fallback) {
+        case Fallback::None: return "none";
+        case Fallback::Polygon: return "polygon";
+        case Fallback::Segment: return "segment";
+        case Fallback::Point: return "point";
     }
     return "unknown";
 }
@@ -79,6 +90,7 @@ template <class T> std::span<const T> EventLog::keep(std::span<const T> data) {
 void EventLog::on_event(const Event& event) {
     Event copy = event;
     std::visit(Overloaded{
+        [&](DimensionEvent& e) { e.points = keep(e.points); },
         [&](InitialSimplexEvent& e) {
             e.points = keep(e.points); e.faces = keep(e.faces);
             e.face_vertices = keep(e.face_vertices);

@@ -27,6 +27,18 @@ json horizon_json(std::span<const HorizonEdge> edges) {
 // The fields of each event, named as in events.hpp.
 json fields(const Event& event) {
     return std::visit(Overloaded{
+        [](const DimensionEvent& e) {
+            return json{{"dimension", e.dimension},
+                        {"input_dimension", e.input_dimension},
+                        {"fallback", fallback_name(e.fallback)},
+                        {"points", array(e.points)},
+                        {"pair_distance", e.pair_distance},
+                        {"line_distance", e.line_distance},
+                        {"plane_distance", e.plane_distance},
+                        {"tolerance", e.tolerance},
+                        {"dropped_axis", e.dropped_axis},
+                        {"normal", {e.normal.x, e.normal.y, e.normal.z}}};
+        },
         [](const InitialSimplexEvent& e) {
             return json{{"points", array(e.points)},
                         {"pair_distance", e.pair_distance},

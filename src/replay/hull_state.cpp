@@ -47,9 +47,11 @@ void HullState::remove_face(int face) {
 
 void HullState::apply(const Event& event) {
     std::visit(Overloaded{
+        [](const DimensionEvent&) {},
         [&](const InitialSimplexEvent& e) {
+            const std::size_t stride = e.face_vertices.size() / e.faces.size();
             for (std::size_t i = 0; i < e.faces.size(); ++i)
-                create(e.faces[i], e.face_vertices.subspan(3 * i, 3));
+                create(e.faces[i], e.face_vertices.subspan(stride * i, stride));
             for (int p : e.points) status_[p] = PointStatus::Vertex;
         },
         [&](const ExtremePointEvent& e) {
@@ -60,8 +62,9 @@ void HullState::apply(const Event& event) {
         [](const HorizonEvent&) {},
         [&](const NewFacesEvent& e) {
             for (int f : e.deleted_faces) remove_face(f);
+            const std::size_t stride = e.faces.empty() ? 3 : e.face_vertices.size() / e.faces.size();
             for (std::size_t i = 0; i < e.faces.size(); ++i)
-                create(e.faces[i], e.face_vertices.subspan(3 * i, 3));
+                create(e.faces[i], e.face_vertices.subspan(stride * i, stride));
             for (int v : e.removed_vertices) status_[v] = PointStatus::Interior;
         },
         [&](const MergeEvent& e) {

@@ -7,6 +7,13 @@
 //
 // Applying the events in order to an empty state rebuilds the hull at every step (see
 // src/replay). The vocabulary, with its fields, is documented in README.md ("Event stream").
+//
+// 2-D runs (a 2-D input, or a 3-D input found coplanar) use the same vocabulary with edges in
+// place of faces: a "face" is a directed edge [tail, head] of the polygon, counter-clockwise
+// seen from the DimensionEvent's normal, so face_vertices has 2 entries a face there and 3 in a
+// 3-D run (always face_vertices.size() / faces.size()). A 2-D horizon is its two end vertices:
+// each HorizonEdge has tail == head == the vertex, `inside` the visible edge at it and `outside`
+// the edge that stays.
 #pragma once
 
 #include <cstdint>
@@ -16,16 +23,43 @@
 #include <variant>
 #include <vector>
 
+#include "hullscope/vec3.hpp"
+
 namespace hullscope {
+
+// What the run does about the input's affine dimension.
+enum class Fallback : std::uint8_t {
+    None,     // a full-dimensional run: 3-D QuickHull, or 2-D QuickHull on a 2-D input
+    Polygon,  // 3-D input within tolerance of a plane: the 2-D hull in that plane
+    Segment,  // collinear within tolerance: the two end points
+    Point,    // coincident within tolerance: one point
+};
+
+// The first event of every run: the affine dimension found by the extreme-point search and the
+// extents that decided it. The search stops at the first distance not above the tolerance.
+struct DimensionEvent {
+    int dimension = 3;                   // 0..3
+    int input_dimension = 3;             // 3, or 2 for a 2-D input (read with z = 0)
+    Fallback fallback = Fallback::None;
+    std::span<const int> points;         // the extremes found: farthest pair, off-line, off-plane
+    double pair_distance = 0;            // between points[0] and points[1]
+    double line_distance = 0;            // of points[2] from their line
+    double plane_distance = 0;           // of points[3] from the plane through the first three
+    double tolerance = 0;
+    // 2-D runs: the coordinate axis dropped (0 x, 1 y, 2 z); the run works on the other two in
+    // cyclic order (y,z / z,x / x,y), so counter-clockwise there is seen from +normal.
+    int dropped_axis = -1;
+    Vec3 normal{};                       // unit normal of the plane (2-D runs), else zero
+};
 
 // The simplex chosen from extreme points, and the distances that chose it.
 struct InitialSimplexEvent {
-    std::span<const int> points;         // 4 input indices: the farthest pair, then off-line, off-plane
+    std::span<const int> points;         // 4 input indices (3 in 2-D): pair, off-line, off-plane
     double pair_distance = 0;            // distance between points[0] and points[1]
     double line_distance = 0;            // distance of points[2] from the line 0-1
     double plane_distance = 0;           // distance of points[3] from the plane 0-1-2
-    std::span<const int> faces;          // 4 new face ids
-    std::span<const int> face_vertices;  // 4 triangles, 3 point indices each, CCW from outside
+    std::span<const int> faces;          // 4 new face ids (3 edges in 2-D)
+    std::span<const int> face_vertices;  // 3 point indices a face (2 in 2-D), CCW from outside
     double tolerance = 0;                // the tolerance in force for the whole run
 };
 
@@ -137,13 +171,14 @@ struct DoneEvent {
     double tolerance = 0;
 };
 
-using Event = std::variant<InitialSimplexEvent, ExtremePointEvent, VisibleFacesEvent, HorizonEvent,
+using Event = std::variant<DimensionEvent, InitialSimplexEvent, ExtremePointEvent, VisibleFacesEvent, HorizonEvent,
                            NewFacesEvent, MergeEvent, InvertedFaceEvent, PointsReassignedEvent,
                            PointsDiscardedEvent, PointsCoplanarEvent, DoneEvent>;
 
 // The `type` name of an event as written in JSON ("initial_simplex", "merge", ...).
 std::string_view event_type_name(const Event& event);
 std::string_view merge_reason_name(MergeReason reason);
+std::string_view fallback_name(Fallback fallback);
 
 class HullListener {
 public:
