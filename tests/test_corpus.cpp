@@ -1,6 +1,6 @@
 // Real inputs that broke other hull libraries (corpus/cases) and Jolt's 6,755 game clouds
-// (corpus/jolt/convex_hulls.bin). Every 3-D hull must be valid and contain every point; flat
-// and collinear inputs (status Degenerate) are counted, not failed, until their own issue.
+// (corpus/jolt/convex_hulls.bin). Every hull must be valid and contain every point: 3-D hulls,
+// and the flat polygons, segments and points of lower-dimensional inputs, which are counted.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -136,12 +136,12 @@ std::string issues_text(const ValidationReport& r) {
 
 // What one corpus run found, printed at the end.
 struct Tally {
-    int inputs = 0, ok = 0, degenerate = 0, other = 0, qhull_differs = 0, qhull_failed = 0;
+    int inputs = 0, ok = 0, lower = 0, other = 0, qhull_differs = 0, qhull_failed = 0;
     int failed = 0;  // inputs with a failed check; the first kShownFailures are reported whole
-    int degenerate_qhull_3d = 0;  // Degenerate here, a 3-D hull for Qhull
+    int lower_qhull_3d = 0;  // of lower dimension here, a 3-D hull for Qhull
     double worst_relative_outside = 0;  // max over inputs of (max outside distance) / extent
     std::string worst_name;
-    std::vector<std::string> differ_names, degenerate_names;  // the first few, for the log
+    std::vector<std::string> differ_names, lower_names;  // the first few, for the log
 
     static void note(std::vector<std::string>& names, const std::string& name) {
         if (names.size() < 12) names.push_back(name);
@@ -149,13 +149,14 @@ struct Tally {
 
     void print(const char* what) const {
         std::cout << "[ corpus ] " << what << ": " << inputs << " inputs, " << ok << " hulls, "
-                  << degenerate << " degenerate, " << other << " other status, " << failed
+                  << "(" << lower << " of them flat, collinear or coincident), " << other
+                  << " other status, " << failed
                   << " failing checks; vertex set differs "
                   << "from Qhull's in " << qhull_differs << " (Qhull failed on " << qhull_failed
                   << "); worst outside distance / extent " << worst_relative_outside
                   << (worst_name.empty() ? "" : " (" + worst_name + ")") << "\n";
-        std::cout << "[ corpus ] " << what << ": degenerate here but a 3-D hull for Qhull: "
-                  << degenerate_qhull_3d << "\n";
+        std::cout << "[ corpus ] " << what << ": of lower dimension here but a 3-D hull for "
+                  << "Qhull: " << lower_qhull_3d << "\n";
         auto list = [](const char* title, const std::vector<std::string>& names) {
             if (names.empty()) return;
             std::cout << "[ corpus ]   " << title << ":";
@@ -163,24 +164,34 @@ struct Tally {
             std::cout << "\n";
         };
         list("vertex set differs from Qhull's", differ_names);
-        list("degenerate", degenerate_names);
+        list("of lower dimension", lower_names);
     }
 };
+
+// The points on the two axes a flat hull was computed on (x, y of the result), for Qhull in 2-D.
+std::vector<Vec3> dropped(std::span<const Vec3> pts, int axis) {
+    std::vector<Vec3> out;
+    out.reserve(pts.size());
+    for (const Vec3& p : pts) {
+        const double c[3] = {p.x, p.y, p.z};
+        out.push_back({c[(axis + 1) % 3], c[(axis + 2) % 3], 0});
+    }
+    return out;
+}
 
 // Builds, checks and tallies one input; returns the hull for further expectations.
 Hull check_input(std::span<const Vec3> pts, const std::string& name, Tally& tally) {
     ++tally.inputs;
     QuickHull3D qh;
     Hull hull = qh.build(pts);
-    if (hull.status == HullStatus::Degenerate) {
-        ++tally.degenerate;
+    if (hull.status == HullStatus::Ok && hull.dimension < 3) {
+        ++tally.lower;
         const auto ref = test::qhull_hull(pts, test::kQhullOptions, false);
-        if (ref.ok) ++tally.degenerate_qhull_3d;
-        Tally::note(tally.degenerate_names,
-                    name + (ref.ok ? " (Qhull: " + std::to_string(ref.vertices.size()) +
-                                         " vertices)"
-                                   : ""));
-        return hull;
+        if (ref.ok) ++tally.lower_qhull_3d;
+        Tally::note(tally.lower_names,
+                    name + " (" + std::string(fallback_name(hull.fallback)) +
+                        (ref.ok ? ", Qhull: " + std::to_string(ref.vertices.size()) + " vertices in 3-D)"
+                                : ")"));
     }
     std::string failure;
     if (hull.status != HullStatus::Ok) {
@@ -207,7 +218,9 @@ Hull check_input(std::span<const Vec3> pts, const std::string& name, Tally& tall
     // For information only: on nearly flat inputs two correct hulls may differ by points within
     // a tolerance of the boundary. Positions are compared, not indices: of duplicated points
     // each program may keep a different copy.
-    const auto ref = test::qhull_hull(pts, test::kQhullOptions, false);
+    if (hull.dimension < 2) return hull;  // nothing for Qhull to compare with
+    const auto ref = hull.dimension == 2 ? test::qhull_hull_2d(dropped(pts, hull.dropped_axis))
+                                         : test::qhull_hull(pts, test::kQhullOptions, false);
     if (!ref.ok)
         ++tally.qhull_failed;
     else if (positions(pts, ref.vertices) != positions(pts, hull.vertices)) {
@@ -222,7 +235,7 @@ Hull check_input(std::span<const Vec3> pts, const std::string& name, Tally& tall
 void record(const Tally& t, const std::string& prefix) {
     testing::Test::RecordProperty(prefix + "_inputs", t.inputs);
     testing::Test::RecordProperty(prefix + "_hulls", t.ok);
-    testing::Test::RecordProperty(prefix + "_degenerate", t.degenerate);
+    testing::Test::RecordProperty(prefix + "_lower_dimension", t.lower);
     testing::Test::RecordProperty(prefix + "_failed", t.failed);
     testing::Test::RecordProperty(prefix + "_qhull_differs", t.qhull_differs);
     std::ostringstream worst;

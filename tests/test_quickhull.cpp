@@ -83,8 +83,7 @@ TEST(QuickHull, DerivedToleranceFollowsTheDataScale) {
 
 TEST(QuickHull, ReportsInputItCannotHull) {
     QuickHull3D qh;
-    std::vector<Vec3> three = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-    EXPECT_EQ(qh.build(three).status, HullStatus::TooFewPoints);
+    EXPECT_EQ(qh.build(std::vector<Vec3>{}).status, HullStatus::TooFewPoints);
 
     std::vector<Vec3> nan = gen::uniform_cube(10, 2);
     nan[5].y = std::numeric_limits<double>::quiet_NaN();
@@ -93,24 +92,7 @@ TEST(QuickHull, ReportsInputItCannotHull) {
     EXPECT_NE(h.message.find("point 5"), std::string::npos) << h.message;
     nan[5].y = std::numeric_limits<double>::infinity();
     EXPECT_EQ(qh.build(nan).status, HullStatus::Invalid);
-
-    std::vector<Vec3> same(10, Vec3{1, 2, 3});
-    h = qh.build(same);
-    EXPECT_EQ(h.status, HullStatus::Degenerate);
-    EXPECT_EQ(h.dimension, 0);
-
-    std::vector<Vec3> line;
-    for (int i = 0; i < 10; ++i) line.push_back({i * 0.1, i * 0.2, i * 0.3});
-    h = qh.build(line);
-    EXPECT_EQ(h.status, HullStatus::Degenerate);
-    EXPECT_EQ(h.dimension, 1);
-
-    std::vector<Vec3> plane;
-    for (Vec3 p : gen::uniform_cube(50, 3)) plane.push_back({p.x, p.y, 2.0});
-    h = qh.build(plane);
-    EXPECT_EQ(h.status, HullStatus::Degenerate);
-    EXPECT_EQ(h.dimension, 2);
-    EXPECT_FALSE(h.message.empty());
+    // Lower-dimensional inputs are not refused: see test_flat.cpp.
 }
 
 TEST(QuickHull, LatticeIsExactlyTheCube) {
@@ -150,9 +132,17 @@ TEST(Events, StreamHasTheDocumentedShape) {
     Hull hull = QuickHull3D().build(pts, {}, &log);
     const auto ev = log.events();
     ASSERT_FALSE(ev.empty());
-    ASSERT_TRUE(std::holds_alternative<InitialSimplexEvent>(ev.front()));
+    ASSERT_GE(ev.size(), 3u);
+    ASSERT_TRUE(std::holds_alternative<DimensionEvent>(ev[0]));
+    ASSERT_TRUE(std::holds_alternative<InitialSimplexEvent>(ev[1]));
     ASSERT_TRUE(std::holds_alternative<DoneEvent>(ev.back()));
-    const auto& simplex = std::get<InitialSimplexEvent>(ev.front());
+    const auto& dim = std::get<DimensionEvent>(ev[0]);
+    EXPECT_EQ(dim.dimension, 3);
+    EXPECT_EQ(dim.fallback, Fallback::None);
+    const auto& simplex = std::get<InitialSimplexEvent>(ev[1]);
+    EXPECT_TRUE(std::equal(dim.points.begin(), dim.points.end(), simplex.points.begin(),
+                           simplex.points.end()));
+    EXPECT_EQ(dim.plane_distance, simplex.plane_distance);
     EXPECT_EQ(std::set<int>(simplex.points.begin(), simplex.points.end()).size(), 4u);
     EXPECT_GT(simplex.pair_distance, 0);
     EXPECT_GT(simplex.line_distance, 0);
@@ -269,7 +259,10 @@ TEST_P(ReplayEveryIteration, MatchesTheBuilder) {
     }
     EventLog log;
     QuickHull3D qh;
-    ASSERT_EQ(qh.start(pts, {}, &log), HullStatus::Ok);
+    // An explicit tolerance keeps the thin slab in 3-D (with the derived one it is taken as flat).
+    HullOptions options;
+    options.tolerance = derived_tolerance(pts);
+    ASSERT_EQ(qh.start(pts, options, &log), HullStatus::Ok);
     HullState state(pts.size());
     std::size_t applied = 0;
     auto catch_up = [&] {

@@ -1,6 +1,7 @@
 add_library(hullscope_core
   events.cpp
   quickhull.cpp
+  quickhull2d.cpp
   validate.cpp
 )
 add_library(hullscope::core ALIAS hullscope_core)

@@ -90,9 +90,9 @@ void triangle_plane(Vec3 a, Vec3 b, Vec3 c, Face& face) {
     Vec3 ab = b - a, bc = c - b, ca = a - c;
     double lab = length_squared(ab), lbc = length_squared(bc), lca = length_squared(ca);
     Vec3 n;
-    if (lab >= lbc && lab >= lca) n = cross(bc, ca);       // longest ab: use the edges at c
-    else if (lbc >= lab && lbc >= lca) n = cross(ca, ab);  // longest bc: edges at a
-    else n = cross(ab, bc);                                // longest ca: edges at b
+    if (lab >= lbc && lab >= lca) n = accurate_cross(bc, ca);       // longest ab: edges at c
+    else if (lbc >= lab && lbc >= lca) n = accurate_cross(ca, ab);  // longest bc: edges at a
+    else n = accurate_cross(ab, bc);                                // longest ca: edges at b
     double len = length(n);
     face.area_vector = n;
     face.area = 0.5 * len;
@@ -107,7 +107,6 @@ const char* hull_status_name(HullStatus status) {
     switch (status) {
         case HullStatus::Ok: return "ok";
         case HullStatus::TooFewPoints: return "too_few_points";
-        case HullStatus::Degenerate: return "degenerate";
         case HullStatus::Invalid: return "invalid";
         case HullStatus::Failed: return "failed";
     }
@@ -137,6 +136,15 @@ struct QuickHull3D::Impl {
     int dimension = 3;
     int iteration = 0;
     bool finished = false;
+    // Lower-dimensional inputs (see polygon_hull and friends): the hull's vertices (the
+    // polygon counter-clockwise seen from flat_normal), and what decided the dimension.
+    Fallback fallback = Fallback::None;
+    std::vector<int> flat;
+    Vec3 flat_normal{};
+    int dropped_axis = -1;
+    double extents[3] = {0, 0, 0};
+    double thin_slab_tolerance = 0;  // > 0: the derived tolerance, before a thin slab raised it
+    static constexpr double kThinSlab = 32;
     HalfEdgeMesh mesh;
     std::vector<PointList> lists;  // pool, indexed by Face::conflict
     std::vector<int> free_lists;
@@ -443,9 +451,10 @@ struct QuickHull3D::Impl {
                 if (d > best) { best = d; a = ext[i]; b = ext[j]; }
             }
         double pair_distance = std::sqrt(best);
+        extents[0] = pair_distance;
         if (pair_distance <= eps) {
-            return degenerate(HullStatus::Degenerate, 0,
-                              "coincide within the tolerance");
+            const int pair[2] = {a, b};
+            return point_hull(pair, options.input_dimension);
         }
         // The point farthest from the line a-b.
         Vec3 pa = points[a], ab = points[b] - pa;
@@ -456,10 +465,8 @@ struct QuickHull3D::Impl {
             if (d > best) { best = d; c = i; }
         }
         double line_distance = std::sqrt(best) / pair_distance;
-        if (line_distance <= eps) {
-            return degenerate(HullStatus::Degenerate, 1,
-                              "are collinear within the tolerance");
-        }
+        extents[1] = line_distance;
+        if (line_distance <= eps) return segment_hull(a, b, c, options.input_dimension);
         // The point farthest from the plane a-b-c.
         Vec3 normal = cross(ab, points[c] - pa);
         normal = normal * (1.0 / length(normal));
@@ -471,9 +478,22 @@ struct QuickHull3D::Impl {
             if (std::fabs(s) > best) { best = std::fabs(s); signed_best = s; d = i; }
         }
         double plane_distance = best;
-        if (plane_distance <= eps) {
-            return degenerate(HullStatus::Degenerate, 2,
-                              "are coplanar within the tolerance");
+        extents[2] = plane_distance;
+        const int simplex[4] = {a, b, c, d};
+        if (plane_distance <= eps) return polygon_hull(simplex, normal, options.input_dimension);
+        // A slab only a few tolerances thick has no reliable 3-D hull: its side faces are a few
+        // tolerances tall, and chains of coplanar merges tilt the big faces until points end up
+        // tens of tolerances outside, or the mesh cannot be kept consistent (Qhull fails on the
+        // same inputs). With a derived tolerance such a slab is taken as flat and the tolerance
+        // raised to its thickness, which the message and the summary report.
+        if (options.tolerance <= 0 && plane_distance <= kThinSlab * eps) {
+            thin_slab_tolerance = eps;
+            eps = plane_distance;
+            return polygon_hull(simplex, normal, options.input_dimension);
+        }
+        if (listener) {
+            DimensionEvent ev = dimension_event(3, Fallback::None, simplex, options.input_dimension);
+            listener->on_event(ev);
         }
         dimension = 3;
         reference = (points[a] + points[b] + points[c] + points[d]) * 0.25;
@@ -494,7 +514,6 @@ struct QuickHull3D::Impl {
                     mesh.edges[e].twin = t;
 
         if (listener) {
-            const int simplex[4] = {a, b, c, d};
             const int face_ids[4] = {0, 1, 2, 3};
             int verts[12];
             for (int f = 0; f < 4; ++f)
@@ -520,17 +539,119 @@ struct QuickHull3D::Impl {
     }
 
     HullStatus degenerate(HullStatus s, int dim, std::string why) {
-        if (s == HullStatus::Degenerate && pts.size() < 4) {
-            s = HullStatus::TooFewPoints;
-            why = "a 3-D hull needs at least 4 points; the input has " +
-                  std::to_string(pts.size()) + " and they " + why;
-        } else if (s == HullStatus::Degenerate) {
-            why = "the points " + why;
-        }
         status = s;
         dimension = dim;
         message = std::move(why);
         finished = true;
+        return status;
+    }
+
+    // ---- inputs of lower dimension ----------------------------------------------------------
+
+    DimensionEvent dimension_event(int dim, Fallback fb, std::span<const int> extremes,
+                                   int input_dimension) const {
+        DimensionEvent ev;
+        ev.dimension = dim;
+        ev.input_dimension = input_dimension;
+        ev.fallback = fb;
+        ev.points = extremes;
+        ev.pair_distance = extents[0];
+        ev.line_distance = extents[1];
+        ev.plane_distance = extents[2];
+        ev.tolerance = eps;
+        ev.dropped_axis = dropped_axis;
+        ev.normal = flat_normal;
+        return ev;
+    }
+
+    // Ends a run without a mesh: the hull is `flat` (its vertices), the message one sentence.
+    HullStatus fall_back(int dim, Fallback fb, std::span<const int> extremes, int input_dimension,
+                         std::string why) {
+        dimension = dim;
+        fallback = fb;
+        message = std::move(why);
+        finished = true;
+        if (listener) {
+            listener->on_event(dimension_event(dim, fb, extremes, input_dimension));
+            DoneEvent done;
+            done.vertices = static_cast<int>(flat.size());
+            done.tolerance = eps;
+            listener->on_event(done);
+        }
+        return status;
+    }
+
+    static std::string num(double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.3g", v);
+        return buf;
+    }
+
+    // All points within the tolerance of point a: a is the hull.
+    HullStatus point_hull(std::span<const int> pair, int input_dimension) {
+        flat = {pair[0]};
+        return fall_back(0, Fallback::Point, pair, input_dimension,
+                         "the points coincide within the tolerance (the farthest extreme points are " +
+                             num(extents[0]) + " apart, tolerance " + num(eps) +
+                             "): their hull is the single point " + std::to_string(pair[0]));
+    }
+
+    // All points within the tolerance of the line a-b (c is the farthest from it): the hull is
+    // the two points farthest apart along it, which then also name the pair in the event.
+    HullStatus segment_hull(int a, int b, int c, int input_dimension) {
+        const Vec3 pa = pts[a], dir = pts[b] - pa;
+        int lo = a, hi = b;
+        double tlo = 0, thi = dot(dir, dir);
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const double t = dot(dir, pts[i] - pa);
+            if (t < tlo) { tlo = t; lo = static_cast<int>(i); }
+            if (t > thi) { thi = t; hi = static_cast<int>(i); }
+        }
+        extents[0] = length(pts[hi] - pts[lo]);
+        flat = {std::min(lo, hi), std::max(lo, hi)};
+        const int extremes[3] = {lo, hi, c};
+        return fall_back(1, Fallback::Segment, extremes, input_dimension,
+                         "the points are collinear within the tolerance (the farthest is " +
+                             num(extents[1]) + " from the line, tolerance " + num(eps) +
+                             "): their hull is the segment from point " + std::to_string(lo) +
+                             " to point " + std::to_string(hi));
+    }
+
+    // All points within the tolerance of the plane: their 2-D hull, computed on the coordinate
+    // plane the normal is most nearly along (the projection is then one-to-one and exact).
+    HullStatus polygon_hull(std::span<const int> simplex, Vec3 normal, int input_dimension) {
+        const double comp[3] = {std::fabs(normal.x), std::fabs(normal.y), std::fabs(normal.z)};
+        dropped_axis = comp[2] >= comp[0] && comp[2] >= comp[1] ? 2 : comp[1] >= comp[0] ? 1 : 0;
+        const double along = dropped_axis == 0 ? normal.x : dropped_axis == 1 ? normal.y : normal.z;
+        flat_normal = along < 0 ? normal * -1.0 : normal;
+        const Fallback fb = input_dimension == 2 && thin_slab_tolerance == 0 ? Fallback::None
+                                                                            : Fallback::Polygon;
+        DimensionEvent first = dimension_event(2, fb, simplex, input_dimension);
+        Polygon2D poly = QuickHull2D{}.build(pts, dropped_axis, eps, listener, &first);
+        if (!poly.ok) {  // collinear after all, within the tolerance of the projection
+            dropped_axis = -1;
+            flat_normal = Vec3{};
+            extents[1] = poly.line_distance;
+            extents[2] = 0;
+            return segment_hull(simplex[0], simplex[1], simplex[2], input_dimension);
+        }
+        dimension = 2;
+        fallback = fb;
+        flat = std::move(poly.vertices);
+        iteration = poly.iterations;
+        merges = poly.merges;
+        finished = true;
+        if (thin_slab_tolerance > 0)
+            message = "the points lie within " + num(extents[2]) + " of a plane, less than " +
+                      num(kThinSlab) + " times the tolerance " + num(thin_slab_tolerance) +
+                      ", too thin for a reliable 3-D hull: their hull is a flat polygon of " +
+                      std::to_string(flat.size()) + " vertices in that plane, with the "
+                      "tolerance raised to " + num(eps) + " (give --eps to insist on 3-D)";
+        else if (fb == Fallback::Polygon)
+            message = "the points are coplanar within the tolerance (the farthest is " +
+                      num(extents[2]) + " from the plane, tolerance " + num(eps) +
+                      "): their hull is a flat polygon of " + std::to_string(flat.size()) +
+                      " vertices in that plane";
         return status;
     }
 
@@ -1146,6 +1267,7 @@ struct QuickHull3D::Impl {
         }
     }
 
+    void flat_hull(Hull& h) const;
     Hull make_hull() const {
         Hull h;
         h.status = status;
@@ -1155,7 +1277,14 @@ struct QuickHull3D::Impl {
         h.iterations = iteration;
         h.merges = merges;
         h.inverted_repairs = repairs;
+        h.fallback = fallback;
+        std::copy(std::begin(extents), std::end(extents), h.extents);
+        h.dropped_axis = dropped_axis;
         if (status != HullStatus::Ok) return h;
+        if (dimension < 3) {
+            flat_hull(h);
+            return h;
+        }
         // Hull vertices in ascending input order, and each point's vertex number.
         std::vector<int> vertex_of(pts.size(), kNone);
         for (const HalfEdge& e : mesh.edges)
@@ -1196,6 +1325,45 @@ struct QuickHull3D::Impl {
         return h;
     }
 };
+
+// A lower-dimensional hull: its vertices, and a polygon as two faces back to back.
+void QuickHull3D::Impl::flat_hull(Hull& h) const {
+    std::vector<int> sorted = flat;
+    std::sort(sorted.begin(), sorted.end());
+    for (int p : sorted) {
+        h.vertices.push_back(p);
+        h.positions.push_back(pts[p]);
+    }
+    if (dimension != 2) return;
+    const int n = static_cast<int>(flat.size());
+    std::vector<int> front(n);
+    for (int i = 0; i < n; ++i)
+        front[i] = static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), flat[i]) - sorted.begin());
+    // The polygon's area vector, summed over a fan of triangles from the first vertex, each
+    // normal computed without cancellation: a needle-shaped polygon, or one far from the origin,
+    // would otherwise get a plane its own vertices are far from.
+    Vec3 area{}, centroid{};
+    for (int i = 0; i < n; ++i) centroid += pts[flat[i]];
+    centroid = centroid * (1.0 / n);
+    for (int i = 1; i + 1 < n; ++i)
+        area += accurate_cross(pts[flat[i]] - pts[flat[0]], pts[flat[i + 1]] - pts[flat[0]]);
+    const double len = length(area);
+    const Vec3 normal = len > 0 ? area * (1.0 / len) : flat_normal;
+    HullFace f0, f1;
+    f0.vertices = front;
+    f0.plane = {normal, dot(normal, centroid)};
+    f1.vertices.assign(front.rbegin(), front.rend());
+    f1.plane = {normal * -1.0, -dot(normal, centroid)};
+    h.faces = {std::move(f0), std::move(f1)};
+    // Half-edge i of the front runs front[i] -> front[i+1]; half-edge n + j of the back runs
+    // back[j] -> back[j+1] with back[j] = front[n-1-j], so its twin is front edge n-2-j.
+    h.edges.resize(2 * n);
+    for (int i = 0; i < n; ++i) {
+        h.edges[i] = {front[i], (i + 1) % n, n + ((2 * n - 2 - i) % n), 0};
+        const int j = i;
+        h.edges[n + j] = {front[n - 1 - j], n + (j + 1) % n, (2 * n - 2 - j) % n, 1};
+    }
+}
 
 QuickHull3D::QuickHull3D() : impl_(std::make_unique<Impl>()) {}
 QuickHull3D::~QuickHull3D() = default;

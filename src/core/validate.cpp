@@ -107,6 +107,65 @@ void check_hull(const Hull& hull, std::span<const Vec3> points, std::span<const 
     }
 }
 
+// A hull of lower dimension: a polygon (two faces back to back, each point within the limit of
+// their plane and inside every edge's line in it), a segment, or a point, with every input
+// point within the limit of it.
+void check_lower(const Hull& hull, std::span<const Vec3> points, Reporter& r) {
+    const double limit = hull.tolerance * r.limits.factor;
+    const std::size_t expected_vertices = hull.dimension == 0 ? 1 : hull.dimension == 1 ? 2 : 3;
+    const bool counts_ok = hull.dimension == 2
+                               ? hull.vertices.size() >= 3 && hull.faces.size() == 2
+                               : hull.vertices.size() == expected_vertices && hull.faces.empty();
+    if (!counts_ok || hull.positions.size() != hull.vertices.size()) {
+        r.add("shape", "a hull of dimension " + std::to_string(hull.dimension) + " with " +
+                           std::to_string(hull.vertices.size()) + " vertices and " +
+                           std::to_string(hull.faces.size()) + " faces");
+        return;
+    }
+    // `what` names the feature, built only for a failure: this runs for every point and edge.
+    auto outside = [&](std::size_t i, double d, auto&& what) {
+        if (d > r.report.max_outside) r.report.max_outside = d;
+        if (d <= limit) return false;
+        r.add("outside", "point " + std::to_string(i) + " is " + num(d) + " " + what() + " (limit " + num(limit) + ")");
+        return true;
+    };
+    if (hull.dimension == 0) {
+        for (std::size_t i = 0; i < points.size(); ++i)
+            if (outside(i, length(points[i] - hull.positions[0]), [] { return std::string("from the hull's one point"); })) break;
+        return;
+    }
+    if (hull.dimension == 1) {
+        const Vec3 a = hull.positions[0], ab = hull.positions[1] - a;
+        const double ab2 = dot(ab, ab);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const double t = ab2 > 0 ? std::clamp(dot(points[i] - a, ab) / ab2, 0.0, 1.0) : 0.0;
+            if (outside(i, length(points[i] - (a + ab * t)), [] { return std::string("from the hull's segment"); })) break;
+        }
+        return;
+    }
+    check_hull(hull, points, {}, r);  // the two faces: topology, flatness, the plane's slab
+    const HullFace& front = hull.faces[0];
+    const Vec3 n = front.plane.normal;
+    const std::size_t m = front.vertices.size();
+    std::vector<Plane> sides(m);  // each edge's line as a plane along n, normal outward
+    for (std::size_t k = 0; k < m; ++k) {
+        const Vec3 p = hull.positions[front.vertices[k]], q = hull.positions[front.vertices[(k + 1) % m]];
+        Vec3 out = cross(q - p, n);
+        const double len = length(out);
+        if (!(len > 0)) { r.add("shape", "polygon edge " + std::to_string(k) + " has no length"); return; }
+        out = out * (1.0 / len);
+        sides[k] = {out, dot(out, (p + q) * 0.5)};
+    }
+    auto inside_all = [&](std::size_t i) {
+        for (std::size_t k = 0; k < m; ++k)
+            if (outside(i, sides[k].distance(points[i]), [k] { return "outside polygon edge " + std::to_string(k); }))
+                return false;
+        return true;
+    };
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (!inside_all(i)) break;  // one point named is enough
+}
+
 }  // namespace
 
 ValidationReport validate(const Hull& hull, std::span<const Vec3> points,
@@ -117,7 +176,8 @@ ValidationReport validate(const Hull& hull, std::span<const Vec3> points,
         r.add("status", std::string("the hull was not built: ") + hull.message);
         return report;
     }
-    check_hull(hull, points, {}, r);
+    if (hull.dimension < 3) check_lower(hull, points, r);
+    else check_hull(hull, points, {}, r);
     return report;
 }
 
@@ -289,7 +349,8 @@ ValidationReport IncrementalValidator::check() {
         int e0 = face.edge, e = e0;
         do {
             const int g = m.edges[m.edges[e].twin].face;
-            for (auto [a, b] : {std::pair{f, g}, std::pair{g, f}}) {
+            for (const auto& pair : {std::pair{f, g}, std::pair{g, f}}) {
+                const int a = pair.first, b = pair.second;  // named: clang < 16 cannot capture bindings
                 bool bad = false;
                 each_vertex(b, [&](int v) {
                     double d = m.faces[a].plane.distance(pts[v]);

@@ -86,6 +86,34 @@ inline std::vector<std::string> check_hull(const Hull& hull, std::span<const Vec
     }
     if (!problems.empty()) return problems;  // the rest indexes through vertices
 
+    // A point or a segment: no faces, and every point within the limit of it.
+    if (hull.dimension <= 1) {
+        const std::size_t want = hull.dimension == 0 ? 1 : 2;
+        if (nv != want || !hull.faces.empty() || !hull.edges.empty()) {
+            report("a " + std::to_string(hull.dimension) + "-D hull with " + std::to_string(nv) +
+                   " vertices and " + std::to_string(hull.faces.size()) + " faces");
+            return problems;
+        }
+        const Vec3 a = hull.positions[0], b = hull.positions[nv - 1];
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const Vec3 ab = b - a, ap = points[i] - a;
+            const double len2 = dot(ab, ab);
+            const double t = len2 > 0 ? std::min(1.0, std::max(0.0, dot(ap, ab) / len2)) : 0.0;
+            const double d = length(ap - ab * t);
+            if (!(d <= limit)) {
+                std::ostringstream s;
+                s << "point " << i << " is " << d << " from the hull (limit " << limit << ")";
+                report(s.str());
+                break;
+            }
+        }
+        return problems;
+    }
+    if (hull.dimension == 2 && hull.faces.size() != 2) {
+        report("a flat hull with " + std::to_string(hull.faces.size()) + " faces, not 2");
+        return problems;
+    }
+
     // Topology from the polygons alone: every directed edge once, its reverse once.
     std::map<std::pair<int, int>, int> directed;
     std::vector<char> used(nv, 0);
@@ -150,6 +178,28 @@ inline std::vector<std::string> check_hull(const Hull& hull, std::span<const Vec
                 break;
             }
         }
+    if (hull.dimension == 2) {  // inside every edge of the polygon, within its plane
+        const HullFace& front = hull.faces[0];
+        Vec3 n = newell_normal(hull, front);
+        n = n * (1.0 / length(n));  // unit first: tiny inputs would underflow the cross product
+        const std::size_t m = front.vertices.size();
+        for (std::size_t k = 0; k < m && problems.empty(); ++k) {
+            const Vec3 a = hull.positions[static_cast<std::size_t>(front.vertices[k])];
+            const Vec3 b = hull.positions[static_cast<std::size_t>(front.vertices[(k + 1) % m])];
+            Vec3 out = cross(b - a, n);
+            out = out * (1.0 / length(out));
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const double d = dot(out, points[i] - a);
+                if (!(d <= limit)) {
+                    std::ostringstream s;
+                    s << "point " << i << " is " << d << " outside polygon edge " << k
+                      << " (limit " << limit << ")";
+                    report(s.str());
+                    break;
+                }
+            }
+        }
+    }
     return problems;
 }
 

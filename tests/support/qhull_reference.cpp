@@ -52,9 +52,9 @@ std::vector<coordT> to_coords(std::span<const Vec3> points) {
 
 // One Qhull run on prepared coordinates; qhT is allocated and freed here, so calls are
 // independent (and could run on several threads).
-QhullResult run(std::vector<coordT>& coords, const char* options, bool with_facets) {
+QhullResult run(std::vector<coordT>& coords, const char* options, bool with_facets, int dim = 3) {
     QhullResult result;
-    const int n = static_cast<int>(coords.size() / 3);
+    const int n = static_cast<int>(coords.size() / dim);
     ErrorStream err;
     FILE* errfile = err.file() ? err.file() : stderr;
     auto qh_storage = std::make_unique<qhT>();
@@ -62,7 +62,7 @@ QhullResult run(std::vector<coordT>& coords, const char* options, bool with_face
     qh_zero(qh, errfile);
     std::string command = options;  // qh_new_qhull wants a mutable string
     // outfile = nullptr: Qhull prepares its output but prints nothing.
-    result.exit_code = qh_new_qhull(qh, 3, n, coords.data(), False, command.data(), nullptr,
+    result.exit_code = qh_new_qhull(qh, dim, n, coords.data(), False, command.data(), nullptr,
                                     errfile);
     result.ok = result.exit_code == 0;
     if (result.ok) {
@@ -83,7 +83,7 @@ QhullResult run(std::vector<coordT>& coords, const char* options, bool with_face
                 std::sort(ids.begin(), ids.end());
                 result.facets.push_back(std::move(ids));
                 result.planes.push_back(Plane{{facet->normal[0], facet->normal[1],
-                                               facet->normal[2]},
+                                               dim == 3 ? facet->normal[2] : 0.0},
                                               -facet->offset});
             }
         }
@@ -105,6 +105,16 @@ QhullResult run(std::vector<coordT>& coords, const char* options, bool with_face
 QhullResult qhull_hull(std::span<const Vec3> points, const char* options, bool with_facets) {
     std::vector<coordT> coords = to_coords(points);
     return run(coords, options, with_facets);
+}
+
+QhullResult qhull_hull_2d(std::span<const Vec3> points, const char* options) {
+    std::vector<coordT> coords;
+    coords.reserve(points.size() * 2);
+    for (const Vec3& p : points) {
+        coords.push_back(p.x);
+        coords.push_back(p.y);
+    }
+    return run(coords, options, true, 2);
 }
 
 QhullTiming time_qhull(std::span<const Vec3> points, int repeats, const char* options) {

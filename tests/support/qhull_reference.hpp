@@ -34,6 +34,9 @@ struct QhullResult {
 QhullResult qhull_hull(std::span<const Vec3> points, const char* options = kQhullOptions,
                        bool with_facets = true);
 
+// Qhull in 2-D on the points' x and y (z ignored). Facets are edges; planes have z = 0.
+QhullResult qhull_hull_2d(std::span<const Vec3> points, const char* options = kQhullOptions);
+
 struct QhullTiming {
     QhullResult result;            // of the last run, without facets
     std::vector<double> runs_ms;   // each run: qh_new_qhull, collecting the vertices, freeing

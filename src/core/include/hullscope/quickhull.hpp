@@ -1,5 +1,10 @@
 // The instrumented 3-D QuickHull.
 //
+// Any input goes in: one whose points span less than three dimensions (within the tolerance)
+// is found while the initial simplex is chosen and falls back, reported in Hull::fallback and
+// the first event: coplanar points get their 2-D hull (QuickHull2D) in that plane, collinear
+// points their two end points, coincident points one.
+//
 //   QuickHull3D qh;
 //   Hull hull = qh.build(points);              // no listener: nothing is recorded
 //   EventLog log; qh.build(points, {}, &log);  // every step narrated
@@ -15,6 +20,7 @@
 
 #include "hullscope/events.hpp"
 #include "hullscope/mesh.hpp"
+#include "hullscope/quickhull2d.hpp"
 #include "hullscope/vec3.hpp"
 
 namespace hullscope {
@@ -23,12 +29,13 @@ struct HullOptions {
     // Distance below which a point counts as on a plane. <= 0: derived from the data,
     // 3 * (max|x| + max|y| + max|z|) * DBL_EPSILON.
     double tolerance = 0;
+    // 2 for a 2-D input (points read with z = 0): its 2-D hull is the run, not a fall-back.
+    int input_dimension = 3;
 };
 
 enum class HullStatus : std::uint8_t {
     Ok,
-    TooFewPoints,  // fewer than 4 input points
-    Degenerate,    // coincident, collinear or coplanar within tolerance: no 3-D hull
+    TooFewPoints,  // no input points
     Invalid,       // NaN or infinite coordinates
     Failed,        // the mesh could not be kept consistent (reported, never silent)
 };
@@ -47,6 +54,15 @@ struct Hull {
     HullStatus status = HullStatus::Ok;
     std::string message;     // one plain sentence when status != Ok
     int dimension = 3;       // affine dimension found (0..3)
+    // What was done about a lower dimension. Polygon: the 2-D hull in its plane, written as two
+    // faces (front counter-clockwise seen from the plane's normal, back reversed). Segment: the
+    // two end points as the vertices, no faces. Point: one vertex, no faces. A 2-D input's
+    // polygon has fallback None and the same two faces, in the plane z = 0.
+    Fallback fallback = Fallback::None;
+    // The extents that decided the dimension: the farthest pair's distance, the farthest
+    // point's from their line, the farthest point's from their plane (0 when not reached).
+    double extents[3] = {0, 0, 0};
+    int dropped_axis = -1;   // 2-D hulls: the coordinate axis the 2-D run projected along
     std::vector<int> vertices;    // input index of each hull vertex, ascending
     std::vector<Vec3> positions;  // coordinates of each hull vertex
     std::vector<HullFace> faces;

@@ -61,7 +61,10 @@ private:
     long faces_ = 0, half_edges_ = 0, vertices_ = 0;
 };
 
-// The same geometric checks on a finished hull against all of its input points.
+// The same geometric checks on a finished hull against all of its input points. A hull of lower
+// dimension is checked as what it is: a flat polygon (two faces back to back, every point in
+// their plane's slab and inside every edge's line within the limit), a segment or a point
+// (every point within the limit of it).
 ValidationReport validate(const Hull& hull, std::span<const Vec3> points,
                           const ValidationLimits& limits = {});
 
