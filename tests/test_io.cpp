@@ -251,6 +251,19 @@ TEST(ReadPoints, CommittedFiles) {
     EXPECT_EQ(oct.source, HULLSCOPE_TEST_DATA_DIR "/octahedron.qhull");
 }
 
+TEST(ReadPoints, FuzzReproducersAreQhullFiles) {
+    // tests/data/fuzz: the hull fuzzer's findings, kept as qhull files with a comment header.
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(HULLSCOPE_TEST_DATA_DIR "/fuzz")) {
+        if (entry.path().extension() != ".txt") continue;
+        PointSet s = read_points(entry.path().string());
+        EXPECT_EQ(s.dimension, 3) << entry.path();
+        EXPECT_GE(s.points.size(), 3u) << entry.path();
+        ++files;
+    }
+    EXPECT_GT(files, 0);
+}
+
 TEST(ReadPoints, ManyPointsRoundTrip) {
     std::string text;
     std::vector<Vec3> expected;
@@ -264,6 +277,53 @@ TEST(ReadPoints, ManyPointsRoundTrip) {
     PointSet s = parse_points(text, "big");
     ASSERT_EQ(s.points.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) ASSERT_EQ(s.points[i], expected[i]) << i;
+}
+
+TEST(ReadPoints, SixColumnsArePointsWithNormals) {
+    // CGAL's .xyz / .pwn: "x y z nx ny nz"; the point is kept, the normal dropped.
+    PointSet s = parse_points("# points with normals\n"
+                              "-0.708819 0.473145 0.631157 -0.339610 0.062178 0.938509 \n"
+                              "0.1, -1e-300, 2.5E+10, 0, 0, 1\r\n"
+                              "\n"
+                              "+7\t.5 -0. 1e-320 -1 nan   # a normal may be anything numeric\n"
+                              "1 2 3 0 0 1e999\n",
+                              "pts.pwn");
+    EXPECT_EQ(s.dimension, 3);
+    EXPECT_EQ(s.source, "pts.pwn");
+    ASSERT_EQ(s.points.size(), 4u);
+    EXPECT_EQ(s.points[0], (Vec3{-0.708819, 0.473145, 0.631157}));
+    EXPECT_EQ(s.points[1], (Vec3{0.1, -1e-300, 2.5e10}));
+    EXPECT_EQ(s.points[2], (Vec3{7, 0.5, 0}));
+    EXPECT_EQ(s.points[3], (Vec3{1, 2, 3}));
+    // From a file named .xyz or .pwn (chosen by content), and a hull of it.
+    auto dir = temp_dir();
+    std::string text;
+    for (Vec3 p : std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.1, 0.1, 0.1}})
+        text += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + " 0.57735 0.57735 0.57735\n";
+    std::ofstream(dir / "n.pwn") << text;
+    std::ofstream(dir / "n.xyz") << text;
+    for (const char* name : {"n.pwn", "n.xyz"}) {
+        PointSet f = read_points((dir / name).string());
+        ASSERT_EQ(f.points.size(), 5u) << name;
+        EXPECT_EQ(f.points[4], (Vec3{0.1, 0.1, 0.1})) << name;
+        Hull hull = QuickHull3D().build(f.points);
+        ASSERT_EQ(hull.status, HullStatus::Ok) << name;
+        EXPECT_EQ(hull.vertices.size(), 4u) << name;
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(ReadErrors, SixColumnsMustBeSixEverywhere) {
+    EXPECT_READ_ERROR("1 2 3 0 0 1\n4 5 6\n", "t.txt:2:", "found 3 numbers but line 1 has 6 (x y z and a normal)");
+    EXPECT_READ_ERROR("1 2 3 0 0 1\n4 5 6 0 0 1 7\n", "t.txt:2:", "found 7 numbers but line 1 has 6");
+    EXPECT_READ_ERROR("1 2 3\n4 5 6 0 0 1\n", "t.txt:2:", "found 6 coordinates but line 1 has 3");
+    EXPECT_READ_ERROR("1 2 3 0 0 1\n4 5 6 0 x 1\n", "t.txt:2:", "'x' is not a number");
+    EXPECT_READ_ERROR("1 2 3 0 0 y\n", "t.txt:1:", "'y' is not a number");
+    EXPECT_READ_ERROR("1 2 3 0 0 1\n4 nan 6 0 0 1\n", "t.txt:2:", "coordinate 2 is 'nan': not finite");
+    EXPECT_READ_ERROR("1 2 3 0 0 1\n4 5 1e999 0 0 1\n", "t.txt:2:", "coordinate 3 is '1e999': not finite");
+    // Other counts stay errors: 5, 7, and 9 (CGAL's triangle soups, three points a line).
+    for (const char* line : {"1 2 3 4 5\n", "2 0 0 0 1 1 1\n", "1 2 3 4 5 6 7 8 9\n"})
+        EXPECT_READ_ERROR(line, "t.txt:1:", "expected 2 or 3 coordinates, or 6 numbers (x y z and a normal), found");
 }
 
 // ---- reader errors: each names the source, the line and the problem -------------------------
@@ -323,7 +383,7 @@ TEST(ReadErrors, NotFinite) {
 TEST(ReadErrors, WrongNumberOfCoordinates) {
     EXPECT_READ_ERROR("1 2 3\n4 5\n", "t.txt:2:", "found 2 coordinates but line 1 has 3");
     EXPECT_READ_ERROR("1 2\n4 5 6\n", "t.txt:2:", "found 3 coordinates but line 1 has 2");
-    EXPECT_READ_ERROR("1 2 3 4\n", "t.txt:1:", "expected 2 or 3 coordinates, found 4");
+    EXPECT_READ_ERROR("1 2 3 4\n", "t.txt:1:", "expected 2 or 3 coordinates, or 6 numbers (x y z and a normal), found 4");
     EXPECT_READ_ERROR("3 rbox 2 D3\n2\n0 0 0\n1 1\n", "t.txt:4:", "expected 3 coordinates, found 2");
     EXPECT_READ_ERROR("2\n1\n0 0 0\n", "t.txt:3:", "expected 2 coordinates, found 3");
 }
@@ -784,12 +844,11 @@ TEST(WriteHull, JsonHasEverything) {
 
 TEST(WriteHull, JsonOfNoHull) {
     Hull hull;
-    hull.status = HullStatus::Degenerate;
-    hull.message = "the points are coplanar";
-    hull.dimension = 2;
+    hull.status = HullStatus::Invalid;
+    hull.message = "point 3 has a coordinate that is not finite (NaN or infinity)";
     json j = hull_to_json(hull);
-    EXPECT_EQ(j["status"], hull_status_name(HullStatus::Degenerate));
-    EXPECT_EQ(j["message"], "the points are coplanar");
+    EXPECT_EQ(j["status"], hull_status_name(HullStatus::Invalid));
+    EXPECT_EQ(j["message"], hull.message);
     EXPECT_TRUE(j["faces"].empty());
     std::ostringstream off;
     write_off(off, hull);
@@ -840,6 +899,8 @@ TEST(WriteHull, BuiltHullIsCcw) {
 
 TEST(EventJson, EveryTypeHasItsFields) {
     const std::map<std::string, std::set<std::string>> expected = {
+        {"dimension", {"dimension", "input_dimension", "fallback", "points", "pair_distance", "line_distance",
+                       "plane_distance", "tolerance", "dropped_axis", "normal"}},
         {"initial_simplex", {"points", "pair_distance", "line_distance", "plane_distance", "faces",
                              "face_vertices", "tolerance"}},
         {"extreme_point", {"iteration", "face", "point", "distance"}},
@@ -854,7 +915,7 @@ TEST(EventJson, EveryTypeHasItsFields) {
         {"points_coplanar", {"iteration", "points", "faces"}},
         {"done", {"iterations", "vertices", "faces", "edges", "merges", "inverted_repairs", "tolerance"}},
     };
-    std::vector<Event> events = {InitialSimplexEvent{}, ExtremePointEvent{}, VisibleFacesEvent{},
+    std::vector<Event> events = {DimensionEvent{},      InitialSimplexEvent{}, ExtremePointEvent{}, VisibleFacesEvent{},
                                  HorizonEvent{},        NewFacesEvent{},     MergeEvent{},
                                  InvertedFaceEvent{},   PointsReassignedEvent{},
                                  PointsDiscardedEvent{}, PointsCoplanarEvent{}, DoneEvent{}};
@@ -941,6 +1002,7 @@ TEST(EventJson, RealRunRoundTrips) {
         EXPECT_EQ(j["type"], event_type_name(e));
         EXPECT_EQ(json::parse(j.dump()), j);  // nothing lost in the text, doubles included
     }
-    EXPECT_EQ(event_to_json(log.events().front())["type"], "initial_simplex");
+    EXPECT_EQ(event_to_json(log.events().front())["type"], "dimension");  // every run's first event
+    EXPECT_EQ(event_to_json(log.events()[1])["type"], "initial_simplex");
     EXPECT_EQ(event_to_json(log.events().back())["type"], "done");
 }

@@ -93,7 +93,9 @@ int split(std::string_view line, std::string_view* tokens, int max) {
     }
 }
 
-double parse_coordinate(std::string_view token, int index, const std::string& source, int line) {
+// A number as the readers accept it: from_chars' syntax plus a leading '+'; underflow is fine,
+// overflow and non-finite values are returned as infinities or NaN for the caller to judge.
+double parse_number(std::string_view token, const std::string& source, int line) {
     std::string_view digits = token;
     // from_chars refuses a leading '+', which people do write.
     if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+')
@@ -107,6 +109,11 @@ double parse_coordinate(std::string_view token, int index, const std::string& so
         std::string copy(digits);
         value = std::strtod(copy.c_str(), nullptr);
     }
+    return value;
+}
+
+double parse_coordinate(std::string_view token, int index, const std::string& source, int line) {
+    double value = parse_number(token, source, line);
     if (!std::isfinite(value))
         fail(source, line, "coordinate " + std::to_string(index + 1) + " is " + quoted(token) +
                                ": not finite");
@@ -128,10 +135,11 @@ std::string plural(long long n, const char* word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
-// Reads the coordinates of one line into c[0..2] and returns how many tokens it holds (those past
-// the third are counted, not read). The common case, a clean number, takes one from_chars call;
-// anything else goes the slow way, which throws the right message.
-int read_line(std::string_view line, double* c, const std::string& source, int number) {
+// Reads the coordinates of one line into c[0..2] and returns how many tokens it holds. Tokens
+// 4..`numbers` must be numbers too (a normal's nx ny nz: checked, then dropped); those past that
+// are counted, not read. The common case, a clean number, takes one from_chars call; anything
+// else goes the slow way, which throws the right message.
+int read_line(std::string_view line, double* c, const std::string& source, int number, int numbers = 3) {
     const char* p = line.data();
     const char* end = p + line.size();
     int n = 0;
@@ -145,10 +153,22 @@ int read_line(std::string_view line, double* c, const std::string& source, int n
                 ++n;
                 continue;
             }
+        } else if (n < numbers) {
+            double ignored = 0;
+            auto [stop, ec] = std::from_chars(p, end, ignored);
+            if (ec == std::errc{} && (stop == end || is_separator(*stop))) {
+                p = stop;
+                ++n;
+                continue;
+            }
         }
         const char* start = p;
         while (p != end && !is_separator(*p)) ++p;
-        if (n < 3) c[n] = parse_coordinate({start, static_cast<std::size_t>(p - start)}, n, source, number);
+        std::string_view token{start, static_cast<std::size_t>(p - start)};
+        if (n < 3)
+            c[n] = parse_coordinate(token, n, source, number);
+        else if (n < numbers)
+            parse_number(token, source, number);
         ++n;
     }
 }
@@ -207,22 +227,34 @@ PointSet parse_plain(Lines& lines, std::string_view first, int first_line, std::
     PointSet set;
     set.source = source;
     double c[3] = {0, 0, 0};
-    int dim = read_line(first, c, source, first_line);
-    if (dim != 2 && dim != 3)
-        fail(source, first_line, "expected 2 or 3 coordinates, found " + std::to_string(dim));
-    set.dimension = dim;
+    // Six numbers a line are a point and its normal (CGAL's .xyz and .pwn): the point is kept.
+    int columns = read_line(first, c, source, first_line, 6);
+    if (columns != 2 && columns != 3 && columns != 6)
+        fail(source, first_line, "expected 2 or 3 coordinates, or 6 numbers (x y z and a normal), found " +
+                                     std::to_string(columns));
+    set.dimension = columns == 2 ? 2 : 3;
     // The first line's length is a fair guess at every line's.
     set.points.reserve(std::min<std::size_t>(bytes / (first.size() + 1) + 1, 1 << 24));
     set.points.push_back({c[0], c[1], c[2]});
 
     std::string_view line;
     int number = 0;
+    if (columns == 6) {
+        while (lines.next(line, number)) {
+            int n = read_line(line, c, source, number, 6);
+            if (n != 6)
+                fail(source, number, "found " + plural(n, "number") + " but line " + std::to_string(first_line) +
+                                         " has 6 (x y z and a normal)");
+            set.points.push_back({c[0], c[1], c[2]});
+        }
+        return set;
+    }
     while (lines.next(line, number)) {
         c[2] = 0;
         int n = read_line(line, c, source, number);
-        if (n != dim)
+        if (n != columns)
             fail(source, number, "found " + plural(n, "coordinate") + " but line " +
-                                     std::to_string(first_line) + " has " + std::to_string(dim));
+                                     std::to_string(first_line) + " has " + std::to_string(columns));
         set.points.push_back({c[0], c[1], c[2]});
     }
     return set;

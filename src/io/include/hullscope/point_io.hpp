@@ -47,7 +47,9 @@ PointFormat format_for_path(const std::string& path);
 //  - qhull/rbox: optional comment on the first line after the dimension, then "dim", "count",
 //    and count lines of dim coordinates ("3 rbox 1000 D3" / "1000" / ...);
 //  - plain text: one point a line, 2 or 3 coordinates separated by whitespace or commas,
-//    '#' starts a comment.
+//    '#' starts a comment; or, when the first line holds 6 numbers, every line "x y z nx ny nz"
+//    (a point and its normal, as CGAL writes .xyz and .pwn files): the point is read, the
+//    normal checked to be numbers and dropped, and a line with another count is an error.
 // Float values are widened to double. OFF, OBJ and PLY points are 3-D.
 PointSet read_points(const std::string& path);
 PointSet parse_points(std::string_view data, const std::string& source,
