@@ -47,9 +47,15 @@ void HullState::remove_face(int face) {
 
 void HullState::apply(const Event& event) {
     std::visit(Overloaded{
-        [](const DimensionEvent&) {},
+        [&](const DimensionEvent& e) {
+            // The fallbacks without faces: the hull is the two end points, or the one point.
+            std::size_t hull = e.fallback == Fallback::Segment ? 2 : e.fallback == Fallback::Point ? 1 : 0;
+            for (std::size_t i = 0; i < std::min(hull, e.points.size()); ++i)
+                if (e.points[i] >= 0 && static_cast<std::size_t>(e.points[i]) < status_.size())
+                    status_[e.points[i]] = PointStatus::Vertex;
+        },
         [&](const InitialSimplexEvent& e) {
-            const std::size_t stride = e.face_vertices.size() / e.faces.size();
+            const std::size_t stride = e.faces.empty() ? 3 : e.face_vertices.size() / e.faces.size();
             for (std::size_t i = 0; i < e.faces.size(); ++i)
                 create(e.faces[i], e.face_vertices.subspan(stride * i, stride));
             for (int p : e.points) status_[p] = PointStatus::Vertex;

@@ -1,0 +1,144 @@
+// `hullscope trace FILE --out run.trace`: the run recorded for the replay engine and viewer.
+#include "trace_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "hullscope/events.hpp"
+#include "hullscope/point_io.hpp"
+#include "hullscope/quickhull.hpp"
+#include "hullscope/trace_io.hpp"
+
+namespace hullscope::cli {
+
+namespace {
+
+enum Exit : int { kDone = 0, kWriteFailed = 1, kUsage = 2, kBadInput = 3, kNoHull = 4 };
+
+std::string check_eps(const std::string& text) {
+    double v = 0;
+    try {
+        std::size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) return "'" + text + "' is not a number";
+    } catch (const std::exception&) {
+        return "'" + text + "' is not a number";
+    }
+    if (!std::isfinite(v) || v < 0) return "must be a finite number >= 0, not '" + text + "'";
+    return "";
+}
+
+constexpr const char* kTraceDetail = R"(Builds the hull of FILE (any point format `hull` reads, or - for standard
+input; or a trace file, whose input and options are built again) with every
+event recorded, and writes the run to the trace file PATH:
+the input points, their dimension, the options and the whole event stream, in
+the versioned binary format of src/io/include/hullscope/trace_io.hpp. The
+replay engine, `render` and the viewer open a trace as they open a point file.
+Prints one JSON line: the counts of `hull`, then events (their number), bytes
+(the trace's size), ms (build time with the log, writing excluded) and out.
+
+Exit codes:
+  0  done
+  1  PATH could not be written (the message names it)
+  2  bad usage: FILE or --out missing, --eps negative or not finite
+  3  FILE cannot be read or is malformed (the message names the line, or for
+     a trace the byte offset)
+  4  no hull (no points, or the build failed; the message says which); the
+     trace is still written, so that the failed run can be replayed)";
+
+// The file's first bytes are the trace magic ("-", standard input, is read as points).
+bool starts_as_trace(const std::string& path) {
+    if (path == "-") return false;
+    char head[8] = {};
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;  // read_points names the file and the problem
+    in.read(head, sizeof head);
+    return is_trace(std::string_view(head, static_cast<std::size_t>(in.gcount())));
+}
+
+}  // namespace
+
+struct TraceCommand::Options {
+    std::string input;
+    std::string out;
+    double eps = 0;
+};
+
+TraceCommand::TraceCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
+    sub_ = app.add_subcommand("trace", "Record FILE's run (input, options, events) as a trace file for replay");
+    sub_->footer(kTraceDetail);
+    Options& o = *o_;
+    sub_->add_option("FILE", o.input, "point file or trace, or - for standard input (points)")->required();
+    sub_->add_option("--eps", o.eps, "distance below which a point counts as on a plane;\n"
+                                     "0 (the default) derives it from the coordinates")
+        ->check(CLI::Validator(check_eps, ""))
+        ->option_text("E");
+    sub_->add_option("--out", o.out, "the trace file to write")->required()->option_text("PATH");
+}
+
+TraceCommand::~TraceCommand() = default;
+
+bool TraceCommand::parsed() const { return sub_->parsed(); }
+
+int TraceCommand::run() const {
+    const Options& o = *o_;
+    PointSet set;
+    HullOptions options;
+    try {
+        if (starts_as_trace(o.input)) {
+            // A trace: its input and options, built again (re-recorded by this hullscope).
+            Trace t = read_trace(o.input);
+            set.points = std::move(t.points);
+            set.dimension = t.input_dimension;
+            options = t.options;
+        } else {
+            set = read_points(o.input);
+        }
+    } catch (const ReadError& e) {
+        std::cerr << "hullscope: " << e.what() << '\n';
+        return kBadInput;
+    }
+    if (o.eps > 0 || !starts_as_trace(o.input)) options.tolerance = o.eps;  // 0: derived from the data
+    options.input_dimension = set.dimension;
+    EventLog log;
+    const auto t0 = std::chrono::steady_clock::now();
+    Hull hull = QuickHull3D().build(set.points, options, &log);
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::string bytes = encode_trace(set.points, set.dimension, options, log);
+    try {
+        write_trace(o.out, bytes);
+    } catch (const std::runtime_error& e) {
+        std::cerr << "hullscope trace: " << e.what() << '\n';
+        return kWriteFailed;
+    }
+    nlohmann::ordered_json line = {{"points", set.points.size()},
+                                   {"dimension", set.dimension},
+                                   {"affine_dimension", hull.dimension},
+                                   {"vertices", hull.vertices.size()},
+                                   {"faces", hull.faces.size()},
+                                   {"edges", hull.edge_count()},
+                                   {"merges", hull.merges},
+                                   {"inverted_repairs", hull.inverted_repairs},
+                                   {"iterations", hull.iterations},
+                                   {"tolerance", hull.tolerance},
+                                   {"events", log.size()},
+                                   {"bytes", bytes.size()},
+                                   {"ms", std::chrono::duration<double, std::milli>(t1 - t0).count()},
+                                   {"status", hull_status_name(hull.status)},
+                                   {"out", o.out}};
+    std::cout << line.dump() << std::endl;
+    if (hull.status != HullStatus::Ok) {
+        std::cerr << "hullscope: " << (hull.message.empty() ? hull_status_name(hull.status) : hull.message) << '\n';
+        return kNoHull;
+    }
+    return kDone;
+}
+
+}  // namespace hullscope::cli

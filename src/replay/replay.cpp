@@ -1,0 +1,733 @@
+#include "hullscope/replay.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <utility>
+
+#include "hullscope/point_io.hpp"
+#include "hullscope/trace_io.hpp"
+
+namespace hullscope {
+
+namespace {
+
+template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
+template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
+
+// A keyframe is taken once the face records since the last one outnumber the live faces (and
+// this floor), so keyframes together hold about as much as the face records, and a seek
+// restores one live set and walks at most about one live set of records.
+constexpr std::size_t kMinKeyframeOps = 2048;
+
+}  // namespace
+
+std::string_view point_status_name(PointStatus status) {
+    switch (status) {
+        case PointStatus::Unprocessed: return "unprocessed";
+        case PointStatus::Assigned: return "assigned";
+        case PointStatus::Coplanar: return "coplanar";
+        case PointStatus::Interior: return "interior";
+        case PointStatus::Vertex: return "vertex";
+    }
+    return "unknown";
+}
+
+struct Replay::Impl {
+    std::vector<Vec3> points;
+    EventLog log;
+    std::size_t event_count = 0;
+
+    // The run.
+    int dimension = 3;
+    Fallback fallback = Fallback::None;
+    Vec3 normal{};
+    int dropped_axis = -1;
+    double tolerance = 0;
+
+    // Every polygon a face ever had: versions index the arena.
+    struct Version {
+        std::uint64_t offset;
+        std::uint32_t size;
+        std::uint32_t step;  // the step that set it
+    };
+    std::vector<int> arena;
+    std::vector<Version> versions;
+    std::vector<std::uint32_t> face_created_step;  // by face id
+    std::vector<int> face_created_iteration;
+
+    // Face records: event i changes face `face` from version `from` to `to` (-1: not live),
+    // records [op_offset[i], op_offset[i + 1]). Applied in order forward, undone in reverse.
+    struct Op {
+        int face, from, to;
+    };
+    std::vector<Op> ops;
+    std::vector<std::uint64_t> op_offset;
+
+    // Point histories: point p's records [hist_offset[p], hist_offset[p + 1]), by step.
+    struct Rec {
+        std::uint32_t step;
+        int face;
+        PointStatus status;
+    };
+    std::vector<std::uint64_t> hist_offset;
+    std::vector<Rec> hist;
+    // The points event i changed: changed[changed_offset[i] .. changed_offset[i + 1]).
+    std::vector<std::uint64_t> changed_offset;
+    std::vector<int> changed;
+
+    // Coplanar hand-overs: face f was absorbed into alias_parent[f] at step alias_step[f]
+    // (kNever: not absorbed), and its coplanar points went with it. Steps grow towards the
+    // roots; alias_jump[f] is an ancestor reached in one hop (alias_jump_step[f]: the step of
+    // the last hand-over on the way).
+    static constexpr std::uint32_t kNever = 0xFFFFFFFFu;
+    std::vector<int> alias_parent, alias_jump;
+    std::vector<std::uint32_t> alias_step, alias_jump_step;
+    // The face a point recorded coplanar to f at step `since` is coplanar to at step k.
+    int resolve(int f, std::uint32_t since, std::uint32_t k) const {
+        if (f < 0 || static_cast<std::size_t>(f) >= alias_parent.size() || alias_step[f] <= since) return f;
+        while (alias_parent[f] >= 0 && alias_step[f] <= k)
+            f = alias_jump_step[f] <= k ? alias_jump[f] : alias_parent[f];
+        return f;
+    }
+
+    // Keyframes: the live (face, version) pairs at step kf_step[j], kf[kf_offset[j] ..
+    // kf_offset[j + 1]). Keyframe 0 is step 0 (empty).
+    std::vector<std::size_t> kf_step;
+    std::vector<std::uint64_t> kf_offset;
+    std::vector<std::pair<int, int>> kf;
+
+    // The current state.
+    std::size_t step = 0;
+    std::vector<int> cur_version;  // by face id, -1 when not live
+    std::vector<int> live;         // live face ids, unordered
+    std::vector<int> live_pos;     // by face id: index in live, -1 when not live
+
+    // The iteration under way at the current step (events indices, or -1).
+    struct Context {
+        int iteration = 0;
+        long ep = -1, visible = -1, horizon = -1, new_faces = -1, merge = -1, inverted = -1;
+    } ctx;
+
+    void build();
+    void apply(const Op& op, bool forward);
+    void move_to(std::size_t k);
+    void restore_keyframe(std::size_t j);
+    void refresh_context();
+    const Event& event(std::size_t i) const { return log.events()[i]; }
+};
+
+void Replay::Impl::apply(const Op& op, bool forward) {
+    const int to = forward ? op.to : op.from;
+    const int from = forward ? op.from : op.to;
+    const int f = op.face;
+    cur_version[f] = to;
+    if (from < 0 && to >= 0) {
+        live_pos[f] = static_cast<int>(live.size());
+        live.push_back(f);
+    } else if (from >= 0 && to < 0) {
+        const int pos = live_pos[f];
+        const int last = live.back();
+        live[pos] = last;
+        live_pos[last] = pos;
+        live.pop_back();
+        live_pos[f] = -1;
+    }
+}
+
+// Walks the events once, as HullState applies them, recording what each changes.
+void Replay::Impl::build() {
+    auto events = log.events();
+    event_count = events.size();
+    const std::size_t n = points.size();
+    auto point_ok = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < n; };
+
+    // Face ids are dense (never reused, counted from 0): size the per-face arrays by the
+    // largest id created.
+    int max_face = -1;
+    for (const Event& ev : events) {
+        if (const auto* s = std::get_if<InitialSimplexEvent>(&ev))
+            for (int f : s->faces) max_face = std::max(max_face, f);
+        else if (const auto* nf = std::get_if<NewFacesEvent>(&ev))
+            for (int f : nf->faces) max_face = std::max(max_face, f);
+        else if (const auto* m = std::get_if<MergeEvent>(&ev))
+            max_face = std::max(max_face, m->face);
+    }
+    const std::size_t faces = static_cast<std::size_t>(max_face + 1);
+    auto face_ok = [&](int f) { return f >= 0 && static_cast<std::size_t>(f) < faces; };
+    cur_version.assign(faces, -1);
+    live_pos.assign(faces, -1);
+    face_created_step.assign(faces, 0);
+    face_created_iteration.assign(faces, 0);
+
+    // The walk's own state: points as now, and the faces containing each vertex (so a removed
+    // vertex is dropped from its faces without scanning them all).
+    std::vector<PointStatus> status(n, PointStatus::Unprocessed);
+    std::vector<int> assigned(n, -1);
+    std::vector<std::vector<int>> faces_of(n);
+    alias_parent.assign(faces, -1);
+    alias_step.assign(faces, kNever);
+    std::vector<int> absorbed_order;  // faces in the order they were absorbed
+    struct TmpRec {
+        std::uint32_t point, at;
+        int face;
+        PointStatus status;
+    };
+    std::vector<TmpRec> recs;
+    op_offset.assign(1, 0);
+    changed_offset.assign(1, 0);
+    kf_step.assign(1, 0);
+    kf_offset.assign(2, 0);
+    std::size_t ops_at_keyframe = 0;
+
+    std::uint32_t at = 0;  // the step being recorded
+    int iteration = 0;
+    auto set_point = [&](int p, PointStatus s, int f) {
+        if (!point_ok(p)) return;
+        // A coplanar point's face may have moved on by a merge since (an alias), so the walk
+        // cannot tell a repeat: coplanar records are always kept.
+        if (status[p] == s && assigned[p] == f && s != PointStatus::Coplanar) return;
+        status[p] = s;
+        assigned[p] = f;
+        recs.push_back({static_cast<std::uint32_t>(p), at, f, s});
+    };
+    auto polygon_of = [&](int version) {
+        const Version& v = versions[version];
+        return std::span<const int>(arena.data() + v.offset, v.size);
+    };
+    auto change = [&](int f, int to) {
+        const Op op{f, cur_version[f], to};
+        if (op.from >= 0)
+            for (int v : polygon_of(op.from)) {
+                if (!point_ok(v)) continue;
+                auto& list = faces_of[v];
+                auto it = std::find(list.begin(), list.end(), f);
+                if (it != list.end()) {
+                    *it = list.back();
+                    list.pop_back();
+                }
+            }
+        if (to >= 0)
+            for (int v : polygon_of(to))
+                if (point_ok(v)) faces_of[v].push_back(f);
+        ops.push_back(op);
+        apply(op, true);
+    };
+    auto set_polygon = [&](int f, std::span<const int> polygon) {
+        if (!face_ok(f)) return;
+        if (cur_version[f] < 0) {
+            face_created_step[f] = at;
+            face_created_iteration[f] = iteration;
+        }
+        versions.push_back({arena.size(), static_cast<std::uint32_t>(polygon.size()), at});
+        arena.insert(arena.end(), polygon.begin(), polygon.end());
+        change(f, static_cast<int>(versions.size() - 1));
+    };
+    auto kill = [&](int f) {
+        if (face_ok(f) && cur_version[f] >= 0) change(f, -1);
+    };
+    auto create_all = [&](std::span<const int> ids, std::span<const int> verts) {
+        if (ids.empty()) return;
+        const std::size_t stride = verts.size() / ids.size();
+        for (std::size_t i = 0; i < ids.size(); ++i) set_polygon(ids[i], verts.subspan(stride * i, stride));
+    };
+    std::vector<int> scratch, holders;
+    // Marks for one merge's removed vertices and the faces holding them.
+    std::uint32_t stamp = 0;
+    std::vector<std::uint32_t> removed_mark(n, 0), face_mark(faces, 0);
+
+    for (std::size_t i = 0; i < event_count; ++i) {
+        at = static_cast<std::uint32_t>(i + 1);
+        std::visit(Overloaded{
+            [&](const DimensionEvent& e) {
+                dimension = e.dimension;
+                fallback = e.fallback;
+                normal = e.normal;
+                dropped_axis = e.dropped_axis;
+                tolerance = e.tolerance;
+                // The fallbacks without faces: the hull is the end points (or the one point).
+                std::size_t hull = e.fallback == Fallback::Segment ? 2 : e.fallback == Fallback::Point ? 1 : 0;
+                for (std::size_t j = 0; j < std::min(hull, e.points.size()); ++j)
+                    if (point_ok(e.points[j])) set_point(e.points[j], PointStatus::Vertex, assigned[e.points[j]]);
+            },
+            [&](const InitialSimplexEvent& e) {
+                iteration = 0;
+                tolerance = e.tolerance;
+                create_all(e.faces, e.face_vertices);
+                for (int p : e.points)
+                    if (point_ok(p)) set_point(p, PointStatus::Vertex, assigned[p]);
+            },
+            [&](const ExtremePointEvent& e) {
+                iteration = e.iteration;
+                set_point(e.point, PointStatus::Vertex, -1);
+            },
+            [](const VisibleFacesEvent&) {},
+            [](const HorizonEvent&) {},
+            [&](const NewFacesEvent& e) {
+                iteration = e.iteration;
+                for (int f : e.deleted_faces) kill(f);
+                create_all(e.faces, e.face_vertices);
+                for (int v : e.removed_vertices)
+                    if (point_ok(v)) set_point(v, PointStatus::Interior, assigned[v]);
+            },
+            [&](const MergeEvent& e) {
+                iteration = e.iteration;
+                // The absorbed faces' coplanar points pass to the survivor: recorded once, as
+                // an alias from each absorbed face to the survivor, not once a point (a face
+                // full of coplanar points may be absorbed by one new face after another).
+                // Only roots get parents and only roots become parents, so no cycle can form
+                // whatever the events.
+                auto hand_on = [&](int f) {
+                    if (!face_ok(f) || !face_ok(e.face) || f == e.face || alias_parent[f] >= 0 ||
+                        alias_parent[e.face] >= 0)
+                        return;
+                    alias_parent[f] = e.face;
+                    alias_step[f] = at;
+                    absorbed_order.push_back(f);
+                };
+                hand_on(e.absorbed);
+                for (int f : e.also_absorbed) hand_on(f);
+                kill(e.absorbed);
+                for (int f : e.also_absorbed) kill(f);
+                set_polygon(e.face, e.polygon);
+                // Removed vertices leave every polygon: each face holding any of them is
+                // filtered once, so the cost is their polygons' sizes, not that times the
+                // number of vertices removed.
+                if (e.removed_vertices.empty()) return;
+                ++stamp;
+                holders.clear();
+                for (int v : e.removed_vertices) {
+                    if (!point_ok(v)) continue;
+                    set_point(v, PointStatus::Interior, assigned[v]);
+                    removed_mark[v] = stamp;
+                    for (int f : faces_of[v])
+                        if (face_mark[f] != stamp) {
+                            face_mark[f] = stamp;
+                            holders.push_back(f);
+                        }
+                }
+                for (int f : holders) {
+                    if (cur_version[f] < 0) continue;
+                    scratch.clear();
+                    for (int x : polygon_of(cur_version[f]))
+                        if (!point_ok(x) || removed_mark[x] != stamp) scratch.push_back(x);
+                    set_polygon(f, scratch);
+                }
+            },
+            [&](const InvertedFaceEvent& e) { iteration = e.iteration; },
+            [&](const PointsReassignedEvent& e) {
+                const std::size_t m = std::min(e.points.size(), e.faces.size());
+                for (std::size_t j = 0; j < m; ++j) set_point(e.points[j], PointStatus::Assigned, e.faces[j]);
+            },
+            [&](const PointsDiscardedEvent& e) {
+                for (int p : e.points) set_point(p, PointStatus::Interior, -1);
+            },
+            [&](const PointsCoplanarEvent& e) {
+                const std::size_t m = std::min(e.points.size(), e.faces.size());
+                for (std::size_t j = 0; j < m; ++j) set_point(e.points[j], PointStatus::Coplanar, e.faces[j]);
+            },
+            [&](const DoneEvent& e) {
+                iteration = e.iterations;
+                if (tolerance == 0) tolerance = e.tolerance;
+            },
+        }, events[i]);
+        op_offset.push_back(ops.size());
+        changed_offset.push_back(recs.size());
+        if (ops.size() - ops_at_keyframe >= std::max(live.size(), kMinKeyframeOps)) {
+            kf_step.push_back(at);
+            const std::size_t first = kf.size();
+            for (int f : live) kf.emplace_back(f, cur_version[f]);
+            // By id, so that restoring writes the per-face arrays in order (and a restored
+            // live list is sorted).
+            std::sort(kf.begin() + static_cast<std::ptrdiff_t>(first), kf.end());
+            kf_offset.push_back(kf.size());
+            ops_at_keyframe = ops.size();
+        }
+    }
+    // A 2-D run has edges (2 vertices a face) even when its DimensionEvent is missing.
+    if (!versions.empty() && dimension == 3 && versions.front().size == 2) dimension = 2;
+
+    if (absorbed_order.empty()) {  // no merge: no hand-over to resolve, so keep no arrays
+        alias_parent = {};
+        alias_step = {};
+    }
+    // Jump pointers on the alias forest (skew-binary, as in Myers' "An applicative random-access
+    // stack"), so that following a face's aliases up to a step takes O(log depth) hops.
+    // Parents are absorbed after their children, so reverse absorption order visits each
+    // parent before its children.
+    alias_jump.assign(alias_parent.size(), -1);
+    alias_jump_step.assign(alias_parent.size(), kNever);
+    if (!alias_parent.empty()) {
+        std::vector<int> depth(faces, 0);
+        for (std::size_t f = 0; f < faces; ++f) alias_jump[f] = static_cast<int>(f);
+        for (std::size_t i = absorbed_order.size(); i-- > 0;) {
+            const int x = absorbed_order[i], p = alias_parent[x];
+            depth[x] = depth[p] + 1;
+            const int jp = alias_jump[p], jjp = alias_jump[jp];
+            if (alias_parent[p] >= 0 && depth[p] - depth[jp] == depth[jp] - depth[jjp]) {
+                alias_jump[x] = jjp;
+                alias_jump_step[x] = alias_jump_step[jp];  // the last (largest) step on the way
+            } else {
+                alias_jump[x] = p;
+                alias_jump_step[x] = alias_step[x];
+            }
+        }
+    }
+
+    // Point histories, grouped by point; a stable counting sort keeps each point's by step.
+    changed.resize(recs.size());
+    for (std::size_t r = 0; r < recs.size(); ++r) changed[r] = static_cast<int>(recs[r].point);
+    hist_offset.assign(n + 1, 0);
+    for (const TmpRec& r : recs) ++hist_offset[r.point + 1];
+    for (std::size_t p = 0; p < n; ++p) hist_offset[p + 1] += hist_offset[p];
+    hist.resize(recs.size());
+    {
+        std::vector<std::uint64_t> fill(hist_offset.begin(), hist_offset.end() - 1);
+        for (const TmpRec& r : recs) hist[fill[r.point]++] = {r.at, r.face, r.status};
+    }
+
+    // Back to step 0.
+    for (int f : live) {
+        cur_version[f] = -1;
+        live_pos[f] = -1;
+    }
+    live.clear();
+    step = 0;
+    ops.shrink_to_fit();
+    arena.shrink_to_fit();
+    versions.shrink_to_fit();
+    kf.shrink_to_fit();
+    refresh_context();
+}
+
+void Replay::Impl::restore_keyframe(std::size_t j) {
+    for (int f : live) {
+        cur_version[f] = -1;
+        live_pos[f] = -1;
+    }
+    live.clear();
+    for (std::uint64_t i = kf_offset[j]; i < kf_offset[j + 1]; ++i) {
+        auto [f, v] = kf[i];
+        cur_version[f] = v;
+        live_pos[f] = static_cast<int>(live.size());
+        live.push_back(f);
+    }
+    step = kf_step[j];
+}
+
+// To step k by the cheapest of: walking from here, or from the keyframe before or after k.
+void Replay::Impl::move_to(std::size_t k) {
+    auto walk = [&](std::size_t target) {
+        while (step < target) {
+            for (std::uint64_t o = op_offset[step]; o < op_offset[step + 1]; ++o) apply(ops[o], true);
+            ++step;
+        }
+        while (step > target) {
+            --step;
+            for (std::uint64_t o = op_offset[step + 1]; o > op_offset[step]; --o) apply(ops[o - 1], false);
+        }
+    };
+    auto ops_between = [&](std::size_t a, std::size_t b) {
+        return a < b ? op_offset[b] - op_offset[a] : op_offset[a] - op_offset[b];
+    };
+    std::uint64_t best = ops_between(step, k);
+    std::size_t best_kf = kf_step.size();  // none: walk from here
+    const std::size_t after = static_cast<std::size_t>(
+        std::upper_bound(kf_step.begin(), kf_step.end(), k) - kf_step.begin());
+    for (std::size_t j : {after - 1, after}) {  // after >= 1: keyframe 0 is step 0
+        if (j >= kf_step.size()) continue;
+        const std::uint64_t cost = live.size() + (kf_offset[j + 1] - kf_offset[j]) + ops_between(kf_step[j], k);
+        if (cost < best) {
+            best = cost;
+            best_kf = j;
+        }
+    }
+    if (best_kf < kf_step.size()) restore_keyframe(best_kf);
+    walk(k);
+}
+
+void Replay::Impl::refresh_context() {
+    ctx = Context{};
+    if (step == 0) return;
+    const std::size_t cur = step - 1;
+    // Back to the event that began the iteration: bounded by the iteration's length.
+    std::size_t start = cur;
+    bool in_iteration = false;
+    for (std::size_t j = cur + 1; j-- > 0;) {
+        const Event& ev = event(j);
+        if (std::holds_alternative<ExtremePointEvent>(ev)) {
+            start = j;
+            in_iteration = true;
+            break;
+        }
+        if (std::holds_alternative<InitialSimplexEvent>(ev) || std::holds_alternative<DimensionEvent>(ev) ||
+            std::holds_alternative<DoneEvent>(ev)) {
+            start = j;
+            break;
+        }
+        start = j;
+    }
+    const Event& now = event(cur);
+    if (in_iteration) {
+        ctx.ep = static_cast<long>(start);
+        ctx.iteration = std::get<ExtremePointEvent>(event(start)).iteration;
+        for (std::size_t j = start; j <= cur; ++j) {
+            const Event& ev = event(j);
+            if (std::holds_alternative<VisibleFacesEvent>(ev)) ctx.visible = static_cast<long>(j);
+            else if (std::holds_alternative<HorizonEvent>(ev)) ctx.horizon = static_cast<long>(j);
+            else if (std::holds_alternative<NewFacesEvent>(ev)) ctx.new_faces = static_cast<long>(j);
+            else if (std::holds_alternative<InvertedFaceEvent>(ev)) ctx.inverted = static_cast<long>(j);
+        }
+    }
+    if (const auto* d = std::get_if<DoneEvent>(&now)) ctx.iteration = d->iterations;
+    if (const auto* m = std::get_if<MergeEvent>(&now)) {
+        ctx.merge = static_cast<long>(cur);
+        if (m->reason != MergeReason::Inverted) ctx.inverted = -1;
+    } else if (!std::holds_alternative<InvertedFaceEvent>(now)) {
+        ctx.inverted = -1;
+    }
+}
+
+// ---- Replay ---------------------------------------------------------------------------------
+
+Replay::Replay(std::vector<Vec3> points, EventLog log) : impl_(new Impl) {
+    impl_->points = std::move(points);
+    impl_->log = std::move(log);
+    try {
+        impl_->build();
+    } catch (...) {
+        delete impl_;
+        throw;
+    }
+}
+
+Replay::Replay(Run run) : Replay(std::move(run.points), std::move(run.log)) {}
+
+Replay::Replay(Replay&& o) noexcept : impl_(std::exchange(o.impl_, nullptr)) {}
+
+Replay& Replay::operator=(Replay&& o) noexcept {
+    if (this != &o) {
+        delete impl_;
+        impl_ = std::exchange(o.impl_, nullptr);
+    }
+    return *this;
+}
+
+Replay::~Replay() { delete impl_; }
+
+std::size_t Replay::step_count() const { return impl_->event_count + 1; }
+std::size_t Replay::step() const { return impl_->step; }
+
+void Replay::seek(std::size_t k) {
+    k = std::min(k, impl_->event_count);
+    if (k == impl_->step) return;
+    impl_->move_to(k);
+    impl_->refresh_context();
+}
+
+bool Replay::forward() {
+    if (impl_->step >= impl_->event_count) return false;
+    impl_->move_to(impl_->step + 1);
+    impl_->refresh_context();
+    return true;
+}
+
+bool Replay::back() {
+    if (impl_->step == 0) return false;
+    impl_->move_to(impl_->step - 1);
+    impl_->refresh_context();
+    return true;
+}
+
+const EventLog& Replay::log() const { return impl_->log; }
+EventLog::Events Replay::events() const { return impl_->log.events(); }
+std::span<const Vec3> Replay::points() const { return impl_->points; }
+
+Replay::Memory Replay::memory() const {
+    const Impl& m = *impl_;
+    auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+    Memory out;
+    out.point_history = bytes(m.hist) + bytes(m.hist_offset) + bytes(m.changed) + bytes(m.changed_offset) +
+                        bytes(m.alias_parent) + bytes(m.alias_jump) + bytes(m.alias_step) + bytes(m.alias_jump_step);
+    out.face_changes = bytes(m.ops) + bytes(m.op_offset);
+    out.polygons = bytes(m.arena) + bytes(m.versions) + bytes(m.face_created_step) +
+                   bytes(m.face_created_iteration);
+    out.keyframes = bytes(m.kf) + bytes(m.kf_offset) + bytes(m.kf_step);
+    out.state = bytes(m.cur_version) + bytes(m.live) + bytes(m.live_pos);
+    out.keyframe_count = m.kf_step.size();
+    return out;
+}
+
+// ---- State ----------------------------------------------------------------------------------
+
+std::size_t Replay::State::step() const { return r_->impl_->step; }
+
+const Event* Replay::State::event() const {
+    const auto& m = *r_->impl_;
+    return m.step == 0 ? nullptr : &m.event(m.step - 1);
+}
+
+std::string_view Replay::State::event_type() const {
+    const Event* e = event();
+    return e ? event_type_name(*e) : std::string_view();
+}
+
+int Replay::State::iteration() const {
+    const auto& m = *r_->impl_;
+    if (m.step == 0) return 0;
+    int it = m.ctx.iteration;
+    std::visit([&](const auto& e) {
+        if constexpr (requires { e.iteration; }) it = e.iteration;
+    }, m.event(m.step - 1));
+    return it;
+}
+
+int Replay::State::dimension() const { return r_->impl_->dimension; }
+Fallback Replay::State::fallback() const { return r_->impl_->fallback; }
+Vec3 Replay::State::normal() const { return r_->impl_->normal; }
+int Replay::State::dropped_axis() const { return r_->impl_->dropped_axis; }
+double Replay::State::tolerance() const { return r_->impl_->tolerance; }
+std::size_t Replay::State::point_count() const { return r_->impl_->points.size(); }
+
+std::size_t Replay::State::face_count() const { return r_->impl_->live.size(); }
+
+std::span<const int> Replay::State::live_face_ids() const { return r_->impl_->live; }
+
+ReplayFace Replay::State::face_by_id(int id) const {
+    const auto& m = *r_->impl_;
+    if (!face_live(id)) return {};
+    const auto& v = m.versions[m.cur_version[id]];
+    return {id, std::span<const int>(m.arena.data() + v.offset, v.size), m.face_created_iteration[id],
+            m.face_created_step[id], v.step};
+}
+
+ReplayFace Replay::State::face(std::size_t i) const { return face_by_id(r_->impl_->live[i]); }
+
+std::vector<ReplayFace> Replay::State::faces() const {
+    std::vector<ReplayFace> out;
+    out.reserve(face_count());
+    for (int f : r_->impl_->live) out.push_back(face_by_id(f));
+    return out;
+}
+
+bool Replay::State::face_live(int id) const {
+    const auto& m = *r_->impl_;
+    return id >= 0 && static_cast<std::size_t>(id) < m.cur_version.size() && m.cur_version[id] >= 0;
+}
+
+bool Replay::State::in_iteration() const { return r_->impl_->ctx.ep >= 0; }
+
+const ExtremePointEvent* Replay::State::extreme_point() const {
+    const auto& m = *r_->impl_;
+    return m.ctx.ep < 0 ? nullptr : std::get_if<ExtremePointEvent>(&m.event(m.ctx.ep));
+}
+
+std::span<const int> Replay::State::visible_faces() const {
+    const auto& m = *r_->impl_;
+    return m.ctx.visible < 0 ? std::span<const int>() : std::get<VisibleFacesEvent>(m.event(m.ctx.visible)).faces;
+}
+
+std::span<const double> Replay::State::visible_distances() const {
+    const auto& m = *r_->impl_;
+    return m.ctx.visible < 0 ? std::span<const double>()
+                             : std::get<VisibleFacesEvent>(m.event(m.ctx.visible)).distances;
+}
+
+std::span<const HorizonEdge> Replay::State::horizon() const {
+    const auto& m = *r_->impl_;
+    return m.ctx.horizon < 0 ? std::span<const HorizonEdge>() : std::get<HorizonEvent>(m.event(m.ctx.horizon)).edges;
+}
+
+std::span<const int> Replay::State::new_faces() const {
+    const auto& m = *r_->impl_;
+    return m.ctx.new_faces < 0 ? std::span<const int>() : std::get<NewFacesEvent>(m.event(m.ctx.new_faces)).faces;
+}
+
+std::span<const int> Replay::State::deleted_faces() const {
+    const auto& m = *r_->impl_;
+    return m.ctx.new_faces < 0 ? std::span<const int>()
+                               : std::get<NewFacesEvent>(m.event(m.ctx.new_faces)).deleted_faces;
+}
+
+const MergeEvent* Replay::State::merge() const {
+    const auto& m = *r_->impl_;
+    return m.ctx.merge < 0 ? nullptr : std::get_if<MergeEvent>(&m.event(m.ctx.merge));
+}
+
+const InvertedFaceEvent* Replay::State::inverted_face() const {
+    const auto& m = *r_->impl_;
+    return m.ctx.inverted < 0 ? nullptr : std::get_if<InvertedFaceEvent>(&m.event(m.ctx.inverted));
+}
+
+ReplayPoint Replay::State::point(int p) const {
+    const auto& m = *r_->impl_;
+    if (p < 0 || static_cast<std::size_t>(p) >= m.points.size()) return {};
+    const auto* first = m.hist.data() + m.hist_offset[p];
+    const auto* last = m.hist.data() + m.hist_offset[p + 1];
+    const auto step = static_cast<std::uint32_t>(m.step);
+    // The last record at or before this step.
+    const auto* it = std::upper_bound(first, last, step, [](std::uint32_t s, const Impl::Rec& r) { return s < r.step; });
+    if (it == first) return {};
+    --it;
+    if (it->status == PointStatus::Coplanar) return {it->status, m.resolve(it->face, it->step, step)};
+    return {it->status, it->face};
+}
+
+void Replay::State::fill_points(std::span<PointStatus> status, std::span<int> face) const {
+    const std::size_t n = std::min({status.size(), face.size(), point_count()});
+    for (std::size_t p = 0; p < n; ++p) {
+        ReplayPoint rp = point(static_cast<int>(p));
+        status[p] = rp.status;
+        face[p] = rp.face;
+    }
+}
+
+std::span<const int> Replay::State::changed_points() const {
+    const auto& m = *r_->impl_;
+    if (m.step == 0) return {};
+    return std::span<const int>(m.changed.data() + m.changed_offset[m.step - 1],
+                                m.changed_offset[m.step] - m.changed_offset[m.step - 1]);
+}
+
+// ---- open_run -------------------------------------------------------------------------------
+
+Run open_run(const std::string& path, const HullOptions& options) {
+    Run run;
+    run.source = path;
+    auto from_trace = [&](Trace t) {
+        run.from_trace = true;
+        run.points = std::move(t.points);
+        run.input_dimension = t.input_dimension;
+        run.options = t.options;
+        run.writer_version = std::move(t.writer_version);
+        run.log = std::move(t.log);
+    };
+    auto build = [&](PointSet set) {
+        run.points = std::move(set.points);
+        run.input_dimension = set.dimension;
+        run.options = options;
+        run.options.input_dimension = set.dimension;
+        QuickHull3D().build(run.points, run.options, &run.log);
+    };
+    if (path == "-") {
+        std::string data((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
+        if (is_trace(data)) from_trace(decode_trace(data, "<stdin>"));
+        else build(parse_points(data, "<stdin>"));
+        return run;
+    }
+    char head[8] = {};
+    std::size_t got = 0;
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (in) {
+            in.read(head, sizeof head);
+            got = static_cast<std::size_t>(in.gcount());
+        }
+    }
+    if (is_trace(std::string_view(head, got))) from_trace(read_trace(path));
+    else build(read_points(path));  // also names a missing or unreadable file
+    return run;
+}
+
+}  // namespace hullscope
