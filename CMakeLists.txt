@@ -12,6 +12,7 @@ endif()
 option(HULLSCOPE_BUILD_TESTS "Build the tests and benchmarks" ON)
 option(HULLSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HULLSCOPE_WERROR "Treat warnings in our code as errors" OFF)
+option(HULLSCOPE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; ASan + UBSan)" OFF)
 
 # Warnings apply to our targets only, never to dependencies.
 function(hullscope_warnings target)
@@ -37,6 +38,13 @@ add_subdirectory(src/gen)
 add_subdirectory(src/io)
 # Rebuilding the hull's state at any step from the event stream alone.
 add_subdirectory(src/replay)
+# The OpenGL 3.3 core renderer, headless through OSMesa; ImGui draws its captions.
+find_package(glm REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+add_subdirectory(src/render)
 # The hullscope command.
 add_subdirectory(src/cli)
 

@@ -1,0 +1,293 @@
+// `hullscope render`: one frame, a frame a step, or a contact sheet of a run, as PNG files, drawn
+// off-screen (OSMesa) so that it runs with no display, in CI and over ssh.
+#include "render_command.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <time.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "hullscope/headless.hpp"
+#include "hullscope/point_io.hpp"
+#include "hullscope/renderer.hpp"
+#include "hullscope/replay.hpp"
+#include "hullscope/replay_scene.hpp"
+
+namespace hullscope::cli {
+
+namespace {
+
+enum Exit : int { kDone = 0, kFailed = 1, kUsage = 2, kBadInput = 3 };
+
+constexpr const char* kRenderDetail = R"(Draws the run of FILE (a point file, built now, or a trace from `hullscope
+trace`) at one step to a PNG: the faces coloured by the step that made them,
+points by status (outside points in their face's colour), the extreme point,
+the faces that see it, the horizon with its direction, the new faces, the
+face merged or repaired, a caption naming the step and its event, a legend.
+2-D runs are drawn flat, seen down their plane's normal.
+
+Steps: a run of N events has N + 1 steps; step 0 is before the first event,
+step k the state after events 1..k. Without --step, --event or --steps the
+final step is drawn. --event TYPE:N is the step just after the N-th event of
+TYPE (1 is the first), e.g. horizon:1, merge:3, inverted_face:1, done:1.
+
+--steps A:B writes one PNG a step, OUT with the step number before its
+extension (shot.png: shot-0012.png, ...). --sheet draws a contact sheet: up to
+--tiles frames (default 16) spread evenly over the run (or over A:B), in one
+image of --size.
+
+--camera is a JSON object over the default framing of the points' bounding
+box, any of: {"yaw": -60, "pitch": 25, "distance": 4, "target": [0,0,0],
+"fov": 35, "orthographic": false, "ortho_height": 2, "shift": [0, 0]}
+(target is relative to the box's centre; shift moves the picture, in
+half-widths). The same arguments give the same pixels on the same GL renderer.
+Prints one JSON line a file written.
+
+Exit codes:
+  0  done
+  1  no off-screen OpenGL 3.3 context, or a file could not be written
+  2  bad usage: a step or event out of range, a bad --size or --camera
+  3  the input cannot be read or is malformed)";
+
+struct Size {
+    int w = 1280, h = 720;
+};
+
+std::optional<Size> parse_size(const std::string& text) {
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) return std::nullopt;
+    Size s;
+    auto a = std::from_chars(text.data(), text.data() + x, s.w);
+    auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), s.h);
+    if (a.ec != std::errc() || a.ptr != text.data() + x || b.ec != std::errc() ||
+        b.ptr != text.data() + text.size())
+        return std::nullopt;
+    if (s.w < 16 || s.h < 16 || s.w > 8192 || s.h > 8192) return std::nullopt;
+    return s;
+}
+
+bool parse_count(std::string_view text, std::size_t& out) {
+    auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+    return r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty();
+}
+
+// "shot.png" and step 12 of 340: "shot-012.png".
+std::string numbered(const std::string& out, std::size_t step, std::size_t last) {
+    const std::string digits = std::to_string(last);
+    std::string k = std::to_string(step);
+    k.insert(0, digits.size() - std::min(digits.size(), k.size()), '0');
+    const std::size_t dot = out.rfind('.');
+    const std::size_t slash = out.rfind('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return out + "-" + k;
+    return out.substr(0, dot) + "-" + k + out.substr(dot);
+}
+
+std::string base_name(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+int usage(const std::string& message) {
+    std::cerr << "hullscope render: " << message << '\n';
+    return kUsage;
+}
+
+}  // namespace
+
+struct RenderCommand::Options {
+    std::string input, step, event, steps, size = "1280x720", camera, out = "shot.png";
+    bool final_step = false, sheet = false, point_labels = false, face_labels = false;
+    std::size_t tiles = 16;
+    double eps = 0;
+};
+
+RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
+    sub_ = app.add_subcommand("render", "Draw a step of FILE's run to a PNG, with no display");
+    sub_->footer(kRenderDetail);
+    Options& o = *o_;
+    sub_->add_option("FILE", o.input, "point file, trace file, or - for standard input")->required();
+    auto* step = sub_->add_option("--step", o.step, "the step to draw, 0 .. N")->option_text("K");
+    auto* event = sub_->add_option("--event", o.event, "the step after the N-th event of TYPE")
+                      ->option_text("TYPE:N");
+    auto* fin = sub_->add_flag("--final", o.final_step, "the last step (the default)");
+    auto* steps = sub_->add_option("--steps", o.steps, "every step from A to B (one PNG each)")
+                      ->option_text("A:B");
+    step->excludes(event)->excludes(fin)->excludes(steps);
+    event->excludes(fin)->excludes(steps);
+    fin->excludes(steps);
+    sub_->add_flag("--sheet", o.sheet, "one contact sheet of many steps (see --tiles)");
+    sub_->add_option("--tiles", o.tiles, "frames on a contact sheet (default 16)")
+        ->check(CLI::Range(1, 256))
+        ->option_text("N");
+    sub_->add_option("--size", o.size, "image size in pixels (default 1280x720)")->option_text("WxH");
+    sub_->add_option("--camera", o.camera, "JSON over the default camera (see below)")->option_text("JSON");
+    sub_->add_option("--out", o.out, "the PNG to write (default shot.png)")->option_text("PNG");
+    sub_->add_flag("--point-labels", o.point_labels, "label every point with its index");
+    sub_->add_flag("--face-labels", o.face_labels, "label every face with its id");
+    sub_->add_option("--eps", o.eps, "tolerance for a point file (0: derived from the data)")
+        ->check(CLI::NonNegativeNumber)
+        ->option_text("E");
+}
+
+RenderCommand::~RenderCommand() = default;
+
+bool RenderCommand::parsed() const { return sub_->parsed(); }
+
+int RenderCommand::run() const {
+    const Options& o = *o_;
+    const std::optional<Size> size = parse_size(o.size);
+    if (!size) return usage("--size must be WxH, each from 16 to 8192, not '" + o.size + "'");
+    if (o.sheet && !o.step.empty()) return usage("--sheet takes --steps A:B or the whole run, not --step");
+    if (o.sheet && !o.event.empty()) return usage("--sheet takes --steps A:B or the whole run, not --event");
+
+    HullOptions options;
+    options.tolerance = o.eps;
+    Replay replay(open_run(o.input, options));  // ReadError: exit 3, in main
+    const std::size_t last = replay.step_count() - 1;
+
+    // Which steps.
+    std::vector<std::size_t> chosen;
+    if (!o.step.empty()) {
+        std::size_t k = 0;
+        if (!parse_count(o.step, k)) return usage("--step must be a whole number, not '" + o.step + "'");
+        if (k > last) return usage("--step " + o.step + " is past the last step, " + std::to_string(last));
+        chosen.push_back(k);
+    } else if (!o.event.empty()) {
+        const std::size_t colon = o.event.rfind(':');
+        std::size_t nth = 1;
+        const std::string type = o.event.substr(0, colon);
+        if (colon != std::string::npos && (!parse_count(o.event.substr(colon + 1), nth) || nth == 0))
+            return usage("--event must be TYPE:N with N from 1, not '" + o.event + "'");
+        std::size_t seen = 0;
+        std::size_t index = 0;
+        for (const Event& e : replay.events()) {
+            if (event_type_name(e) == type && ++seen == nth) break;
+            ++index;
+        }
+        if (seen < nth)
+            return usage("--event " + o.event + ": the run has " + std::to_string(seen) + " " + type +
+                         " event" + (seen == 1 ? "" : "s"));
+        chosen.push_back(index + 1);
+    } else if (!o.steps.empty()) {
+        const std::size_t colon = o.steps.find(':');
+        std::size_t a = 0, b = 0;
+        if (colon == std::string::npos || !parse_count(o.steps.substr(0, colon), a) ||
+            !parse_count(o.steps.substr(colon + 1), b) || a > b)
+            return usage("--steps must be A:B with A <= B, not '" + o.steps + "'");
+        if (b > last) return usage("--steps " + o.steps + " goes past the last step, " + std::to_string(last));
+        for (std::size_t k = a; k <= b; ++k) chosen.push_back(k);
+    } else if (o.sheet) {
+        for (std::size_t k = 0; k <= last; ++k) chosen.push_back(k);
+    } else {
+        chosen.push_back(last);
+    }
+    if (o.sheet && chosen.size() > o.tiles) {
+        // Evenly spread, first and last included.
+        std::vector<std::size_t> spread;
+        for (std::size_t i = 0; i < o.tiles; ++i)
+            spread.push_back(chosen[o.tiles == 1 ? chosen.size() - 1 : i * (chosen.size() - 1) / (o.tiles - 1)]);
+        chosen = spread;
+    }
+
+    std::optional<HeadlessRenderer> renderer;
+    try {
+        renderer.emplace();
+    } catch (const RenderError& e) {
+        std::cerr << "hullscope render: " << e.what() << '\n';
+        return kFailed;
+    }
+    ReplayScene scenes(replay);
+    FrameOptions frame_options;
+    frame_options.point_labels = o.point_labels;
+    frame_options.face_labels = o.face_labels;
+    frame_options.source = base_name(o.input);
+
+    // The camera for a frame of w x h.
+    auto camera_for = [&](int w, int h, Camera& camera) -> std::string {
+        camera = scenes.camera(w, h, o.sheet);
+        return o.camera.empty() ? std::string() : apply_camera_json(o.camera, camera);
+    };
+    auto report = [&](const std::string& path, std::size_t step, int w, int h, double ms, double cpu_ms) {
+        nlohmann::ordered_json line = {{"out", path}, {"width", w}, {"height", h}, {"step", step},
+                                       {"steps", last + 1}};
+        if (step > 0) line["event"] = event_type_name(replay.events()[step - 1]);
+        line["render_ms"] = std::round(ms * 100) / 100;
+        line["cpu_ms"] = std::round(cpu_ms * 100) / 100;
+        line["renderer"] = renderer->gl_renderer();
+        std::cout << line.dump() << std::endl;
+    };
+    auto write = [&](const std::string& path, const Image& image) {
+        std::string error;
+        if (write_png(path, image, &error)) return true;
+        std::cerr << "hullscope render: " << error << '\n';
+        return false;
+    };
+    using Clock = std::chrono::steady_clock;
+    auto ms_since = [](Clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    // CPU time of the whole process, llvmpipe's threads included: what a frame costs whatever
+    // else the machine is doing (render_ms is the wall time).
+    auto cpu_now = [] {
+        timespec t{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+    };
+
+    if (o.sheet) {
+        // A grid about as wide as the sheet's aspect asks for, tiles of the sheet's aspect.
+        const int n = static_cast<int>(chosen.size());
+        int cols = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))));
+        const int rows = (n + cols - 1) / cols;
+        const int tw = size->w / cols, th = size->h / rows;
+        if (tw < 16 || th < 16) return usage("--size is too small for " + std::to_string(n) + " tiles");
+        Camera camera;
+        if (std::string e = camera_for(tw, th, camera); !e.empty()) return usage(e);
+        Image sheet(size->w, size->h);
+        for (std::size_t i = 0; i < sheet.rgba.size(); i += 4)
+            sheet.rgba[i] = 10, sheet.rgba[i + 1] = 11, sheet.rgba[i + 2] = 14, sheet.rgba[i + 3] = 255;
+        FrameOptions tile_options = frame_options;
+        tile_options.compact = true;
+        const auto t0 = Clock::now();
+        const double c0 = cpu_now();
+        for (int i = 0; i < n; ++i) {
+            replay.seek(chosen[static_cast<std::size_t>(i)]);
+            Frame frame = scenes.build(tile_options);
+            Image tile = renderer->render(frame.scene, frame.overlay, camera, tw - 2, th - 2);
+            sheet.blit(tile, (i % cols) * tw + 1, (i / cols) * th + 1);
+        }
+        const double ms = ms_since(t0), cpu = cpu_now() - c0;
+        if (!write(o.out, sheet)) return kFailed;
+        report(o.out, chosen.back(), size->w, size->h, ms, cpu);
+        return kDone;
+    }
+
+    Camera camera;
+    if (std::string e = camera_for(size->w, size->h, camera); !e.empty()) return usage(e);
+    const bool many = !o.steps.empty();
+    for (std::size_t k : chosen) {
+        replay.seek(k);
+        const auto t0 = Clock::now();
+        const double c0 = cpu_now();
+        Frame frame = scenes.build(frame_options);
+        Image image = renderer->render(frame.scene, frame.overlay, camera, size->w, size->h);
+        const double ms = ms_since(t0), cpu = cpu_now() - c0;
+        const std::string path = many ? numbered(o.out, k, last) : o.out;
+        if (!write(path, image)) return kFailed;
+        report(path, k, size->w, size->h, ms, cpu);
+    }
+    return kDone;
+}
+
+}  // namespace hullscope::cli

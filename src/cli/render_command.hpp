@@ -1,0 +1,31 @@
+// `hullscope render FILE|TRACE`: frames of a run drawn to PNG files with no display.
+#pragma once
+
+#include <memory>
+
+namespace CLI {
+class App;
+}
+
+namespace hullscope::cli {
+
+class RenderCommand {
+public:
+    explicit RenderCommand(CLI::App& app);  // adds the `render` subcommand and its options to app
+    ~RenderCommand();
+    RenderCommand(const RenderCommand&) = delete;
+    RenderCommand& operator=(const RenderCommand&) = delete;
+
+    bool parsed() const;  // `render` was given on the command line
+    // After app.parse(): opens the run, renders, writes the PNGs, prints one JSON line a file;
+    // returns the exit code (0 done, 1 no GL context or a file not written, 2 bad usage,
+    // 3 unreadable input), having said why on standard error.
+    int run() const;
+
+private:
+    struct Options;
+    CLI::App* sub_;
+    std::unique_ptr<Options> o_;
+};
+
+}  // namespace hullscope::cli

@@ -1,0 +1,112 @@
+#include "hullscope/image.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include <png.h>
+
+namespace hullscope {
+
+void Image::blit(const Image& src, int x, int y) {
+    const int x0 = std::max(0, x), x1 = std::min(width, x + src.width);
+    if (x1 <= x0) return;
+    for (int row = std::max(0, y); row < std::min(height, y + src.height); ++row)
+        std::memcpy(pixel(x0, row), src.pixel(x0 - x, row - y), std::size_t(x1 - x0) * 4);
+}
+
+namespace {
+
+struct File {
+    std::FILE* f;
+    ~File() {
+        if (f) std::fclose(f);
+    }
+};
+
+// libpng reports errors by longjmp; the handlers here keep the message for the caller.
+void on_png_error(png_structp png, png_const_charp message) {
+    auto* text = static_cast<std::string*>(png_get_error_ptr(png));
+    if (text) *text = message;
+    png_longjmp(png, 1);
+}
+void on_png_warning(png_structp, png_const_charp) {}
+
+bool fail(std::string* error, const std::string& message) {
+    if (error) *error = message;
+    return false;
+}
+
+}  // namespace
+
+bool write_png(const std::string& path, const Image& image, std::string* error) {
+    File file{std::fopen(path.c_str(), "wb")};
+    if (!file.f) return fail(error, "cannot write '" + path + "': " + std::strerror(errno));
+    std::string message;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &message, on_png_error, on_png_warning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        return fail(error, "libpng: out of memory");
+    }
+    std::vector<png_byte> row(std::size_t(image.width) * 3);
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return fail(error, "cannot write '" + path + "': " + message);
+    }
+    png_init_io(png, file.f);
+    png_set_compression_level(png, 6);
+    png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    for (int y = 0; y < image.height; ++y) {
+        const std::uint8_t* src = image.pixel(0, y);
+        for (int x = 0; x < image.width; ++x)
+            std::memcpy(&row[std::size_t(x) * 3], src + std::size_t(x) * 4, 3);
+        png_write_row(png, row.data());
+    }
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    if (std::fflush(file.f) != 0) return fail(error, "cannot write '" + path + "': " + std::strerror(errno));
+    return true;
+}
+
+bool read_png(const std::string& path, Image& image, std::string* error) {
+    File file{std::fopen(path.c_str(), "rb")};
+    if (!file.f) return fail(error, "cannot read '" + path + "': " + std::strerror(errno));
+    std::string message;
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, on_png_error, on_png_warning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) {
+        png_destroy_read_struct(&png, nullptr, nullptr);
+        return fail(error, "libpng: out of memory");
+    }
+    // Everything with a destructor exists before setjmp, so a longjmp skips none of them.
+    Image out;
+    std::vector<png_bytep> rows;
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        return fail(error, "cannot read '" + path + "': " + message);
+    }
+    png_init_io(png, file.f);
+    png_read_info(png, info);
+    // Whatever the file holds, hand back 8-bit RGBA.
+    png_set_expand(png);
+    png_set_strip_16(png);
+    png_set_gray_to_rgb(png);
+    png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+    png_read_update_info(png, info);
+    const int w = static_cast<int>(png_get_image_width(png, info));
+    const int h = static_cast<int>(png_get_image_height(png, info));
+    out = Image(w, h);
+    rows.resize(h);
+    for (int y = 0; y < h; ++y) rows[y] = out.pixel(0, y);
+    png_read_image(png, rows.data());
+    png_read_end(png, nullptr);
+    png_destroy_read_struct(&png, &info, nullptr);
+    image = std::move(out);
+    return true;
+}
+
+}  // namespace hullscope

@@ -1,0 +1,30 @@
+// An RGBA8 image, rows top to bottom, and PNG files through libpng.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hullscope {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;  // width * height * 4, first row at the top
+
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), rgba(std::size_t(w) * h * 4, 0) {}
+    std::uint8_t* pixel(int x, int y) { return rgba.data() + (std::size_t(y) * width + x) * 4; }
+    const std::uint8_t* pixel(int x, int y) const {
+        return rgba.data() + (std::size_t(y) * width + x) * 4;
+    }
+    // Copies src into this image with its top-left corner at (x, y), clipped.
+    void blit(const Image& src, int x, int y);
+};
+
+// Writes an 8-bit RGB PNG (alpha dropped: frames are opaque). The bytes depend only on the
+// pixels: fixed compression settings, no time or text chunks. False with *error on failure.
+bool write_png(const std::string& path, const Image& image, std::string* error = nullptr);
+// Reads any PNG as RGBA8. False with *error on failure.
+bool read_png(const std::string& path, Image& image, std::string* error = nullptr);
+
+}  // namespace hullscope

@@ -1,0 +1,63 @@
+// Draws a Scene with OpenGL 3.3 core into the framebuffer bound, and off-screen targets to
+// read frames back from.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "hullscope/camera.hpp"
+#include "hullscope/gl_api.hpp"
+#include "hullscope/image.hpp"
+#include "hullscope/scene.hpp"
+
+namespace hullscope {
+
+class RenderError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class Renderer {
+public:
+    // Compiles the shaders (embedded from shaders/) in the current context. Throws RenderError.
+    explicit Renderer(const GlApi& gl);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Clears and draws into the framebuffer bound, over a viewport of width x height.
+    void draw(const Scene& scene, const Camera& camera, int width, int height);
+
+    const GlApi& gl() const { return gl_; }
+
+private:
+    struct Impl;
+    const GlApi& gl_;
+    std::unique_ptr<Impl> impl_;
+};
+
+// A multisampled colour+depth framebuffer of a fixed size, resolved and read back as an Image.
+class OffscreenTarget {
+public:
+    OffscreenTarget(const GlApi& gl, int width, int height, int samples = 4);  // throws RenderError
+    ~OffscreenTarget();
+    OffscreenTarget(const OffscreenTarget&) = delete;
+    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+    void bind();          // draw into it
+    Image read();         // resolve the samples and read the pixels, top row first
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    const GlApi& gl_;
+    int width_, height_;
+    unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, fbo_ = 0, color_ = 0;
+};
+
+// GL_RENDERER / GL_VERSION of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+std::string gl_renderer_string(const GlApi& gl);
+std::string gl_version_string(const GlApi& gl);
+
+}  // namespace hullscope

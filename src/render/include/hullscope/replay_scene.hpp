@@ -1,0 +1,53 @@
+// The layer between the replay engine and the renderer: a replay's state at its current step
+// as a Scene (what to draw) and an OverlayContent (caption, legend, labels). Nothing here
+// knows how the state was computed; it reads Replay::State only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "hullscope/camera.hpp"
+#include "hullscope/overlay.hpp"
+#include "hullscope/replay.hpp"
+#include "hullscope/scene.hpp"
+
+namespace hullscope {
+
+struct FrameOptions {
+    bool point_labels = false;   // every point's index (best below a few hundred points)
+    bool face_labels = false;    // every live face's id at its centroid
+    bool compact = false;        // a small tile: the title only, no legend
+    std::string source;          // the input's name for the caption ("" leaves it out)
+};
+
+struct Frame {
+    Scene scene;
+    OverlayContent overlay;
+};
+
+class ReplayScene {
+public:
+    // Keeps the points as floats relative to the centre of their bounding box (so that far
+    // from the origin they keep their precision) for every frame drawn of this replay.
+    explicit ReplayScene(const Replay& replay);
+
+    Frame build(const FrameOptions& options = {}) const;  // of the replay's current step
+    // Frames the points (the sphere about their bounding box's centre) in a frame of width x
+    // height pixels, clear of the caption and legend that build() puts on the left (or of the
+    // title strip of a compact frame); a 2-D run is looked at down its plane's normal.
+    Camera camera(int width, int height, bool compact = false) const;
+    bool two_d() const;
+
+private:
+    const Replay& replay_;
+    std::vector<glm::vec3> positions_;
+    glm::vec3 lo_{0.0f}, hi_{0.0f};
+    float radius_ = 0.0f;
+};
+
+// The face colour ramp, oldest to newest.
+std::vector<Rgba> face_age_ramp();
+
+}  // namespace hullscope

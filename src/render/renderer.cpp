@@ -1,0 +1,307 @@
+#include "hullscope/renderer.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "embedded.hpp"
+
+namespace hullscope {
+
+namespace {
+
+GLuint compile(const GlApi& gl, GLenum type, const char* name) {
+    std::string_view text = embedded::shader(name);
+    if (text.empty()) throw RenderError(std::string("shader ") + name + " is not embedded");
+    GLuint shader = gl.CreateShader(type);
+    const char* src = text.data();
+    const GLint len = static_cast<GLint>(text.size());
+    gl.ShaderSource(shader, 1, &src, &len);
+    gl.CompileShader(shader);
+    GLint ok = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+        gl.DeleteShader(shader);
+        throw RenderError(std::string("shader ") + name + " does not compile: " + log);
+    }
+    return shader;
+}
+
+struct Program {
+    GLuint id = 0;
+    GLint view_projection = -1, viewport = -1, depth_bias = -1, rim_px = -1, eye = -1, lit = -1,
+          back_dim = -1;
+};
+
+Program link(const GlApi& gl, const char* vert, const char* frag) {
+    GLuint vs = compile(gl, GL_VERTEX_SHADER, vert);
+    GLuint fs = compile(gl, GL_FRAGMENT_SHADER, frag);
+    Program p;
+    p.id = gl.CreateProgram();
+    gl.AttachShader(p.id, vs);
+    gl.AttachShader(p.id, fs);
+    gl.LinkProgram(p.id);
+    gl.DeleteShader(vs);
+    gl.DeleteShader(fs);
+    GLint ok = 0;
+    gl.GetProgramiv(p.id, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        gl.GetProgramInfoLog(p.id, sizeof log, nullptr, log);
+        throw RenderError(std::string("shaders ") + vert + " + " + frag + " do not link: " + log);
+    }
+    p.view_projection = gl.GetUniformLocation(p.id, "view_projection");
+    p.viewport = gl.GetUniformLocation(p.id, "viewport");
+    p.depth_bias = gl.GetUniformLocation(p.id, "depth_bias");
+    p.rim_px = gl.GetUniformLocation(p.id, "rim_px");
+    p.eye = gl.GetUniformLocation(p.id, "eye");
+    p.lit = gl.GetUniformLocation(p.id, "lit");
+    p.back_dim = gl.GetUniformLocation(p.id, "back_dim");
+    return p;
+}
+
+const void* offset(std::size_t bytes) { return reinterpret_cast<const void*>(bytes); }
+
+}  // namespace
+
+struct Renderer::Impl {
+    Program points, segments, faces;
+    GLuint strip_vbo = 0;                   // the corners every segment instance shares
+    GLuint point_vao = 0, point_vbo = 0;
+    GLuint segment_vao = 0, segment_vbo = 0;
+    GLuint face_vao = 0, face_vbo = 0;
+};
+
+Renderer::Renderer(const GlApi& gl) : gl_(gl), impl_(std::make_unique<Impl>()) {
+    Impl& m = *impl_;
+    m.points = link(gl, "points.vert", "points.frag");
+    m.segments = link(gl, "segments.vert", "segments.frag");
+    m.faces = link(gl, "faces.vert", "faces.frag");
+
+    // The two triangles of a segment's quad: x 0 at a, 1 at b; y -1 / +1 across.
+    const float strip[] = {0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1};
+    gl.GenBuffers(1, &m.strip_vbo);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m.strip_vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, sizeof strip, strip, GL_STATIC_DRAW);
+
+    auto instanced = [&](GLuint vao, GLuint vbo, GLuint attrib, GLint size, GLenum type, GLboolean norm,
+                         GLsizei stride, std::size_t at) {
+        gl.BindVertexArray(vao);
+        gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+        gl.EnableVertexAttribArray(attrib);
+        gl.VertexAttribPointer(attrib, size, type, norm, stride, offset(at));
+        gl.VertexAttribDivisor(attrib, 1);
+    };
+    GLuint vaos[3], vbos[3];
+    gl.GenVertexArrays(3, vaos);
+    gl.GenBuffers(3, vbos);
+    m.point_vao = vaos[0], m.segment_vao = vaos[1], m.face_vao = vaos[2];
+    m.point_vbo = vbos[0], m.segment_vbo = vbos[1], m.face_vbo = vbos[2];
+
+    gl.BindVertexArray(m.point_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m.point_vbo);
+    constexpr GLsizei ps = sizeof(PointSprite);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, ps, offset(offsetof(PointSprite, position)));
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, ps, offset(offsetof(PointSprite, size_px)));
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, ps, offset(offsetof(PointSprite, color)));
+
+    gl.BindVertexArray(m.segment_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m.strip_vbo);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, offset(0));
+    constexpr GLsizei ss = sizeof(Segment);
+    instanced(m.segment_vao, m.segment_vbo, 1, 3, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, a));
+    instanced(m.segment_vao, m.segment_vbo, 2, 3, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, b));
+    instanced(m.segment_vao, m.segment_vbo, 3, 1, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, width_px));
+    instanced(m.segment_vao, m.segment_vbo, 4, 4, GL_UNSIGNED_BYTE, GL_TRUE, ss, offsetof(Segment, color));
+
+    gl.BindVertexArray(m.face_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m.face_vbo);
+    constexpr GLsizei fs = sizeof(FaceVertex);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, fs, offset(offsetof(FaceVertex, position)));
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, fs, offset(offsetof(FaceVertex, normal)));
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, fs, offset(offsetof(FaceVertex, color)));
+    gl.BindVertexArray(0);
+    static_assert(sizeof(PointSprite) == 20 && sizeof(Segment) == 32 && sizeof(FaceVertex) == 28);
+}
+
+Renderer::~Renderer() {
+    Impl& m = *impl_;
+    const GLuint buffers[] = {m.strip_vbo, m.point_vbo, m.segment_vbo, m.face_vbo};
+    gl_.DeleteBuffers(4, buffers);
+    const GLuint vaos[] = {m.point_vao, m.segment_vao, m.face_vao};
+    gl_.DeleteVertexArrays(3, vaos);
+    gl_.DeleteProgram(m.points.id);
+    gl_.DeleteProgram(m.segments.id);
+    gl_.DeleteProgram(m.faces.id);
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height) {
+    const GlApi& gl = gl_;
+    Impl& m = *impl_;
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    const glm::mat4 vp = camera.view_projection(aspect);
+    const glm::vec3 eye = camera.eye();
+
+    gl.Viewport(0, 0, width, height);
+    gl.ClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.Enable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Enable(GL_PROGRAM_POINT_SIZE);  // sizes from the vertex shader
+
+    auto use = [&](const Program& p) {
+        gl.UseProgram(p.id);
+        gl.UniformMatrix4fv(p.view_projection, 1, GL_FALSE, glm::value_ptr(vp));
+        if (p.viewport >= 0) gl.Uniform2f(p.viewport, static_cast<float>(width), static_cast<float>(height));
+    };
+    auto draw_points = [&](const std::vector<PointSprite>& points, float bias) {
+        if (points.empty()) return;
+        use(m.points);
+        gl.Uniform1f(m.points.depth_bias, bias);
+        gl.Uniform1f(m.points.rim_px, 1.0f);
+        gl.BindVertexArray(m.point_vao);
+        gl.BindBuffer(GL_ARRAY_BUFFER, m.point_vbo);
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(PointSprite)),
+                      points.data(), GL_STREAM_DRAW);
+        gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size()));
+    };
+    auto draw_segments = [&](const std::vector<Segment>& segments, float bias) {
+        if (segments.empty()) return;
+        use(m.segments);
+        gl.Uniform1f(m.segments.depth_bias, bias);
+        gl.BindVertexArray(m.segment_vao);
+        gl.BindBuffer(GL_ARRAY_BUFFER, m.segment_vbo);
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(segments.size() * sizeof(Segment)),
+                      segments.data(), GL_STREAM_DRAW);
+        gl.DrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(segments.size()));
+    };
+    auto upload_faces = [&](const std::vector<FaceVertex>& faces, float lit) {
+        use(m.faces);
+        gl.Uniform3f(m.faces.eye, eye.x, eye.y, eye.z);
+        gl.Uniform1f(m.faces.lit, lit);
+        gl.Uniform1f(m.faces.back_dim, 0.6f);
+        gl.BindVertexArray(m.face_vao);
+        gl.BindBuffer(GL_ARRAY_BUFFER, m.face_vbo);
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(faces.size() * sizeof(FaceVertex)),
+                      faces.data(), GL_STREAM_DRAW);
+    };
+
+    // Opaque things first, writing depth: points, then edges nudged towards the eye so that
+    // the faces drawn next do not cover them.
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    draw_points(scene.points, 3e-4f);
+    draw_segments(scene.edges, 2e-4f);
+
+    // Translucent faces, without writing depth. The hull is convex, so its back faces all lie
+    // behind its front faces: drawing the back ones first is the correct blending order.
+    if (!scene.faces.empty()) {
+        gl.DepthMask(GL_FALSE);
+        upload_faces(scene.faces, scene.lit ? 1.0f : 0.0f);
+        gl.Enable(GL_CULL_FACE);
+        gl.FrontFace(GL_CCW);
+        gl.CullFace(GL_FRONT);
+        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.faces.size()));
+        gl.CullFace(GL_BACK);
+        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.faces.size()));
+        gl.Disable(GL_CULL_FACE);
+        gl.DepthMask(GL_TRUE);
+    }
+
+    // On top of everything: highlights, then the markers.
+    gl.Disable(GL_DEPTH_TEST);
+    if (!scene.top_faces.empty()) {
+        upload_faces(scene.top_faces, 0.0f);
+        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.top_faces.size()));
+    }
+    draw_segments(scene.top_segments, 0.0f);
+    draw_points(scene.top_points, 0.0f);
+
+    gl.BindVertexArray(0);
+    gl.UseProgram(0);
+}
+
+OffscreenTarget::OffscreenTarget(const GlApi& gl, int width, int height, int samples)
+    : gl_(gl), width_(width), height_(height) {
+    GLint max_samples = 0;
+    gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    samples = std::min(samples, static_cast<int>(max_samples));
+    GLuint rb[3];
+    gl.GenRenderbuffers(3, rb);
+    msaa_color_ = rb[0], msaa_depth_ = rb[1], color_ = rb[2];
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, color_);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    GLuint fb[2];
+    gl.GenFramebuffers(2, fb);
+    msaa_fbo_ = fb[0], fbo_ = fb[1];
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+    const GLenum a = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    const GLenum b = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (a != GL_FRAMEBUFFER_COMPLETE || b != GL_FRAMEBUFFER_COMPLETE)
+        throw RenderError("cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
+                          " framebuffer");
+}
+
+OffscreenTarget::~OffscreenTarget() {
+    const GLuint fb[] = {msaa_fbo_, fbo_};
+    gl_.DeleteFramebuffers(2, fb);
+    const GLuint rb[] = {msaa_color_, msaa_depth_, color_};
+    gl_.DeleteRenderbuffers(3, rb);
+}
+
+void OffscreenTarget::bind() {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    gl_.Viewport(0, 0, width_, height_);
+}
+
+Image OffscreenTarget::read() {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    Image image(width_, height_);
+    std::vector<std::uint8_t> rows(image.rgba.size());
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    // GL's first row is the bottom one.
+    const std::size_t stride = std::size_t(width_) * 4;
+    for (int y = 0; y < height_; ++y)
+        std::copy_n(rows.data() + std::size_t(height_ - 1 - y) * stride, stride, image.pixel(0, y));
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    return image;
+}
+
+std::string gl_renderer_string(const GlApi& gl) {
+    const GLubyte* s = gl.GetString(GL_RENDERER);
+    return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+std::string gl_version_string(const GlApi& gl) {
+    const GLubyte* s = gl.GetString(GL_VERSION);
+    return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+}  // namespace hullscope

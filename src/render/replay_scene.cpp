@@ -1,0 +1,447 @@
+#include "hullscope/replay_scene.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <variant>
+
+namespace hullscope {
+
+namespace {
+
+template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
+template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
+
+// The palette. Point statuses are told apart by colour and size; highlights are saturated
+// colours no face colour uses.
+constexpr Rgba kUnprocessed{128, 134, 145, 255};
+constexpr Rgba kCoplanar{186, 160, 255, 255};
+constexpr Rgba kInterior{84, 89, 99, 255};
+constexpr Rgba kVertex{245, 246, 250, 255};
+constexpr Rgba kEdge{12, 14, 18, 200};
+constexpr Rgba kVisible{235, 64, 78, 255};
+constexpr Rgba kHorizon{255, 214, 10, 255};
+constexpr Rgba kNew{56, 210, 255, 255};
+constexpr Rgba kMerged{255, 92, 214, 255};
+constexpr Rgba kRepaired{255, 140, 26, 255};
+constexpr Rgba kExtreme{255, 77, 109, 255};
+constexpr Rgba kOrphan{255, 150, 160, 255};
+
+constexpr std::array<Rgba, 5> kRamp{{{58, 98, 178, 255},
+                                     {42, 160, 170, 255},
+                                     {96, 190, 92, 255},
+                                     {236, 204, 64, 255},
+                                     {242, 138, 48, 255}}};
+
+Rgba ramp(float t) {
+    t = std::clamp(t, 0.0f, 1.0f) * (kRamp.size() - 1);
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(t), kRamp.size() - 2);
+    const float f = t - static_cast<float>(i);
+    auto mix = [&](std::uint8_t a, std::uint8_t b) {
+        return static_cast<std::uint8_t>(std::lround(a + (b - a) * f));
+    };
+    return {mix(kRamp[i].r, kRamp[i + 1].r), mix(kRamp[i].g, kRamp[i + 1].g), mix(kRamp[i].b, kRamp[i + 1].b), 255};
+}
+
+Rgba scaled(Rgba c, float s, std::uint8_t alpha) {
+    auto f = [&](std::uint8_t v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v * s), 0L, 255L)); };
+    return {f(c.r), f(c.g), f(c.b), alpha};
+}
+
+Rgba with_alpha(Rgba c, std::uint8_t alpha) { return {c.r, c.g, c.b, alpha}; }
+
+// A face's colour: its age on the ramp, a little lighter or darker by id so that faces made
+// in the same step (a cone) can be told apart.
+Rgba face_color(int id, std::uint32_t created, std::size_t step) {
+    const float t = step > 1 ? static_cast<float>(created) / static_cast<float>(step) : 1.0f;
+    std::uint32_t h = static_cast<std::uint32_t>(id) * 2654435761u;
+    const float jitter = 0.86f + 0.22f * static_cast<float>((h >> 24) & 0xff) / 255.0f;
+    return scaled(ramp(t), jitter, 255);
+}
+
+std::string fmt(const char* format, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+
+std::string g3(double v) { return fmt("%.3g", v); }
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// One sentence on the event that led to the current step.
+std::string describe(const Event& event) {
+    return std::visit(
+        Overloaded{
+            [](const DimensionEvent& e) {
+                std::string s = "affine dimension " + std::to_string(e.dimension) + " of a " +
+                                std::to_string(e.input_dimension) + "-D input";
+                if (e.fallback != Fallback::None) s += ": fallback to " + std::string(fallback_name(e.fallback));
+                return s;
+            },
+            [](const InitialSimplexEvent& e) {
+                std::string s = "initial simplex on points";
+                for (int p : e.points) {
+                    s += ' ';  // appended apart: GCC 12 warns falsely (-Wrestrict) on " " + string
+                    s += std::to_string(p);
+                }
+                return s + ": " + plural(e.faces.size(), "face", "faces");
+            },
+            [](const ExtremePointEvent& e) {
+                return "EP = point " + std::to_string(e.point) + ", " + g3(e.distance) + " above face " +
+                       std::to_string(e.face);
+            },
+            [](const VisibleFacesEvent& e) { return plural(e.faces.size(), "face sees", "faces see") + " EP"; },
+            [](const HorizonEvent& e) {
+                return "horizon of " + plural(e.edges.size(), "edge", "edges") + ", counter-clockwise seen from EP";
+            },
+            [](const NewFacesEvent& e) {
+                return "cone of " + plural(e.faces.size(), "new face", "new faces") + " at apex " +
+                       std::to_string(e.apex) + "; " + plural(e.deleted_faces.size(), "face", "faces") +
+                       " deleted";
+            },
+            [](const MergeEvent& e) {
+                std::string s = "face " + std::to_string(e.face) + " absorbs " + std::to_string(e.absorbed);
+                for (int f : e.also_absorbed) s += " + " + std::to_string(f);
+                return s + " (" + std::string(merge_reason_name(e.reason)) + "): distance " + g3(e.distance) +
+                       " vs tolerance " + g3(e.tolerance);
+            },
+            [](const InvertedFaceEvent& e) {
+                return "face " + std::to_string(e.face) + " inverted (reference distance " +
+                       g3(e.reference_distance) + ", area " + g3(e.area) + "): merge into " +
+                       std::to_string(e.neighbor);
+            },
+            [](const PointsReassignedEvent& e) {
+                return plural(e.points.size(), "point", "points") + " moved to new conflict lists";
+            },
+            [](const PointsDiscardedEvent& e) {
+                return plural(e.points.size(), "point", "points") + " inside the hull, discarded";
+            },
+            [](const PointsCoplanarEvent& e) {
+                return plural(e.points.size(), "point", "points") + " coplanar with a face";
+            },
+            [](const DoneEvent& e) {
+                return "done: " + std::to_string(e.vertices) + " vertices, " + std::to_string(e.faces) +
+                       " faces, " + std::to_string(e.merges) + " merges, " +
+                       std::to_string(e.inverted_repairs) + " repairs";
+            },
+        },
+        event);
+}
+
+std::string title_of(const Replay::State& s, std::size_t steps) {
+    std::string t = "step " + std::to_string(s.step()) + " / " + std::to_string(steps - 1);
+    if (s.step() == 0) return t + "  ·  before the first event";
+    t += "  ·  " + std::string(s.event_type());
+    if (const MergeEvent* m = s.merge()) t += " (" + std::string(merge_reason_name(m->reason)) + ")";
+    return t;
+}
+
+}  // namespace
+
+std::vector<Rgba> face_age_ramp() { return {kRamp.begin(), kRamp.end()}; }
+
+ReplayScene::ReplayScene(const Replay& replay) : replay_(replay) {
+    std::span<const Vec3> points = replay.points();
+    if (points.empty()) return;
+    Vec3 lo = points[0], hi = points[0];
+    for (const Vec3& p : points) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    const Vec3 c = (lo + hi) * 0.5;
+    positions_.reserve(points.size());
+    for (const Vec3& p : points)
+        positions_.emplace_back(static_cast<float>(p.x - c.x), static_cast<float>(p.y - c.y),
+                                static_cast<float>(p.z - c.z));
+    hi_ = {static_cast<float>(hi.x - c.x), static_cast<float>(hi.y - c.y), static_cast<float>(hi.z - c.z)};
+    lo_ = -hi_;
+    for (const glm::vec3& p : positions_) radius_ = std::max(radius_, glm::length(p));
+}
+
+bool ReplayScene::two_d() const { return replay_.state().dimension() == 2; }
+
+Camera ReplayScene::camera(int width, int height, bool compact) const {
+    const Replay::State& s = replay_.state();
+    const float w = static_cast<float>(width), h = static_cast<float>(height), aspect = w / h;
+    // The legend's column (about 250 px) and the caption's rows (about 90 px) at the top left;
+    // a compact frame has only its title strip. Frames too small for both keep the whole.
+    Inset inset;
+    if (compact)
+        inset.top = std::min(0.3f, 24.0f / h);
+    else if (w >= 500 && h >= 300)
+        inset.left = 255.0f / w, inset.top = 92.0f / h;
+    if (s.dimension() == 2) {
+        const Vec3 n = s.normal();
+        glm::vec3 normal(static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z));
+        if (glm::length(normal) == 0) normal = {0, 0, 1};
+        return frame_plane(lo_, hi_, normal, aspect, inset);
+    }
+    return frame_sphere(glm::vec3(0.0f), radius_, aspect, Camera{}, inset);
+}
+
+Frame ReplayScene::build(const FrameOptions& options) const {
+    const Replay::State& s = replay_.state();
+    const std::size_t n = positions_.size();
+    const std::size_t step = s.step();
+    const bool flat = s.dimension() == 2;
+    Frame frame;
+    Scene& scene = frame.scene;
+    OverlayContent& overlay = frame.overlay;
+    scene.lit = !flat;
+    overlay.compact = options.compact;
+
+    glm::vec3 normal(0, 0, 1);
+    if (flat) {
+        const Vec3 v = s.normal();
+        if (length(v) > 0) normal = glm::normalize(glm::vec3(static_cast<float>(v.x), static_cast<float>(v.y),
+                                                             static_cast<float>(v.z)));
+    }
+    auto at = [&](int p) { return positions_[static_cast<std::size_t>(p)]; };
+    auto valid = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < n; };
+
+    // Faces: fans of their polygons, an edge a pair of points in 2-D.
+    std::vector<ReplayFace> faces = s.faces();
+    std::sort(faces.begin(), faces.end(), [](const ReplayFace& a, const ReplayFace& b) { return a.id < b.id; });
+    std::vector<Rgba> color_of;  // by face id (alpha 0: not live), for the points assigned to faces
+    auto remember = [&](int id, Rgba c) {
+        if (id < 0) return;
+        if (static_cast<std::size_t>(id) >= color_of.size())
+            color_of.resize(static_cast<std::size_t>(id) + 1, Rgba{0, 0, 0, 0});
+        color_of[static_cast<std::size_t>(id)] = c;
+    };
+    // The centre of the polygon in 2-D runs, for fans from it to every edge.
+    glm::vec3 centre(0.0f);
+    if (flat) {
+        std::size_t k = 0;
+        for (const ReplayFace& f : faces)
+            for (int p : f.polygon)
+                if (valid(p)) centre += at(p), ++k;
+        if (k) centre /= static_cast<float>(k);
+    }
+    const float scale = options.compact ? 0.6f : 1.0f;  // marks shrink on a contact sheet
+    const float edge_px = n > 20000 ? 1.0f : 1.5f;
+    auto fill = [&](std::vector<FaceVertex>& out, std::span<const int> polygon, Rgba color) {
+        if (flat) {
+            if (polygon.size() != 2 || !valid(polygon[0]) || !valid(polygon[1])) return;
+            out.push_back({centre, normal, color});
+            out.push_back({at(polygon[0]), normal, color});
+            out.push_back({at(polygon[1]), normal, color});
+            return;
+        }
+        if (polygon.size() < 3) return;
+        for (int p : polygon)
+            if (!valid(p)) return;
+        // Newell's normal, good for any planar polygon.
+        glm::vec3 nrm(0.0f);
+        for (std::size_t i = 0; i < polygon.size(); ++i) {
+            glm::vec3 a = at(polygon[i]), b = at(polygon[(i + 1) % polygon.size()]);
+            nrm += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+        }
+        if (glm::length(nrm) > 0) nrm = glm::normalize(nrm);
+        for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
+            out.push_back({at(polygon[0]), nrm, color});
+            out.push_back({at(polygon[i]), nrm, color});
+            out.push_back({at(polygon[i + 1]), nrm, color});
+        }
+    };
+    auto outline = [&](std::vector<Segment>& out, std::span<const int> polygon, Rgba color, float width) {
+        const std::size_t k = polygon.size();
+        if (k < 2) return;
+        for (std::size_t i = 0; i < (k == 2 ? 1 : k); ++i) {
+            int a = polygon[i], b = polygon[(i + 1) % k];
+            if (valid(a) && valid(b)) out.push_back({at(a), at(b), width, color});
+        }
+    };
+    for (const ReplayFace& f : faces) {
+        const Rgba c = face_color(f.id, f.created_step, step);
+        remember(f.id, c);
+        if (flat) {
+            // One neutral fill for the polygon; the age is in the edges' colours.
+            fill(scene.faces, f.polygon, {120, 132, 155, 55});
+            outline(scene.edges, f.polygon, c, 4.0f);
+        } else {
+            fill(scene.faces, f.polygon, with_alpha(c, 150));
+            // Each edge is in two faces; draw it once.
+            const std::size_t k = f.polygon.size();
+            for (std::size_t i = 0; i < k; ++i) {
+                int a = f.polygon[i], b = f.polygon[(i + 1) % k];
+                if (a < b && valid(a) && valid(b)) scene.edges.push_back({at(a), at(b), edge_px, kEdge});
+            }
+        }
+    }
+
+    // Points by status; those in a face's conflict list take its colour.
+    std::vector<PointStatus> status(n);
+    std::vector<int> face_of(n);
+    s.fill_points(status, face_of);
+    std::array<std::size_t, 5> counts{};
+    std::size_t orphans = 0;  // outside points of a face deleted, until they are sorted again
+    const float base = std::max(2.0f, (n <= 2000 ? 5.0f : n <= 20000 ? 4.0f : n <= 200000 ? 3.0f : 2.0f) * scale);
+    // Interior points are done with: past a budget only every stride-th is drawn (the legend
+    // says so), which keeps a frame of a large run affordable on a software rasteriser.
+    constexpr std::size_t kInteriorBudget = 30000;
+    const std::size_t interior = static_cast<std::size_t>(std::count(status.begin(), status.end(), PointStatus::Interior));
+    const std::size_t stride = std::max<std::size_t>(1, (interior + kInteriorBudget - 1) / kInteriorBudget);
+    std::size_t interior_seen = 0;
+    scene.points.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const PointStatus st = status[i];
+        counts[static_cast<std::size_t>(st)]++;
+        PointSprite sp{positions_[i], base, kUnprocessed};
+        switch (st) {
+        case PointStatus::Unprocessed: break;
+        case PointStatus::Assigned: {
+            const int f = face_of[i];
+            if (f >= 0 && static_cast<std::size_t>(f) < color_of.size() && color_of[f].a != 0) {
+                sp.color = color_of[f];
+            } else {
+                sp.color = kOrphan;
+                ++orphans;
+            }
+            sp.size_px = base + 1;
+            break;
+        }
+        case PointStatus::Coplanar: sp.color = kCoplanar; break;
+        case PointStatus::Interior:
+            if (interior_seen++ % stride != 0) continue;
+            sp.color = kInterior;
+            sp.size_px = std::max(2.0f, base - 1);
+            break;
+        case PointStatus::Vertex:
+            sp.color = kVertex;
+            sp.size_px = base + 2;
+            break;
+        }
+        scene.points.push_back(sp);
+    }
+
+    // The iteration under way, over everything.
+    std::vector<LegendEntry> marks;
+    auto live_polygon = [&](int id, std::span<const int>& polygon) {
+        if (!s.face_live(id)) return false;
+        polygon = s.face_by_id(id).polygon;
+        return true;
+    };
+    std::span<const int> polygon;
+    const float hl = (flat ? 6.0f : 3.0f) * scale;  // highlight outline width
+    if (!s.visible_faces().empty()) {
+        bool any = false;
+        for (int id : s.visible_faces()) {
+            if (!live_polygon(id, polygon)) continue;
+            any = true;
+            fill(scene.top_faces, polygon, with_alpha(kVisible, 120));
+            outline(scene.top_segments, polygon, kVisible, hl);
+        }
+        if (any) marks.push_back({LegendEntry::Mark::Swatch, kVisible, "faces that see EP"});
+    }
+    if (!s.new_faces().empty() && !s.horizon().empty()) {
+        bool any = false;
+        for (int id : s.new_faces()) {
+            if (!live_polygon(id, polygon)) continue;
+            any = true;
+            fill(scene.top_faces, polygon, with_alpha(kNew, 45));
+            outline(scene.top_segments, polygon, with_alpha(kNew, 230), flat ? hl : 2.0f);
+        }
+        if (any) marks.push_back({LegendEntry::Mark::Line, kNew, "new faces (the cone)"});
+    }
+    // The horizon under the merged and repaired faces' outlines, which lie on it.
+    if (!s.horizon().empty() && s.in_iteration()) {
+        for (const HorizonEdge& e : s.horizon()) {
+            if (!valid(e.tail) || !valid(e.head)) continue;
+            if (e.tail == e.head) {  // 2-D: the horizon is its two end vertices
+                scene.top_points.push_back({at(e.tail), 16.0f * scale, kHorizon});
+            } else {
+                scene.top_segments.push_back({at(e.tail), at(e.head), 5.0f * scale, kHorizon});
+                overlay.arrows.push_back({at(e.tail), at(e.head), kHorizon});
+            }
+        }
+        marks.push_back({flat ? LegendEntry::Mark::Ring : LegendEntry::Mark::Line, kHorizon,
+                         flat ? "horizon (end vertices)" : "horizon, CCW seen from EP"});
+    }
+    if (const InvertedFaceEvent* inv = s.inverted_face()) {
+        if (live_polygon(inv->face, polygon)) {
+            fill(scene.top_faces, polygon, with_alpha(kRepaired, 90));
+            outline(scene.top_segments, polygon, kRepaired, hl + 1);
+            marks.push_back({LegendEntry::Mark::Swatch, kRepaired, "inverted face, repaired"});
+        }
+        if (live_polygon(inv->neighbor, polygon) && !s.merge())
+            outline(scene.top_segments, polygon, with_alpha(kRepaired, 160), 2.0f);
+    }
+    if (const MergeEvent* m = s.merge()) {
+        if (live_polygon(m->face, polygon)) {
+            fill(scene.top_faces, polygon, with_alpha(kMerged, 80));
+            outline(scene.top_segments, polygon, kMerged, hl + 1);
+            marks.push_back({LegendEntry::Mark::Swatch, kMerged,
+                             "merged face (" + std::string(merge_reason_name(m->reason)) + ")"});
+        }
+    }
+    if (const ExtremePointEvent* ep = s.extreme_point(); ep && s.in_iteration() && valid(ep->point)) {
+        scene.top_points.push_back({at(ep->point), 17.0f * scale, kExtreme});
+        overlay.labels.push_back({at(ep->point), "EP " + std::to_string(ep->point), kExtreme, true});
+        marks.push_back({LegendEntry::Mark::Ring, kExtreme, "extreme point (EP)"});
+    }
+
+    // Optional labels.
+    if (options.point_labels)
+        for (std::size_t i = 0; i < n; ++i)
+            overlay.labels.push_back({positions_[i], std::to_string(i), {210, 214, 222, 255}, false});
+    if (options.face_labels)
+        for (const ReplayFace& f : faces) {
+            glm::vec3 c(0.0f);
+            int k = 0;
+            for (int p : f.polygon)
+                if (valid(p)) c += at(p), ++k;
+            if (k) overlay.labels.push_back({c / static_cast<float>(k), "f" + std::to_string(f.id),
+                                             {255, 236, 180, 255}, false});
+        }
+
+    // Caption and legend.
+    overlay.title = title_of(s, replay_.step_count());
+    if (!options.compact) {
+        std::string line = "iteration " + std::to_string(s.iteration()) + "  ·  " +
+                           plural(faces.size(), flat ? "edge" : "face", flat ? "edges" : "faces") + "  ·  " +
+                           plural(counts[static_cast<std::size_t>(PointStatus::Vertex)], "vertex", "vertices");
+        overlay.caption.push_back(line);
+        if (const Event* e = s.event()) overlay.caption.push_back(describe(*e));
+        std::string about = options.source.empty() ? std::string() : options.source + "  ·  ";
+        about += plural(n, "point", "points") + "  ·  " + std::to_string(s.dimension()) + "-D run";
+        if (s.tolerance() > 0) about += "  ·  tolerance " + g3(s.tolerance());
+        overlay.caption.push_back(about);
+
+        struct Kind {
+            PointStatus status;
+            Rgba color;
+            const char* name;
+        };
+        for (const Kind& k : {Kind{PointStatus::Vertex, kVertex, "vertex"},
+                              Kind{PointStatus::Assigned, ramp(0.5f), "outside (its face's colour)"},
+                              Kind{PointStatus::Coplanar, kCoplanar, "coplanar"},
+                              Kind{PointStatus::Unprocessed, kUnprocessed, "unprocessed"},
+                              Kind{PointStatus::Interior, kInterior, "interior"}})
+        {
+            std::size_t count = counts[static_cast<std::size_t>(k.status)];
+            if (k.status == PointStatus::Assigned) count -= orphans;
+            std::string label = std::string(k.name) + "  " + std::to_string(count);
+            if (k.status == PointStatus::Interior && stride > 1) label += "  (1 in " + std::to_string(stride) + " drawn)";
+            overlay.legend.push_back({LegendEntry::Mark::Dot, k.color, label});
+        }
+        if (orphans > 0)
+            overlay.legend.push_back({LegendEntry::Mark::Dot, kOrphan,
+                                      "outside a deleted face  " + std::to_string(orphans)});
+        overlay.legend.insert(overlay.legend.end(), marks.begin(), marks.end());
+        if (!faces.empty()) {
+            overlay.ramp = face_age_ramp();
+            overlay.ramp_title = flat ? "edge colour: step made" : "face colour: step made";
+            overlay.ramp_low = "0";
+            overlay.ramp_high = std::to_string(step);
+        }
+    }
+    return frame;
+}
+
+}  // namespace hullscope
