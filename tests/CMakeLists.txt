@@ -25,6 +25,8 @@ endfunction()
 hullscope_test(test_quickhull test_quickhull.cpp)      # builder, events, validator, replay
 hullscope_test(test_shapes test_shapes.cpp)            # exact hulls of lattices, cubes, ...
 hullscope_test(test_qhull_compare test_qhull_compare.cpp)  # same extreme points as Qhull
+hullscope_test(test_flat test_flat.cpp)                # 2-D, coplanar, collinear, duplicates
+hullscope_test(test_fuzz_cases test_fuzz_cases.cpp)    # what the hull fuzzer found
 hullscope_test(test_corpus test_corpus.cpp)            # ../shared/corpus cases and Jolt clouds
 hullscope_test(test_io test_io.cpp)                    # readers, writers, event JSON
 hullscope_test(test_gen test_gen.cpp)                  # the generators behind `hullscope gen`
@@ -39,3 +41,29 @@ add_executable(bench_hull bench_hull.cpp)
 target_link_libraries(bench_hull PRIVATE hullscope_core hullscope_gen hullscope_test_support)
 hullscope_warnings(bench_hull)
 add_test(NAME bench_smoke COMMAND bench_hull --quick)
+
+# libFuzzer targets (clang only): tests/fuzz/README.md.
+if(HULLSCOPE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# The replay engine and trace files (src/replay, src/io/trace_io.cpp).
+hullscope_test(test_replay test_replay.cpp)
+# Replay speed and memory on large runs (README "Replay and traces"); a quick pass in ctest.
+add_executable(bench_replay bench_replay.cpp)
+target_link_libraries(bench_replay PRIVATE hullscope_core hullscope_gen hullscope_io hullscope_replay)
+hullscope_warnings(bench_replay)
+add_test(NAME bench_replay_smoke COMMAND bench_replay --quick)
+
+# The renderer, headless: golden screenshots in golden/ (see test_render.cpp for the tolerance
+# and HULLSCOPE_UPDATE_GOLDENS=1). llvmpipe's pixels do not depend on its thread count (checked
+# with 0, 1, 2 and 5); LP_NUM_THREADS is pinned all the same so every run does the same work,
+# and DISPLAY is dropped to prove that none is needed.
+add_executable(test_render test_render.cpp)
+target_link_libraries(test_render PRIVATE hullscope_render hullscope_replay GTest::gtest_main)
+target_compile_definitions(test_render PRIVATE
+  HULLSCOPE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  HULLSCOPE_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render-out")
+hullscope_warnings(test_render)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 TEST_PREFIX "test_render."
+                     PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

@@ -22,6 +22,8 @@
 #include "hullscope/validate.hpp"
 
 #include "gen_command.hpp"
+#include "render_command.hpp"
+#include "trace_command.hpp"
 
 namespace {
 
@@ -40,7 +42,8 @@ constexpr const char* kFooter = R"(Input: "-" reads standard input. The format i
   qhull/rbox   the dimension (an optional comment may follow it, as rbox writes
                "3 rbox 100 D3"), the point count, then one point a line
   plain text   one point a line, 2 or 3 coordinates separated by spaces and/or
-               commas; '#' starts a comment
+               commas; '#' starts a comment; 6 numbers a line (CGAL's .xyz,
+               .pwn: "x y z nx ny nz") are points with normals, normals dropped
 2-D points are read with z = 0 (and so have no 3-D hull).
 
 Exit codes:
@@ -62,9 +65,10 @@ struct Options {
     int repeat = 1;
 };
 
-HullOptions hull_options(const Options& o) {
+HullOptions hull_options(const Options& o, const PointSet& set) {
     HullOptions h;
     h.tolerance = o.eps;  // 0 keeps the tolerance derived from the data
+    h.input_dimension = set.dimension;
     return h;
 }
 
@@ -73,6 +77,8 @@ nlohmann::ordered_json summary(const Hull& hull, std::size_t points, int dimensi
     return {{"points", points},
             {"dimension", dimension},
             {"affine_dimension", hull.dimension},
+            {"fallback", fallback_name(hull.fallback)},
+            {"extents", {hull.extents[0], hull.extents[1], hull.extents[2]}},
             {"vertices", hull.vertices.size()},
             {"faces", hull.faces.size()},
             {"edges", hull.edge_count()},
@@ -142,7 +148,7 @@ int no_hull(const Hull& hull) {
 
 int run_hull(const Options& o) {
     PointSet set = read_points(o.input);
-    HullOptions options = hull_options(o);
+    HullOptions options = hull_options(o, set);
     double ms = 0;
     Hull hull = timed_build(set.points, options, o.repeat, ms);
     auto line = summary(hull, set.points.size(), set.dimension, ms);
@@ -150,7 +156,18 @@ int run_hull(const Options& o) {
         std::cout << line.dump() << std::endl;
         return no_hull(hull);
     }
-    if (o.check) {
+    // A lower-dimensional input is reported, not refused: what was found, in one sentence.
+    if (hull.fallback != Fallback::None) std::cerr << "hullscope: " << hull.message << '\n';
+    if (o.check && hull.dimension < 3) {
+        // No mesh to check step by step: the hull as it came out, against every point.
+        ValidationReport report = validate(hull, set.points);
+        if (!report.ok()) {
+            print_issues("on the " + std::to_string(hull.dimension) + "-D hull", report);
+            return kCheckFailed;
+        }
+        line["check"] = "passed";
+        line["checked_iterations"] = hull.iterations;
+    } else if (o.check) {
         std::optional<int> steps = checked_build(set.points, options);
         if (!steps) return kCheckFailed;
         line["check"] = "passed";
@@ -165,7 +182,7 @@ int run_events(const Options& o) {
     PointSet set = read_points(o.input);
     EventLog log;
     QuickHull3D qh;
-    Hull hull = qh.build(set.points, hull_options(o), &log);
+    Hull hull = qh.build(set.points, hull_options(o, set), &log);
     for (const Event& event : log.events()) std::cout << event_to_json(event).dump() << '\n';
     std::cout.flush();
     return hull.status == HullStatus::Ok ? kDone : no_hull(hull);
@@ -261,9 +278,10 @@ int run(int argc, char** argv) {
     // CLI11 would call an unknown subcommand an unexpected argument; say what was meant.
     if (argc > 1 && argv[1][0] != '-') {
         std::string sub = argv[1];
-        if (sub != "hull" && sub != "events" && sub != "gen" && sub != "demo") {
+        if (sub != "hull" && sub != "events" && sub != "gen" && sub != "trace" && sub != "render" &&
+            sub != "demo") {
             std::cerr << "hullscope: unknown subcommand '" << sub
-                      << "' (expected hull, events, gen or demo; see hullscope --help)\n";
+                      << "' (expected hull, events, gen, trace, render or demo; see hullscope --help)\n";
             return kUsage;
         }
     }
@@ -294,6 +312,8 @@ int run(int argc, char** argv) {
     add_file_and_eps(events, o);
 
     cli::GenCommand gen_command(app);  // hullscope gen: src/cli/gen_command.cpp
+    cli::TraceCommand trace_command(app);  // hullscope trace: src/cli/trace_command.cpp
+    cli::RenderCommand render_command(app);  // hullscope render: src/cli/render_command.cpp
 
     CLI::App* demo = app.add_subcommand("demo", "Show the hull of a built-in point set (the default)");
     demo->footer(std::string(kDemoDetail) + "\n" + kFooter);
@@ -309,6 +329,8 @@ int run(int argc, char** argv) {
         if (hull->parsed()) return run_hull(o);
         if (events->parsed()) return run_events(o);
         if (gen_command.parsed()) return gen_command.run();
+        if (trace_command.parsed()) return trace_command.run();
+        if (render_command.parsed()) return render_command.run();
         return run_demo();
     } catch (const ReadError& e) {
         std::cerr << "hullscope: " << e.what() << '\n';

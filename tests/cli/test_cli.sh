@@ -79,7 +79,10 @@ if command -v rbox >/dev/null; then
     run "rbox 100 D3 | hullscope hull - --check" 0 "$HS" hull - --check <"$TMP/rbox100" &&
         expect "rbox 100: checked" 'last["points"] == 100 and last["check"] == "passed" and last["faces"] >= 4'
     rbox 30 D2 >"$TMP/rbox2d"
-    run "rbox 30 D2: 2-D input has no hull" 4 "$HS" hull "$TMP/rbox2d"
+    run "rbox 30 D2: its 2-D hull" 0 "$HS" hull "$TMP/rbox2d" --check &&
+        expect "rbox 30 D2: a polygon in z = 0, checked" \
+            'last["dimension"] == 2 and last["affine_dimension"] == 2 and last["fallback"] == "none" and last["faces"] == 2
+             and last["vertices"] == last["edges"] >= 3 and last["check"] == "passed" and err == ""'
 else
     echo "skip rbox not found: the rbox pipe cases did not run"
 fi
@@ -93,7 +96,7 @@ run "hull cube_ascii.ply" 0 "$HS" hull "$DATA/cube_ascii.ply" && expect "cube_as
 run "hull - <cube.off (by content)" 0 "$HS" hull - <"$DATA/cube.off" && expect "stdin OFF: the cube" "last['points'] == 8 and $cube"
 run "hull - <cube.obj (by content)" 0 "$HS" hull - <"$DATA/cube.obj" && expect "stdin OBJ: the cube" "last['points'] == 9 and $cube"
 run "events cube_ascii.ply" 0 "$HS" events "$DATA/cube_ascii.ply" &&
-    expect "events of a PLY: simplex first, done last" 'json.loads(lines[0])["type"] == "initial_simplex" and last["type"] == "done"'
+    expect "events of a PLY: dimension, simplex, ..., done" 'json.loads(lines[0])["type"] == "dimension" and json.loads(lines[1])["type"] == "initial_simplex" and last["type"] == "done"'
 
 # A binary PLY written here: a double x, float y and z, scalar properties of every other type
 # around them, an element before the vertices and faces after them; the cube plus a point inside.
@@ -186,9 +189,11 @@ python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["counts"][
 # ---- events -----------------------------------------------------------------------------------
 
 run "events cube8.xyz" 0 "$HS" events "$DATA/cube8.xyz" &&
-    expect "events: JSON lines with a type, simplex first, done last" \
+    expect "events: JSON lines with a type, dimension and simplex first, done last" \
         'len(lines) > 3 and all(isinstance(json.loads(l), dict) and "type" in json.loads(l) for l in lines)
-         and json.loads(lines[0])["type"] == "initial_simplex" and json.loads(lines[-1])["type"] == "done"'
+         and json.loads(lines[0])["type"] == "dimension"
+         and json.loads(lines[0])["dimension"] == 3 and json.loads(lines[0])["fallback"] == "none"
+         and json.loads(lines[1])["type"] == "initial_simplex" and json.loads(lines[-1])["type"] == "done"'
 cp "$TMP/out" "$TMP/events1"
 run "events again" 0 "$HS" events "$DATA/cube8.xyz"
 cmp -s "$TMP/out" "$TMP/events1" && pass "events are byte-identical twice" || fail "events are byte-identical twice"
@@ -255,22 +260,49 @@ run "events on a malformed file" 3 "$HS" events "$TMP/bad.xyz"
 python3 -c 'import random, sys; r = random.Random(1); sys.stdout.buffer.write(bytes(r.randrange(256) for _ in range(2000)))' >"$TMP/random.bin"
 run "binary junk" 3 "$HS" hull "$TMP/random.bin"
 
-# ---- no hull: exit 4 --------------------------------------------------------------------------
+# ---- lower dimensions: reported, exit 0 -----------------------------------------------------
 
 FILE=three.xyz points "0 0 0" "1 0 0" "0 1 0"
-run "three points" 4 "$HS" hull "$TMP/three.xyz" &&
-    expect "three points: says why" 'err.startswith("hullscope: ") and len(err.strip()) > 12'
+run "three points" 0 "$HS" hull "$TMP/three.xyz" --check &&
+    expect "three points: a triangle, said in one sentence" \
+        'last["affine_dimension"] == 2 and last["fallback"] == "polygon" and last["vertices"] == 3
+         and last["faces"] == 2 and err.startswith("hullscope: ") and "coplanar" in err and err.count("\n") == 1'
 
 FILE=flat.xyz points "0 0 0" "1 0 0" "0 1 0" "1 1 0" "0.5 0.5 0"
-run "coplanar points" 4 "$HS" hull "$TMP/flat.xyz" &&
-    expect "coplanar: says why" 'err.startswith("hullscope: ")'
-run "coplanar points, events" 4 "$HS" events "$TMP/flat.xyz"
+run "coplanar points" 0 "$HS" hull "$TMP/flat.xyz" --check --out "$TMP/flat.off" &&
+    expect "coplanar: the square, its extents, one sentence" \
+        'last["vertices"] == 4 and last["faces"] == 2 and last["edges"] == 4 and last["extents"][2] == 0
+         and last["check"] == "passed" and "flat polygon of 4 vertices" in err'
+python3 - "$TMP/flat.off" <<'EOF' && pass "coplanar: OFF has the polygon twice, back to back" || fail "coplanar: OFF has the polygon twice, back to back" "$(cat "$TMP/flat.off")"
+import sys
+t = [l for l in open(sys.argv[1]).read().split("\n") if l and not l.startswith("#")]
+assert t[0] == "OFF" and t[1].split()[:2] == ["4", "2"], t[:2]
+f0, f1 = t[6].split(), t[7].split()
+assert f0[0] == f1[0] == "4", (f0, f1)
+back = list(reversed(f1[1:]))
+assert any(back[k:] + back[:k] == f0[1:] for k in range(4)), (f0, f1)
+EOF
+run "coplanar points, events" 0 "$HS" events "$TMP/flat.xyz" &&
+    expect "coplanar events: a dimension event with the fall-back, then a 2-D run" \
+        'json.loads(lines[0])["type"] == "dimension" and json.loads(lines[0])["fallback"] == "polygon"
+         and json.loads(lines[0])["dimension"] == 2 and len(json.loads(lines[1])["points"]) == 3
+         and last["type"] == "done" and last["vertices"] == 4'
 
 FILE=same.xyz points "1 2 3" "1 2 3" "1 2 3" "1 2 3" "1 2 3"
-run "coincident points" 4 "$HS" hull "$TMP/same.xyz"
+run "coincident points" 0 "$HS" hull "$TMP/same.xyz" &&
+    expect "coincident: one vertex, said so" 'last["affine_dimension"] == 0 and last["vertices"] == 1 and "coincide" in err'
 
 FILE=line.xyz points "0 0 0" "1 1 1" "2 2 2" "3 3 3" "4 4 4"
-run "collinear points --check" 4 "$HS" hull "$TMP/line.xyz" --check
+run "collinear points --check" 0 "$HS" hull "$TMP/line.xyz" --check &&
+    expect "collinear: the two end points" \
+        'last["affine_dimension"] == 1 and last["fallback"] == "segment" and last["vertices"] == 2
+         and last["faces"] == 0 and "segment from point 0 to point 4" in err'
+run "collinear events" 0 "$HS" events "$TMP/line.xyz" &&
+    expect "collinear events: dimension then done" \
+        'len(lines) == 2 and json.loads(lines[0])["fallback"] == "segment" and sorted(json.loads(lines[0])["points"][:2]) == [0, 4]'
+
+FILE=none.xyz points "3" "0"
+run "no points" 4 "$HS" hull "$TMP/none.xyz" && expect "no points: says so" '"no points" in err'
 
 # ---- gen: reproducible inputs -----------------------------------------------------------------
 
@@ -301,12 +333,15 @@ EOF
         fail "gen $kind: qhull format, %.17g coordinates" "$(head -c 300 "$f")"
     count=$(sed -n 2p "$f")
     case $kind in
-    disc | square | disk | circle)
-        run "hull of gen $kind: no 3-D hull (flat)" 4 "$HS" hull "$f" &&
-            expect "gen $kind: says coplanar" '"coplanar" in err' ;;
+    disc)
+        run "hull of gen $kind: flat" 0 "$HS" hull "$f" --check &&
+            expect "gen $kind: coplanar, a checked polygon" '"coplanar" in err and last["fallback"] == "polygon" and last["check"] == "passed"' ;;
+    square | disk | circle)
+        run "hull of gen $kind: 2-D" 0 "$HS" hull "$f" --check &&
+            expect "gen $kind: a checked 2-D hull, nothing on stderr" 'last["dimension"] == 2 and last["fallback"] == "none" and last["check"] == "passed" and err == ""' ;;
     line)
-        run "hull of gen $kind: no 3-D hull (collinear)" 4 "$HS" hull "$f" &&
-            expect "gen $kind: says collinear" '"collinear" in err' ;;
+        run "hull of gen $kind: collinear" 0 "$HS" hull "$f" --check &&
+            expect "gen $kind: says collinear" '"collinear" in err and last["vertices"] == 2' ;;
     *)
         run "hull of gen $kind --check" 0 "$HS" hull "$f" --check &&
             expect "gen $kind: a checked hull of every point" \
@@ -369,6 +404,92 @@ run "gen --out into a missing folder" 1 "$HS" gen cube --out "$TMP/no-such-dir/p
 if [[ -w /dev/full ]]; then
     run "gen --out /dev/full" 1 "$HS" gen cube --out /dev/full && expect "gen /dev/full: named" '"/dev/full" in err'
 fi
+
+# ---- trace: a run recorded for replay (src/cli/trace_command.cpp) -----------------------------
+
+run "trace cube8.xyz --out" 0 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/cube8.trace" &&
+    expect "trace: one JSON line, the cube's counts, events, bytes" \
+        'len(lines) == 1 and last["status"] == "ok" and (last["vertices"], last["faces"], last["edges"]) == (8, 6, 12)
+         and last["events"] > 3 and last["out"].endswith("cube8.trace") and last["ms"] >= 0
+         and __import__("os").path.getsize(last["out"]) == last["bytes"]'
+python3 - "$TMP/cube8.trace" <<'EOF' && pass "cube8.trace: magic, version 1, 3-D, 12 points" || fail "cube8.trace: magic, version 1, 3-D, 12 points"
+import struct, sys
+b = open(sys.argv[1], "rb").read()
+assert b[:8] == b"HSTRACE\x1a", b[:8]
+assert struct.unpack_from("<II", b, 8) == (1, 3)
+n = struct.unpack_from("<I", b, 24)[0]
+assert struct.unpack_from("<Q", b, 28 + n)[0] == 12
+EOF
+run "trace again" 0 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/cube8-again.trace"
+cmp -s "$TMP/cube8.trace" "$TMP/cube8-again.trace" && pass "trace: byte-identical twice" || fail "trace: byte-identical twice"
+run "trace - (stdin)" 0 "$HS" trace - --out "$TMP/stdin.trace" <"$DATA/cube8.xyz"
+cmp -s "$TMP/cube8.trace" "$TMP/stdin.trace" && pass "trace: the same from standard input" ||
+    fail "trace: the same from standard input"
+run "trace of a trace" 0 "$HS" trace "$TMP/cube8.trace" --out "$TMP/retraced.trace"
+cmp -s "$TMP/cube8.trace" "$TMP/retraced.trace" && pass "trace of a trace: built again, the same bytes" ||
+    fail "trace of a trace: built again, the same bytes"
+run "trace --eps 0.001" 0 "$HS" trace "$DATA/cube8.xyz" --eps 0.001 --out "$TMP/eps.trace" &&
+    expect "trace --eps is the tolerance" 'last["tolerance"] == 0.001'
+run "trace of the --eps trace keeps its tolerance" 0 "$HS" trace "$TMP/eps.trace" --out "$TMP/eps2.trace" &&
+    expect "re-traced: tolerance 0.001" 'last["tolerance"] == 0.001'
+run "trace --help" 0 "$HS" trace --help &&
+    expect "trace --help: options and exit codes" 'all(w in out for w in ["--out", "--eps", "Exit codes", "trace"])'
+run "--help names trace" 0 "$HS" --help && expect "--help: trace" '"trace" in out'
+
+run "trace without --out" 2 "$HS" trace "$DATA/cube8.xyz"
+run "trace without FILE" 2 "$HS" trace --out "$TMP/x.trace"
+run "trace --eps -1" 2 "$HS" trace "$DATA/cube8.xyz" --eps -1 --out "$TMP/x.trace"
+run "trace --eps nan" 2 "$HS" trace "$DATA/cube8.xyz" --eps nan --out "$TMP/x.trace"
+[[ ! -e "$TMP/x.trace" ]] && pass "trace: nothing written on bad usage" || fail "trace: nothing written on bad usage"
+
+run "trace of a missing file" 3 "$HS" trace "$TMP/no-such-file.xyz" --out "$TMP/x.trace" &&
+    expect "trace, missing file: named" '"hullscope: " in err and "no-such-file.xyz" in err'
+run "trace of a malformed file" 3 "$HS" trace "$TMP/bad.xyz" --out "$TMP/x.trace" &&
+    expect "trace, malformed: line and token" '"bad.xyz:4:" in err and "1.2.3" in err'
+head -c 100 "$TMP/cube8.trace" >"$TMP/cut.trace"
+run "trace of a truncated trace" 3 "$HS" trace "$TMP/cut.trace" --out "$TMP/x.trace" &&
+    expect "truncated trace: file, byte offset, truncated" '"cut.trace: byte " in err and "truncated" in err'
+python3 -c 'import sys; b = bytearray(open(sys.argv[1], "rb").read()); b[60] ^= 1; open(sys.argv[2], "wb").write(b)' \
+    "$TMP/cube8.trace" "$TMP/flipped.trace"
+run "trace of a corrupted trace" 3 "$HS" trace "$TMP/flipped.trace" --out "$TMP/x.trace" &&
+    expect "corrupted trace: says so" '"flipped.trace: byte " in err and ("checksum" in err or "out of range" in err or "not" in err)'
+python3 -c 'import sys; b = bytearray(open(sys.argv[1], "rb").read()); b[8] = 9; open(sys.argv[2], "wb").write(b)' \
+    "$TMP/cube8.trace" "$TMP/v9.trace"
+run "trace of a version-9 trace" 3 "$HS" trace "$TMP/v9.trace" --out "$TMP/x.trace" &&
+    expect "version 9: unsupported" '"v9.trace: byte 8: unsupported trace format version 9" in err'
+[[ ! -e "$TMP/x.trace" ]] && pass "trace: nothing written for bad input" || fail "trace: nothing written for bad input"
+run "trace --out into a missing folder" 1 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/no-such-dir/run.trace" &&
+    expect "trace --out: the file named" '"no-such-dir/run.trace" in err'
+
+# ---- render: frames to PNG with no display (src/cli/render_command.cpp) --------------------------
+
+png_ok() { python3 -c 'import sys; d = open(sys.argv[1], "rb").read(24); sys.exit(0 if d[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(d[16:20], "big") == int(sys.argv[2]) and int.from_bytes(d[20:24], "big") == int(sys.argv[3]) else 1)' "$@"; }
+run "render --help" 0 "$HS" render --help &&
+    expect "render --help: options and exit codes" 'all(w in out for w in ["--step", "--event", "--steps", "--sheet", "--camera", "Exit codes"])'
+run "render, no display" 0 env -u DISPLAY -u WAYLAND_DISPLAY "$HS" render "$DATA/cube8.xyz" --size 320x200 --out "$TMP/shot.png" &&
+    expect "render: one JSON line" 'last["out"].endswith("shot.png") and last["width"] == 320 and last["event"] == "done" and last["step"] == last["steps"] - 1 and last["renderer"] != ""'
+png_ok "$TMP/shot.png" 320 200 && pass "render: a 320x200 PNG" || fail "render: a 320x200 PNG"
+"$HS" render "$DATA/cube8.xyz" --size 320x200 --out "$TMP/again.png" >/dev/null 2>&1
+cmp -s "$TMP/shot.png" "$TMP/again.png" && pass "render: same arguments, same bytes" || fail "render: same arguments, same bytes"
+run "render --event horizon:1" 0 "$HS" render "$DATA/cube8.xyz" --event horizon:1 --size 320x200 --out "$TMP/h.png" &&
+    expect "render --event: the step after the event" 'last["event"] == "horizon"'
+run "render --steps 0:2" 0 "$HS" render "$DATA/cube8.xyz" --steps 0:2 --size 160x100 --out "$TMP/s.png" &&
+    expect "render --steps: a file a step" 'len(lines) == 3 and [json.loads(l)["step"] for l in lines] == [0, 1, 2]'
+[[ -e "$TMP/s-00.png" && -e "$TMP/s-02.png" ]] && pass "render --steps: numbered files" || fail "render --steps: numbered files" "$(ls "$TMP")"
+run "render --sheet" 0 "$HS" render "$DATA/cube8.xyz" --sheet --tiles 4 --size 400x300 --out "$TMP/sheet.png"
+png_ok "$TMP/sheet.png" 400 300 && pass "render --sheet: one 400x300 PNG" || fail "render --sheet: one 400x300 PNG"
+run "render --camera" 0 "$HS" render "$DATA/cube8.xyz" --camera '{"yaw": 30, "pitch": 60}' --size 160x100 --out "$TMP/c.png"
+run "render --event past the run" 2 "$HS" render "$DATA/cube8.xyz" --event merge:999 --out "$TMP/x.png" &&
+    expect "render --event past the run: says how many" '"the run has" in err'
+run "render --step past the run" 2 "$HS" render "$DATA/cube8.xyz" --step 99999 --out "$TMP/x.png"
+run "render --size 10x10" 2 "$HS" render "$DATA/cube8.xyz" --size 10x10 --out "$TMP/x.png"
+run "render --camera with an unknown field" 2 "$HS" render "$DATA/cube8.xyz" --camera '{"zoom": 2}' --out "$TMP/x.png" &&
+    expect "render --camera: names the field" '"zoom" in err'
+run "render --step with --event" 2 "$HS" render "$DATA/cube8.xyz" --step 1 --event horizon:1 --out "$TMP/x.png"
+[[ ! -e "$TMP/x.png" ]] && pass "render: nothing written on bad usage" || fail "render: nothing written on bad usage"
+run "render of a missing file" 3 "$HS" render "$TMP/no-such-file.xyz" --out "$TMP/x.png"
+run "render --out into a missing folder" 1 "$HS" render "$DATA/cube8.xyz" --size 64x64 --out "$TMP/no-such-dir/x.png" &&
+    expect "render --out: the file named" '"no-such-dir/x.png" in err'
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
