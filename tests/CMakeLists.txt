@@ -27,6 +27,7 @@ hullscope_test(test_shapes test_shapes.cpp)            # exact hulls of lattices
 hullscope_test(test_qhull_compare test_qhull_compare.cpp)  # same extreme points as Qhull
 hullscope_test(test_flat test_flat.cpp)                # 2-D, coplanar, collinear, duplicates
 hullscope_test(test_fuzz_cases test_fuzz_cases.cpp)    # what the hull fuzzer found
+hullscope_test(test_event_goldens test_event_goldens.cpp)  # event streams, exactly as committed
 hullscope_test(test_corpus test_corpus.cpp)            # ../shared/corpus cases and Jolt clouds
 hullscope_test(test_io test_io.cpp)                    # readers, writers, event JSON
 hullscope_test(test_gen test_gen.cpp)                  # the generators behind `hullscope gen`
