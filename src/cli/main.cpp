@@ -21,6 +21,7 @@
 #include "hullscope/quickhull.hpp"
 #include "hullscope/validate.hpp"
 
+#include "cli_checks.hpp"
 #include "gen_command.hpp"
 #include "render_command.hpp"
 #include "trace_command.hpp"
@@ -229,19 +230,6 @@ int run_demo() {
     return kDone;
 }
 
-std::string check_eps(const std::string& text) {
-    double v = 0;
-    try {
-        std::size_t used = 0;
-        v = std::stod(text, &used);
-        if (used != text.size()) return "'" + text + "' is not a number";
-    } catch (const std::exception&) {
-        return "'" + text + "' is not a number";
-    }
-    if (!std::isfinite(v) || v < 0) return "must be a finite number >= 0, not '" + text + "'";
-    return "";
-}
-
 std::string check_out(const std::string& path) {
     if (hull_file_extension_known(path)) return "";
     return "'" + path + "': the extension must be .off, .obj or .json";
@@ -270,7 +258,7 @@ void add_file_and_eps(CLI::App* sub, Options& o) {
     sub->add_option("FILE", o.input, "point file, or - for standard input")->required();
     sub->add_option("--eps", o.eps, "distance below which a point counts as on a plane;\n"
                                     "0 (the default) derives it from the coordinates")
-        ->check(CLI::Validator(check_eps, ""))
+        ->check(CLI::Validator(cli::check_eps, ""))
         ->option_text("E");
 }
 

@@ -1,6 +1,8 @@
 // `hullscope trace FILE --out run.trace`: the run recorded for the replay engine and viewer.
 #include "trace_command.hpp"
 
+#include "cli_checks.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -21,19 +23,6 @@ namespace hullscope::cli {
 namespace {
 
 enum Exit : int { kDone = 0, kWriteFailed = 1, kUsage = 2, kBadInput = 3, kNoHull = 4 };
-
-std::string check_eps(const std::string& text) {
-    double v = 0;
-    try {
-        std::size_t used = 0;
-        v = std::stod(text, &used);
-        if (used != text.size()) return "'" + text + "' is not a number";
-    } catch (const std::exception&) {
-        return "'" + text + "' is not a number";
-    }
-    if (!std::isfinite(v) || v < 0) return "must be a finite number >= 0, not '" + text + "'";
-    return "";
-}
 
 constexpr const char* kTraceDetail = R"(Builds the hull of FILE (any point format `hull` reads, or - for standard
 input; or a trace file, whose input and options are built again) with every
@@ -78,7 +67,7 @@ TraceCommand::TraceCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->add_option("FILE", o.input, "point file or trace, or - for standard input (points)")->required();
     sub_->add_option("--eps", o.eps, "distance below which a point counts as on a plane;\n"
                                      "0 (the default) derives it from the coordinates")
-        ->check(CLI::Validator(check_eps, ""))
+        ->check(CLI::Validator(cli::check_eps, ""))
         ->option_text("E");
     sub_->add_option("--out", o.out, "the trace file to write")->required()->option_text("PATH");
 }

@@ -175,7 +175,8 @@ struct QuickHull3D::Impl {
     std::vector<PointList*> cand_list;
     std::vector<ConflictPoint*> cand_out;
     std::vector<int> target;  // per point being distributed: candidate index or -1
-    std::vector<int> ev_points, ev_faces, ev_discarded, ev_coplanar, ev_coplanar_faces, ev_removed, ev_polygon, ev_also,
+    PointMoves moves;  // only with a listener
+    std::vector<int> ev_removed, ev_polygon, ev_also,
         ev_face_vertices, cone_outer, ev_ids, ev_deleted;
 
     void to_ids(std::span<const int> slots, std::vector<int>& out) const {
@@ -272,17 +273,17 @@ struct QuickHull3D::Impl {
                     farthest_at[best_j] = count[best_j];
                 }
                 if constexpr (kListening) {
-                    ev_points.push_back(cp.index);
-                    ev_faces.push_back(mesh.faces[candidates[best_j]].id);
+                    moves.assigned.push_back(cp.index);
+                    moves.assigned_to.push_back(mesh.faces[candidates[best_j]].id);
                 }
             } else if (best > -tol) {
                 slot = k + best_j;
                 if constexpr (kListening) {
-                    ev_coplanar.push_back(cp.index);
-                    ev_coplanar_faces.push_back(mesh.faces[candidates[best_j]].id);
+                    moves.coplanar.push_back(cp.index);
+                    moves.coplanar_to.push_back(mesh.faces[candidates[best_j]].id);
                 }
             } else if constexpr (kListening) {
-                ev_discarded.push_back(cp.index);
+                moves.discarded.push_back(cp.index);
             }
             if (slot >= 0) ++count[slot];
             *slot_of++ = slot;
@@ -656,32 +657,7 @@ struct QuickHull3D::Impl {
     }
 
     void emit_assignment() {
-        if (!listener) return;
-        if (!ev_points.empty()) {
-            PointsReassignedEvent ev;
-            ev.iteration = iteration;
-            ev.points = ev_points;
-            ev.faces = ev_faces;
-            listener->on_event(ev);
-        }
-        if (!ev_discarded.empty()) {
-            PointsDiscardedEvent ev;
-            ev.iteration = iteration;
-            ev.points = ev_discarded;
-            listener->on_event(ev);
-        }
-        if (!ev_coplanar.empty()) {
-            PointsCoplanarEvent ev;
-            ev.iteration = iteration;
-            ev.points = ev_coplanar;
-            ev.faces = ev_coplanar_faces;
-            listener->on_event(ev);
-        }
-        ev_points.clear();
-        ev_faces.clear();
-        ev_discarded.clear();
-        ev_coplanar.clear();
-        ev_coplanar_faces.clear();
+        if (listener) moves.emit(*listener, iteration);
     }
 
     // ---- one iteration ----------------------------------------------------------------------
@@ -1211,10 +1187,10 @@ struct QuickHull3D::Impl {
                     hf.farthest_distance = d;
                 }
                 list.push_back(cp);
-                if (listener) { ev_points.push_back(cp.index); ev_faces.push_back(hf.id); }
+                if (listener) { moves.assigned.push_back(cp.index); moves.assigned_to.push_back(hf.id); }
             } else if (d > -eps) {
                 lists[hf.coplanar].push_back(cp);
-                if (listener) { ev_coplanar.push_back(cp.index); ev_coplanar_faces.push_back(hf.id); }
+                if (listener) { moves.coplanar.push_back(cp.index); moves.coplanar_to.push_back(hf.id); }
             } else {
                 orphans.push_back(cp);
             }

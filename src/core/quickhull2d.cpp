@@ -163,39 +163,17 @@ private:
                     e.farthest_distance = best;
                 }
                 e.points.push_back(p);
-                if (listener_) { ev_assigned_.push_back(p); ev_assigned_to_.push_back(e.id); }
+                if (listener_) { moves_.assigned.push_back(p); moves_.assigned_to.push_back(e.id); }
                 if (!e.queued) { e.queued = true; stack_.push_back(at); }
             } else if (listener_ && best >= -eps_) {
-                ev_coplanar_.push_back(p);
-                ev_coplanar_to_.push_back(edges_[at].id);
+                moves_.coplanar.push_back(p);
+                moves_.coplanar_to.push_back(edges_[at].id);
             } else if (listener_) {
-                ev_discarded_.push_back(p);
+                moves_.discarded.push_back(p);
             }
         }
         orphans_.clear();
-        if (!listener_) return;
-        if (!ev_assigned_.empty()) {
-            PointsReassignedEvent ev;
-            ev.iteration = iteration_;
-            ev.points = ev_assigned_;
-            ev.faces = ev_assigned_to_;
-            listener_->on_event(ev);
-        }
-        if (!ev_discarded_.empty()) {
-            PointsDiscardedEvent ev;
-            ev.iteration = iteration_;
-            ev.points = ev_discarded_;
-            listener_->on_event(ev);
-        }
-        if (!ev_coplanar_.empty()) {
-            PointsCoplanarEvent ev;
-            ev.iteration = iteration_;
-            ev.points = ev_coplanar_;
-            ev.faces = ev_coplanar_to_;
-            listener_->on_event(ev);
-        }
-        ev_assigned_.clear(); ev_assigned_to_.clear();
-        ev_discarded_.clear(); ev_coplanar_.clear(); ev_coplanar_to_.clear();
+        if (listener_) moves_.emit(*listener_, iteration_);
     }
 
     // One iteration: the farthest point of edge s becomes a vertex.
@@ -344,8 +322,8 @@ private:
     std::vector<Edge> edges_;
     std::vector<int> free_, stack_, orphans_, visible_;
     int next_id_ = 0, live_count_ = 0, iteration_ = 0, merges_ = 0;
-    std::vector<int> ev_assigned_, ev_assigned_to_, ev_discarded_, ev_coplanar_, ev_coplanar_to_,
-        ev_ids_, ev_removed_;
+    PointMoves moves_;  // only with a listener
+    std::vector<int> ev_ids_, ev_removed_;
     std::vector<double> ev_dist_;
 };
 
