@@ -172,10 +172,7 @@ struct Tally {
 std::vector<Vec3> dropped(std::span<const Vec3> pts, int axis) {
     std::vector<Vec3> out;
     out.reserve(pts.size());
-    for (const Vec3& p : pts) {
-        const double c[3] = {p.x, p.y, p.z};
-        out.push_back({c[(axis + 1) % 3], c[(axis + 2) % 3], 0});
-    }
+    for (const Vec3& p : pts) out.push_back({component(p, (axis + 1) % 3), component(p, (axis + 2) % 3), 0});
     return out;
 }
 

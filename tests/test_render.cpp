@@ -192,8 +192,13 @@ TEST(RenderGolden, FinalHull) {
 }
 
 TEST(Render, SameArgumentsSamePixels) {
+    // A different frame in between: GL state left over from one frame must not reach the next.
     Shot a = shoot("clusters100.txt", "merge", 5);
+    FrameOptions labels;
+    labels.point_labels = labels.face_labels = true;
+    const Shot other = shoot("square100.txt", "horizon", 1, labels);
     Shot b = shoot("clusters100.txt", "merge", 5);
+    EXPECT_FALSE(other.image.rgba == a.image.rgba);
     EXPECT_TRUE(a.image.rgba == b.image.rgba);
 }
 

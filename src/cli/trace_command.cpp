@@ -80,8 +80,9 @@ int TraceCommand::run() const {
     const Options& o = *o_;
     PointSet set;
     HullOptions options;
+    const bool from_trace = starts_as_trace(o.input);  // asked once: the file could change
     try {
-        if (starts_as_trace(o.input)) {
+        if (from_trace) {
             // A trace: its input and options, built again (re-recorded by this hullscope).
             Trace t = read_trace(o.input);
             set.points = std::move(t.points);
@@ -94,7 +95,7 @@ int TraceCommand::run() const {
         std::cerr << "hullscope: " << e.what() << '\n';
         return kBadInput;
     }
-    if (o.eps > 0 || !starts_as_trace(o.input)) options.tolerance = o.eps;  // 0: derived from the data
+    if (o.eps > 0 || !from_trace) options.tolerance = o.eps;  // 0: derived from the data
     options.input_dimension = set.dimension;
     EventLog log;
     const auto t0 = std::chrono::steady_clock::now();

@@ -6,8 +6,6 @@
 namespace hullscope {
 
 namespace {
-template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
-template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
 }  // namespace
 
 std::string_view event_type_name(const Event& event) {

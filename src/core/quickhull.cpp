@@ -399,10 +399,10 @@ struct QuickHull3D::Impl {
         const int n = static_cast<int>(points.size());
         // Indices are ints: a hull of n points has up to 6n half-edge slots and face ids.
         if (points.size() > static_cast<std::size_t>(INT32_MAX / 8)) {
-            return degenerate(HullStatus::Invalid, 3,
+            return refuse(HullStatus::Invalid, 3,
                               "too many points (the limit is " + std::to_string(INT32_MAX / 8) + ")");
         }
-        if (n == 0) return degenerate(HullStatus::TooFewPoints, -1, "the input has no points");
+        if (n == 0) return refuse(HullStatus::TooFewPoints, -1, "the input has no points");
         // Fewer than four points still go through the tests below, which find their dimension.
         // One pass: extreme points on the axes (whose values also give the scale for the
         // tolerance) and finiteness, summed as x - x, which is NaN only for NaN or infinity.
@@ -424,7 +424,7 @@ struct QuickHull3D::Impl {
             while (std::isfinite(points[bad].x) && std::isfinite(points[bad].y) &&
                    std::isfinite(points[bad].z))
                 ++bad;
-            return degenerate(HullStatus::Invalid, 3,
+            return refuse(HullStatus::Invalid, 3,
                               "point " + std::to_string(bad) + " has a coordinate that is not "
                               "finite (NaN or infinity)");
         }
@@ -439,7 +439,7 @@ struct QuickHull3D::Impl {
                           "the largest coordinate magnitude is %.3g, outside the supported range "
                           "%.0e to %.0e (the squares of areas would overflow or underflow)",
                           scale, kMinCoordinate, kMaxCoordinate);
-            return degenerate(HullStatus::Invalid, 3, buf);
+            return refuse(HullStatus::Invalid, 3, buf);
         }
         eps = options.tolerance > 0 ? options.tolerance : tolerance_for_scale(mx, my, mz);
 
@@ -539,7 +539,8 @@ struct QuickHull3D::Impl {
         return status;
     }
 
-    HullStatus degenerate(HullStatus s, int dim, std::string why) {
+    // No hull at all: no points, non-finite or out-of-range coordinates.
+    HullStatus refuse(HullStatus s, int dim, std::string why) {
         status = s;
         dimension = dim;
         message = std::move(why);
@@ -621,10 +622,9 @@ struct QuickHull3D::Impl {
     // All points within the tolerance of the plane: their 2-D hull, computed on the coordinate
     // plane the normal is most nearly along (the projection is then one-to-one and exact).
     HullStatus polygon_hull(std::span<const int> simplex, Vec3 normal, int input_dimension) {
-        const double comp[3] = {std::fabs(normal.x), std::fabs(normal.y), std::fabs(normal.z)};
-        dropped_axis = comp[2] >= comp[0] && comp[2] >= comp[1] ? 2 : comp[1] >= comp[0] ? 1 : 0;
-        const double along = dropped_axis == 0 ? normal.x : dropped_axis == 1 ? normal.y : normal.z;
-        flat_normal = along < 0 ? normal * -1.0 : normal;
+        const double nx = std::fabs(normal.x), ny = std::fabs(normal.y), nz = std::fabs(normal.z);
+        dropped_axis = nz >= nx && nz >= ny ? 2 : ny >= nx ? 1 : 0;
+        flat_normal = component(normal, dropped_axis) < 0 ? normal * -1.0 : normal;
         const Fallback fb = input_dimension == 2 && thin_slab_tolerance == 0 ? Fallback::None
                                                                             : Fallback::Polygon;
         DimensionEvent first = dimension_event(2, fb, simplex, input_dimension);

@@ -29,11 +29,10 @@ class Run {
 public:
     Run(std::span<const Vec3> points, int dropped_axis, double eps, HullListener* listener)
         : eps_(eps), listener_(listener) {
-        const auto coord = [](const Vec3& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; };
         const int ua = (dropped_axis + 1) % 3, va = (dropped_axis + 2) % 3;
         pts_.resize(points.size());
         for (std::size_t i = 0; i < points.size(); ++i)
-            pts_[i] = {coord(points[i], ua), coord(points[i], va)};
+            pts_[i] = {component(points[i], ua), component(points[i], va)};
     }
 
     Polygon2D build(const DimensionEvent* first) {
@@ -127,6 +126,12 @@ private:
         e.nu = dv / len;
         e.nv = -du / len;
         e.offset = e.nu * 0.5 * (t.u + h.u) + e.nv * 0.5 * (t.v + h.v);
+    }
+
+    // How far point v stands outside the chord a -> b (positive: to its right, outside).
+    double outside_chord(int a, int b, int v) const {
+        return -cross2(pts_[a], pts_[b], pts_[v]) /
+               std::hypot(pts_[b].u - pts_[a].u, pts_[b].v - pts_[a].v);
     }
 
     void link(int from, int to) { edges_[from].next = to; edges_[to].prev = from; }
@@ -244,11 +249,8 @@ private:
         // than the tolerance (or lies inside it: concave) is merged away, repeatedly. d is its
         // distance outside that chord.
         while (live_count_ > 3) {
-            const int l = edges_[e1].prev;
-            const int v = edges_[e1].tail;
-            const double d = -cross2(pts_[edges_[l].tail], pts_[edges_[e1].head], pts_[v]) /
-                             std::hypot(pts_[edges_[e1].head].u - pts_[edges_[l].tail].u,
-                                        pts_[edges_[e1].head].v - pts_[edges_[l].tail].v);
+            const int l = edges_[e1].prev, v = edges_[e1].tail;
+            const double d = outside_chord(edges_[l].tail, edges_[e1].head, v);
             if (d > eps_) break;  // a convex vertex stands out of the chord
             edges_[e1].tail = edges_[l].tail;
             fit(e1);
@@ -256,12 +258,9 @@ private:
             merged(e1, l, v, d);
         }
         while (live_count_ > 3) {
-            const int r = edges_[e2].next;
-            const int v = edges_[e2].head;
-            const double d = -cross2(pts_[edges_[e2].tail], pts_[edges_[r].head], pts_[v]) /
-                             std::hypot(pts_[edges_[r].head].u - pts_[edges_[e2].tail].u,
-                                        pts_[edges_[r].head].v - pts_[edges_[e2].tail].v);
-            if (d > eps_) break;  // a convex vertex stands out of the chord
+            const int r = edges_[e2].next, v = edges_[e2].head;
+            const double d = outside_chord(edges_[e2].tail, edges_[r].head, v);
+            if (d > eps_) break;
             edges_[e2].head = edges_[r].head;
             fit(e2);
             link(e2, edges_[r].next);

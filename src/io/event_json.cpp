@@ -8,8 +8,6 @@ namespace {
 
 using nlohmann::json;
 
-template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
-template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
 
 template <class T> json array(std::span<const T> values) {
     json out = json::array();

@@ -26,8 +26,6 @@ namespace hullscope {
 
 namespace {
 
-template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
-template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
 
 constexpr std::size_t kMaxVersionLength = 255;
 

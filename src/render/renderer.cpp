@@ -208,8 +208,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     draw_points(scene.points, 3e-4f);
     draw_segments(scene.edges, 2e-4f);
 
-    // Translucent faces, without writing depth. The hull is convex, so its back faces all lie
-    // behind its front faces: drawing the back ones first is the correct blending order.
+    // Translucent faces, without writing depth. Scene::faces is a convex surface, so its back
+    // faces all lie behind its front faces: drawing the back ones first blends correctly.
     if (!scene.faces.empty()) {
         gl.DepthMask(GL_FALSE);
         upload_faces(scene.faces, scene.lit ? 1.0f : 0.0f);
@@ -294,14 +294,14 @@ Image OffscreenTarget::read() {
     return image;
 }
 
-std::string gl_renderer_string(const GlApi& gl) {
-    const GLubyte* s = gl.GetString(GL_RENDERER);
+namespace {
+std::string gl_string(const GlApi& gl, GLenum name) {
+    const GLubyte* s = gl.GetString(name);
     return s ? reinterpret_cast<const char*>(s) : "";
 }
+}  // namespace
 
-std::string gl_version_string(const GlApi& gl) {
-    const GLubyte* s = gl.GetString(GL_VERSION);
-    return s ? reinterpret_cast<const char*>(s) : "";
-}
+std::string gl_renderer_string(const GlApi& gl) { return gl_string(gl, GL_RENDERER); }
+std::string gl_version_string(const GlApi& gl) { return gl_string(gl, GL_VERSION); }
 
 }  // namespace hullscope

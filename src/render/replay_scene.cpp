@@ -11,8 +11,6 @@ namespace hullscope {
 
 namespace {
 
-template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
-template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
 
 // The palette. Point statuses are told apart by colour and size; highlights are saturated
 // colours no face colour uses.
@@ -163,7 +161,6 @@ ReplayScene::ReplayScene(const Replay& replay) : replay_(replay) {
     for (const glm::vec3& p : positions_) radius_ = std::max(radius_, glm::length(p));
 }
 
-bool ReplayScene::two_d() const { return replay_.state().dimension() == 2; }
 
 Camera ReplayScene::camera(int width, int height, bool compact) const {
     const Replay::State& s = replay_.state();

@@ -5,8 +5,6 @@
 namespace hullscope {
 
 namespace {
-template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
-template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
 }  // namespace
 
 HullState::HullState(std::size_t point_count)

@@ -13,8 +13,6 @@ namespace hullscope {
 
 namespace {
 
-template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
-template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
 
 // A keyframe is taken once the face records since the last one outnumber the live faces (and
 // this floor), so keyframes together hold about as much as the face records, and a seek

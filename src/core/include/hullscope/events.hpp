@@ -27,6 +27,10 @@
 
 namespace hullscope {
 
+// The visitor for std::visit over an Event: one lambda an event type.
+template <class... Fs> struct Overloaded : Fs... { using Fs::operator()...; };
+template <class... Fs> Overloaded(Fs...) -> Overloaded<Fs...>;
+
 // What the run does about the input's affine dimension.
 enum class Fallback : std::uint8_t {
     None,     // a full-dimensional run: 3-D QuickHull, or 2-D QuickHull on a 2-D input

@@ -33,6 +33,7 @@ inline Vec3 accurate_cross(Vec3 a, Vec3 b) {
             difference_of_products(a.x, b.y, a.y, b.x)};
 }
 inline double length_squared(Vec3 a) { return dot(a, a); }
+inline double component(Vec3 a, int axis) { return axis == 0 ? a.x : axis == 1 ? a.y : a.z; }
 inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
 
 // An oriented plane: dot(normal, p) - offset is the signed distance of p, positive outside.

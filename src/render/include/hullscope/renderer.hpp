@@ -29,7 +29,6 @@ public:
     // Clears and draws into the framebuffer bound, over a viewport of width x height.
     void draw(const Scene& scene, const Camera& camera, int width, int height);
 
-    const GlApi& gl() const { return gl_; }
 
 private:
     struct Impl;

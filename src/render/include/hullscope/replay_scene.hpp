@@ -38,7 +38,6 @@ public:
     // height pixels, clear of the caption and legend that build() puts on the left (or of the
     // title strip of a compact frame); a 2-D run is looked at down its plane's normal.
     Camera camera(int width, int height, bool compact = false) const;
-    bool two_d() const;
 
 private:
     const Replay& replay_;

@@ -37,7 +37,8 @@ struct Scene {
     Rgba background{24, 27, 33, 255};
     std::vector<PointSprite> points;       // depth-tested
     std::vector<Segment> edges;            // depth-tested, a little in front of their faces
-    std::vector<FaceVertex> faces;         // translucent: back faces first, then front faces
+    std::vector<FaceVertex> faces;         // a closed convex surface (or a flat polygon), translucent:
+                                           // back faces are drawn first, then front faces
     bool lit = true;                       // shade faces by a headlight (off for 2-D runs)
     std::vector<FaceVertex> top_faces;     // translucent fills over everything
     std::vector<Segment> top_segments;
