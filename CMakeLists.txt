@@ -45,6 +45,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_subdirectory(src/render)
+# The interactive viewer: GLFW + Dear ImGui around the renderer.
+add_subdirectory(ui)
 # The hullscope command.
 add_subdirectory(src/cli)
 

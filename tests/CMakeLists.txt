@@ -68,3 +68,17 @@ target_compile_definitions(test_render PRIVATE
 hullscope_warnings(test_render)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 TEST_PREFIX "test_render."
                      PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+# The viewer's model (ui/): timeline, breakpoints, inspector reports, camera control, picking,
+# the background loader and checker; no window.
+add_executable(test_viewer_model test_viewer_model.cpp)
+target_link_libraries(test_viewer_model PRIVATE hullscope_viewer_model GTest::gtest_main)
+target_compile_definitions(test_viewer_model PRIVATE HULLSCOPE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+hullscope_warnings(test_viewer_model)
+gtest_discover_tests(test_viewer_model DISCOVERY_TIMEOUT 60 TEST_PREFIX "test_viewer_model.")
+
+# The viewer as a person uses it: a real window under Xvfb, keys and drags from xdotool,
+# screenshots compared with ImageMagick (tests/ui/test_viewer_e2e.sh). One X server at a time.
+add_test(NAME viewer_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_viewer_e2e.sh $<TARGET_FILE:hullscope>
+                                 ${CMAKE_CURRENT_BINARY_DIR}/viewer-e2e)
+set_tests_properties(viewer_e2e PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=2")

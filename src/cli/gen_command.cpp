@@ -18,7 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "hullscope/generators.hpp"
+#include "hullscope/catalogue.hpp"
 
 namespace hullscope::cli {
 
@@ -28,70 +28,10 @@ enum Exit : int { kDone = 0, kWriteFailed = 1, kUsage = 2 };
 
 constexpr long long kMaxPoints = 100'000'000;  // 2.4 GB of points in memory, a few GB of text
 
-// What a kind needs from the command line, after checking.
-struct Params {
-    std::size_t n = 1000;
-    std::uint64_t seed = 1;
-    int k = 0;                  // lattice
-    int rings = 0, per_ring = 0;  // cylinder
-    double width = 1e-3;        // shell
-    double spread = 1e-13;      // clusters
-    std::size_t centres = 32;   // clusters
-    double offset = 1e6;        // far
-};
-
-struct Kind {
-    const char* name;
-    int dimension;  // of the file: 2 or 3
-    const char* what;
-    std::function<std::vector<Vec3>(const Params&)> make;
-};
-
-const std::vector<Kind>& kinds() {
-    static const std::vector<Kind> all = {
-        {"cube", 3, "uniform in the cube [-1,1]^3",
-         [](const Params& p) { return gen::uniform_cube(p.n, p.seed); }},
-        {"ball", 3, "uniform in the unit ball",
-         [](const Params& p) { return gen::uniform_ball(p.n, p.seed); }},
-        {"sphere", 3, "on the unit sphere",
-         [](const Params& p) { return gen::on_sphere(p.n, p.seed); }},
-        {"gauss", 3, "standard Gaussian in each coordinate",
-         [](const Params& p) { return gen::gaussian(p.n, p.seed); }},
-        {"lattice", 3, "the k^3 integer points {0..k-1}^3, k = round(cbrt(n)) or --k (no seed)",
-         [](const Params& p) { return gen::lattice(p.k); }},
-        {"cube-surface", 3, "uniform on the six faces of [-1,1]^3",
-         [](const Params& p) { return gen::cube_surface(p.n, p.seed); }},
-        {"cylinder", 3,
-         "--rings rings of --per-ring points on a cylinder of radius 1 and height 1,\n"
-         "               about n points unless both are given (no seed)",
-         [](const Params& p) { return gen::cylinder(p.rings, p.per_ring); }},
-        {"disc", 3, "flat: uniform in the unit disc in the plane z = 0",
-         [](const Params& p) { return gen::uniform_disc(p.n, p.seed); }},
-        {"line", 3, "collinear: uniform on the segment (-1,-1/2,1/4)-(1,1/2,-1/4)",
-         [](const Params& p) { return gen::on_segment(p.n, p.seed); }},
-        {"clusters", 3,
-         "--centres centres (32) in [-1,1]^3, each repeated exactly and as\n"
-         "               near-duplicates at relative distance --spread (1e-13)",
-         [](const Params& p) { return gen::clusters(p.n, p.seed, p.spread, p.centres); }},
-        {"shell", 3, "on the unit sphere with radial noise: radius in 1 +- --width/2 (1e-3)",
-         [](const Params& p) { return gen::spherical_shell(p.n, p.seed, p.width); }},
-        {"far", 3, "the unit ball centred at (--offset, --offset, --offset) (1e6)",
-         [](const Params& p) { return gen::far_ball(p.n, p.seed, p.offset); }},
-        {"square", 2, "2-D: uniform in the square [-1,1]^2",
-         [](const Params& p) { return gen::uniform_square(p.n, p.seed); }},
-        {"disk", 2, "2-D: uniform in the unit disk",
-         [](const Params& p) { return gen::uniform_disc(p.n, p.seed); }},
-        {"circle", 2, "2-D: on the unit circle",
-         [](const Params& p) { return gen::on_circle(p.n, p.seed); }},
-    };
-    return all;
-}
-
-const Kind* find_kind(const std::string& name) {
-    for (const Kind& k : kinds())
-        if (name == k.name) return &k;
-    return nullptr;
-}
+using gen::Kind;
+using gen::Params;
+using gen::find_kind;
+using gen::kinds;
 
 // Shortest text that reads back as the same double ("0.001", "1e-13", "1e+06").
 std::string shortest(double v) {
@@ -313,7 +253,7 @@ int GenCommand::run() const {
             if (auto e = whole(o.k, "--k", 1, 464, v); !e.empty()) return usage(e + " (464^3 is about 10^8)");
             p.k = static_cast<int>(v);
         } else {
-            p.k = std::max(1, static_cast<int>(std::lround(std::cbrt(static_cast<double>(p.n)))));
+            p.k = gen::lattice_side(p.n);
         }
         header += " --k " + std::to_string(p.k);
     } else if (name == "cylinder") {
@@ -328,14 +268,7 @@ int GenCommand::run() const {
             if (auto e = whole(o.per_ring, "--per-ring", 1, kMaxPoints, v); !e.empty()) return usage(e);
             p.per_ring = static_cast<int>(v);
         }
-        const double n = static_cast<double>(p.n);
-        // Rings 1 apart in height, points 2 pi / per_ring apart round: about square cells when
-        // per_ring = 2 pi rings, so rings = sqrt(n / (2 pi)).
-        if (!has_rings && !has_per_ring)
-            p.rings = std::max(2, static_cast<int>(std::lround(std::sqrt(n / (2 * 3.141592653589793)))));
-        if (!has_rings && has_per_ring)
-            p.rings = std::max(1, static_cast<int>(std::lround(n / p.per_ring)));
-        if (!has_per_ring) p.per_ring = std::max(3, static_cast<int>(std::lround(n / p.rings)));
+        gen::cylinder_shape(p.n, p.rings, p.per_ring);
         if (static_cast<long long>(p.rings) * p.per_ring > kMaxPoints)
             return usage("cylinder: --rings x --per-ring is " +
                          std::to_string(static_cast<long long>(p.rings) * p.per_ring) +

@@ -15,7 +15,7 @@
 
 #include "hullscope/event_json.hpp"
 #include "hullscope/events.hpp"
-#include "hullscope/generators.hpp"
+#include "hullscope/catalogue.hpp"
 #include "hullscope/hull_io.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"
@@ -25,6 +25,7 @@
 #include "gen_command.hpp"
 #include "render_command.hpp"
 #include "trace_command.hpp"
+#include "view_command.hpp"
 
 namespace {
 
@@ -189,15 +190,6 @@ int run_events(const Options& o) {
     return hull.status == HullStatus::Ok ? kDone : no_hull(hull);
 }
 
-// A cube that makes the algorithm work: a 5x5x5 lattice on [-1,1]^3, whose faces are full of
-// coplanar points (merges), plus random points strictly inside.
-std::vector<Vec3> demo_points() {
-    std::vector<Vec3> points;
-    for (Vec3 p : gen::lattice(5)) points.push_back((p - Vec3{2, 2, 2}) * 0.5);
-    for (Vec3 p : gen::uniform_cube(64, 7)) points.push_back(p * 0.9);
-    return points;
-}
-
 std::string format_vec(Vec3 v) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", v.x, v.y, v.z);
@@ -205,7 +197,7 @@ std::string format_vec(Vec3 v) {
 }
 
 int run_demo() {
-    std::vector<Vec3> points = demo_points();
+    std::vector<Vec3> points = gen::demo_points();
     double ms = 0;
     Hull hull = timed_build(points, {}, 1, ms);
     std::cout << "hullscope demo: the hull of " << points.size()
@@ -267,15 +259,15 @@ int run(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-') {
         std::string sub = argv[1];
         if (sub != "hull" && sub != "events" && sub != "gen" && sub != "trace" && sub != "render" &&
-            sub != "demo") {
+            sub != "view" && sub != "demo") {
             std::cerr << "hullscope: unknown subcommand '" << sub
-                      << "' (expected hull, events, gen, trace, render or demo; see hullscope --help)\n";
+                      << "' (expected view, hull, events, gen, trace, render or demo; see hullscope --help)\n";
             return kUsage;
         }
     }
 
     CLI::App app{"hullscope: a step-through debugger for the QuickHull convex hull algorithm.\n"
-                 "Without a subcommand it runs `demo`.",
+                 "Without a subcommand it opens the viewer on the built-in demo (`view`).",
                  "hullscope"};
     app.footer(kFooter);
     app.require_subcommand(0, 1);
@@ -302,8 +294,9 @@ int run(int argc, char** argv) {
     cli::GenCommand gen_command(app);  // hullscope gen: src/cli/gen_command.cpp
     cli::TraceCommand trace_command(app);  // hullscope trace: src/cli/trace_command.cpp
     cli::RenderCommand render_command(app);  // hullscope render: src/cli/render_command.cpp
+    cli::ViewCommand view_command(app);  // hullscope view: src/cli/view_command.cpp, ui/
 
-    CLI::App* demo = app.add_subcommand("demo", "Show the hull of a built-in point set (the default)");
+    CLI::App* demo = app.add_subcommand("demo", "Print the hull of the built-in demo point set");
     demo->footer(std::string(kDemoDetail) + "\n" + kFooter);
 
     try {
@@ -319,7 +312,8 @@ int run(int argc, char** argv) {
         if (gen_command.parsed()) return gen_command.run();
         if (trace_command.parsed()) return trace_command.run();
         if (render_command.parsed()) return render_command.run();
-        return run_demo();
+        if (demo->parsed()) return run_demo();
+        return view_command.run();  // `view`, or no subcommand: the demo in the viewer
     } catch (const ReadError& e) {
         std::cerr << "hullscope: " << e.what() << '\n';
         return kBadInput;

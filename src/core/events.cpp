@@ -1,28 +1,94 @@
 #include "hullscope/events.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <iterator>
+#include <string>
 
 namespace hullscope {
 
 namespace {
+
+std::string g3(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 }  // namespace
 
-std::string_view event_type_name(const Event& event) {
-    return std::visit(Overloaded{
-        [](const DimensionEvent&) { return std::string_view("dimension"); },
-        [](const InitialSimplexEvent&) { return std::string_view("initial_simplex"); },
-        [](const ExtremePointEvent&) { return std::string_view("extreme_point"); },
-        [](const VisibleFacesEvent&) { return std::string_view("visible_faces"); },
-        [](const HorizonEvent&) { return std::string_view("horizon"); },
-        [](const NewFacesEvent&) { return std::string_view("new_faces"); },
-        [](const MergeEvent&) { return std::string_view("merge"); },
-        [](const InvertedFaceEvent&) { return std::string_view("inverted_face"); },
-        [](const PointsReassignedEvent&) { return std::string_view("points_reassigned"); },
-        [](const PointsDiscardedEvent&) { return std::string_view("points_discarded"); },
-        [](const PointsCoplanarEvent&) { return std::string_view("points_coplanar"); },
-        [](const DoneEvent&) { return std::string_view("done"); },
-    }, event);
+std::span<const std::string_view> event_type_names() {
+    static constexpr std::string_view names[] = {
+        "dimension", "initial_simplex", "extreme_point", "visible_faces", "horizon", "new_faces",
+        "merge", "inverted_face", "points_reassigned", "points_discarded", "points_coplanar", "done"};
+    static_assert(std::size(names) == std::variant_size_v<Event>);
+    return names;
+}
+
+std::string_view event_type_name(const Event& event) { return event_type_names()[event.index()]; }
+
+std::string describe_event(const Event& event) {
+    return std::visit(
+        Overloaded{
+            [](const DimensionEvent& e) {
+                std::string s = "affine dimension " + std::to_string(e.dimension) + " of a " +
+                                std::to_string(e.input_dimension) + "-D input";
+                if (e.fallback != Fallback::None) s += ": fallback to " + std::string(fallback_name(e.fallback));
+                return s;
+            },
+            [](const InitialSimplexEvent& e) {
+                std::string s = "initial simplex on points";
+                for (int p : e.points) {
+                    s += ' ';  // appended apart: GCC 12 warns falsely (-Wrestrict) on " " + string
+                    s += std::to_string(p);
+                }
+                return s + ": " + plural(e.faces.size(), "face", "faces");
+            },
+            [](const ExtremePointEvent& e) {
+                return "EP = point " + std::to_string(e.point) + ", " + g3(e.distance) + " above face " +
+                       std::to_string(e.face);
+            },
+            [](const VisibleFacesEvent& e) { return plural(e.faces.size(), "face sees", "faces see") + " EP"; },
+            [](const HorizonEvent& e) {
+                return "horizon of " + plural(e.edges.size(), "edge", "edges") + ", counter-clockwise seen from EP";
+            },
+            [](const NewFacesEvent& e) {
+                return "cone of " + plural(e.faces.size(), "new face", "new faces") + " at apex " +
+                       std::to_string(e.apex) + "; " + plural(e.deleted_faces.size(), "face", "faces") +
+                       " deleted";
+            },
+            [](const MergeEvent& e) {
+                std::string s = "face " + std::to_string(e.face) + " absorbs " + std::to_string(e.absorbed);
+                for (int f : e.also_absorbed) s += " + " + std::to_string(f);
+                return s + " (" + std::string(merge_reason_name(e.reason)) + "): distance " + g3(e.distance) +
+                       " vs tolerance " + g3(e.tolerance);
+            },
+            [](const InvertedFaceEvent& e) {
+                return "face " + std::to_string(e.face) + " inverted (reference distance " +
+                       g3(e.reference_distance) + ", area " + g3(e.area) + "): merge into " +
+                       std::to_string(e.neighbor);
+            },
+            [](const PointsReassignedEvent& e) {
+                return plural(e.points.size(), "point", "points") + " moved to new conflict lists";
+            },
+            [](const PointsDiscardedEvent& e) {
+                return plural(e.points.size(), "point", "points") + " inside the hull, discarded";
+            },
+            [](const PointsCoplanarEvent& e) {
+                return plural(e.points.size(), "point", "points") + " coplanar with a face";
+            },
+            [](const DoneEvent& e) {
+                return "done: " + std::to_string(e.vertices) + " vertices, " + std::to_string(e.faces) +
+                       " faces, " + std::to_string(e.merges) + " merges, " +
+                       std::to_string(e.inverted_repairs) + " repairs";
+            },
+        },
+        event);
 }
 
 std::string_view merge_reason_name(MergeReason reason) {

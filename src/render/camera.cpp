@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -143,6 +145,24 @@ std::string apply_camera_json(const std::string& text, Camera& camera) {
         if (!e.empty()) return e;
     }
     return "";
+}
+
+std::string camera_json(const Camera& camera) {
+    // Six significant digits: a float's worth, without the noise of widening it to double.
+    auto r = [](float v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.6g", static_cast<double>(v));
+        return std::strtod(buf, nullptr);
+    };
+    nlohmann::ordered_json j = {{"target", {r(camera.target.x), r(camera.target.y), r(camera.target.z)}},
+                                {"distance", r(camera.distance)},
+                                {"yaw", r(camera.yaw)},
+                                {"pitch", r(camera.pitch)},
+                                {"fov", r(camera.fov)},
+                                {"orthographic", camera.orthographic},
+                                {"ortho_height", r(camera.ortho_height)},
+                                {"shift", {r(camera.shift.x), r(camera.shift.y)}}};
+    return j.dump();
 }
 
 }  // namespace hullscope

@@ -21,7 +21,27 @@ constexpr ImU32 kText = IM_COL32(232, 235, 240, 255);
 constexpr ImU32 kDimText = IM_COL32(170, 176, 186, 255);
 constexpr ImU32 kPanel = IM_COL32(12, 14, 18, 200);
 
+// Makes `context` current for its lifetime and then restores the caller's: the viewer has an
+// ImGui context of its own for its panels.
+class ContextScope {
+public:
+    explicit ContextScope(ImGuiContext* context) : previous_(ImGui::GetCurrentContext()) {
+        if (context) ImGui::SetCurrentContext(context);
+    }
+    ~ContextScope() { ImGui::SetCurrentContext(previous_); }
+    ContextScope(const ContextScope&) = delete;
+    ContextScope& operator=(const ContextScope&) = delete;
+    void forget(ImGuiContext* destroyed) {
+        if (previous_ == destroyed) previous_ = nullptr;
+    }
+
+private:
+    ImGuiContext* previous_;
+};
+
 }  // namespace
+
+std::span<const unsigned char> overlay_font() { return embedded::font(); }
 
 struct Overlay::Impl {
     const GlApi& gl;
@@ -35,6 +55,7 @@ struct Overlay::Impl {
 Overlay::Overlay(const GlApi& gl) : impl_(std::make_unique<Impl>(gl)) {
     Impl& m = *impl_;
     IMGUI_CHECKVERSION();
+    ContextScope scope(nullptr);
     m.context = ImGui::CreateContext();
     ImGui::SetCurrentContext(m.context);
     ImGuiIO& io = ImGui::GetIO();
@@ -59,7 +80,8 @@ Overlay::Overlay(const GlApi& gl) : impl_(std::make_unique<Impl>(gl)) {
 
 Overlay::~Overlay() {
     Impl& m = *impl_;
-    ImGui::SetCurrentContext(m.context);
+    ContextScope scope(m.context);
+    scope.forget(m.context);
     set_imgui_gl_api(m.gl);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui::DestroyContext(m.context);
@@ -67,7 +89,7 @@ Overlay::~Overlay() {
 
 void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int height) {
     Impl& m = *impl_;
-    ImGui::SetCurrentContext(m.context);
+    ContextScope scope(m.context);
     set_imgui_gl_api(m.gl);
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));

@@ -294,6 +294,17 @@ Image OffscreenTarget::read() {
     return image;
 }
 
+void OffscreenTarget::present(unsigned framebuffer, int x, int y) {
+    // A multisampled read must keep its rectangle, so resolve in place, then copy across.
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
+    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    gl_.BlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
 namespace {
 std::string gl_string(const GlApi& gl, GLenum name) {
     const GLubyte* s = gl.GetString(name);

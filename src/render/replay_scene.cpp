@@ -1,6 +1,7 @@
 #include "hullscope/replay_scene.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,7 @@ constexpr Rgba kMerged{255, 92, 214, 255};
 constexpr Rgba kRepaired{255, 140, 26, 255};
 constexpr Rgba kExtreme{255, 77, 109, 255};
 constexpr Rgba kOrphan{255, 150, 160, 255};
+constexpr Rgba kSelected{80, 255, 140, 255};
 
 constexpr std::array<Rgba, 5> kRamp{{{58, 98, 178, 255},
                                      {42, 160, 170, 255},
@@ -69,66 +71,6 @@ std::string g3(double v) { return fmt("%.3g", v); }
 
 std::string plural(std::size_t n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
-// One sentence on the event that led to the current step.
-std::string describe(const Event& event) {
-    return std::visit(
-        Overloaded{
-            [](const DimensionEvent& e) {
-                std::string s = "affine dimension " + std::to_string(e.dimension) + " of a " +
-                                std::to_string(e.input_dimension) + "-D input";
-                if (e.fallback != Fallback::None) s += ": fallback to " + std::string(fallback_name(e.fallback));
-                return s;
-            },
-            [](const InitialSimplexEvent& e) {
-                std::string s = "initial simplex on points";
-                for (int p : e.points) {
-                    s += ' ';  // appended apart: GCC 12 warns falsely (-Wrestrict) on " " + string
-                    s += std::to_string(p);
-                }
-                return s + ": " + plural(e.faces.size(), "face", "faces");
-            },
-            [](const ExtremePointEvent& e) {
-                return "EP = point " + std::to_string(e.point) + ", " + g3(e.distance) + " above face " +
-                       std::to_string(e.face);
-            },
-            [](const VisibleFacesEvent& e) { return plural(e.faces.size(), "face sees", "faces see") + " EP"; },
-            [](const HorizonEvent& e) {
-                return "horizon of " + plural(e.edges.size(), "edge", "edges") + ", counter-clockwise seen from EP";
-            },
-            [](const NewFacesEvent& e) {
-                return "cone of " + plural(e.faces.size(), "new face", "new faces") + " at apex " +
-                       std::to_string(e.apex) + "; " + plural(e.deleted_faces.size(), "face", "faces") +
-                       " deleted";
-            },
-            [](const MergeEvent& e) {
-                std::string s = "face " + std::to_string(e.face) + " absorbs " + std::to_string(e.absorbed);
-                for (int f : e.also_absorbed) s += " + " + std::to_string(f);
-                return s + " (" + std::string(merge_reason_name(e.reason)) + "): distance " + g3(e.distance) +
-                       " vs tolerance " + g3(e.tolerance);
-            },
-            [](const InvertedFaceEvent& e) {
-                return "face " + std::to_string(e.face) + " inverted (reference distance " +
-                       g3(e.reference_distance) + ", area " + g3(e.area) + "): merge into " +
-                       std::to_string(e.neighbor);
-            },
-            [](const PointsReassignedEvent& e) {
-                return plural(e.points.size(), "point", "points") + " moved to new conflict lists";
-            },
-            [](const PointsDiscardedEvent& e) {
-                return plural(e.points.size(), "point", "points") + " inside the hull, discarded";
-            },
-            [](const PointsCoplanarEvent& e) {
-                return plural(e.points.size(), "point", "points") + " coplanar with a face";
-            },
-            [](const DoneEvent& e) {
-                return "done: " + std::to_string(e.vertices) + " vertices, " + std::to_string(e.faces) +
-                       " faces, " + std::to_string(e.merges) + " merges, " +
-                       std::to_string(e.inverted_repairs) + " repairs";
-            },
-        },
-        event);
 }
 
 std::string title_of(const Replay::State& s, std::size_t steps) {
@@ -254,15 +196,20 @@ Frame ReplayScene::build(const FrameOptions& options) const {
             if (valid(a) && valid(b)) out.push_back({at(a), at(b), width, color});
         }
     };
+    const float opacity = std::clamp(options.face_opacity, 0.0f, 1.0f);
+    auto faded = [&](Rgba c, int alpha) {
+        return with_alpha(c, static_cast<int>(std::lround(static_cast<float>(alpha) * opacity)));
+    };
     for (const ReplayFace& f : faces) {
         const Rgba c = face_color(f.id, f.created_step, step);
         remember(f.id, c);
         if (flat) {
             // One neutral fill for the polygon; the age is in the edges' colours.
-            fill(scene.faces, f.polygon, {120, 132, 155, 55});
-            outline(scene.edges, f.polygon, c, 4.0f);
+            if (options.faces) fill(scene.faces, f.polygon, faded({120, 132, 155, 255}, 55));
+            if (options.edges) outline(scene.edges, f.polygon, c, 4.0f);
         } else {
-            fill(scene.faces, f.polygon, with_alpha(c, 150));
+            if (options.faces && opacity > 0) fill(scene.faces, f.polygon, faded(c, 150));
+            if (!options.edges) continue;
             // Each edge is in two faces; draw it once.
             const std::size_t k = f.polygon.size();
             for (std::size_t i = 0; i < k; ++i) {
@@ -286,9 +233,22 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     const std::size_t stride = std::max<std::size_t>(1, (interior + kInteriorBudget - 1) / kInteriorBudget);
     std::size_t interior_seen = 0;
     scene.points.reserve(n);
+    // Lines from outside points to their faces' centres, for the conflict lists.
+    std::vector<glm::vec3> centre_of;
+    if (options.conflict_lines) {
+        centre_of.assign(color_of.size(), glm::vec3(std::numeric_limits<float>::quiet_NaN()));
+        for (const ReplayFace& f : faces) {
+            glm::vec3 c(0.0f);
+            int k = 0;
+            for (int p : f.polygon)
+                if (valid(p)) c += at(p), ++k;
+            if (k && f.id >= 0) centre_of[static_cast<std::size_t>(f.id)] = c / static_cast<float>(k);
+        }
+    }
     for (std::size_t i = 0; i < n; ++i) {
         const PointStatus st = status[i];
         counts[static_cast<std::size_t>(st)]++;
+        if (!options.point_status[static_cast<std::size_t>(st)]) continue;
         PointSprite sp{positions_[i], base, kUnprocessed};
         switch (st) {
         case PointStatus::Unprocessed: break;
@@ -301,6 +261,10 @@ Frame ReplayScene::build(const FrameOptions& options) const {
                 ++orphans;
             }
             sp.size_px = base + 1;
+            if (options.conflict_lines && f >= 0 && static_cast<std::size_t>(f) < centre_of.size() &&
+                !std::isnan(centre_of[static_cast<std::size_t>(f)].x))
+                scene.edges.push_back({positions_[i], centre_of[static_cast<std::size_t>(f)], 1.0f,
+                                       with_alpha(sp.color, 140)});
             break;
         }
         case PointStatus::Coplanar: sp.color = kCoplanar; break;
@@ -324,63 +288,75 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         polygon = s.face_by_id(id).polygon;
         return true;
     };
-    std::span<const int> polygon;
-    const float hl = (flat ? 6.0f : 3.0f) * scale;  // highlight outline width
-    if (!s.visible_faces().empty()) {
-        bool any = false;
-        for (int id : s.visible_faces()) {
-            if (!live_polygon(id, polygon)) continue;
-            any = true;
-            fill(scene.top_faces, polygon, with_alpha(kVisible, 120));
-            outline(scene.top_segments, polygon, kVisible, hl);
+    auto draw_iteration = [&](std::span<const int>& polygon, float hl) {
+        if (!s.visible_faces().empty()) {
+            bool any = false;
+            for (int id : s.visible_faces()) {
+                if (!live_polygon(id, polygon)) continue;
+                any = true;
+                fill(scene.top_faces, polygon, with_alpha(kVisible, 120));
+                outline(scene.top_segments, polygon, kVisible, hl);
+            }
+            if (any) marks.push_back({LegendEntry::Mark::Swatch, kVisible, "faces that see EP"});
         }
-        if (any) marks.push_back({LegendEntry::Mark::Swatch, kVisible, "faces that see EP"});
-    }
-    if (!s.new_faces().empty() && !s.horizon().empty()) {
-        bool any = false;
-        for (int id : s.new_faces()) {
-            if (!live_polygon(id, polygon)) continue;
-            any = true;
-            fill(scene.top_faces, polygon, with_alpha(kNew, 45));
-            outline(scene.top_segments, polygon, with_alpha(kNew, 230), flat ? hl : 2.0f);
+        if (!s.new_faces().empty() && !s.horizon().empty()) {
+            bool any = false;
+            for (int id : s.new_faces()) {
+                if (!live_polygon(id, polygon)) continue;
+                any = true;
+                fill(scene.top_faces, polygon, with_alpha(kNew, 45));
+                outline(scene.top_segments, polygon, with_alpha(kNew, 230), flat ? hl : 2.0f);
+            }
+            if (any) marks.push_back({LegendEntry::Mark::Line, kNew, "new faces (the cone)"});
         }
-        if (any) marks.push_back({LegendEntry::Mark::Line, kNew, "new faces (the cone)"});
-    }
-    // The horizon under the merged and repaired faces' outlines, which lie on it.
-    if (!s.horizon().empty() && s.in_iteration()) {
-        for (const HorizonEdge& e : s.horizon()) {
-            if (!valid(e.tail) || !valid(e.head)) continue;
-            if (e.tail == e.head) {  // 2-D: the horizon is its two end vertices
-                scene.top_points.push_back({at(e.tail), 16.0f * scale, kHorizon});
-            } else {
-                scene.top_segments.push_back({at(e.tail), at(e.head), 5.0f * scale, kHorizon});
-                overlay.arrows.push_back({at(e.tail), at(e.head), kHorizon});
+        // The horizon under the merged and repaired faces' outlines, which lie on it.
+        if (!s.horizon().empty() && s.in_iteration()) {
+            for (const HorizonEdge& e : s.horizon()) {
+                if (!valid(e.tail) || !valid(e.head)) continue;
+                if (e.tail == e.head) {  // 2-D: the horizon is its two end vertices
+                    scene.top_points.push_back({at(e.tail), 16.0f * scale, kHorizon});
+                } else {
+                    scene.top_segments.push_back({at(e.tail), at(e.head), 5.0f * scale, kHorizon});
+                    overlay.arrows.push_back({at(e.tail), at(e.head), kHorizon});
+                }
+            }
+            marks.push_back({flat ? LegendEntry::Mark::Ring : LegendEntry::Mark::Line, kHorizon,
+                             flat ? "horizon (end vertices)" : "horizon, CCW seen from EP"});
+        }
+        if (const InvertedFaceEvent* inv = s.inverted_face()) {
+            if (live_polygon(inv->face, polygon)) {
+                fill(scene.top_faces, polygon, with_alpha(kRepaired, 90));
+                outline(scene.top_segments, polygon, kRepaired, hl + 1);
+                marks.push_back({LegendEntry::Mark::Swatch, kRepaired, "inverted face, repaired"});
+            }
+            if (live_polygon(inv->neighbor, polygon) && !s.merge())
+                outline(scene.top_segments, polygon, with_alpha(kRepaired, 160), 2.0f);
+        }
+        if (const MergeEvent* m = s.merge()) {
+            if (live_polygon(m->face, polygon)) {
+                fill(scene.top_faces, polygon, with_alpha(kMerged, 80));
+                outline(scene.top_segments, polygon, kMerged, hl + 1);
+                marks.push_back({LegendEntry::Mark::Swatch, kMerged,
+                                 "merged face (" + std::string(merge_reason_name(m->reason)) + ")"});
             }
         }
-        marks.push_back({flat ? LegendEntry::Mark::Ring : LegendEntry::Mark::Line, kHorizon,
-                         flat ? "horizon (end vertices)" : "horizon, CCW seen from EP"});
-    }
-    if (const InvertedFaceEvent* inv = s.inverted_face()) {
-        if (live_polygon(inv->face, polygon)) {
-            fill(scene.top_faces, polygon, with_alpha(kRepaired, 90));
-            outline(scene.top_segments, polygon, kRepaired, hl + 1);
-            marks.push_back({LegendEntry::Mark::Swatch, kRepaired, "inverted face, repaired"});
+        if (const ExtremePointEvent* ep = s.extreme_point(); ep && s.in_iteration() && valid(ep->point)) {
+            scene.top_points.push_back({at(ep->point), 17.0f * scale, kExtreme});
+            overlay.labels.push_back({at(ep->point), "EP " + std::to_string(ep->point), kExtreme, true});
+            marks.push_back({LegendEntry::Mark::Ring, kExtreme, "extreme point (EP)"});
         }
-        if (live_polygon(inv->neighbor, polygon) && !s.merge())
-            outline(scene.top_segments, polygon, with_alpha(kRepaired, 160), 2.0f);
+    };
+    std::span<const int> polygon;
+    const float hl = (flat ? 6.0f : 3.0f) * scale;  // highlight outline width
+    if (options.iteration) draw_iteration(polygon, hl);
+    if (options.selected_face >= 0 && live_polygon(options.selected_face, polygon)) {
+        outline(scene.top_segments, polygon, kSelected, hl + 1);
+        marks.push_back({LegendEntry::Mark::Line, kSelected, "selected face " + std::to_string(options.selected_face)});
     }
-    if (const MergeEvent* m = s.merge()) {
-        if (live_polygon(m->face, polygon)) {
-            fill(scene.top_faces, polygon, with_alpha(kMerged, 80));
-            outline(scene.top_segments, polygon, kMerged, hl + 1);
-            marks.push_back({LegendEntry::Mark::Swatch, kMerged,
-                             "merged face (" + std::string(merge_reason_name(m->reason)) + ")"});
-        }
-    }
-    if (const ExtremePointEvent* ep = s.extreme_point(); ep && s.in_iteration() && valid(ep->point)) {
-        scene.top_points.push_back({at(ep->point), 17.0f * scale, kExtreme});
-        overlay.labels.push_back({at(ep->point), "EP " + std::to_string(ep->point), kExtreme, true});
-        marks.push_back({LegendEntry::Mark::Ring, kExtreme, "extreme point (EP)"});
+    if (valid(options.selected_point)) {
+        scene.top_points.push_back({at(options.selected_point), 14.0f * scale, kSelected});
+        overlay.labels.push_back({at(options.selected_point), std::to_string(options.selected_point), kSelected, true});
+        marks.push_back({LegendEntry::Mark::Ring, kSelected, "selected point"});
     }
 
     // Optional labels.
@@ -404,7 +380,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
                            plural(faces.size(), flat ? "edge" : "face", flat ? "edges" : "faces") + "  ·  " +
                            plural(counts[static_cast<std::size_t>(PointStatus::Vertex)], "vertex", "vertices");
         overlay.caption.push_back(line);
-        if (const Event* e = s.event()) overlay.caption.push_back(describe(*e));
+        if (const Event* e = s.event()) overlay.caption.push_back(describe_event(*e));
         std::string about = options.source.empty() ? std::string() : options.source + "  ·  ";
         about += plural(n, "point", "points") + "  ·  " + std::to_string(s.dimension()) + "-D run";
         if (s.tolerance() > 0) about += "  ·  tolerance " + g3(s.tolerance());

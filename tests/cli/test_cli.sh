@@ -209,10 +209,21 @@ fi
 
 # ---- demo and help ----------------------------------------------------------------------------
 
-run "no arguments runs the demo" 0 "$HS" &&
+run "demo" 0 "$HS" demo &&
     expect "demo: readable text, then the JSON line" \
         'len(lines) > 3 and "face" in out and last["status"] == "ok" and last["vertices"] == 8'
-run "demo" 0 "$HS" demo
+# No arguments opens the viewer on the demo; with no display it says so in one sentence.
+run "no arguments, no display: the viewer says so" 5 env -u DISPLAY -u WAYLAND_DISPLAY "$HS" &&
+    expect "no display: one sentence naming hullscope render" \
+        'err.count("\n") == 1 and "no display" in err and "hullscope render" in err and out == ""'
+run "view FILE, no display" 5 env -u DISPLAY -u WAYLAND_DISPLAY "$HS" view "$DATA/cube8.xyz"
+run "view --help" 0 "$HS" view --help &&
+    expect "view --help: keys, breakpoints, exit codes" 'all(w in out for w in ["Space", "--break", "--camera", "Exit codes"])'
+run "view --break nonsense" 2 "$HS" view --break nonsense &&
+    expect "view --break: names the event types" '"merge" in err and "point:N" in err'
+run "view --gen with FILE" 2 "$HS" view "$DATA/cube8.xyz" --gen ball
+run "view --gen unknown" 2 "$HS" view --gen nosuchkind
+run "view --camera bad" 2 "$HS" view --camera '{"zoom": 1}'
 run "--help" 0 "$HS" --help &&
     expect "--help names the subcommands and exit codes" \
         'all(w in out for w in ["hull", "events", "demo", "Exit codes"])'

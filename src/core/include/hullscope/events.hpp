@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
@@ -181,6 +182,11 @@ using Event = std::variant<DimensionEvent, InitialSimplexEvent, ExtremePointEven
 
 // The `type` name of an event as written in JSON ("initial_simplex", "merge", ...).
 std::string_view event_type_name(const Event& event);
+// Every type name, in the order of Event's alternatives (event_type_names()[e.index()]).
+std::span<const std::string_view> event_type_names();
+// One sentence on an event, with its numbers ("face 12 absorbs 9 (coplanar): distance 3e-17
+// vs tolerance 6.7e-16"), for captions and event lists.
+std::string describe_event(const Event& event);
 std::string_view merge_reason_name(MergeReason reason);
 std::string_view fallback_name(Fallback fallback);
 

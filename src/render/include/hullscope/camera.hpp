@@ -40,5 +40,7 @@ Camera frame_plane(glm::vec3 lo, glm::vec3 hi, glm::vec3 normal, float aspect, I
 // Applies a JSON object's fields over `camera`: target [x,y,z], distance, yaw, pitch, fov,
 // orthographic, ortho_height, shift [x, y]. Returns an empty string, or what was wrong with the text.
 std::string apply_camera_json(const std::string& json, Camera& camera);
+// Every field of `camera` as one JSON object that apply_camera_json reads back (to 6 digits).
+std::string camera_json(const Camera& camera);
 
 }  // namespace hullscope

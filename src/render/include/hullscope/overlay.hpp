@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ struct OverlayContent {
     std::vector<Arrow> arrows;
     bool compact = false;               // small frames (contact sheet tiles): the title only
 };
+
+// The TrueType font of the captions (DejaVu Sans, embedded at build time); empty when the
+// build found none. The viewer's panels use it too.
+std::span<const unsigned char> overlay_font();
 
 class Overlay {
 public:

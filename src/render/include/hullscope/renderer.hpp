@@ -46,6 +46,9 @@ public:
 
     void bind();          // draw into it
     Image read();         // resolve the samples and read the pixels, top row first
+    // Resolves the samples and copies the picture into `framebuffer` (0: the window's) with its
+    // lower left corner at (x, y), for a window that redraws its 3-D view only on change.
+    void present(unsigned framebuffer, int x, int y);
     int width() const { return width_; }
     int height() const { return height_; }
 

@@ -3,6 +3,8 @@
 // knows how the state was computed; it reads Replay::State only.
 #pragma once
 
+#include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,16 @@ struct FrameOptions {
     bool face_labels = false;    // every live face's id at its centroid
     bool compact = false;        // a small tile: the title only, no legend
     std::string source;          // the input's name for the caption ("" leaves it out)
+
+    // What to draw: the viewer's toggles. The defaults draw everything, as `render` does.
+    std::array<bool, 5> point_status{true, true, true, true, true};  // by PointStatus
+    bool faces = true;           // the filled faces
+    bool edges = true;           // the faces' edges
+    bool iteration = true;       // EP, the faces that see it, the horizon, the cone, merges, repairs
+    bool conflict_lines = false; // a line from each outside point to its face's centre
+    float face_opacity = 1.0f;   // scales the faces' alpha, 0 to 1
+    int selected_point = -1;     // ringed (the inspector's), -1 none
+    int selected_face = -1;      // outlined, -1 none
 };
 
 struct Frame {
@@ -38,6 +50,9 @@ public:
     // height pixels, clear of the caption and legend that build() puts on the left (or of the
     // title strip of a compact frame); a 2-D run is looked at down its plane's normal.
     Camera camera(int width, int height, bool compact = false) const;
+
+    // Every input point as drawn: a float, relative to the centre of the points' bounding box.
+    std::span<const glm::vec3> positions() const { return positions_; }
 
 private:
     const Replay& replay_;

@@ -1,0 +1,162 @@
+// `hullscope view`: the options of the interactive viewer, checked, handed to ui::run_viewer.
+#include "view_command.hpp"
+
+#include <charconv>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "hullscope/camera.hpp"
+#include "hullscope/catalogue.hpp"
+#include "hullscope/events.hpp"
+#include "viewer.hpp"
+
+#include "cli_checks.hpp"
+
+namespace hullscope::cli {
+
+namespace {
+
+constexpr const char* kViewDetail = R"(Opens a window on the run of FILE (a point file, built now in the background, a
+trace from `hullscope trace`, or - for standard input), or on the built-in demo
+(a lattice whose coplanar faces merge into a cube) without one; --gen KIND
+opens a generated point set instead (see `hullscope gen --list`).
+
+Keys: Space play/pause (stops at breakpoints), Right/PageDown one step on,
+Left/PageUp one step back, Up/Down next/previous iteration, Home/End the first
+and last step, F fit, Ctrl+O open a file (files also open when dropped on the
+window), Esc quit. Mouse: left drag orbits, right or middle drag pans, the
+wheel zooms, a click inspects the point or face under it.
+
+--break may be given many times: an event type (merge, inverted_face,
+horizon, ...), point:N, face:N, iteration:N, or invalid (the first step at
+which the validator finds a broken invariant). --camera takes the JSON of
+`hullscope render --camera` (the Camera tab copies the view's).
+
+--stats PATH writes frame times (all frames, frames that redrew the 3-D view,
+and key press to new frame) as JSON when the window closes; --quit-after S
+closes it after S seconds (for measurements and tests).
+
+Without a display it says so and exits with code 5: `hullscope render` draws
+any step to a PNG with none.
+
+Exit codes:
+  0  the window was closed
+  1  the window's OpenGL could not draw, or --stats could not be written
+  2  bad usage: an unknown --break, a bad --size or --camera, an unknown --gen
+  5  no display to open a window on)";
+
+bool parse_int(const std::string& text, int& out) {
+    auto r = std::from_chars(text.data(), text.data() + text.size(), out);
+    return r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty() && out >= 0;
+}
+
+int usage(const std::string& message) {
+    std::cerr << "hullscope view: " << message << '\n';
+    return ui::kViewerUsage;
+}
+
+}  // namespace
+
+struct ViewCommand::Options {
+    std::string input, gen, size = "1400x860", camera, stats;
+    std::vector<std::string> breaks;
+    std::size_t n = 1000;
+    std::uint64_t seed = 1;
+    long long step = -1;
+    double eps = 0, speed = 20, quit_after = 0;
+    bool play = false;
+};
+
+ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
+    sub_ = app.add_subcommand("view", "Open the interactive viewer on FILE, a trace, - or the demo");
+    sub_->footer(kViewDetail);
+    Options& o = *o_;
+    sub_->add_option("FILE", o.input, "point file, trace file, or - for standard input (default: the demo)");
+    sub_->add_option("--gen", o.gen, "open a generated point set of KIND instead")->option_text("KIND");
+    sub_->add_option("--n", o.n, "--gen: number of points (default 1000)")->check(CLI::Range(1, 10'000'000))->option_text("N");
+    sub_->add_option("--seed", o.seed, "--gen: seed (default 1)")->option_text("S");
+    sub_->add_option("--eps", o.eps, "tolerance (0: derived from the data)")
+        ->check(CLI::Validator(check_eps, ""))
+        ->option_text("E");
+    sub_->add_option("--step", o.step, "the step to open at (default: the first horizon)")
+        ->check(CLI::NonNegativeNumber)
+        ->option_text("K");
+    sub_->add_option("--break", o.breaks, "a breakpoint: TYPE, point:N, face:N, iteration:N or invalid")
+        ->option_text("B");
+    sub_->add_option("--camera", o.camera, "the camera, as JSON (see `hullscope render --help`)")->option_text("JSON");
+    sub_->add_option("--size", o.size, "the window's size (default 1400x860)")->option_text("WxH");
+    sub_->add_flag("--play", o.play, "start playing");
+    sub_->add_option("--speed", o.speed, "play speed in steps a second (default 20)")
+        ->check(CLI::Range(0.25, 10000.0))
+        ->option_text("S");
+    sub_->add_option("--stats", o.stats, "write frame-time statistics as JSON on exit")->option_text("PATH");
+    sub_->add_option("--quit-after", o.quit_after, "close the window after S seconds")
+        ->check(CLI::NonNegativeNumber)
+        ->option_text("S");
+}
+
+ViewCommand::~ViewCommand() = default;
+
+bool ViewCommand::parsed() const { return sub_->parsed(); }
+
+int ViewCommand::run() const {
+    const Options& o = *o_;
+    ui::ViewerOptions v;
+    if (!o.gen.empty()) {
+        if (!o.input.empty()) return usage("give FILE or --gen, not both");
+        if (!gen::find_kind(o.gen)) return usage("unknown --gen kind '" + o.gen + "' (hullscope gen --list names them)");
+        v.run.source = ui::RunRequest::Source::Generator;
+        v.run.kind = o.gen;
+        v.run.params.n = o.n;
+        v.run.params.seed = o.seed;
+    } else if (!o.input.empty()) {
+        v.run.source = ui::RunRequest::Source::File;
+        v.run.path = o.input;
+    }
+    v.run.tolerance = o.eps;
+    if (o.step >= 0) v.step = static_cast<std::size_t>(o.step);
+    for (const std::string& b : o.breaks) {
+        const std::size_t colon = b.find(':');
+        int id = 0;
+        if (b == "invalid") {
+            v.break_invalid = true;
+        } else if (colon != std::string::npos) {
+            const std::string what = b.substr(0, colon);
+            if (!parse_int(b.substr(colon + 1), id)) return usage("--break " + b + ": N must be a whole number");
+            if (what == "point") v.break_points.push_back(id);
+            else if (what == "face") v.break_faces.push_back(id);
+            else if (what == "iteration") v.break_iterations.push_back(id);
+            else return usage("--break " + b + ": expected point:N, face:N or iteration:N");
+        } else {
+            bool known = false;
+            for (std::string_view t : event_type_names()) known |= t == b;
+            if (!known) {
+                std::string types;
+                for (std::string_view t : event_type_names()) types += (types.empty() ? "" : ", ") + std::string(t);
+                return usage("--break " + b + ": not an event type (" + types + "), point:N, face:N, iteration:N or invalid");
+            }
+            v.break_types.push_back(b);
+        }
+    }
+    if (!o.camera.empty()) {
+        Camera probe;
+        if (std::string e = apply_camera_json(o.camera, probe); !e.empty()) return usage(e);
+        v.camera_json = o.camera;
+    }
+    const std::size_t x = o.size.find('x');
+    int w = 0, h = 0;
+    if (x == std::string::npos || !parse_int(o.size.substr(0, x), w) || !parse_int(o.size.substr(x + 1), h) || w < 640 ||
+        h < 400 || w > 8192 || h > 8192)
+        return usage("--size must be WxH, at least 640x400, not '" + o.size + "'");
+    v.width = w, v.height = h;
+    v.play = o.play;
+    v.speed = o.speed;
+    v.stats_path = o.stats;
+    v.quit_after = o.quit_after;
+    return ui::run_viewer(v);
+}
+
+}  // namespace hullscope::cli

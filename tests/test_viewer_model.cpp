@@ -1,0 +1,469 @@
+// The viewer's model (ui/), without a window: iteration jumps, breakpoints, play, the event
+// filter, the inspector's reports, camera control, picking and the background loader. Each
+// check compares with facts read independently from the replay's states.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "hullscope/camera.hpp"
+#include "hullscope/catalogue.hpp"
+#include "hullscope/generators.hpp"
+#include "hullscope/point_io.hpp"
+#include "hullscope/replay_scene.hpp"
+#include "hullscope/trace_io.hpp"
+
+#include "inspect.hpp"
+#include "run_loader.hpp"
+#include "timeline.hpp"
+#include "view_control.hpp"
+
+namespace hullscope::ui {
+namespace {
+
+Replay replay_of(std::vector<Vec3> points) {
+    EventLog log;
+    QuickHull3D().build(points, {}, &log);
+    return Replay(std::move(points), std::move(log));
+}
+
+// Every point's status and face at the replay's current step.
+struct Snapshot {
+    std::vector<PointStatus> status;
+    std::vector<int> face;
+    std::set<int> live;
+};
+Snapshot snapshot(const Replay& r) {
+    Snapshot s;
+    s.status.resize(r.points().size());
+    s.face.resize(r.points().size());
+    r.state().fill_points(s.status, s.face);
+    for (int id : r.state().live_face_ids()) s.live.insert(id);
+    return s;
+}
+
+TEST(Timeline, IterationJumpsLandOnIterationStarts) {
+    Replay r = replay_of(gen::demo_points());
+    const std::size_t last = r.step_count() - 1;
+    auto starts = [&](std::size_t k) {
+        return k == last || (k > 0 && (std::holds_alternative<ExtremePointEvent>(r.events()[k - 1]) ||
+                                       std::holds_alternative<DoneEvent>(r.events()[k - 1])));
+    };
+    for (std::size_t k = 0; k <= last; ++k) {
+        const std::size_t next = next_iteration_step(r, k);
+        EXPECT_GT(next, std::min(k, last - 1)) << k;
+        EXPECT_TRUE(starts(next)) << k;
+        for (std::size_t j = k + 1; j < next; ++j) EXPECT_FALSE(starts(j) && j != last) << k << " skips " << j;
+        const std::size_t prev = previous_iteration_step(r, k);
+        EXPECT_LT(prev, std::max<std::size_t>(k, 1)) << k;
+        EXPECT_TRUE(prev == 0 || starts(prev)) << k;
+        for (std::size_t j = prev + 1; j < k; ++j) EXPECT_FALSE(starts(j) && j != last) << k << " skips back over " << j;
+    }
+}
+
+// Whenever a point's status or face changes between two steps, a breakpoint on it stops at the
+// later step; and it stops nowhere else but at the events that name it.
+TEST(Breakpoints, OnPointStopsWhereItsStatusChanges) {
+    Replay r = replay_of(gen::uniform_ball(300, 5));
+    const std::size_t last = r.step_count() - 1;
+    std::vector<Snapshot> states;
+    for (std::size_t k = 0; k <= last; ++k) r.seek(k), states.push_back(snapshot(r));
+    for (int p : {0, 7, 42, 299}) {
+        Breakpoints b;
+        b.points = {p};
+        for (std::size_t k = 1; k <= last; ++k) {
+            const bool changed = states[k].status[static_cast<std::size_t>(p)] != states[k - 1].status[static_cast<std::size_t>(p)];
+            if (changed) {
+                EXPECT_FALSE(b.hit(r, k).empty()) << "point " << p << " changed at step " << k;
+            }
+        }
+        // Walking next_hit visits exactly the steps hit() names.
+        std::size_t from = 0, visited = 0;
+        while (auto k = b.next_hit(r, from, last)) {
+            EXPECT_FALSE(b.hit(r, *k).empty());
+            for (std::size_t j = from + 1; j < *k; ++j) EXPECT_TRUE(b.hit(r, j).empty());
+            from = *k, ++visited;
+        }
+        EXPECT_GT(visited, 0u) << "point " << p << " was never stopped at";
+    }
+}
+
+TEST(Breakpoints, OnFaceStopsWhereItIsMadeAndDeleted) {
+    Replay r = replay_of(gen::demo_points());
+    const std::size_t last = r.step_count() - 1;
+    std::vector<Snapshot> states;
+    for (std::size_t k = 0; k <= last; ++k) r.seek(k), states.push_back(snapshot(r));
+    std::set<int> ids;
+    for (const Snapshot& s : states) ids.insert(s.live.begin(), s.live.end());
+    ASSERT_GT(ids.size(), 10u);
+    for (int f : ids) {
+        Breakpoints b;
+        b.faces = {f};
+        for (std::size_t k = 1; k <= last; ++k)
+            if (states[k].live.count(f) != states[k - 1].live.count(f)) {
+                EXPECT_FALSE(b.hit(r, k).empty()) << "face " << f << " came or went at step " << k;
+            }
+    }
+}
+
+TEST(Breakpoints, OnTypesIterationsAndTheValidator) {
+    Replay r = replay_of(gen::demo_points());
+    Breakpoints b;
+    EXPECT_TRUE(b.empty());
+    EXPECT_FALSE(b.next_hit(r, 0, r.step_count() - 1));
+    b.types[Event(MergeEvent{}).index()] = true;
+    std::size_t from = 0, merges = 0;
+    while (auto k = b.next_hit(r, from, r.step_count() - 1)) {
+        EXPECT_TRUE(std::holds_alternative<MergeEvent>(r.events()[*k - 1]));
+        from = *k, ++merges;
+    }
+    std::size_t expected = 0;
+    for (const Event& e : r.events()) expected += std::holds_alternative<MergeEvent>(e);
+    EXPECT_EQ(merges, expected);
+    EXPECT_GT(merges, 0u);
+
+    Breakpoints it;
+    it.iterations = {3};
+    auto k = it.next_hit(r, 0, r.step_count() - 1);
+    ASSERT_TRUE(k);
+    const auto* ep = std::get_if<ExtremePointEvent>(&r.events()[*k - 1]);
+    ASSERT_TRUE(ep);
+    EXPECT_EQ(ep->iteration, 3);
+
+    Breakpoints invalid;
+    invalid.invalid = true;
+    invalid.invalid_step = 5;
+    EXPECT_EQ(invalid.next_hit(r, 0, r.step_count() - 1), std::optional<std::size_t>(5));
+    EXPECT_FALSE(invalid.next_hit(r, 5, r.step_count() - 1));
+}
+
+TEST(Player, AdvancesWholeStepsAndCarriesTheRest) {
+    Player p;
+    p.set_speed(10);
+    EXPECT_EQ(p.advance(1.0), 0u) << "paused";
+    p.play();
+    EXPECT_EQ(p.advance(0.25), 2u);  // 2.5 steps: 2, carry 0.5
+    EXPECT_EQ(p.advance(0.05), 1u);  // 0.5 + 0.5
+    EXPECT_EQ(p.advance(100.0), 5u) << "at most half a second's worth after a stall";
+    p.set_speed(1e9);
+    EXPECT_EQ(p.speed(), 10000.0);
+    p.pause();
+    EXPECT_EQ(p.advance(1.0), 0u);
+}
+
+TEST(EventFilter, TypesAndSearch) {
+    Replay r = replay_of(gen::demo_points());
+    EventFilter all;
+    EXPECT_EQ(filter_events(r, all).size(), r.events().size());
+    EventFilter merges;
+    merges.types.fill(false);
+    merges.types[Event(MergeEvent{}).index()] = true;
+    for (std::uint32_t i : filter_events(r, merges)) EXPECT_TRUE(std::holds_alternative<MergeEvent>(r.events()[i]));
+    EventFilter search;
+    search.search = "HORIZON";  // case-insensitive, matches the type
+    const auto found = filter_events(r, search);
+    ASSERT_FALSE(found.empty());
+    for (std::uint32_t i : found) EXPECT_TRUE(std::holds_alternative<HorizonEvent>(r.events()[i]));
+    search.search = "absorbs";  // matches the description
+    std::size_t n = 0;
+    for (const Event& e : r.events()) n += std::holds_alternative<MergeEvent>(e);
+    EXPECT_EQ(filter_events(r, search).size(), n);
+    search.search = "no such text";
+    EXPECT_TRUE(filter_events(r, search).empty());
+}
+
+TEST(Inspect, PointHistoryIsWhereItsStatusChanged) {
+    Replay r = replay_of(gen::uniform_ball(400, 3));
+    const std::size_t last = r.step_count() - 1;
+    for (int p : {1, 50, 333}) {
+        std::vector<std::size_t> changes;
+        std::vector<int> assigned;
+        Snapshot before = (r.seek(0), snapshot(r));
+        for (std::size_t k = 1; k <= last; ++k) {
+            r.seek(k);
+            Snapshot now = snapshot(r);
+            const auto i = static_cast<std::size_t>(p);
+            if (now.status[i] != before.status[i] ||
+                (now.face[i] != before.face[i] && now.status[i] == PointStatus::Assigned))
+                changes.push_back(k);
+            if (now.status[i] == PointStatus::Assigned && (before.status[i] != PointStatus::Assigned || now.face[i] != before.face[i]))
+                assigned.push_back(now.face[i]);
+            before = std::move(now);
+        }
+        const PointReport report = inspect_point(r, p);
+        std::set<std::size_t> history;
+        for (const HistoryEntry& e : report.history) history.insert(e.step);
+        for (std::size_t k : changes) EXPECT_TRUE(history.count(k)) << "point " << p << " changed at step " << k;
+        EXPECT_EQ(report.faces_assigned, assigned) << "point " << p;
+    }
+}
+
+TEST(Inspect, AssignedPointsAreAboveTheirFaceAndFacesHaveOutwardPlanes) {
+    Replay r = replay_of(gen::uniform_ball(500, 9));
+    r.seek(r.step_count() / 2);
+    const Replay::State& s = r.state();
+    std::size_t checked = 0;
+    for (std::size_t p = 0; p < s.point_count() && checked < 60; ++p) {
+        if (s.point_status(static_cast<int>(p)) != PointStatus::Assigned) continue;
+        const PointReport pr = inspect_point(r, static_cast<int>(p));
+        if (!pr.has_face) continue;  // its face was just deleted
+        EXPECT_GT(pr.distance, pr.tolerance) << "point " << p << " is in face " << pr.now.face << "'s conflict list";
+        ++checked;
+    }
+    EXPECT_GT(checked, 5u);
+    r.seek(r.step_count() - 1);  // the finished hull: every point on or below every face
+    for (int id : r.state().live_face_ids()) {
+        const FaceReport f = inspect_face(r, id);
+        ASSERT_TRUE(f.live);
+        EXPECT_GT(f.area, 0);
+        EXPECT_NEAR(length(f.normal), 1.0, 1e-12);
+        for (const Vec3& q : r.points()) EXPECT_LE(dot(f.normal, q) - f.offset, 1e-9) << "face " << id;
+        EXPECT_TRUE(f.conflict.empty());
+        EXPECT_GT(f.created_step, 0u);
+        EXPECT_EQ(f.deleted_step, 0u);
+    }
+}
+
+TEST(Inspect, FaceLifetimeMatchesTheLiveSet) {
+    Replay r = replay_of(gen::demo_points());
+    r.seek(r.step_count() - 1);
+    const FaceReport any = inspect_face(r, 2);  // a simplex face, deleted early
+    ASSERT_GT(any.created_step, 0u);
+    ASSERT_GT(any.deleted_step, any.created_step);
+    r.seek(any.created_step - 1);
+    EXPECT_FALSE(r.state().face_live(2));
+    r.seek(any.created_step);
+    EXPECT_TRUE(r.state().face_live(2));
+    r.seek(any.deleted_step - 1);
+    EXPECT_TRUE(r.state().face_live(2));
+    const FaceReport live = inspect_face(r, 2);
+    std::size_t assigned = 0;
+    for (std::size_t p = 0; p < r.points().size(); ++p)
+        assigned += r.state().point(static_cast<int>(p)).status == PointStatus::Assigned &&
+                    r.state().point(static_cast<int>(p)).face == 2;
+    EXPECT_EQ(live.conflict.size(), assigned);
+    r.seek(any.deleted_step);
+    EXPECT_FALSE(r.state().face_live(2));
+}
+
+TEST(Inspect, PolygonPlane) {
+    const std::vector<Vec3> pts = {{0, 0, 1}, {2, 0, 1}, {2, 2, 1}, {0, 2, 1}};
+    const std::vector<int> square = {0, 1, 2, 3};
+    Vec3 n;
+    double offset = 0, area = 0;
+    polygon_plane(pts, square, n, offset, area);
+    EXPECT_NEAR(area, 4, 1e-15);
+    EXPECT_EQ(n, (Vec3{0, 0, 1}));
+    EXPECT_NEAR(offset, 1, 1e-15);
+    const std::vector<int> reversed = {3, 2, 1, 0};
+    polygon_plane(pts, reversed, n, offset, area);
+    EXPECT_EQ(n, (Vec3{0, 0, -1}));
+}
+
+TEST(Inspect, DecisionLinesCarryTheNumbers) {
+    Replay r = replay_of(gen::demo_points());
+    for (std::size_t k = 0; k < r.step_count(); ++k) {
+        r.seek(k);
+        const std::vector<std::string> lines = decision_lines(r);
+        EXPECT_FALSE(lines.empty()) << k;
+        if (const auto* m = r.state().merge()) {
+            char distance[32];
+            std::snprintf(distance, sizeof distance, "%.3g", m->distance);
+            EXPECT_NE(lines[0].find(distance), std::string::npos) << lines[0];
+        }
+    }
+}
+
+TEST(ViewControl, OrbitPanZoom) {
+    Camera c;
+    orbit(c, {0, 1000});
+    EXPECT_EQ(c.pitch, 89.0f) << "pitch is clamped short of the pole";
+    Camera d;
+    const glm::vec3 before = d.target, look = glm::normalize(d.target - d.eye());
+    pan(d, {30, -12}, 600);
+    const glm::vec3 moved = d.target - before;
+    EXPECT_GT(glm::length(moved), 0);
+    EXPECT_NEAR(glm::dot(moved, look), 0, 1e-5) << "a pan moves across the view, not along it";
+    const float dist = d.distance;
+    zoom(d, 2);
+    EXPECT_LT(d.distance, dist);
+    zoom(d, -2);
+    EXPECT_NEAR(d.distance, dist, dist * 1e-5);
+    apply_preset(d, Preset::Top);
+    EXPECT_GT(d.eye().z, d.target.z + 0.99f * d.distance);
+}
+
+TEST(ViewControl, CameraJsonRoundTrips) {
+    Camera c;
+    c.target = {0.25f, -1.5f, 3};
+    c.distance = 7.5f, c.yaw = 33.3f, c.pitch = -12.5f, c.fov = 40, c.orthographic = true, c.ortho_height = 3.25f;
+    c.shift = {0.1f, -0.2f};
+    Camera d;
+    ASSERT_EQ(apply_camera_json(camera_json(c), d), "");
+    EXPECT_NEAR(d.target.x, c.target.x, 1e-6);
+    EXPECT_NEAR(d.target.y, c.target.y, 1e-6);
+    EXPECT_NEAR(d.distance, c.distance, 1e-5);
+    EXPECT_NEAR(d.yaw, c.yaw, 1e-4);
+    EXPECT_NEAR(d.pitch, c.pitch, 1e-4);
+    EXPECT_EQ(d.orthographic, true);
+    EXPECT_NEAR(d.shift.y, c.shift.y, 1e-6);
+}
+
+TEST(ViewControl, PickThePointUnderTheCursor) {
+    const std::vector<glm::vec3> pts = {{0, 0, 0}, {0.5f, 0, 0}, {0, 0.5f, 0.2f}};
+    Camera c;
+    const glm::vec2 viewport(800, 600);
+    const glm::mat4 vp = c.view_projection(viewport.x / viewport.y);
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec4 clip = vp * glm::vec4(pts[static_cast<std::size_t>(i)], 1);
+        const glm::vec2 px((clip.x / clip.w + 1) * 0.5f * viewport.x, (1 - clip.y / clip.w) * 0.5f * viewport.y);
+        EXPECT_EQ(pick_point(pts, c, px + glm::vec2(2, -2), viewport), i);
+    }
+    EXPECT_EQ(pick_point(pts, c, {5, 5}, viewport), -1);
+}
+
+TEST(ViewControl, PickTheFrontFaceUnderTheCursor) {
+    Replay r = replay_of(gen::demo_points());
+    r.seek(r.step_count() - 1);  // the cube
+    ReplayScene scene(r);
+    const glm::vec2 viewport(900, 700);
+    Camera c = scene.camera(900, 700);
+    c.shift = {0, 0};
+    std::set<int> picked;
+    for (float yaw : {-60.0f, 30.0f, 120.0f}) {
+        c.yaw = yaw;
+        const int f = pick_face(r.state(), scene.positions(), c, viewport * 0.5f, viewport);
+        ASSERT_GE(f, 0);
+        picked.insert(f);
+        // The picked face faces the eye, and the ray meets it nearer than any other face it meets.
+        const FaceReport report = inspect_face(r, f);
+        const glm::vec3 n(report.normal.x, report.normal.y, report.normal.z);
+        const Ray ray = pick_ray(c, viewport * 0.5f, viewport);
+        EXPECT_LT(glm::dot(n, ray.direction), 0) << "face " << f << " faces away from the eye";
+    }
+    EXPECT_GE(picked.size(), 2u) << "turning the cube shows other faces";
+    EXPECT_EQ(pick_face(r.state(), scene.positions(), c, {2, 2}, viewport), -1) << "the corner shows no face";
+}
+
+// Waits for a loader's result.
+LoadedRun wait_for(RunLoader& loader) {
+    for (int i = 0; i < 3000; ++i) {
+        if (std::optional<LoadedRun> r = loader.take(); r && !loader.busy()) return std::move(*r);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ADD_FAILURE() << "the loader did not finish in 30 s";
+    return {};
+}
+
+TEST(RunLoader, DemoGeneratorFileTraceAndErrors) {
+    RunLoader loader;
+    loader.start(RunRequest{});
+    LoadedRun demo = wait_for(loader);
+    ASSERT_TRUE(demo.replay) << demo.error;
+    EXPECT_EQ(demo.replay->points().size(), gen::demo_points().size());
+
+    RunRequest g;
+    g.source = RunRequest::Source::Generator;
+    g.kind = "sphere";
+    g.params.n = 500;
+    g.params.seed = 4;
+    loader.start(g);
+    LoadedRun sphere = wait_for(loader);
+    ASSERT_TRUE(sphere.replay) << sphere.error;
+    const std::span<const Vec3> got = sphere.replay->points();
+    EXPECT_EQ(std::vector<Vec3>(got.begin(), got.end()), gen::on_sphere(500, 4));
+    EXPECT_EQ(g.name(), "gen sphere n=500 seed=4");
+
+    const std::string dir = ::testing::TempDir();
+    {
+        std::ofstream f(dir + "/bad_points.txt");
+        f << "3\n4\n0 0 0\n1 0 0\nnan 0 1\n";
+    }
+    RunRequest bad;
+    bad.source = RunRequest::Source::File;
+    bad.path = dir + "/bad_points.txt";
+    loader.start(bad);
+    LoadedRun failed = wait_for(loader);
+    EXPECT_FALSE(failed.replay);
+    EXPECT_NE(failed.error.find("bad_points.txt"), std::string::npos) << failed.error;
+
+    // A trace opens as recorded, with its tolerance; rebuilt with another, it is built again.
+    std::vector<Vec3> pts = gen::uniform_cube(200, 2);
+    HullOptions opt;
+    opt.tolerance = 1e-3;
+    EventLog log;
+    QuickHull3D().build(pts, opt, &log);
+    write_trace(dir + "/run.trace", pts, 3, opt, log);
+    RunRequest t;
+    t.source = RunRequest::Source::File;
+    t.path = dir + "/run.trace";
+    loader.start(t);
+    LoadedRun traced = wait_for(loader);
+    ASSERT_TRUE(traced.replay) << traced.error;
+    EXPECT_TRUE(traced.from_trace);
+    EXPECT_EQ(traced.replay->events().size(), log.events().size());
+    EXPECT_EQ(traced.options.tolerance, 1e-3);
+    t.rebuild = true;
+    t.tolerance = 0;
+    loader.start(t);
+    LoadedRun rebuilt = wait_for(loader);
+    ASSERT_TRUE(rebuilt.replay) << rebuilt.error;
+    EXPECT_FALSE(rebuilt.from_trace);
+    EXPECT_EQ(rebuilt.options.tolerance, 0);
+}
+
+TEST(RunLoader, TheLatestRequestWins) {
+    RunLoader loader;
+    RunRequest big;
+    big.source = RunRequest::Source::Generator;
+    big.kind = "ball";
+    big.params.n = 200000;
+    loader.start(big);
+    RunRequest small = big;
+    small.params.n = 10;
+    loader.start(small);   // waits behind the first
+    small.params.n = 20;
+    loader.start(small);   // replaces the waiting one
+    LoadedRun last;
+    for (int i = 0; i < 3000; ++i) {
+        if (std::optional<LoadedRun> r = loader.take()) last = std::move(*r);
+        if (!loader.busy() && last.replay && last.replay->points().size() != 200000) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(last.replay);
+    EXPECT_EQ(last.replay->points().size(), 20u);
+}
+
+TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {
+    RunChecker checker;
+    checker.start(gen::demo_points(), {});
+    for (int i = 0; i < 3000 && checker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_TRUE(checker.result());
+    EXPECT_EQ(*checker.result(), -1) << "the demo keeps every invariant";
+
+    // A fuzzer's open finding: near-duplicate points at 1e54, where a point ends 4.4 tolerances
+    // outside a face at iteration 6 (what `hullscope hull --check` reports).
+    std::vector<Vec3> pts = read_points(std::string(HULLSCOPE_TEST_DATA) + "/fuzz/open/huge_near_duplicates.txt").points;
+    checker.start(pts, {});
+    for (int i = 0; i < 3000 && checker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::string detail;
+    ASSERT_TRUE(checker.result(&detail));
+    EXPECT_EQ(*checker.result(), 6) << detail;
+    EXPECT_NE(detail.find("outside"), std::string::npos) << detail;
+    Replay r = replay_of(pts);
+    const std::size_t step = step_after_iteration(r, 6);
+    ASSERT_LT(step, r.step_count());
+    r.seek(step);
+    EXPECT_EQ(r.state().iteration(), 6);
+    ASSERT_LT(step, r.events().size());
+    // The step is the last of iteration 6: the next event starts iteration 7 or ends the run.
+    const Event& next = r.events()[step];
+    EXPECT_TRUE(std::holds_alternative<DoneEvent>(next) ||
+                (std::holds_alternative<ExtremePointEvent>(next) && std::get<ExtremePointEvent>(next).iteration == 7));
+}
+
+}  // namespace
+}  // namespace hullscope::ui

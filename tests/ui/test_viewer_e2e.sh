@@ -1,0 +1,152 @@
+#!/bin/bash
+# The viewer as a person uses it: a real window under Xvfb, keys and mouse drags sent with
+# xdotool, screenshots taken with ImageMagick's import and compared with its compare. Checks that
+# stepping changes the view and the step shown (the window's title names the step), that play
+# stops at a breakpoint, that a drag turns the view, and that a bad file shows its error while
+# the run shown stays.
+#
+#   test_viewer_e2e.sh HULLSCOPE OUT_DIR
+#
+# Needs xvfb-run, xdotool and ImageMagick (.ci/install-deps installs them). Screenshots and the
+# viewer's log are left in OUT_DIR.
+set -u
+HS=$(realpath "$1")
+OUT=$2
+mkdir -p "$OUT"
+OUT=$(realpath "$OUT")
+for tool in xvfb-run xdotool import compare; do
+    command -v $tool >/dev/null || { echo "FAIL: $tool is not installed (.ci/install-deps installs it)"; exit 1; }
+done
+
+if [ -z "${HULLSCOPE_E2E_INNER:-}" ]; then
+    # Re-run this script inside a virtual X server of a fixed size.
+    HULLSCOPE_E2E_INNER=1 exec xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp" "$0" "$@"
+fi
+
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+
+# A good file and a bad one for the open dialog.
+printf '3\n8\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n' >"$OUT/cube8.txt"
+printf '3\n5\n0 0 0\n1 0 0\nnot a number\n' >"$OUT/bad.txt"
+
+"$HS" view --step 8 --break merge --stats "$OUT/stats.json" >"$OUT/viewer.out" 2>"$OUT/viewer.err" &
+VIEWER=$!
+cleanup() { kill $VIEWER 2>/dev/null; wait $VIEWER 2>/dev/null; }
+trap cleanup EXIT
+
+WID=
+for _ in $(seq 1 100); do
+    WID=$(xdotool search --name '^hullscope' 2>/dev/null | head -1)
+    [ -n "$WID" ] && break
+    sleep 0.1
+done
+[ -n "$WID" ] || { echo "FAIL: no viewer window appeared"; cat "$OUT/viewer.err"; exit 1; }
+xdotool windowfocus --sync "$WID" 2>/dev/null || true
+
+title() { xdotool getwindowname "$WID"; }
+# Waits up to 10 s for the title to match an extended regular expression.
+wait_title() {
+    for _ in $(seq 1 100); do
+        title | grep -Eq "$1" && return 0
+        sleep 0.1
+    done
+    return 1
+}
+shot() { sleep 0.4; import -window root "$OUT/$1.png"; }
+# Pixels of the 3-D view (the window's middle, between the panels) that differ by more than 8%
+# in colour between two screenshots; the panels' text (frame times) is left out.
+VIEW_REGION='660x700+345+30'
+differ() {
+    compare -metric AE -fuzz 8% "$OUT/$1.png[$VIEW_REGION]" "$OUT/$2.png[$VIEW_REGION]" null: 2>&1 | cut -d' ' -f1
+}
+key() { xdotool key --clearmodifiers "$@"; }
+
+wait_title 'demo - step 8/36 horizon' && pass "opens the demo at step 8, the first horizon" ||
+    fail "the title is '$(title)', not the demo at step 8"
+shot step8
+
+key Right
+wait_title 'step 9/36 new_faces' && pass "Right steps on to step 9 (new_faces)" || fail "after Right the title is '$(title)'"
+shot step9
+d=$(differ step8 step9)
+[ "${d:-0}" -gt 500 ] && pass "stepping changes the view ($d pixels differ)" || fail "step 8 and 9 look the same ($d pixels differ)"
+
+key Left
+wait_title 'step 8/36 horizon' && pass "Left steps back to step 8" || fail "after Left the title is '$(title)'"
+shot step8b
+d=$(differ step8 step8b)
+[ "${d:-1}" -lt 200 ] && pass "stepping back gives step 8's picture again ($d pixels differ)" ||
+    fail "step 8 drawn again differs in $d pixels"
+
+key Up
+wait_title 'step 12/36 extreme_point' && pass "Up jumps to the next iteration (step 12)" || fail "after Up the title is '$(title)'"
+key Down
+wait_title 'step 6/36 extreme_point' && pass "Down jumps back to the previous iteration start (step 6)" ||
+    fail "after Down the title is '$(title)'"
+key Next
+wait_title 'step 7/36' && pass "PageDown steps on (a presenter's clicker)" || fail "after PageDown the title is '$(title)'"
+key End
+wait_title 'step 36/36 done' && pass "End goes to the last step" || fail "after End the title is '$(title)'"
+key Home
+wait_title 'step 0/36' && pass "Home goes to step 0" || fail "after Home the title is '$(title)'"
+
+# Play from the start stops at the first merge (--break merge), step 16.
+key space
+wait_title 'step 16/36 merge \(coplanar\)$' && pass "play stops at the merge breakpoint (step 16)" ||
+    fail "after play the title is '$(title)', not stopped at step 16"
+sleep 1
+title | grep -q 'step 16/36 merge (coplanar)$' && pass "and stays there, paused" || fail "play went on: '$(title)'"
+shot merge16
+
+# A drag in the view orbits the camera: the picture changes, the step does not.
+eval "$(xdotool getwindowgeometry --shell "$WID")"
+cx=$((X + 680)); cy=$((Y + 380))
+# As a hand drags: a few moves a frame or more apart (a slow software frame is ~50 ms).
+xdotool mousemove $cx $cy sleep 0.3 mousedown 1 sleep 0.3
+for i in 1 2 3 4 5 6; do xdotool mousemove $((cx + 20 * i)) $((cy + 5 * i)) sleep 0.15; done
+xdotool mouseup 1
+shot orbit
+d=$(differ merge16 orbit)
+[ "${d:-0}" -gt 2000 ] && pass "a left drag orbits the view ($d pixels differ)" || fail "the drag changed $d pixels only"
+title | grep -q 'step 16/36' && pass "the drag leaves the step" || fail "the drag moved the step: '$(title)'"
+
+# A bad file: its error is shown, the run stays.
+key ctrl+o
+sleep 0.5
+xdotool type --delay 20 "$OUT/bad.txt"
+key Return
+wait_title 'demo - step 16/36 merge \(coplanar\) \[error\]' && pass "a bad file shows an error and the demo stays" ||
+    fail "after opening bad.txt the title is '$(title)'"
+grep -q "could not open bad.txt: .*bad.txt" "$OUT/viewer.err" && pass "the reader's message: $(grep 'could not open' "$OUT/viewer.err")" ||
+    fail "no reader's message on standard error"
+shot bad_file
+
+# A good file opens.
+key ctrl+o
+sleep 0.5
+xdotool type --delay 20 "$OUT/cube8.txt"
+key Return
+wait_title 'cube8.txt - step [0-9]+/[0-9]+' && pass "Ctrl+O opens cube8.txt" || fail "after opening cube8.txt the title is '$(title)'"
+shot cube8
+
+key Escape
+for _ in $(seq 1 50); do kill -0 $VIEWER 2>/dev/null || break; sleep 0.1; done
+if kill -0 $VIEWER 2>/dev/null; then
+    fail "Escape did not close the window"
+else
+    wait $VIEWER
+    rc=$?
+    [ $rc -eq 0 ] && pass "Escape closes the window, exit 0" || fail "the viewer exited with $rc"
+fi
+[ -s "$OUT/stats.json" ] && pass "frame statistics written: $(tr -d '\n ' <"$OUT/stats.json" | cut -c1-200)" ||
+    fail "no --stats file"
+trap - EXIT
+
+if [ $failures -gt 0 ]; then
+    echo "$failures check(s) failed; screenshots and the viewer's log are in $OUT"
+    cat "$OUT/viewer.err"
+    exit 1
+fi
+echo "all viewer checks passed"

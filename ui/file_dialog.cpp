@@ -1,0 +1,99 @@
+#include "file_dialog.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <system_error>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+namespace hullscope::ui {
+
+namespace fs = std::filesystem;
+
+void FileDialog::open() {
+    opening_ = true;
+    focus_ = true;
+    std::error_code ec;
+    if (folder_.empty()) folder_ = fs::current_path(ec).string();
+    list(folder_);
+}
+
+void FileDialog::list(const std::string& folder) {
+    entries_.clear();
+    error_.clear();
+    std::error_code ec;
+    fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec);
+    if (ec) {
+        error_ = "cannot list " + folder + ": " + ec.message();
+        return;
+    }
+    folder_ = folder;
+    for (const fs::directory_entry& e : it) {
+        const std::string name = e.path().filename().string();
+        if (name.empty() || name[0] == '.') continue;
+        entries_.push_back({name, e.is_directory(ec)});
+    }
+    // Folders first, then by name: the same order every time.
+    std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
+        return a.folder != b.folder ? a.folder : a.name < b.name;
+    });
+}
+
+std::optional<std::string> FileDialog::draw() {
+    if (opening_) {
+        ImGui::OpenPopup("Open a point file or trace");
+        opening_ = false;
+        shown_ = true;
+    }
+    std::optional<std::string> chosen;
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->Size.x * 0.5f, vp->Size.y * 0.45f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(640, 440), ImGuiCond_Appearing);
+    if (!ImGui::BeginPopupModal("Open a point file or trace", &shown_)) return chosen;
+    ImGui::TextDisabled("%s", folder_.c_str());
+    if (focus_) ImGui::SetKeyboardFocusHere(), focus_ = false;
+    ImGui::SetNextItemWidth(-80);
+    const bool enter = ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    const bool button = ImGui::Button("Open", ImVec2(-1, 0));
+    if ((enter || button) && !path_.empty()) {
+        fs::path p(path_);
+        if (p.is_relative()) p = fs::path(folder_) / p;
+        std::error_code ec;
+        if (fs::is_directory(p, ec)) {
+            list(p.lexically_normal().string());
+            path_.clear();
+            focus_ = true;
+        } else {
+            chosen = p.lexically_normal().string();
+            folder_ = p.parent_path().lexically_normal().string();
+            path_.clear();
+            shown_ = false;
+            ImGui::CloseCurrentPopup();
+        }
+    }
+    if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", error_.c_str());
+    ImGui::BeginChild("entries", ImVec2(0, -4), true);
+    if (ImGui::Selectable("../")) list(fs::path(folder_).parent_path().string());
+    for (const Entry& e : entries_) {
+        const std::string label = e.folder ? e.name + "/" : e.name;
+        if (ImGui::Selectable(label.c_str(), path_ == e.name, ImGuiSelectableFlags_AllowDoubleClick)) {
+            if (e.folder) {
+                list((fs::path(folder_) / e.name).string());
+                break;  // the entries changed under the loop
+            }
+            path_ = e.name;
+            if (ImGui::IsMouseDoubleClicked(0)) {
+                chosen = (fs::path(folder_) / e.name).string();
+                shown_ = false;
+                ImGui::CloseCurrentPopup();
+            }
+        }
+    }
+    ImGui::EndChild();
+    ImGui::EndPopup();
+    return chosen;
+}
+
+}  // namespace hullscope::ui

@@ -1,0 +1,295 @@
+#include "inspect.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hullscope::ui {
+
+namespace {
+
+std::string g3(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+std::string id(const char* what, int i) { return std::string(what) + " " + std::to_string(i); }
+
+// The index of id in ids, or -1.
+long find(std::span<const int> ids, int x) {
+    auto it = std::find(ids.begin(), ids.end(), x);
+    return it == ids.end() ? -1 : static_cast<long>(it - ids.begin());
+}
+
+int iteration_of(const Event& e) {
+    return std::visit(Overloaded{[](const DimensionEvent&) { return 0; }, [](const InitialSimplexEvent&) { return 0; },
+                                 [](const DoneEvent& x) { return x.iterations; },
+                                 [](const auto& x) { return x.iteration; }},
+                      e);
+}
+
+// A 2-D run's edge: its outward normal in the run's plane (CCW seen from +normal), offset, length.
+void edge_line(std::span<const Vec3> points, int a, int b, Vec3 plane_normal, Vec3& normal, double& offset,
+               double& length_out) {
+    const Vec3 d = points[static_cast<std::size_t>(b)] - points[static_cast<std::size_t>(a)];
+    Vec3 n = cross(d, plane_normal);
+    const double len = length(n);
+    normal = len > 0 ? n * (1 / len) : Vec3{};
+    offset = dot(normal, points[static_cast<std::size_t>(a)]);
+    length_out = length(d);
+}
+
+}  // namespace
+
+void polygon_plane(std::span<const Vec3> points, std::span<const int> polygon, Vec3& normal, double& offset,
+                   double& area) {
+    normal = {}, offset = 0, area = 0;
+    if (polygon.size() < 3) return;
+    // Newell's method about the centroid: robust for polygons that are not quite planar.
+    Vec3 c{};
+    for (int v : polygon) c += points[static_cast<std::size_t>(v)];
+    c = c * (1.0 / static_cast<double>(polygon.size()));
+    Vec3 n{};
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const Vec3 a = points[static_cast<std::size_t>(polygon[i])] - c;
+        const Vec3 b = points[static_cast<std::size_t>(polygon[(i + 1) % polygon.size()])] - c;
+        n += cross(a, b);
+    }
+    const double len = length(n);
+    area = len / 2;
+    if (!(len > 0)) return;
+    normal = n * (1 / len);
+    offset = dot(normal, c);
+}
+
+PointReport inspect_point(const Replay& replay, int point) {
+    PointReport r;
+    const Replay::State& s = replay.state();
+    if (point < 0 || static_cast<std::size_t>(point) >= s.point_count()) return r;
+    r.point = point;
+    r.position = replay.points()[static_cast<std::size_t>(point)];
+    r.now = s.point(point);
+    r.tolerance = s.tolerance();
+    if ((r.now.status == PointStatus::Assigned || r.now.status == PointStatus::Coplanar) && s.face_live(r.now.face)) {
+        const ReplayFace f = s.face_by_id(r.now.face);
+        Vec3 n;
+        double offset = 0, area = 0;
+        if (f.polygon.size() == 2) edge_line(replay.points(), f.polygon[0], f.polygon[1], s.normal(), n, offset, area);
+        else polygon_plane(replay.points(), f.polygon, n, offset, area);
+        r.has_face = true;
+        r.distance = dot(n, r.position) - offset;
+    }
+    const EventLog::Events events = replay.events();
+    for (std::size_t i = 0; i < events.size(); ++i) {
+        const Event& e = events[i];
+        std::string what = std::visit(
+            Overloaded{
+                [&](const InitialSimplexEvent& x) {
+                    return find(x.points, point) >= 0 ? std::string("a vertex of the initial simplex") : "";
+                },
+                [&](const ExtremePointEvent& x) {
+                    return x.point == point ? "extreme point, " + g3(x.distance) + " above " + id("face", x.face) : "";
+                },
+                [&](const PointsReassignedEvent& x) {
+                    const long k = find(x.points, point);
+                    if (k < 0) return std::string();
+                    const int f = x.faces[static_cast<std::size_t>(k)];
+                    r.faces_assigned.push_back(f);
+                    return "assigned to " + id("face", f);
+                },
+                [&](const PointsDiscardedEvent& x) {
+                    return find(x.points, point) >= 0 ? std::string("inside the hull, discarded") : "";
+                },
+                [&](const PointsCoplanarEvent& x) {
+                    const long k = find(x.points, point);
+                    return k >= 0 ? "coplanar with " + id("face", x.faces[static_cast<std::size_t>(k)]) : "";
+                },
+                [&](const NewFacesEvent& x) {
+                    if (x.apex == point) return std::string("apex of the cone: a hull vertex");
+                    return find(x.removed_vertices, point) >= 0 ? std::string("no longer a vertex (inside the cone)")
+                                                                : "";
+                },
+                [&](const MergeEvent& x) {
+                    return find(x.removed_vertices, point) >= 0
+                               ? "no longer a vertex (merge into " + id("face", x.face) + ")"
+                               : "";
+                },
+                [](const auto&) { return std::string(); },
+            },
+            e);
+        if (!what.empty()) r.history.push_back({i + 1, iteration_of(e), std::move(what)});
+    }
+    return r;
+}
+
+FaceReport inspect_face(const Replay& replay, int face) {
+    FaceReport r;
+    r.face = face;
+    const Replay::State& s = replay.state();
+    const EventLog::Events events = replay.events();
+    std::vector<int> last_polygon;  // from the events, for a face no longer live
+    for (std::size_t i = 0; i < events.size(); ++i) {
+        const Event& e = events[i];
+        auto made = [&](std::span<const int> faces, std::span<const int> vertices, std::size_t per) {
+            const long k = find(faces, face);
+            if (k < 0) return false;
+            last_polygon.assign(vertices.begin() + k * static_cast<long>(per),
+                                vertices.begin() + (k + 1) * static_cast<long>(per));
+            r.created_step = i + 1;
+            return true;
+        };
+        std::string what = std::visit(
+            Overloaded{
+                [&](const InitialSimplexEvent& x) {
+                    const std::size_t per = x.faces.empty() ? 3 : x.face_vertices.size() / x.faces.size();
+                    return made(x.faces, x.face_vertices, per) ? std::string("made by the initial simplex") : "";
+                },
+                [&](const ExtremePointEvent& x) {
+                    return x.face == face ? "its farthest point " + std::to_string(x.point) + " is EP (" +
+                                                g3(x.distance) + " above)"
+                                          : "";
+                },
+                [&](const VisibleFacesEvent& x) {
+                    const long k = find(x.faces, face);
+                    return k >= 0 ? "sees EP, " + g3(x.distances[static_cast<std::size_t>(k)]) + " above" : "";
+                },
+                [&](const NewFacesEvent& x) {
+                    const std::size_t per = x.faces.empty() ? 3 : x.face_vertices.size() / x.faces.size();
+                    if (made(x.faces, x.face_vertices, per)) return "made by the cone at apex " + std::to_string(x.apex);
+                    if (find(x.deleted_faces, face) >= 0) {
+                        r.deleted_step = i + 1;
+                        return std::string("deleted: it saw EP");
+                    }
+                    return std::string();
+                },
+                [&](const MergeEvent& x) {
+                    const std::string why = std::string(merge_reason_name(x.reason)) + ", distance " +
+                                            g3(x.distance) + " vs " + g3(x.tolerance);
+                    if (x.face == face) {
+                        last_polygon.assign(x.polygon.begin(), x.polygon.end());
+                        std::string a = id("face", x.absorbed);
+                        for (int f : x.also_absorbed) a += " + " + std::to_string(f);
+                        return "absorbs " + a + " (" + why + ")";
+                    }
+                    if (x.absorbed == face || find(x.also_absorbed, face) >= 0) {
+                        r.deleted_step = i + 1;
+                        return "absorbed by " + id("face", x.face) + " (" + why + ")";
+                    }
+                    return std::string();
+                },
+                [&](const InvertedFaceEvent& x) {
+                    return x.face == face ? "inverted: reference distance " + g3(x.reference_distance) + ", area " +
+                                                g3(x.area) + "; to merge into " + id("face", x.neighbor)
+                                          : "";
+                },
+                [](const auto&) { return std::string(); },
+            },
+            e);
+        if (!what.empty()) r.history.push_back({i + 1, iteration_of(e), std::move(what)});
+    }
+    r.live = s.face_live(face);
+    if (r.live) {
+        const ReplayFace f = s.face_by_id(face);
+        r.polygon.assign(f.polygon.begin(), f.polygon.end());
+    } else {
+        r.polygon = last_polygon;
+    }
+    const std::span<const Vec3> pts = replay.points();
+    const bool in_range = std::all_of(r.polygon.begin(), r.polygon.end(),
+                                      [&](int v) { return v >= 0 && static_cast<std::size_t>(v) < pts.size(); });
+    if (in_range && r.polygon.size() == 2) edge_line(pts, r.polygon[0], r.polygon[1], s.normal(), r.normal, r.offset, r.area);
+    else if (in_range) polygon_plane(pts, r.polygon, r.normal, r.offset, r.area);
+    if (r.live) {
+        std::vector<PointStatus> status(s.point_count());
+        std::vector<int> faces(s.point_count());
+        s.fill_points(status, faces);
+        for (std::size_t p = 0; p < status.size(); ++p) {
+            if (faces[p] != face) continue;
+            if (status[p] == PointStatus::Assigned) r.conflict.push_back(static_cast<int>(p));
+            else if (status[p] == PointStatus::Coplanar) ++r.coplanar;
+        }
+    }
+    return r;
+}
+
+std::vector<std::string> decision_lines(const Replay& replay) {
+    const Replay::State& s = replay.state();
+    const Event* e = s.event();
+    if (!e) return {"before the first event: nothing decided yet"};
+    const std::string tol = g3(s.tolerance());
+    std::vector<std::string> out;
+    std::visit(
+        Overloaded{
+            [&](const DimensionEvent& x) {
+                out.push_back("extents " + g3(x.pair_distance) + ", " + g3(x.line_distance) + ", " +
+                              g3(x.plane_distance) + " against tolerance " + g3(x.tolerance));
+                out.push_back("affine dimension " + std::to_string(x.dimension) + ": the first extent not above it");
+            },
+            [&](const InitialSimplexEvent& x) {
+                out.push_back("farthest pair " + g3(x.pair_distance) + " apart");
+                out.push_back("off the line by " + g3(x.line_distance));
+                if (x.points.size() > 3) out.push_back("off the plane by " + g3(x.plane_distance));
+                out.push_back("tolerance " + g3(x.tolerance));
+            },
+            [&](const ExtremePointEvent& x) {
+                out.push_back("point " + std::to_string(x.point) + " is farthest above face " + std::to_string(x.face) +
+                              ": " + g3(x.distance) + " > tolerance " + tol);
+            },
+            [&](const VisibleFacesEvent& x) {
+                out.push_back("visible when EP is more than " + tol + " above:");
+                for (std::size_t i = 0; i < x.faces.size() && i < 64; ++i)
+                    out.push_back("  face " + std::to_string(x.faces[i]) + ": " + g3(x.distances[i]) + " > " + tol);
+                if (x.faces.size() > 64) out.push_back("  ... " + std::to_string(x.faces.size() - 64) + " more");
+            },
+            [&](const HorizonEvent& x) {
+                out.push_back(std::to_string(x.edges.size()) + " edges between a face that sees EP and one that does not");
+                for (std::size_t i = 0; i < x.edges.size() && i < 64; ++i) {
+                    const HorizonEdge& h = x.edges[i];
+                    out.push_back("  " + std::to_string(h.tail) + " -> " + std::to_string(h.head) + "  (face " +
+                                  std::to_string(h.inside) + " | " + std::to_string(h.outside) + ")");
+                }
+            },
+            [&](const NewFacesEvent& x) {
+                out.push_back(std::to_string(x.faces.size()) + " triangles from the horizon to apex " +
+                              std::to_string(x.apex));
+                out.push_back(std::to_string(x.deleted_faces.size()) + " visible faces deleted, " +
+                              std::to_string(x.removed_vertices.size()) + " vertices inside them dropped");
+            },
+            [&](const MergeEvent& x) {
+                const char* rule = x.reason == MergeReason::Coplanar   ? "within tolerance of the plane: coplanar"
+                                   : x.reason == MergeReason::Concave ? "above the plane by more than tolerance: concave"
+                                                                      : "repairing an inverted face";
+                out.push_back("centroid distance " + g3(x.distance) + " against " + g3(x.tolerance) + ": " + rule);
+                out.push_back("face " + std::to_string(x.face) + " absorbs " + std::to_string(x.absorbed) +
+                              (x.also_absorbed.empty() ? "" : " and " + std::to_string(x.also_absorbed.size()) + " more"));
+                out.push_back("new polygon of " + std::to_string(x.polygon.size()) + " vertices, " +
+                              std::to_string(x.removed_vertices.size()) + " removed");
+            },
+            [&](const InvertedFaceEvent& x) {
+                out.push_back("reference point " + g3(x.reference_distance) + " from the face (must be below 0)");
+                out.push_back("area " + g3(x.area) + " (degenerate when below tolerance)");
+                out.push_back("repair: merge into face " + std::to_string(x.neighbor));
+            },
+            [&](const PointsReassignedEvent& x) {
+                out.push_back(std::to_string(x.points.size()) + " points above a new face by more than " + tol +
+                              ": onto that face's conflict list");
+            },
+            [&](const PointsDiscardedEvent& x) {
+                out.push_back(std::to_string(x.points.size()) + " points below every new face by more than " + tol);
+            },
+            [&](const PointsCoplanarEvent& x) {
+                out.push_back(std::to_string(x.points.size()) + " points within " + tol + " of a face, above none");
+            },
+            [&](const DoneEvent& x) {
+                out.push_back(std::to_string(x.iterations) + " iterations, " + std::to_string(x.merges) + " merges, " +
+                              std::to_string(x.inverted_repairs) + " repairs");
+                out.push_back(std::to_string(x.vertices) + " vertices, " + std::to_string(x.faces) + " faces, " +
+                              std::to_string(x.edges) + " edges, tolerance " + g3(x.tolerance));
+            },
+        },
+        *e);
+    return out;
+}
+
+}  // namespace hullscope::ui

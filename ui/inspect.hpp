@@ -1,0 +1,57 @@
+// What the inspector shows about a point, a face and the current event: histories gathered
+// from the events, and planes, areas and distances measured on the input points in double.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "hullscope/replay.hpp"
+#include "hullscope/vec3.hpp"
+
+namespace hullscope::ui {
+
+// One event that concerned a point or a face, and what it did there.
+struct HistoryEntry {
+    std::size_t step = 0;  // the step the event leads to
+    int iteration = 0;
+    std::string what;      // "assigned to face 12", "absorbed by face 3 (coplanar, 2.1e-17)"
+};
+
+struct PointReport {
+    int point = -1;
+    Vec3 position{};
+    ReplayPoint now;                    // at the current step
+    bool has_face = false;              // assigned or coplanar: the distance below is to `now.face`
+    double distance = 0;                // signed, above the face's plane
+    double tolerance = 0;
+    std::vector<int> faces_assigned;    // every face whose conflict list held it, in order
+    std::vector<HistoryEntry> history;  // every event that moved it
+};
+PointReport inspect_point(const Replay& replay, int point);
+
+struct FaceReport {
+    int face = -1;
+    bool live = false;                  // at the current step
+    std::vector<int> polygon;           // the polygon now (or when it was last live)
+    Vec3 normal{};                      // Newell's normal of that polygon, unit
+    double offset = 0;                  // plane: normal . x = offset
+    double area = 0;
+    std::vector<int> conflict;          // points assigned to it now
+    std::size_t coplanar = 0;           // points coplanar with it now
+    std::size_t created_step = 0, deleted_step = 0;  // 0: not yet / never
+    std::vector<HistoryEntry> history;  // made, saw EP, merges, repair, deleted
+};
+FaceReport inspect_face(const Replay& replay, int face);
+
+// The current event's decision with its numbers, one line each: the extreme point's distance,
+// each visible face's distance against the tolerance, the merge's measured distance against
+// what it was compared with, the inverted face's reference distance and area, ...
+std::vector<std::string> decision_lines(const Replay& replay);
+
+// Newell's normal (unit, or zero when degenerate), the plane's offset and the area of a polygon
+// of input points.
+void polygon_plane(std::span<const Vec3> points, std::span<const int> polygon, Vec3& normal, double& offset,
+                   double& area);
+
+}  // namespace hullscope::ui

@@ -1,0 +1,258 @@
+#include "run_loader.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+
+#include "hullscope/point_io.hpp"
+#include "hullscope/trace_io.hpp"
+#include "hullscope/validate.hpp"
+
+namespace hullscope::ui {
+
+namespace {
+
+std::string shortest(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+std::string base_name(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// Points settled so far (discarded as interior, or taken as EP) over all points: how far the
+// build has come, near enough for a progress bar.
+class ProgressListener final : public HullListener {
+public:
+    ProgressListener(std::atomic<float>& progress, std::size_t points) : progress_(progress), n_(points) {}
+    void on_event(const Event& e) override {
+        if (const auto* d = std::get_if<PointsDiscardedEvent>(&e)) settled_ += d->points.size();
+        else if (std::holds_alternative<ExtremePointEvent>(e)) ++settled_;
+        else return;
+        if (n_ > 0) progress_ = std::min(1.0f, static_cast<float>(settled_) / static_cast<float>(n_));
+    }
+
+private:
+    std::atomic<float>& progress_;
+    std::size_t n_, settled_ = 0;
+};
+
+}  // namespace
+
+std::string RunRequest::name() const {
+    switch (source) {
+        case Source::Demo: return "demo";
+        case Source::File: return path == "-" ? std::string("standard input") : base_name(path);
+        case Source::Generator: {
+            std::string s = "gen " + kind;
+            if (kind == "lattice") s += " k=" + std::to_string(params.k > 0 ? params.k : gen::lattice_side(params.n));
+            else s += " n=" + std::to_string(params.n);
+            if (kind != "lattice" && kind != "cylinder") s += " seed=" + std::to_string(params.seed);
+            if (kind == "shell") s += " width=" + shortest(params.width);
+            if (kind == "clusters") s += " spread=" + shortest(params.spread) + " centres=" + std::to_string(params.centres);
+            if (kind == "far") s += " offset=" + shortest(params.offset);
+            return s;
+        }
+    }
+    return "";
+}
+
+RunLoader::~RunLoader() {
+    if (thread_.joinable()) thread_.join();
+}
+
+void RunLoader::start(RunRequest request) {
+    std::lock_guard lock(mutex_);
+    if (busy_) {
+        waiting_ = std::move(request);
+        return;
+    }
+    if (thread_.joinable()) thread_.join();
+    busy_ = true;
+    thread_ = std::thread([this, r = std::move(request)]() mutable { work(std::move(r)); });
+}
+
+bool RunLoader::busy() const { return busy_; }
+float RunLoader::progress() const { return progress_; }
+
+std::string RunLoader::stage() const {
+    std::lock_guard lock(mutex_);
+    return stage_;
+}
+
+std::optional<LoadedRun> RunLoader::take() {
+    std::lock_guard lock(mutex_);
+    std::optional<LoadedRun> out = std::move(done_);
+    done_.reset();
+    return out;
+}
+
+void RunLoader::work(RunRequest request) {
+    for (;;) {
+        auto set_stage = [&](const char* s, float p) {
+            std::lock_guard lock(mutex_);
+            stage_ = s;
+            progress_ = p;
+        };
+        const auto t0 = std::chrono::steady_clock::now();
+        LoadedRun out;
+        out.request = request;
+        try {
+            set_stage("reading", -1);
+            Run run;
+            HullOptions options;
+            options.tolerance = request.tolerance;
+            auto build = [&](std::vector<Vec3> points, int dimension, std::string source) {
+                run = Run{};
+                run.source = std::move(source);
+                run.points = std::move(points);
+                run.input_dimension = dimension;
+                run.options = options;
+                run.options.input_dimension = dimension;
+                set_stage("building", 0);
+                ProgressListener progress(progress_, run.points.size());
+                struct Both final : HullListener {
+                    HullListener *a, *b;
+                    Both(HullListener* x, HullListener* y) : a(x), b(y) {}
+                    void on_event(const Event& e) override { a->on_event(e), b->on_event(e); }
+                } both(&run.log, &progress);
+                QuickHull3D().build(run.points, run.options, &both);
+            };
+            if (request.source == RunRequest::Source::Demo) {
+                build(gen::demo_points(), 3, "demo");
+            } else if (request.source == RunRequest::Source::Generator) {
+                const gen::Kind* kind = gen::find_kind(request.kind);
+                if (!kind) throw std::runtime_error("unknown generator '" + request.kind + "'");
+                gen::Params p = request.params;
+                if (request.kind == "lattice" && p.k <= 0) p.k = gen::lattice_side(p.n);
+                if (request.kind == "cylinder") gen::cylinder_shape(p.n, p.rings, p.per_ring);
+                build(kind->make(p), kind->dimension, request.name());
+            } else {
+                // A trace is shown as recorded, or its points built again (rebuild).
+                auto from_trace = [&](Trace t) {
+                    if (request.rebuild) return build(std::move(t.points), t.input_dimension, request.path);
+                    run.source = request.path, run.from_trace = true;
+                    run.points = std::move(t.points), run.input_dimension = t.input_dimension;
+                    run.options = t.options, run.writer_version = std::move(t.writer_version);
+                    run.log = std::move(t.log);
+                };
+                if (request.path == "-") {
+                    if (!stdin_data_)
+                        stdin_data_.emplace(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+                    if (is_trace(*stdin_data_)) from_trace(decode_trace(*stdin_data_, "<stdin>"));
+                    else {
+                        PointSet set = parse_points(*stdin_data_, "<stdin>");
+                        build(std::move(set.points), set.dimension, "-");
+                    }
+                } else {
+                    char head[8] = {};
+                    std::ifstream in(request.path, std::ios::binary);
+                    if (in) in.read(head, sizeof head);
+                    const std::string_view sniffed(head, in ? sizeof head : static_cast<std::size_t>(in.gcount()));
+                    in.close();
+                    if (is_trace(sniffed)) from_trace(read_trace(request.path));
+                    else {
+                        PointSet set = read_points(request.path);  // names a missing or unreadable file
+                        build(std::move(set.points), set.dimension, request.path);
+                    }
+                }
+            }
+            set_stage("indexing", -1);
+            out.points = run.points;
+            out.options = run.options;
+            out.from_trace = run.from_trace;
+            out.replay = std::make_unique<Replay>(std::move(run));
+        } catch (const std::bad_alloc&) {
+            out.error = "out of memory";
+        } catch (const std::exception& e) {
+            out.error = e.what();
+        }
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::lock_guard lock(mutex_);
+        done_ = std::move(out);  // a newer request supersedes an untaken one
+        stage_.clear();
+        progress_ = -1;
+        if (!waiting_) {
+            busy_ = false;
+            return;
+        }
+        request = std::move(*waiting_);
+        waiting_.reset();
+    }
+}
+
+RunChecker::~RunChecker() { stop(); }
+
+void RunChecker::stop() {
+    cancel_ = true;
+    if (thread_.joinable()) thread_.join();
+    cancel_ = false;
+}
+
+void RunChecker::start(std::vector<Vec3> points, HullOptions options) {
+    stop();
+    {
+        std::lock_guard lock(mutex_);
+        result_.reset();
+        detail_.clear();
+    }
+    busy_ = true;
+    progress_ = 0;
+    thread_ = std::thread([this, pts = std::move(points), options] {
+        QuickHull3D qh;
+        int broken = -1;
+        std::string detail;
+        auto note = [&](const ValidationReport& report) {
+            for (const ValidationIssue& issue : report.issues) {
+                detail += issue.invariant + ": " + issue.detail;
+                break;
+            }
+        };
+        const HullStatus status = qh.start(pts, options);
+        if (status == HullStatus::Ok) {
+            IncrementalValidator validator(qh);
+            ValidationReport report = validator.check();
+            if (!report.ok()) broken = 0, note(report);
+            const double n = static_cast<double>(std::max<std::size_t>(1, pts.size()));
+            while (broken < 0 && !cancel_ && qh.step()) {
+                report = validator.check();
+                if (!report.ok()) broken = qh.iteration(), note(report);
+                progress_ = std::min(0.99f, static_cast<float>(qh.iteration() / n));
+            }
+            if (broken < 0 && !cancel_) {
+                // Lower-dimensional runs end at start(); their hull is checked as it came out.
+                const Hull hull = qh.hull();
+                if (hull.dimension < 3) {
+                    report = validate(hull, pts);
+                    if (!report.ok()) broken = hull.iterations, note(report);
+                }
+            }
+        }
+        std::lock_guard lock(mutex_);
+        if (!cancel_) result_ = broken, detail_ = detail;
+        progress_ = 1;
+        busy_ = false;
+    });
+}
+
+std::optional<int> RunChecker::result(std::string* detail) const {
+    std::lock_guard lock(mutex_);
+    if (detail) *detail = detail_;
+    return result_;
+}
+
+std::size_t step_after_iteration(const Replay& replay, int iteration) {
+    // The step before the next iteration's extreme_point event (or before done).
+    const EventLog::Events events = replay.events();
+    for (std::size_t i = 0; i < events.size(); ++i) {
+        if (const auto* ep = std::get_if<ExtremePointEvent>(&events[i]); ep && ep->iteration > iteration) return i;
+        if (std::holds_alternative<DoneEvent>(events[i])) return i;
+    }
+    return replay.step_count() - 1;
+}
+
+}  // namespace hullscope::ui

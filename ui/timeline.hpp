@@ -1,0 +1,71 @@
+// What the viewer's timeline does, apart from drawing it: where the next iteration starts, which
+// steps a breakpoint stops at, how far play moves in a frame, which events the list shows.
+// Knows the replay and the events only; no GL, no ImGui, no window.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "hullscope/events.hpp"
+#include "hullscope/replay.hpp"
+
+namespace hullscope::ui {
+
+constexpr std::size_t kEventTypeCount = std::variant_size_v<Event>;
+
+// The step at which the iteration after (or before) `step`'s starts: the step just after an
+// extreme_point event (or the done event, or the last step when none is left); and back, the
+// start of the iteration under way, or of the previous one when `step` is already at a start.
+std::size_t next_iteration_step(const Replay& replay, std::size_t step);
+std::size_t previous_iteration_step(const Replay& replay, std::size_t step);
+
+struct Breakpoints {
+    std::array<bool, kEventTypeCount> types{};  // by Event alternative (event_type_names())
+    std::vector<int> points;      // when the point becomes EP, is reassigned, discarded, coplanar
+    std::vector<int> faces;       // when the face is made, seen, merged, repaired or deleted
+    std::vector<int> iterations;  // when the iteration starts (its extreme_point event)
+    bool invalid = false;         // at the first step the validator finds an invariant broken
+    std::optional<std::size_t> invalid_step;  // that step, once a check of the run found one
+
+    bool empty() const;
+    // Why arriving at `step` stops play ("merge", "point 17 reassigned", ...), or "" to go on.
+    std::string hit(const Replay& replay, std::size_t step) const;
+    // The first step after `from` (at most `last`) that hit() stops at, if any.
+    std::optional<std::size_t> next_hit(const Replay& replay, std::size_t from, std::size_t last) const;
+};
+
+// Play: a speed in steps a second, and the fraction of a step carried between frames.
+class Player {
+public:
+    bool playing() const { return playing_; }
+    void play() { playing_ = true, carry_ = 0; }
+    void pause() { playing_ = false, carry_ = 0; }
+    double speed() const { return speed_; }
+    void set_speed(double steps_per_second);  // clamped to [0.25, 10000]
+    // Whole steps to take for `seconds` of play; at most half a second's worth at once.
+    std::size_t advance(double seconds);
+
+private:
+    bool playing_ = false;
+    double speed_ = 20;
+    double carry_ = 0;
+};
+
+// The events the list shows: those of the chosen types whose type or one-line description
+// contains the search text (case-insensitive), as event indices.
+struct EventFilter {
+    std::array<bool, kEventTypeCount> types;  // shown types
+    std::string search;
+    EventFilter() { types.fill(true); }
+    bool operator==(const EventFilter&) const = default;
+};
+std::vector<std::uint32_t> filter_events(const Replay& replay, const EventFilter& filter);
+
+// "merge (coplanar)": the event's type, and its reason for merges.
+std::string event_label(const Event& event);
+
+}  // namespace hullscope::ui

@@ -1,0 +1,1168 @@
+#include "viewer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_stdlib.h>
+#include <nlohmann/json.hpp>
+
+#include "hullscope/gl_api.hpp"
+#include "hullscope/imgui_gl.hpp"
+#include "hullscope/overlay.hpp"
+#include "hullscope/renderer.hpp"
+#include "hullscope/replay_scene.hpp"
+
+#include "file_dialog.hpp"
+#include "inspect.hpp"
+#include "timeline.hpp"
+#include "view_control.hpp"
+
+namespace hullscope::ui {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::string g3(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+// Median, 95th percentile and maximum of a sample, for the statistics file.
+nlohmann::ordered_json summary(std::vector<double> v) {
+    if (v.empty()) return {{"count", 0}};
+    std::sort(v.begin(), v.end());
+    auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))]; };
+    auto r2 = [](double x) { return std::round(x * 100) / 100; };
+    return {{"count", v.size()}, {"median_ms", r2(at(0.5))}, {"p95_ms", r2(at(0.95))}, {"max_ms", r2(v.back())}};
+}
+
+// Panel sizes, in pixels.
+constexpr float kLeftWidth = 340, kRightWidth = 380, kTimelineHeight = 92, kStatusHeight = 26;
+
+constexpr const char* kStatusNames[] = {"unprocessed", "outside (assigned)", "coplanar", "interior", "vertex"};
+
+// A heading over a group of widgets (ImGui 1.86 has no SeparatorText).
+void section(const char* text) {
+    ImGui::Spacing();
+    ImGui::TextDisabled("%s", text);
+    ImGui::Separator();
+}
+
+// The event list's colour for a type: the renderer's colours for the marks they make.
+ImVec4 type_color(const Event& e) {
+    auto c = [](int r, int g, int b) { return ImVec4(r / 255.0f, g / 255.0f, b / 255.0f, 1.0f); };
+    switch (e.index()) {
+        case 2: return c(255, 110, 130);   // extreme_point
+        case 3: return c(235, 90, 100);    // visible_faces
+        case 4: return c(255, 214, 10);    // horizon
+        case 5: return c(90, 215, 255);    // new_faces
+        case 6: return c(255, 120, 220);   // merge
+        case 7: return c(255, 150, 40);    // inverted_face
+        case 11: return c(140, 230, 140);  // done
+        default: return c(170, 176, 186);
+    }
+}
+
+struct Viewport {
+    float x = 0, y = 0, w = 1, h = 1;  // window pixels, y down
+    bool contains(ImVec2 p) const { return p.x >= x && p.y >= y && p.x < x + w && p.y < y + h; }
+};
+
+class Viewer {
+public:
+    explicit Viewer(const ViewerOptions& options) : options_(options) {}
+    int run();
+
+private:
+    // --- the run ---
+    void poll_loader();
+    void install(LoadedRun run);
+    void seek(std::size_t step);
+    void step_by(int delta);
+    void play_frame(double seconds);
+    void refresh_checker();
+    // --- drawing ---
+    void panels();
+    void menu_bar();
+    void timeline_panel();
+    void events_panel();
+    void side_panel();
+    void inspector_tab();
+    void breakpoints_tab();
+    void run_tab();
+    void display_tab();
+    void camera_tab();
+    void status_bar();
+    void progress_overlay();
+    void view_input();
+    void keys();
+    void draw_view();
+    void screenshot();
+    void update_title();
+    void fit_camera();
+    void open_path(const std::string& path);
+    void rerun();
+
+    const ViewerOptions& options_;
+    GLFWwindow* window_ = nullptr;
+    GlApi gl_;
+    std::optional<Renderer> renderer_;
+    std::optional<Overlay> overlay_;
+    std::optional<OffscreenTarget> view_target_;
+
+    RunLoader loader_;
+    RunChecker checker_;
+    bool checker_applied_ = true;
+    std::optional<LoadedRun> run_;   // replay, points, options of the run shown
+    std::unique_ptr<ReplayScene> scenes_;
+    std::size_t checked_run_ = 0, run_serial_ = 0;
+
+    // Frame and view caches: the scene is rebuilt when the step or the toggles change, the view
+    // drawn again when the scene, the camera or the viewport changes.
+    FrameOptions frame_options_;
+    bool show_overlay_ = true;
+    Frame frame_;
+    bool frame_dirty_ = true, view_dirty_ = true;
+    double frame_build_ms_ = 0, view_draw_ms_ = 0;
+    std::size_t face_count_ = 0, vertex_count_ = 0;
+
+    Camera camera_;
+    Viewport view_;
+    bool dragging_ = false;
+    bool fit_pending_ = false, camera_option_applied_ = false;
+
+    Player player_;
+    Breakpoints breaks_;
+    std::string stop_reason_;
+    EventFilter filter_;
+    std::optional<EventFilter> applied_filter_;
+    std::vector<std::uint32_t> filtered_;
+    bool follow_ = true, scroll_to_current_ = true;
+
+    int selected_point_ = -1, selected_face_ = -1;
+    std::optional<PointReport> point_report_;
+    std::optional<FaceReport> face_report_;
+    std::size_t report_step_ = static_cast<std::size_t>(-1);
+    int pick_point_input_ = 0, pick_face_input_ = 0;
+
+    RunRequest settings_;  // the Run tab's edits
+    std::string camera_text_;
+    std::string message_;  // the last error or notice, shown in the status bar and a banner
+    bool message_is_error_ = false;
+    Clock::time_point message_at_{};
+    FileDialog file_dialog_;
+    std::string title_;
+    std::vector<std::string> dropped_;
+
+    // Statistics for --stats.
+    std::vector<double> frame_ms_, redraw_ms_, key_to_frame_ms_;
+    std::optional<Clock::time_point> key_at_;
+    double last_frame_ms_ = 0;
+    int add_point_ = 0, add_face_ = 0, add_iteration_ = 1;
+
+    // Keys: ImGui 1.86 reads keys as held down at each new frame, so a press and release within
+    // one (slow, software-rendered) frame would be lost. Presses are queued for our shortcuts,
+    // and a release in the frame of its press reaches ImGui only at the next frame.
+    struct KeyPress {
+        int key, mods;
+    };
+    std::vector<KeyPress> key_queue_;
+    std::vector<int> pressed_this_frame_;
+    struct Release {
+        int key, scancode, mods;
+    };
+    std::vector<Release> deferred_releases_;
+    void begin_input_frame();
+
+    friend void drop_callback(GLFWwindow*, int, const char**);
+    friend void key_callback(GLFWwindow*, int, int, int, int);
+};
+
+void key_callback(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    auto* v = static_cast<Viewer*>(glfwGetWindowUserPointer(window));
+    auto& pressed = v->pressed_this_frame_;
+    if (action == GLFW_RELEASE && std::find(pressed.begin(), pressed.end(), key) != pressed.end()) {
+        v->deferred_releases_.push_back({key, scancode, mods});
+        return;
+    }
+    if (action == GLFW_PRESS) pressed.push_back(key);
+    if (action != GLFW_RELEASE) v->key_queue_.push_back({key, mods});
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+}
+
+void Viewer::begin_input_frame() {
+    pressed_this_frame_.clear();
+    for (const Release& r : std::exchange(deferred_releases_, {}))
+        ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
+}
+
+void drop_callback(GLFWwindow* window, int count, const char** paths) {
+    auto* v = static_cast<Viewer*>(glfwGetWindowUserPointer(window));
+    for (int i = 0; i < count; ++i) v->dropped_.emplace_back(paths[i]);
+}
+
+std::string glfw_error;
+void glfw_error_callback(int, const char* description) { glfw_error = description ? description : ""; }
+
+int Viewer::run() {
+    glfwSetErrorCallback(glfw_error_callback);
+    auto no_display = [&] {
+        std::cerr << "hullscope view: no display to open a window on (" << (glfw_error.empty() ? "GLFW failed" : glfw_error)
+                  << "); use `hullscope render FILE --out shot.png` to draw steps without one\n";
+        return kViewerNoDisplay;
+    };
+    if (!glfwInit()) return no_display();
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SAMPLES, 0);  // the 3-D view has its own multisampled target
+    window_ = glfwCreateWindow(options_.width, options_.height, "hullscope", nullptr, nullptr);
+    if (!window_) {
+        glfwTerminate();
+        return no_display();
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(1);
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetDropCallback(window_, drop_callback);
+    int exit_code = kViewerDone;
+    try {
+        std::string missing;
+        if (!load_gl_api(gl_, reinterpret_cast<GlGetProcAddress>(glfwGetProcAddress), &missing))
+            throw RenderError("the window's OpenGL lacks " + missing);
+        renderer_.emplace(gl_);
+        overlay_.emplace(gl_);
+
+        IMGUI_CHECKVERSION();
+        ImGuiContext* context = ImGui::CreateContext();
+        ImGui::SetCurrentContext(context);
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;  // the layout is fixed; nothing to save beside the user's files
+        std::span<const unsigned char> font = overlay_font();
+        if (!font.empty()) {
+            ImFontConfig config;
+            config.FontDataOwnedByAtlas = false;
+            io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(font.data()), static_cast<int>(font.size()),
+                                           15.0f, &config);
+        }
+        ImGui::StyleColorsDark();
+        ImGuiStyle& style = ImGui::GetStyle();
+        style.WindowRounding = 0, style.FrameRounding = 3, style.WindowBorderSize = 0;
+        // Our callbacks, forwarding to ImGui's (the key callback with the deferral above).
+        ImGui_ImplGlfw_InitForOpenGL(window_, false);
+        glfwSetKeyCallback(window_, key_callback);
+        glfwSetCharCallback(window_, ImGui_ImplGlfw_CharCallback);
+        glfwSetMouseButtonCallback(window_, ImGui_ImplGlfw_MouseButtonCallback);
+        glfwSetScrollCallback(window_, ImGui_ImplGlfw_ScrollCallback);
+        glfwSetWindowFocusCallback(window_, ImGui_ImplGlfw_WindowFocusCallback);
+        glfwSetCursorEnterCallback(window_, ImGui_ImplGlfw_CursorEnterCallback);
+        set_imgui_gl_api(gl_);
+        ImGui_ImplOpenGL3_Init("#version 330 core");
+
+        for (const std::string& t : options_.break_types)
+            for (std::size_t i = 0; i < kEventTypeCount; ++i)
+                if (event_type_names()[i] == t) breaks_.types[i] = true;
+        breaks_.points = options_.break_points;
+        breaks_.faces = options_.break_faces;
+        breaks_.iterations = options_.break_iterations;
+        breaks_.invalid = options_.break_invalid;
+        player_.set_speed(options_.speed);
+        settings_ = options_.run;
+        loader_.start(options_.run);
+
+        const Clock::time_point started = Clock::now();
+        Clock::time_point last = started;
+        bool quit_planned = false;
+        while (!glfwWindowShouldClose(window_)) {
+            // Sleep while nothing moves; wake for input, play, a build under way, or a message.
+            const bool busy = player_.playing() || loader_.busy() || checker_.busy() || !checker_applied_ ||
+                              frame_dirty_ || view_dirty_ || options_.quit_after > 0;
+            begin_input_frame();
+            if (busy) glfwPollEvents();
+            else glfwWaitEventsTimeout(0.25);
+            const Clock::time_point t0 = Clock::now();
+            const double dt = std::chrono::duration<double>(t0 - last).count();
+            last = t0;
+            if (options_.quit_after > 0 && std::chrono::duration<double>(t0 - started).count() > options_.quit_after &&
+                !quit_planned) {
+                quit_planned = true;
+                glfwSetWindowShouldClose(window_, GLFW_TRUE);
+            }
+            for (std::string path : std::exchange(dropped_, {})) open_path(path);
+            poll_loader();
+            refresh_checker();
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            keys();
+            if (run_) play_frame(dt);
+            panels();
+            view_input();
+            ImGui::Render();
+
+            const bool redraw = frame_dirty_ || view_dirty_;
+            int fw = 0, fh = 0;
+            glfwGetFramebufferSize(window_, &fw, &fh);
+            gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+            gl_.Viewport(0, 0, fw, fh);
+            gl_.ClearColor(0.06f, 0.07f, 0.09f, 1.0f);
+            gl_.Clear(GL_COLOR_BUFFER_BIT);
+            draw_view();
+            gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+            gl_.Viewport(0, 0, fw, fh);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            glfwSwapBuffers(window_);
+            const Clock::time_point t1 = Clock::now();
+            last_frame_ms_ = ms_between(t0, t1);
+            frame_ms_.push_back(last_frame_ms_);
+            if (redraw) redraw_ms_.push_back(last_frame_ms_);
+            if (key_at_) key_to_frame_ms_.push_back(ms_between(*key_at_, t1)), key_at_.reset();
+            update_title();
+        }
+
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext(context);
+    } catch (const std::exception& e) {
+        std::cerr << "hullscope view: " << e.what() << '\n';
+        exit_code = kViewerFailed;
+    }
+    if (!options_.stats_path.empty()) {
+        nlohmann::ordered_json j = {{"run", run_ ? run_->request.name() : ""},
+                                    {"points", run_ && run_->replay ? run_->replay->points().size() : 0},
+                                    {"step", run_ && run_->replay ? run_->replay->step() : 0},
+                                    {"renderer", renderer_ ? gl_renderer_string(gl_) : ""},
+                                    {"view", {static_cast<int>(view_.w), static_cast<int>(view_.h)}},
+                                    {"frames", summary(frame_ms_)},
+                                    {"redrawn_frames", summary(redraw_ms_)},
+                                    {"key_to_frame", summary(key_to_frame_ms_)}};
+        std::ofstream out(options_.stats_path);
+        out << j.dump(2) << '\n';
+        if (!out) std::cerr << "hullscope view: cannot write " << options_.stats_path << '\n';
+    }
+    view_target_.reset();
+    overlay_.reset();
+    renderer_.reset();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    return exit_code;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The run
+
+void Viewer::poll_loader() {
+    std::optional<LoadedRun> loaded = loader_.take();
+    if (!loaded) return;
+    if (!loaded->error.empty()) {
+        // The run shown stays as it was.
+        message_ = "could not open " + loaded->request.name() + ": " + loaded->error;
+        message_is_error_ = true;
+        message_at_ = Clock::now();
+        std::cerr << "hullscope view: " << message_ << '\n';
+        return;
+    }
+    install(std::move(*loaded));
+}
+
+void Viewer::install(LoadedRun loaded) {
+    const bool same_source = run_ && run_->request.source == loaded.request.source &&
+                             run_->request.path == loaded.request.path && run_->request.kind == loaded.request.kind;
+    const bool first = !run_;
+    run_ = std::move(loaded);
+    ++run_serial_;
+    scenes_ = std::make_unique<ReplayScene>(*run_->replay);
+    Replay& replay = *run_->replay;
+    frame_options_.source = run_->request.name();
+    if (selected_point_ >= 0 && static_cast<std::size_t>(selected_point_) >= replay.points().size()) selected_point_ = -1;
+    if (!same_source) selected_point_ = selected_face_ = -1;
+    applied_filter_.reset();
+    message_ = "opened " + run_->request.name() + ": " + std::to_string(replay.points().size()) + " points, " +
+               std::to_string(replay.step_count() - 1) + " events in " + g3(run_->seconds) + " s";
+    message_is_error_ = false;
+    message_at_ = Clock::now();
+    settings_ = run_->request;
+    stop_reason_.clear();
+    if (run_->from_trace && !run_->request.rebuild) settings_.tolerance = run_->options.tolerance;
+
+    // Where to stand: the step asked for, the step kept across a re-run, or the first horizon.
+    std::size_t step = 0;
+    for (std::size_t i = 0; i < replay.events().size(); ++i)
+        if (std::holds_alternative<HorizonEvent>(replay.events()[i])) {
+            step = i + 1;
+            break;
+        }
+    if (first && options_.step) step = *options_.step;
+    else if (same_source) step = run_->request.keep_step;
+    replay.seek(std::min(step, replay.step_count() - 1));
+    if (!same_source) fit_pending_ = true;  // once the view's size is known
+    breaks_.invalid_step.reset();
+    checker_applied_ = true;  // refresh_checker() starts a check of this run when one is wanted
+    frame_dirty_ = view_dirty_ = true;
+    scroll_to_current_ = true;
+    if (first && options_.play) player_.play();
+}
+
+void Viewer::refresh_checker() {
+    if (!run_) return;
+    if (breaks_.invalid && checked_run_ != run_serial_) {
+        checker_.start(run_->points, run_->options);
+        checker_applied_ = false;
+        checked_run_ = run_serial_;
+    }
+    if (checker_applied_ || checker_.busy()) return;
+    std::string detail;
+    if (std::optional<int> broken = checker_.result(&detail)) {
+        if (*broken >= 0) {
+            breaks_.invalid_step = step_after_iteration(*run_->replay, *broken);
+            message_ = "the validator found a broken invariant after iteration " + std::to_string(*broken) + " (step " +
+                       std::to_string(*breaks_.invalid_step) + "): " + detail;
+            message_is_error_ = true;
+            message_at_ = Clock::now();
+        }
+        checker_applied_ = true;
+    }
+}
+
+void Viewer::seek(std::size_t step) {
+    if (!run_) return;
+    Replay& replay = *run_->replay;
+    step = std::min(step, replay.step_count() - 1);
+    if (step == replay.step()) return;
+    if (step == replay.step() + 1) replay.forward();
+    else if (step + 1 == replay.step()) replay.back();
+    else replay.seek(step);
+    frame_dirty_ = true;
+    scroll_to_current_ = follow_;
+}
+
+void Viewer::step_by(int delta) {
+    if (!run_) return;
+    const std::size_t now = run_->replay->step();
+    if (delta < 0 && now == 0) return;
+    seek(delta < 0 ? now - 1 : now + 1);
+}
+
+void Viewer::play_frame(double seconds) {
+    if (!player_.playing()) return;
+    Replay& replay = *run_->replay;
+    for (std::size_t n = player_.advance(seconds); n > 0; --n) {
+        if (replay.step() + 1 >= replay.step_count()) {
+            player_.pause();
+            stop_reason_ = "the end of the run";
+            return;
+        }
+        seek(replay.step() + 1);
+        if (std::string why = breaks_.hit(replay, replay.step()); !why.empty()) {
+            player_.pause();
+            stop_reason_ = "breakpoint: " + why;
+            message_ = "stopped at step " + std::to_string(replay.step()) + ", " + stop_reason_;
+            message_is_error_ = false;
+            message_at_ = Clock::now();
+            return;
+        }
+    }
+}
+
+void Viewer::open_path(const std::string& path) {
+    RunRequest r;
+    r.source = RunRequest::Source::File;
+    r.path = path;
+    loader_.start(r);
+}
+
+void Viewer::rerun() {
+    RunRequest r = settings_;
+    r.keep_step = run_ ? run_->replay->step() : 0;
+    // A trace shown with another tolerance than it was recorded with is built again.
+    if (run_ && run_->from_trace && r.source == RunRequest::Source::File) r.rebuild = r.tolerance != run_->options.tolerance || r.rebuild;
+    loader_.start(r);
+}
+
+void Viewer::fit_camera() {
+    if (!scenes_) return;
+    camera_ = scenes_->camera(std::max(16, static_cast<int>(view_.w)), std::max(16, static_cast<int>(view_.h)),
+                              !show_overlay_);
+    view_dirty_ = true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Input
+
+void Viewer::keys() {
+    const std::vector<KeyPress> presses = std::exchange(key_queue_, {});
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || file_dialog_.shown()) return;  // typing, not commanding
+    for (const KeyPress& k : presses) {
+        const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
+        if (ctrl && k.key == GLFW_KEY_O) file_dialog_.open();
+        if (k.key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        if (!run_ || ctrl) continue;
+        const Replay& replay = *run_->replay;
+        const std::size_t before = replay.step();
+        switch (k.key) {
+            case GLFW_KEY_SPACE:
+                if (player_.playing()) player_.pause();
+                else if (replay.step() + 1 < replay.step_count()) player_.play(), stop_reason_.clear();
+                break;
+            case GLFW_KEY_RIGHT:
+            case GLFW_KEY_PAGE_DOWN: player_.pause(), step_by(+1); break;
+            case GLFW_KEY_LEFT:
+            case GLFW_KEY_PAGE_UP: player_.pause(), step_by(-1); break;
+            case GLFW_KEY_UP: player_.pause(), seek(next_iteration_step(replay, replay.step())); break;
+            case GLFW_KEY_DOWN: player_.pause(), seek(previous_iteration_step(replay, replay.step())); break;
+            case GLFW_KEY_HOME: player_.pause(), seek(0); break;
+            case GLFW_KEY_END: player_.pause(), seek(replay.step_count() - 1); break;
+            case GLFW_KEY_F: fit_camera(); break;
+            default: break;
+        }
+        if (replay.step() != before) key_at_ = Clock::now();
+    }
+}
+
+void Viewer::view_input() {
+    if (!run_) return;
+    ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 mouse = io.MousePos;
+    const bool over = view_.contains(mouse) && !io.WantCaptureMouse;
+    if (over && io.MouseWheel != 0) {
+        zoom(camera_, io.MouseWheel);
+        view_dirty_ = true;
+    }
+    for (int b = 0; b < 3; ++b)
+        if (over && ImGui::IsMouseClicked(b)) dragging_ = true;
+    if (dragging_) {
+        const glm::vec2 d(io.MouseDelta.x, io.MouseDelta.y);
+        if (d != glm::vec2(0)) {
+            if (ImGui::IsMouseDown(0) && run_->replay->state().dimension() == 3) orbit(camera_, d), view_dirty_ = true;
+            else if (ImGui::IsMouseDown(1) || ImGui::IsMouseDown(2) || ImGui::IsMouseDown(0))
+                pan(camera_, d, view_.h), view_dirty_ = true;
+        }
+        if (ImGui::IsMouseReleased(0)) {
+            // A click, not a drag (the farthest the mouse went while down): pick.
+            if (io.MouseDragMaxDistanceSqr[0] < 16 && scenes_) {
+                const glm::vec2 px(mouse.x - view_.x, mouse.y - view_.y), size(view_.w, view_.h);
+                const int p = pick_point(scenes_->positions(), camera_, px, size);
+                if (p >= 0) selected_point_ = p, selected_face_ = -1;
+                else {
+                    const int f = pick_face(run_->replay->state(), scenes_->positions(), camera_, px, size);
+                    selected_face_ = f, selected_point_ = -1;
+                }
+                report_step_ = static_cast<std::size_t>(-1);
+                frame_dirty_ = true;
+            }
+        }
+        if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) dragging_ = false;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Panels
+
+void Viewer::panels() {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    const float menu_h = ImGui::GetFrameHeight();
+    menu_bar();
+    view_ = {kLeftWidth, menu_h, std::max(64.0f, vp->Size.x - kLeftWidth - kRightWidth),
+             std::max(64.0f, vp->Size.y - menu_h - kTimelineHeight - kStatusHeight)};
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+    ImGui::SetNextWindowPos(ImVec2(0, menu_h));
+    ImGui::SetNextWindowSize(ImVec2(kLeftWidth, vp->Size.y - menu_h - kStatusHeight));
+    if (ImGui::Begin("Events", nullptr, fixed)) events_panel();
+    ImGui::End();
+    ImGui::SetNextWindowPos(ImVec2(vp->Size.x - kRightWidth, menu_h));
+    ImGui::SetNextWindowSize(ImVec2(kRightWidth, vp->Size.y - menu_h - kStatusHeight));
+    if (ImGui::Begin("##side", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) side_panel();
+    ImGui::End();
+    ImGui::SetNextWindowPos(ImVec2(kLeftWidth, vp->Size.y - kStatusHeight - kTimelineHeight));
+    ImGui::SetNextWindowSize(ImVec2(view_.w, kTimelineHeight));
+    if (ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) timeline_panel();
+    ImGui::End();
+    ImGui::SetNextWindowPos(ImVec2(0, vp->Size.y - kStatusHeight));
+    ImGui::SetNextWindowSize(ImVec2(vp->Size.x, kStatusHeight));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
+    if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+        status_bar();
+    ImGui::End();
+    ImGui::PopStyleVar();
+    progress_overlay();
+    if (std::optional<std::string> path = file_dialog_.draw()) open_path(*path);
+}
+
+void Viewer::menu_bar() {
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) file_dialog_.open();
+        if (ImGui::MenuItem("Open the demo")) {
+            RunRequest r;
+            loader_.start(r);
+        }
+        if (ImGui::MenuItem("Screenshot", nullptr, false, run_.has_value())) screenshot();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit", "Esc")) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        if (ImGui::MenuItem("Fit to the points", "F")) fit_camera();
+        if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
+            camera_.orthographic = !camera_.orthographic, view_dirty_ = true;
+        if (ImGui::MenuItem("Caption and legend", nullptr, show_overlay_)) show_overlay_ = !show_overlay_, view_dirty_ = true;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+        ImGui::TextUnformatted(
+            "Space      play / pause (stops at breakpoints)\n"
+            "Right, PageDown   one step on\n"
+            "Left, PageUp      one step back\n"
+            "Up / Down  next / previous iteration\n"
+            "Home / End the first / last step\n"
+            "F          fit the view to the points\n"
+            "Ctrl+O     open a file (or drop one on the window)\n\n"
+            "Left drag: orbit   right or middle drag: pan   wheel: zoom\n"
+            "Click a point or a face to inspect it.");
+        ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+}
+
+void Viewer::timeline_panel() {
+    if (!run_) {
+        ImGui::TextDisabled("building the first run...");
+        return;
+    }
+    Replay& replay = *run_->replay;
+    const std::size_t last = replay.step_count() - 1;
+    auto button = [](const char* label, const char* tip) {
+        const bool b = ImGui::Button(label, ImVec2(label[0] == 'P' ? 56.0f : 34.0f, 0));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+        ImGui::SameLine();
+        return b;
+    };
+    if (button("|<", "the first step (Home)")) player_.pause(), seek(0);
+    if (button("<<", "the previous iteration (Down)")) player_.pause(), seek(previous_iteration_step(replay, replay.step()));
+    if (button("<", "one step back (Left)")) player_.pause(), step_by(-1);
+    if (button(player_.playing() ? "Pause" : "Play", "play / pause (Space)")) {
+        if (player_.playing()) player_.pause();
+        else player_.play(), stop_reason_.clear();
+    }
+    if (button(">", "one step on (Right)")) player_.pause(), step_by(+1);
+    if (button(">>", "the next iteration (Up)")) player_.pause(), seek(next_iteration_step(replay, replay.step()));
+    if (button(">|", "the last step (End)")) player_.pause(), seek(last);
+    ImGui::SetNextItemWidth(150);
+    float speed = static_cast<float>(player_.speed());
+    if (ImGui::SliderFloat("steps/s", &speed, 0.25f, 2000.0f, "%.3g", ImGuiSliderFlags_Logarithmic))
+        player_.set_speed(speed);
+    if (!stop_reason_.empty()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("stopped: %s", stop_reason_.c_str());
+    }
+    int step = static_cast<int>(replay.step());
+    ImGui::SetNextItemWidth(-1);
+    const std::string label = "step %d / " + std::to_string(last);
+    if (ImGui::SliderInt("##scrub", &step, 0, static_cast<int>(last), label.c_str(), ImGuiSliderFlags_AlwaysClamp))
+        player_.pause(), seek(static_cast<std::size_t>(step));
+    const Replay::State& s = replay.state();
+    ImGui::Text("iteration %d", s.iteration());
+    ImGui::SameLine();
+    if (const Event* e = s.event()) ImGui::TextWrapped("%s: %s", event_label(*e).c_str(), describe_event(*e).c_str());
+    else ImGui::TextDisabled("before the first event");
+}
+
+void Viewer::events_panel() {
+    if (!run_) return;
+    const Replay& replay = *run_->replay;
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##search", "search (type, ids, numbers)", &filter_.search);
+    if (ImGui::TreeNode("types shown")) {
+        for (std::size_t i = 0; i < kEventTypeCount; ++i) {
+            bool on = filter_.types[i];
+            if (ImGui::Checkbox(std::string(event_type_names()[i]).c_str(), &on)) filter_.types[i] = on;
+        }
+        if (ImGui::SmallButton("all")) filter_.types.fill(true);
+        ImGui::SameLine();
+        if (ImGui::SmallButton("iterations only")) {
+            filter_.types.fill(false);
+            filter_.types[Event(ExtremePointEvent{}).index()] = true;
+        }
+        ImGui::TreePop();
+    }
+    if (!applied_filter_ || !(*applied_filter_ == filter_)) {
+        filtered_ = filter_events(replay, filter_);
+        applied_filter_ = filter_;
+        scroll_to_current_ = true;
+    }
+    ImGui::Checkbox("keep the current event in view", &follow_);
+    ImGui::SameLine();
+    ImGui::TextDisabled("%zu", filtered_.size());
+    ImGui::BeginChild("list", ImVec2(0, 0), true);
+    const float row = ImGui::GetTextLineHeightWithSpacing();
+    const std::size_t current = replay.step();  // event current - 1 led here
+    if (scroll_to_current_ && current > 0) {
+        const auto it = std::lower_bound(filtered_.begin(), filtered_.end(), static_cast<std::uint32_t>(current - 1));
+        const float y = static_cast<float>(it - filtered_.begin()) * row;
+        const float top = ImGui::GetScrollY(), h = ImGui::GetWindowHeight();
+        if (y < top || y > top + h - 2 * row) ImGui::SetScrollY(std::max(0.0f, y - h * 0.4f));
+        scroll_to_current_ = false;
+    }
+    if (ImGui::BeginTable("events", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed);
+        ImGui::TableSetupColumn("type", ImGuiTableColumnFlags_WidthFixed);
+        ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
+        ImGuiListClipper clipper;
+        clipper.Begin(static_cast<int>(filtered_.size()), row);
+        while (clipper.Step()) {
+            for (int r = clipper.DisplayStart; r < clipper.DisplayEnd; ++r) {
+                const std::uint32_t i = filtered_[static_cast<std::size_t>(r)];
+                const Event& e = replay.events()[i];
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                const std::string step = std::to_string(i + 1) + "##e" + std::to_string(i);
+                if (ImGui::Selectable(step.c_str(), i + 1 == current, ImGuiSelectableFlags_SpanAllColumns))
+                    player_.pause(), seek(i + 1);
+                ImGui::TableNextColumn();
+                ImGui::TextColored(type_color(e), "%s", std::string(event_type_name(e)).c_str());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(describe_event(e).c_str());
+            }
+        }
+        ImGui::EndTable();
+    }
+    ImGui::EndChild();
+}
+
+void Viewer::side_panel() {
+    if (!ImGui::BeginTabBar("tabs")) return;
+    if (ImGui::BeginTabItem("Inspect")) inspector_tab(), ImGui::EndTabItem();
+    if (ImGui::BeginTabItem("Breakpoints")) breakpoints_tab(), ImGui::EndTabItem();
+    if (ImGui::BeginTabItem("Run")) run_tab(), ImGui::EndTabItem();
+    if (ImGui::BeginTabItem("Display")) display_tab(), ImGui::EndTabItem();
+    if (ImGui::BeginTabItem("Camera")) camera_tab(), ImGui::EndTabItem();
+    ImGui::EndTabBar();
+}
+
+void Viewer::inspector_tab() {
+    if (!run_) return;
+    const Replay& replay = *run_->replay;
+    const Replay::State& s = replay.state();
+    if (ImGui::CollapsingHeader("The current event", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (const Event* e = s.event()) ImGui::TextWrapped("step %zu: %s", s.step(), event_label(*e).c_str());
+        for (const std::string& line : decision_lines(replay)) ImGui::TextWrapped("%s", line.c_str());
+    }
+    ImGui::Separator();
+    ImGui::SetNextItemWidth(110);
+    ImGui::InputInt("point", &pick_point_input_, 1, 10);
+    ImGui::SameLine();
+    if (ImGui::Button("inspect##p") && pick_point_input_ >= 0 &&
+        static_cast<std::size_t>(pick_point_input_) < replay.points().size())
+        selected_point_ = pick_point_input_, selected_face_ = -1, report_step_ = static_cast<std::size_t>(-1), frame_dirty_ = true;
+    ImGui::SetNextItemWidth(110);
+    ImGui::InputInt("face", &pick_face_input_, 1, 10);
+    ImGui::SameLine();
+    if (ImGui::Button("inspect##f") && pick_face_input_ >= 0)
+        selected_face_ = pick_face_input_, selected_point_ = -1, report_step_ = static_cast<std::size_t>(-1), frame_dirty_ = true;
+    ImGui::TextDisabled("or click a point or a face in the view");
+    if (report_step_ != s.step()) {
+        point_report_.reset(), face_report_.reset();
+        if (selected_point_ >= 0) point_report_ = inspect_point(replay, selected_point_);
+        if (selected_face_ >= 0) face_report_ = inspect_face(replay, selected_face_);
+        report_step_ = s.step();
+    }
+    auto history = [&](const std::vector<HistoryEntry>& h) {
+        if (!ImGui::BeginTable("history", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV,
+                               ImVec2(0, std::min(260.0f, 24.0f + 20.0f * static_cast<float>(h.size())))))
+            return;
+        ImGui::TableSetupColumn("step", ImGuiTableColumnFlags_WidthFixed, 52);
+        ImGui::TableSetupColumn("it.", ImGuiTableColumnFlags_WidthFixed, 34);
+        ImGui::TableSetupColumn("what");
+        ImGui::TableHeadersRow();
+        for (const HistoryEntry& e : h) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            const std::string label = std::to_string(e.step) + "##h" + std::to_string(e.step);
+            if (ImGui::Selectable(label.c_str(), e.step == s.step(), ImGuiSelectableFlags_SpanAllColumns))
+                player_.pause(), seek(e.step);
+            ImGui::TableNextColumn();
+            ImGui::Text("%d", e.iteration);
+            ImGui::TableNextColumn();
+            ImGui::TextWrapped("%s", e.what.c_str());
+        }
+        ImGui::EndTable();
+    };
+    if (point_report_ && point_report_->point >= 0) {
+        const PointReport& r = *point_report_;
+        ImGui::Separator();
+        ImGui::Text("point %d", r.point);
+        ImGui::Text("(%.9g, %.9g, %.9g)", r.position.x, r.position.y, r.position.z);
+        ImGui::Text("now: %s", std::string(point_status_name(r.now.status)).c_str());
+        if (r.now.face >= 0) {
+            ImGui::SameLine();
+            ImGui::Text("of face %d", r.now.face);
+        }
+        if (r.has_face)
+            ImGui::Text("%s above its face's plane (tolerance %s)", g3(r.distance).c_str(), g3(r.tolerance).c_str());
+        std::string faces;
+        for (int f : r.faces_assigned) faces += (faces.empty() ? "" : ", ") + std::to_string(f);
+        ImGui::TextWrapped("assigned to: %s", faces.empty() ? "no face" : faces.c_str());
+        history(r.history);
+    }
+    if (face_report_) {
+        const FaceReport& r = *face_report_;
+        ImGui::Separator();
+        ImGui::Text("face %d  (%s)", r.face, r.live ? "live" : r.created_step == 0 ? "not made yet" : "deleted");
+        if (!r.polygon.empty()) {
+            std::string v;
+            for (int p : r.polygon) v += (v.empty() ? "" : " ") + std::to_string(p);
+            ImGui::TextWrapped("vertices: %s", v.c_str());
+            ImGui::Text("plane: n = (%.5f, %.5f, %.5f)", r.normal.x, r.normal.y, r.normal.z);
+            ImGui::Text("       offset %.9g", r.offset);
+            ImGui::Text("%s %s", s.dimension() == 2 ? "length" : "area", g3(r.area).c_str());
+        }
+        ImGui::Text("made at step %zu", r.created_step);
+        if (r.deleted_step) ImGui::Text("deleted at step %zu", r.deleted_step);
+        if (r.live) {
+            ImGui::Text("conflict list: %zu points, %zu coplanar", r.conflict.size(), r.coplanar);
+            if (!r.conflict.empty() && ImGui::TreeNode("conflict points")) {
+                for (std::size_t i = 0; i < r.conflict.size() && i < 500; ++i) {
+                    const std::string label = std::to_string(r.conflict[i]);
+                    if (ImGui::SmallButton(label.c_str()))
+                        selected_point_ = r.conflict[i], selected_face_ = -1, report_step_ = static_cast<std::size_t>(-1),
+                        frame_dirty_ = true;
+                    if ((i + 1) % 8) ImGui::SameLine();
+                }
+                ImGui::NewLine();
+                ImGui::TreePop();
+            }
+        }
+        history(r.history);
+    }
+}
+
+void Viewer::breakpoints_tab() {
+    ImGui::TextWrapped("Play (Space) runs to the next step that any of these stops at.");
+    section("on every event of a type");
+    for (std::size_t i = 0; i < kEventTypeCount; ++i) {
+        bool on = breaks_.types[i];
+        if (ImGui::Checkbox(std::string(event_type_names()[i]).c_str(), &on)) breaks_.types[i] = on;
+        if (i % 2 == 0) ImGui::SameLine(180);
+    }
+    auto id_list = [&](const char* what, std::vector<int>& ids, int& input, const char* tip) {
+        section(what);
+        ImGui::TextDisabled("%s", tip);
+        ImGui::SetNextItemWidth(120);
+        ImGui::InputInt((std::string("##") + what).c_str(), &input);
+        ImGui::SameLine();
+        if (ImGui::Button((std::string("add##") + what).c_str()) && input >= 0 &&
+            std::find(ids.begin(), ids.end(), input) == ids.end())
+            ids.push_back(input);
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            const std::string label = std::to_string(ids[i]) + " x##" + what + std::to_string(i);
+            if (ImGui::SmallButton(label.c_str())) {
+                ids.erase(ids.begin() + static_cast<long>(i));
+                break;
+            }
+            ImGui::SameLine();
+        }
+        ImGui::NewLine();
+    };
+    id_list("on a point", breaks_.points, add_point_, "when it becomes EP, is reassigned, interior or coplanar");
+    id_list("on a face", breaks_.faces, add_face_, "when it is made, sees EP, is merged, repaired or deleted");
+    id_list("on an iteration", breaks_.iterations, add_iteration_, "when it starts (its extreme point)");
+    section("on the validator");
+    if (ImGui::Checkbox("the first step with a broken invariant", &breaks_.invalid) && breaks_.invalid) checked_run_ = 0;
+    if (breaks_.invalid) {
+        if (checker_.busy()) ImGui::ProgressBar(checker_.progress(), ImVec2(-1, 0), "checking every iteration...");
+        else if (breaks_.invalid_step) ImGui::Text("broken at step %zu", *breaks_.invalid_step);
+        else if (checker_applied_) ImGui::TextDisabled("every invariant held at every iteration");
+    }
+    if (!breaks_.empty() && run_) {
+        ImGui::Separator();
+        if (ImGui::Button("next breakpoint")) {
+            if (auto k = breaks_.next_hit(*run_->replay, run_->replay->step(), run_->replay->step_count() - 1)) seek(*k);
+            else message_ = "no breakpoint after this step", message_is_error_ = false, message_at_ = Clock::now();
+        }
+    }
+}
+
+void Viewer::run_tab() {
+    section("input");
+    int source = static_cast<int>(settings_.source);
+    const char* sources[] = {"the demo", "a file", "a generator"};
+    ImGui::SetNextItemWidth(-1);
+    bool changed = ImGui::Combo("##source", &source, sources, 3);
+    settings_.source = static_cast<RunRequest::Source>(source);
+    if (settings_.source == RunRequest::Source::File) {
+        ImGui::SetNextItemWidth(-70);
+        ImGui::InputText("##path", &settings_.path);
+        changed |= ImGui::IsItemDeactivatedAfterEdit();
+        ImGui::SameLine();
+        if (ImGui::Button("browse")) file_dialog_.open();
+    } else if (settings_.source == RunRequest::Source::Generator) {
+        const auto& kinds = gen::kinds();
+        if (ImGui::BeginCombo("kind", settings_.kind.c_str())) {
+            for (const gen::Kind& k : kinds)
+                if (ImGui::Selectable(k.name, settings_.kind == k.name)) settings_.kind = k.name, changed = true;
+            ImGui::EndCombo();
+        }
+        if (const gen::Kind* k = gen::find_kind(settings_.kind)) ImGui::TextWrapped("%s", k->what);
+        int n = static_cast<int>(std::min<std::size_t>(settings_.params.n, 100'000'000));
+        ImGui::InputInt("points", &n, 100, 10000);
+        changed |= ImGui::IsItemDeactivatedAfterEdit();
+        settings_.params.n = static_cast<std::size_t>(std::clamp(n, 1, 10'000'000));
+        int seed = static_cast<int>(settings_.params.seed & 0x7fffffff);
+        ImGui::InputInt("seed", &seed);
+        changed |= ImGui::IsItemDeactivatedAfterEdit();
+        settings_.params.seed = static_cast<std::uint64_t>(std::max(0, seed));
+        if (settings_.kind == "shell") {
+            ImGui::InputDouble("width", &settings_.params.width, 0, 0, "%.3g");
+            settings_.params.width = std::clamp(settings_.params.width, 0.0, 2.0);
+            changed |= ImGui::IsItemDeactivatedAfterEdit();
+        } else if (settings_.kind == "clusters") {
+            ImGui::InputDouble("spread", &settings_.params.spread, 0, 0, "%.3g");
+            settings_.params.spread = std::clamp(settings_.params.spread, 0.0, 1.0);
+            changed |= ImGui::IsItemDeactivatedAfterEdit();
+        } else if (settings_.kind == "far") {
+            ImGui::InputDouble("offset", &settings_.params.offset, 0, 0, "%.6g");
+            if (!std::isfinite(settings_.params.offset)) settings_.params.offset = 1e6;
+            changed |= ImGui::IsItemDeactivatedAfterEdit();
+        }
+    }
+    section("tolerance");
+    ImGui::InputDouble("eps", &settings_.tolerance, 0, 0, "%.6g");
+    if (!(settings_.tolerance >= 0) || !std::isfinite(settings_.tolerance)) settings_.tolerance = 0;
+    changed |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::TextDisabled("0 derives it from the data");
+    if (run_) ImGui::Text("this run: %s", g3(run_->replay->state().tolerance()).c_str());
+    if (ImGui::Button("re-run", ImVec2(-1, 0)) || (changed && settings_.source != RunRequest::Source::File)) rerun();
+    else if (changed && !settings_.path.empty()) rerun();
+    ImGui::TextDisabled("a re-run keeps the current step where it still exists");
+    if (run_) {
+        section("this run");
+        const Replay& r = *run_->replay;
+        ImGui::Text("%s", run_->request.name().c_str());
+        ImGui::Text("%zu points, %zu events, %d-D", r.points().size(), r.step_count() - 1, r.state().dimension());
+        if (run_->from_trace) ImGui::TextDisabled("from a trace");
+        ImGui::Text("opened in %s s", g3(run_->seconds).c_str());
+    }
+}
+
+void Viewer::display_tab() {
+    bool changed = false;
+    section("points by status");
+    for (std::size_t i = 0; i < 5; ++i) changed |= ImGui::Checkbox(kStatusNames[i], &frame_options_.point_status[i]);
+    section("the hull");
+    changed |= ImGui::Checkbox("faces", &frame_options_.faces);
+    ImGui::SameLine(120);
+    changed |= ImGui::Checkbox("edges", &frame_options_.edges);
+    changed |= ImGui::SliderFloat("face opacity", &frame_options_.face_opacity, 0.0f, 1.0f, "%.2f");
+    changed |= ImGui::Checkbox("the iteration (EP, visible faces, horizon, cone, merges)", &frame_options_.iteration);
+    changed |= ImGui::Checkbox("conflict lists (a line from each outside point to its face)",
+                               &frame_options_.conflict_lines);
+    section("labels");
+    changed |= ImGui::Checkbox("point ids", &frame_options_.point_labels);
+    ImGui::SameLine(120);
+    changed |= ImGui::Checkbox("face ids", &frame_options_.face_labels);
+    if (run_ && frame_options_.point_labels && run_->replay->points().size() > 2000)
+        ImGui::TextDisabled("(%zu labels: slow and crowded)", run_->replay->points().size());
+    if (ImGui::Checkbox("caption and legend", &show_overlay_)) view_dirty_ = true;
+    if (changed) frame_dirty_ = true;
+    ImGui::Separator();
+    if (ImGui::Button("screenshot (what `hullscope render` writes)", ImVec2(-1, 0)) && run_) screenshot();
+}
+
+void Viewer::camera_tab() {
+    bool changed = false;
+    if (ImGui::Button("fit (F)")) fit_camera();
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("orthographic", &camera_.orthographic);
+    section("preset views");
+    const std::pair<const char*, Preset> presets[] = {
+        {"front", Preset::Front}, {"side", Preset::Side}, {"top", Preset::Top}, {"iso", Preset::Iso}};
+    for (const auto& [name, preset] : presets) {
+        if (ImGui::Button(name, ImVec2(64, 0))) apply_preset(camera_, preset), changed = true;
+        ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    section("orbit");
+    changed |= ImGui::SliderFloat("yaw", &camera_.yaw, -180.0f, 180.0f, "%.1f");
+    changed |= ImGui::SliderFloat("pitch", &camera_.pitch, -89.0f, 89.0f, "%.1f");
+    changed |= ImGui::SliderFloat("fov", &camera_.fov, 5.0f, 120.0f, "%.0f");
+    section("as JSON (also for `hullscope render --camera`)");
+    if (ImGui::Button("copy")) {
+        camera_text_ = camera_json(camera_);
+        ImGui::SetClipboardText(camera_text_.c_str());
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("paste")) {
+        if (const char* clip = ImGui::GetClipboardText()) camera_text_ = clip;
+        Camera c = camera_;
+        if (std::string e = apply_camera_json(camera_text_, c); e.empty()) camera_ = c, changed = true;
+        else message_ = e, message_is_error_ = true, message_at_ = Clock::now();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("apply")) {
+        Camera c = camera_;
+        if (std::string e = apply_camera_json(camera_text_, c); e.empty()) camera_ = c, changed = true;
+        else message_ = e, message_is_error_ = true, message_at_ = Clock::now();
+    }
+    ImGui::InputTextMultiline("##json", &camera_text_, ImVec2(-1, 90));
+    if (changed) view_dirty_ = true;
+}
+
+void Viewer::status_bar() {
+    if (run_) {
+        const Replay::State& s = run_->replay->state();
+        ImGui::Text("step %zu / %zu", s.step(), run_->replay->step_count() - 1);
+        ImGui::SameLine();
+        ImGui::TextDisabled("|");
+        ImGui::SameLine();
+        ImGui::Text("%s", s.event() ? event_label(*s.event()).c_str() : "start");
+        ImGui::SameLine();
+        ImGui::TextDisabled("| iteration %d | %zu points | %zu %s | %zu hull vertices | frame %.1f ms (scene %.1f, view %.1f)",
+                            s.iteration(), s.point_count(), face_count_, s.dimension() == 2 ? "edges" : "faces",
+                            vertex_count_, last_frame_ms_, frame_build_ms_, view_draw_ms_);
+        ImGui::SameLine();
+    }
+    if (!message_.empty() && std::chrono::duration<double>(Clock::now() - message_at_).count() < 30) {
+        ImGui::TextDisabled("|");
+        ImGui::SameLine();
+        if (message_is_error_) ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.42f, 1.0f), "%s", message_.c_str());
+        else ImGui::TextUnformatted(message_.c_str());
+    }
+}
+
+void Viewer::progress_overlay() {
+    if (!loader_.busy()) return;
+    ImGui::SetNextWindowPos(ImVec2(view_.x + view_.w * 0.5f, view_.y + 40), ImGuiCond_Always, ImVec2(0.5f, 0));
+    ImGui::SetNextWindowSize(ImVec2(360, 0));
+    if (ImGui::Begin("##progress", nullptr,
+                     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                         ImGuiWindowFlags_NoFocusOnAppearing)) {
+        const float p = loader_.progress();
+        const std::string stage = loader_.stage();
+        if (p >= 0) ImGui::ProgressBar(p, ImVec2(-1, 0), (stage + " " + std::to_string(static_cast<int>(p * 100)) + "%").c_str());
+        else ImGui::ProgressBar(static_cast<float>(std::fmod(ImGui::GetTime() * 0.5, 1.0)), ImVec2(-1, 0),
+                                (stage + "...").c_str());
+    }
+    ImGui::End();
+}
+
+// ---------------------------------------------------------------------------------------------
+// The view
+
+void Viewer::draw_view() {
+    if (!run_ || !scenes_) return;
+    const int w = static_cast<int>(view_.w), h = static_cast<int>(view_.h);
+    if (w < 16 || h < 16) return;
+    if (fit_pending_) {
+        fit_camera();
+        if (!camera_option_applied_ && !options_.camera_json.empty()) {
+            if (std::string e = apply_camera_json(options_.camera_json, camera_); !e.empty()) {
+                message_ = e, message_is_error_ = true, message_at_ = Clock::now();
+                std::cerr << "hullscope view: " << e << '\n';
+            }
+        }
+        camera_option_applied_ = true;
+        fit_pending_ = false;
+    }
+    if (frame_dirty_) {
+        const Clock::time_point t0 = Clock::now();
+        frame_options_.selected_point = selected_point_;
+        frame_options_.selected_face = selected_face_;
+        frame_ = scenes_->build(frame_options_);
+        const Replay::State& s = run_->replay->state();
+        face_count_ = s.face_count();
+        std::vector<int> vertices;
+        for (std::size_t i = 0; i < s.face_count(); ++i)
+            for (int v : s.face(i).polygon) vertices.push_back(v);
+        std::sort(vertices.begin(), vertices.end());
+        vertex_count_ = static_cast<std::size_t>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
+        frame_build_ms_ = ms_between(t0, Clock::now());
+        frame_dirty_ = false;
+        view_dirty_ = true;
+    }
+    if (!view_target_ || view_target_->width() != w || view_target_->height() != h) {
+        view_target_.reset();
+        view_target_.emplace(gl_, w, h);
+        view_dirty_ = true;
+    }
+    if (view_dirty_) {
+        const Clock::time_point t0 = Clock::now();
+        view_target_->bind();
+        renderer_->draw(frame_.scene, camera_, w, h);
+        if (show_overlay_) overlay_->draw(frame_.overlay, camera_, w, h);
+        else {
+            OverlayContent labels_only;
+            labels_only.compact = true;
+            labels_only.labels = frame_.overlay.labels;
+            labels_only.arrows = frame_.overlay.arrows;
+            overlay_->draw(labels_only, camera_, w, h);
+        }
+        view_draw_ms_ = ms_between(t0, Clock::now());
+        view_dirty_ = false;
+    }
+    int fh = 0;
+    glfwGetFramebufferSize(window_, nullptr, &fh);
+    view_target_->present(0, static_cast<int>(view_.x), fh - static_cast<int>(view_.y) - h);
+}
+
+void Viewer::screenshot() {
+    if (!run_) return;
+    // The frame `hullscope render` draws: 1280x720, caption and legend, this camera.
+    constexpr int w = 1280, h = 720;
+    OffscreenTarget target(gl_, w, h);
+    target.bind();
+    Camera camera = camera_;
+    renderer_->draw(frame_.scene, camera, w, h);
+    overlay_->draw(frame_.overlay, camera, w, h);
+    const Image image = target.read();
+    char name[160];
+    std::snprintf(name, sizeof name, "hullscope-step%05zu.png", run_->replay->step());
+    std::string error;
+    if (write_png(name, image, &error)) message_ = std::string("wrote ") + name, message_is_error_ = false;
+    else message_ = error, message_is_error_ = true;
+    message_at_ = Clock::now();
+    view_dirty_ = true;
+}
+
+void Viewer::update_title() {
+    std::string t = "hullscope";
+    if (run_) {
+        const Replay::State& s = run_->replay->state();
+        t += " - " + run_->request.name() + " - step " + std::to_string(s.step()) + "/" +
+             std::to_string(run_->replay->step_count() - 1);
+        if (const Event* e = s.event()) t += " " + event_label(*e);
+        if (player_.playing()) t += " [playing]";
+    }
+    if (loader_.busy()) t += " [loading]";
+    if (message_is_error_ && !message_.empty()) t += " [error]";
+    if (t != title_) glfwSetWindowTitle(window_, t.c_str()), title_ = t;
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+    Viewer viewer(options);
+    return viewer.run();
+}
+
+}  // namespace hullscope::ui

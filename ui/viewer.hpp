@@ -1,0 +1,35 @@
+// The interactive viewer: a GLFW window with Dear ImGui panels around the 3-D (or 2-D) view of
+// a replayed run. It drives the replay engine and the renderer and computes nothing itself.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "run_loader.hpp"
+
+namespace hullscope::ui {
+
+struct ViewerOptions {
+    RunRequest run;                          // what to open first (the demo by default)
+    std::optional<std::size_t> step;         // where to stand (default: the first horizon)
+    std::vector<std::string> break_types;    // event type names to break on
+    std::vector<int> break_points, break_faces, break_iterations;
+    bool break_invalid = false;
+    std::string camera_json;                 // over the framing of the points
+    int width = 1400, height = 860;          // the window
+    bool play = false;                       // start playing
+    double speed = 20;                       // steps a second
+    std::string stats_path;                  // write frame-time statistics (JSON) there on exit
+    double quit_after = 0;                   // seconds; 0 runs until the window is closed
+};
+
+// Exit codes of run_viewer.
+enum ViewerExit : int { kViewerDone = 0, kViewerFailed = 1, kViewerUsage = 2, kViewerNoDisplay = 5 };
+
+// Opens the window and runs until it is closed. Returns a ViewerExit code, having said why on
+// standard error when it is not 0 (no display: one sentence naming `hullscope render`).
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace hullscope::ui
