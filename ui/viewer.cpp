@@ -125,7 +125,13 @@ private:
     GlApi gl_;
     std::optional<Renderer> renderer_;
     std::optional<Overlay> overlay_;
-    std::optional<OffscreenTarget> view_target_;
+    // The 3-D view's targets: multisampled when still, single-sampled while it moves (a drag,
+    // play, a held key), since multisampling is what a software rasteriser pays most for; the
+    // still picture is drawn again in full once the motion stops.
+    std::optional<OffscreenTarget> still_target_, moving_target_;
+    OffscreenTarget* shown_target_ = nullptr;
+    bool refine_pending_ = false;
+    Clock::time_point last_motion_{};
 
     RunLoader loader_;
     RunChecker checker_;
@@ -172,7 +178,8 @@ private:
     std::vector<std::string> dropped_;
 
     // Statistics for --stats.
-    std::vector<double> frame_ms_, redraw_ms_, key_to_frame_ms_;
+    std::vector<double> frame_ms_, idle_ms_, moving_redraw_ms_, still_redraw_ms_, key_to_frame_ms_, scene_ms_;
+    enum class Redraw { None, Moving, Still } redraw_ = Redraw::None;  // what the last draw_view() did
     std::optional<Clock::time_point> key_at_;
     double last_frame_ms_ = 0;
     int add_point_ = 0, add_face_ = 0, add_iteration_ = 1;
@@ -294,7 +301,7 @@ int Viewer::run() {
         while (!glfwWindowShouldClose(window_)) {
             // Sleep while nothing moves; wake for input, play, a build under way, or a message.
             const bool busy = player_.playing() || loader_.busy() || checker_.busy() || !checker_applied_ ||
-                              frame_dirty_ || view_dirty_ || options_.quit_after > 0;
+                              frame_dirty_ || view_dirty_ || refine_pending_ || options_.quit_after > 0;
             begin_input_frame();
             if (busy) glfwPollEvents();
             else glfwWaitEventsTimeout(0.25);
@@ -319,7 +326,6 @@ int Viewer::run() {
             view_input();
             ImGui::Render();
 
-            const bool redraw = frame_dirty_ || view_dirty_;
             int fw = 0, fh = 0;
             glfwGetFramebufferSize(window_, &fw, &fh);
             gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -334,7 +340,8 @@ int Viewer::run() {
             const Clock::time_point t1 = Clock::now();
             last_frame_ms_ = ms_between(t0, t1);
             frame_ms_.push_back(last_frame_ms_);
-            if (redraw) redraw_ms_.push_back(last_frame_ms_);
+            (redraw_ == Redraw::None ? idle_ms_ : redraw_ == Redraw::Moving ? moving_redraw_ms_ : still_redraw_ms_)
+                .push_back(last_frame_ms_);
             if (key_at_) key_to_frame_ms_.push_back(ms_between(*key_at_, t1)), key_at_.reset();
             update_title();
         }
@@ -353,13 +360,18 @@ int Viewer::run() {
                                     {"renderer", renderer_ ? gl_renderer_string(gl_) : ""},
                                     {"view", {static_cast<int>(view_.w), static_cast<int>(view_.h)}},
                                     {"frames", summary(frame_ms_)},
-                                    {"redrawn_frames", summary(redraw_ms_)},
+                                    {"idle_frames", summary(idle_ms_)},
+                                    {"moving_redraws", summary(moving_redraw_ms_)},
+                                    {"still_redraws", summary(still_redraw_ms_)},
+                                    {"scene_builds", summary(scene_ms_)},
                                     {"key_to_frame", summary(key_to_frame_ms_)}};
         std::ofstream out(options_.stats_path);
         out << j.dump(2) << '\n';
         if (!out) std::cerr << "hullscope view: cannot write " << options_.stats_path << '\n';
     }
-    view_target_.reset();
+    shown_target_ = nullptr;
+    still_target_.reset();
+    moving_target_.reset();
     overlay_.reset();
     renderer_.reset();
     glfwDestroyWindow(window_);
@@ -535,7 +547,7 @@ void Viewer::keys() {
             case GLFW_KEY_F: fit_camera(); break;
             default: break;
         }
-        if (replay.step() != before) key_at_ = Clock::now();
+        if (replay.step() != before) key_at_ = last_motion_ = Clock::now();
     }
 }
 
@@ -547,6 +559,7 @@ void Viewer::view_input() {
     if (over && io.MouseWheel != 0) {
         zoom(camera_, io.MouseWheel);
         view_dirty_ = true;
+        last_motion_ = Clock::now();
     }
     for (int b = 0; b < 3; ++b)
         if (over && ImGui::IsMouseClicked(b)) dragging_ = true;
@@ -1070,6 +1083,7 @@ void Viewer::progress_overlay() {
 // The view
 
 void Viewer::draw_view() {
+    redraw_ = Redraw::None;
     if (!run_ || !scenes_) return;
     const int w = static_cast<int>(view_.w), h = static_cast<int>(view_.h);
     if (w < 16 || h < 16) return;
@@ -1097,17 +1111,23 @@ void Viewer::draw_view() {
         std::sort(vertices.begin(), vertices.end());
         vertex_count_ = static_cast<std::size_t>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
         frame_build_ms_ = ms_between(t0, Clock::now());
+        scene_ms_.push_back(frame_build_ms_);
         frame_dirty_ = false;
         view_dirty_ = true;
     }
-    if (!view_target_ || view_target_->width() != w || view_target_->height() != h) {
-        view_target_.reset();
-        view_target_.emplace(gl_, w, h);
+    const bool moving = dragging_ || player_.playing() || ms_between(last_motion_, Clock::now()) < 250;
+    if (view_dirty_ && moving) refine_pending_ = true;
+    if (!moving && refine_pending_) view_dirty_ = true, refine_pending_ = false;
+    std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_target_;
+    if (!target || target->width() != w || target->height() != h) {
+        if (shown_target_ == (target ? &*target : nullptr)) shown_target_ = nullptr;
+        target.reset();
+        target.emplace(gl_, w, h, moving ? 0 : 4);
         view_dirty_ = true;
     }
-    if (view_dirty_) {
+    if (view_dirty_ || !shown_target_) {
         const Clock::time_point t0 = Clock::now();
-        view_target_->bind();
+        target->bind();
         renderer_->draw(frame_.scene, camera_, w, h);
         if (show_overlay_) overlay_->draw(frame_.overlay, camera_, w, h);
         else {
@@ -1117,12 +1137,15 @@ void Viewer::draw_view() {
             labels_only.arrows = frame_.overlay.arrows;
             overlay_->draw(labels_only, camera_, w, h);
         }
+        target->resolve();
+        shown_target_ = &*target;
+        redraw_ = moving ? Redraw::Moving : Redraw::Still;
         view_draw_ms_ = ms_between(t0, Clock::now());
         view_dirty_ = false;
     }
     int fh = 0;
     glfwGetFramebufferSize(window_, nullptr, &fh);
-    view_target_->present(0, static_cast<int>(view_.x), fh - static_cast<int>(view_.y) - h);
+    shown_target_->present(0, static_cast<int>(view_.x), fh - static_cast<int>(view_.y) - h);
 }
 
 void Viewer::screenshot() {

@@ -241,6 +241,7 @@ OffscreenTarget::OffscreenTarget(const GlApi& gl, int width, int height, int sam
     GLint max_samples = 0;
     gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     samples = std::min(samples, static_cast<int>(max_samples));
+    samples_ = samples;
     GLuint rb[3];
     gl.GenRenderbuffers(3, rb);
     msaa_color_ = rb[0], msaa_depth_ = rb[1], color_ = rb[2];
@@ -294,11 +295,14 @@ Image OffscreenTarget::read() {
     return image;
 }
 
-void OffscreenTarget::present(unsigned framebuffer, int x, int y) {
-    // A multisampled read must keep its rectangle, so resolve in place, then copy across.
+void OffscreenTarget::resolve() {
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
     gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void OffscreenTarget::present(unsigned framebuffer, int x, int y) {
+    // From the resolved copy: a multisampled read would have to keep its rectangle.
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
     gl_.BlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

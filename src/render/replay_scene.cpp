@@ -223,15 +223,23 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     std::vector<PointStatus> status(n);
     std::vector<int> face_of(n);
     s.fill_points(status, face_of);
-    std::array<std::size_t, 5> counts{};
     std::size_t orphans = 0;  // outside points of a face deleted, until they are sorted again
     const float base = std::max(2.0f, (n <= 2000 ? 5.0f : n <= 20000 ? 4.0f : n <= 200000 ? 3.0f : 2.0f) * scale);
-    // Interior points are done with: past a budget only every stride-th is drawn (the legend
-    // says so), which keeps a frame of a large run affordable on a software rasteriser.
-    constexpr std::size_t kInteriorBudget = 30000;
-    const std::size_t interior = static_cast<std::size_t>(std::count(status.begin(), status.end(), PointStatus::Interior));
-    const std::size_t stride = std::max<std::size_t>(1, (interior + kInteriorBudget - 1) / kInteriorBudget);
-    std::size_t interior_seen = 0;
+    // Past a budget only every stride-th point of a status is drawn (the legend says so), which
+    // keeps a frame of a large run affordable on a software rasteriser: interior points are done
+    // with, so they get the smaller budget; vertices are always drawn.
+    constexpr std::size_t kInteriorBudget = 30000, kOpenBudget = 150000;
+    std::array<std::size_t, 5> of_status{};
+    for (PointStatus st : status) of_status[static_cast<std::size_t>(st)]++;
+    auto stride_for = [](std::size_t count, std::size_t budget) {
+        return std::max<std::size_t>(1, (count + budget - 1) / budget);
+    };
+    std::array<std::size_t, 5> stride{};
+    for (std::size_t i = 0; i < 5; ++i) stride[i] = stride_for(of_status[i], kOpenBudget);
+    stride[static_cast<std::size_t>(PointStatus::Interior)] =
+        stride_for(of_status[static_cast<std::size_t>(PointStatus::Interior)], kInteriorBudget);
+    stride[static_cast<std::size_t>(PointStatus::Vertex)] = 1;
+    std::array<std::size_t, 5> seen{};
     scene.points.reserve(n);
     // Lines from outside points to their faces' centres, for the conflict lists.
     std::vector<glm::vec3> centre_of;
@@ -247,8 +255,10 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     }
     for (std::size_t i = 0; i < n; ++i) {
         const PointStatus st = status[i];
-        counts[static_cast<std::size_t>(st)]++;
         if (!options.point_status[static_cast<std::size_t>(st)]) continue;
+        if (seen[static_cast<std::size_t>(st)]++ % stride[static_cast<std::size_t>(st)] != 0 &&
+            static_cast<int>(i) != options.selected_point)
+            continue;
         PointSprite sp{positions_[i], base, kUnprocessed};
         switch (st) {
         case PointStatus::Unprocessed: break;
@@ -269,7 +279,6 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         }
         case PointStatus::Coplanar: sp.color = kCoplanar; break;
         case PointStatus::Interior:
-            if (interior_seen++ % stride != 0) continue;
             sp.color = kInterior;
             sp.size_px = std::max(2.0f, base - 1);
             break;
@@ -378,7 +387,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     if (!options.compact) {
         std::string line = "iteration " + std::to_string(s.iteration()) + "  ·  " +
                            plural(faces.size(), flat ? "edge" : "face", flat ? "edges" : "faces") + "  ·  " +
-                           plural(counts[static_cast<std::size_t>(PointStatus::Vertex)], "vertex", "vertices");
+                           plural(of_status[static_cast<std::size_t>(PointStatus::Vertex)], "vertex", "vertices");
         overlay.caption.push_back(line);
         if (const Event* e = s.event()) overlay.caption.push_back(describe_event(*e));
         std::string about = options.source.empty() ? std::string() : options.source + "  ·  ";
@@ -397,10 +406,11 @@ Frame ReplayScene::build(const FrameOptions& options) const {
                               Kind{PointStatus::Unprocessed, kUnprocessed, "unprocessed"},
                               Kind{PointStatus::Interior, kInterior, "interior"}})
         {
-            std::size_t count = counts[static_cast<std::size_t>(k.status)];
+            std::size_t count = of_status[static_cast<std::size_t>(k.status)];
             if (k.status == PointStatus::Assigned) count -= orphans;
             std::string label = std::string(k.name) + "  " + std::to_string(count);
-            if (k.status == PointStatus::Interior && stride > 1) label += "  (1 in " + std::to_string(stride) + " drawn)";
+            if (const std::size_t k_th = stride[static_cast<std::size_t>(k.status)]; k_th > 1)
+                label += "  (1 in " + std::to_string(k_th) + " drawn)";
             overlay.legend.push_back({LegendEntry::Mark::Dot, k.color, label});
         }
         if (orphans > 0)

@@ -46,15 +46,19 @@ public:
 
     void bind();          // draw into it
     Image read();         // resolve the samples and read the pixels, top row first
-    // Resolves the samples and copies the picture into `framebuffer` (0: the window's) with its
-    // lower left corner at (x, y), for a window that redraws its 3-D view only on change.
+    // For a window that redraws its 3-D view only on change: resolve() the samples once after
+    // drawing, then present() the picture every frame into `framebuffer` (0: the window's)
+    // with its lower left corner at (x, y).
+    void resolve();
     void present(unsigned framebuffer, int x, int y);
+    int samples() const { return samples_; }
     int width() const { return width_; }
     int height() const { return height_; }
 
 private:
     const GlApi& gl_;
     int width_, height_;
+    int samples_ = 1;
     unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, fbo_ = 0, color_ = 0;
 };
 
