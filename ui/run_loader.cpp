@@ -1,7 +1,6 @@
 #include "run_loader.hpp"
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <iterator>
 
@@ -149,12 +148,7 @@ void RunLoader::work(RunRequest request) {
                         build(std::move(set.points), set.dimension, "-");
                     }
                 } else {
-                    char head[8] = {};
-                    std::ifstream in(request.path, std::ios::binary);
-                    if (in) in.read(head, sizeof head);
-                    const std::string_view sniffed(head, in ? sizeof head : static_cast<std::size_t>(in.gcount()));
-                    in.close();
-                    if (is_trace(sniffed)) from_trace(read_trace(request.path));
+                    if (file_is_trace(request.path)) from_trace(read_trace(request.path));
                     else {
                         PointSet set = read_points(request.path);  // names a missing or unreadable file
                         build(std::move(set.points), set.dimension, request.path);

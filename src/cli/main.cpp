@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <iterator>
 #include <new>
 #include <optional>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include "hullscope/hull_io.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"
+#include "hullscope/trace_io.hpp"
 #include "hullscope/validate.hpp"
 
 #include "cli_checks.hpp"
@@ -180,8 +182,21 @@ int run_hull(const Options& o) {
     return kDone;
 }
 
+// A trace's events as recorded; a point file's as its build makes them now.
 int run_events(const Options& o) {
-    PointSet set = read_points(o.input);
+    std::string data;
+    if (o.input == "-") data.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    if (o.input == "-" ? is_trace(data) : file_is_trace(o.input)) {
+        if (o.eps != 0) {
+            std::cerr << "hullscope events: --eps applies to point files; a trace's events are as recorded\n";
+            return kUsage;
+        }
+        const Trace trace = o.input == "-" ? decode_trace(data, "<stdin>") : read_trace(o.input);
+        for (const Event& event : trace.log.events()) std::cout << event_to_json(event).dump() << '\n';
+        std::cout.flush();
+        return kDone;
+    }
+    PointSet set = o.input == "-" ? parse_points(data, "<stdin>") : read_points(o.input);
     EventLog log;
     QuickHull3D qh;
     Hull hull = qh.build(set.points, hull_options(o, set), &log);
@@ -238,7 +253,8 @@ constexpr const char* kHullDetail = R"(Prints one JSON line:
 constexpr const char* kEventsDetail = R"(Each line is one event, in the order the algorithm makes them: the initial
 simplex, then per iteration the extreme point, visible faces, horizon, new
 faces, merges, inverted faces and reassigned or discarded points, then done.
-The same input gives the same lines, byte for byte.
+The same input gives the same lines, byte for byte. FILE may also be a trace
+(`hullscope trace`): its events are printed as recorded, and --eps is refused.
 )";
 
 constexpr const char* kDemoDetail = R"(The points: a 5x5x5 lattice on [-1,1]^3, whose faces are full of coplanar
@@ -287,7 +303,7 @@ int run(int argc, char** argv) {
         ->check(CLI::Range(1, 1000000))
         ->option_text("N");
 
-    CLI::App* events = app.add_subcommand("events", "Print every event of the build, one JSON object a line");
+    CLI::App* events = app.add_subcommand("events", "Print every event of the build (or of a trace), one JSON object a line");
     events->footer(std::string(kEventsDetail) + "\n" + kFooter);
     add_file_and_eps(events, o);
 

@@ -579,6 +579,13 @@ std::string_view hullscope_version() { return HULLSCOPE_VERSION; }
 
 bool is_trace(std::string_view bytes) { return bytes.substr(0, kTraceMagic.size()) == kTraceMagic; }
 
+bool file_is_trace(const std::string& path) {
+    char head[kTraceMagic.size()] = {};
+    std::ifstream in(path, std::ios::binary);
+    in.read(head, sizeof head);
+    return is_trace(std::string_view(head, static_cast<std::size_t>(in.gcount())));
+}
+
 std::string encode_trace(std::span<const Vec3> points, int input_dimension, const HullOptions& options,
                          const EventLog& log) {
     Out o;

@@ -207,6 +207,18 @@ if command -v rbox >/dev/null; then
         fail "events of 500 sphere points: identical from a file and from stdin"
 fi
 
+# ---- events of a trace -------------------------------------------------------------------------
+"$HS" trace "$DATA/cube8.xyz" --out "$TMP/cube8.trace" >/dev/null 2>&1
+"$HS" events "$DATA/cube8.xyz" >"$TMP/ev_points" 2>/dev/null
+run "events of a trace" 0 "$HS" events "$TMP/cube8.trace" &&
+    cmp -s "$TMP/out" "$TMP/ev_points" && pass "events of a trace: the lines of its point file" ||
+    fail "events of a trace: the lines of its point file"
+run "events - of a trace" 0 "$HS" events - <"$TMP/cube8.trace" &&
+    cmp -s "$TMP/out" "$TMP/ev_points" && pass "events - of a trace on stdin: the same lines" ||
+    fail "events - of a trace on stdin: the same lines"
+run "events of a trace with --eps" 2 "$HS" events "$TMP/cube8.trace" --eps 1e-3 &&
+    expect "events --eps on a trace: says why" '"trace" in err'
+
 # ---- demo and help ----------------------------------------------------------------------------
 
 run "demo" 0 "$HS" demo &&

@@ -84,6 +84,9 @@ struct Trace {
 // True when `bytes` starts with the trace magic (so a file can be told from a point file by its
 // first 8 bytes).
 bool is_trace(std::string_view bytes);
+// Whether the file at `path` starts with the trace magic (false when it cannot be read: the
+// point reader then names the problem).
+bool file_is_trace(const std::string& path);
 
 // The bytes of a trace of a run: its input, dimension, options and events.
 std::string encode_trace(std::span<const Vec3> points, int input_dimension, const HullOptions& options,
