@@ -1,5 +1,7 @@
 #include "inspect.hpp"
 
+#include "hullscope/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,11 +10,6 @@ namespace hullscope::ui {
 
 namespace {
 
-std::string g3(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
 
 std::string id(const char* what, int i) { return std::string(what) + " " + std::to_string(i); }
 
@@ -89,7 +86,7 @@ PointReport inspect_point(const Replay& replay, int point) {
                     return find(x.points, point) >= 0 ? std::string("a vertex of the initial simplex") : "";
                 },
                 [&](const ExtremePointEvent& x) {
-                    return x.point == point ? "extreme point, " + g3(x.distance) + " above " + id("face", x.face) : "";
+                    return x.point == point ? "extreme point, " + number_text(x.distance) + " above " + id("face", x.face) : "";
                 },
                 [&](const PointsReassignedEvent& x) {
                     const long k = find(x.points, point);
@@ -147,12 +144,12 @@ FaceReport inspect_face(const Replay& replay, int face) {
                 },
                 [&](const ExtremePointEvent& x) {
                     return x.face == face ? "its farthest point " + std::to_string(x.point) + " is EP (" +
-                                                g3(x.distance) + " above)"
+                                                number_text(x.distance) + " above)"
                                           : "";
                 },
                 [&](const VisibleFacesEvent& x) {
                     const long k = find(x.faces, face);
-                    return k >= 0 ? "sees EP, " + g3(x.distances[static_cast<std::size_t>(k)]) + " above" : "";
+                    return k >= 0 ? "sees EP, " + number_text(x.distances[static_cast<std::size_t>(k)]) + " above" : "";
                 },
                 [&](const NewFacesEvent& x) {
                     const std::size_t per = x.faces.empty() ? 3 : x.face_vertices.size() / x.faces.size();
@@ -165,7 +162,7 @@ FaceReport inspect_face(const Replay& replay, int face) {
                 },
                 [&](const MergeEvent& x) {
                     const std::string why = std::string(merge_reason_name(x.reason)) + ", distance " +
-                                            g3(x.distance) + " vs " + g3(x.tolerance);
+                                            number_text(x.distance) + " vs " + number_text(x.tolerance);
                     if (x.face == face) {
                         last_polygon.assign(x.polygon.begin(), x.polygon.end());
                         std::string a = id("face", x.absorbed);
@@ -179,8 +176,8 @@ FaceReport inspect_face(const Replay& replay, int face) {
                     return std::string();
                 },
                 [&](const InvertedFaceEvent& x) {
-                    return x.face == face ? "inverted: reference distance " + g3(x.reference_distance) + ", area " +
-                                                g3(x.area) + "; to merge into " + id("face", x.neighbor)
+                    return x.face == face ? "inverted: reference distance " + number_text(x.reference_distance) + ", area " +
+                                                number_text(x.area) + "; to merge into " + id("face", x.neighbor)
                                           : "";
                 },
                 [](const auto&) { return std::string(); },
@@ -217,29 +214,29 @@ std::vector<std::string> decision_lines(const Replay& replay) {
     const Replay::State& s = replay.state();
     const Event* e = s.event();
     if (!e) return {"before the first event: nothing decided yet"};
-    const std::string tol = g3(s.tolerance());
+    const std::string tol = number_text(s.tolerance());
     std::vector<std::string> out;
     std::visit(
         Overloaded{
             [&](const DimensionEvent& x) {
-                out.push_back("extents " + g3(x.pair_distance) + ", " + g3(x.line_distance) + ", " +
-                              g3(x.plane_distance) + " against tolerance " + g3(x.tolerance));
+                out.push_back("extents " + number_text(x.pair_distance) + ", " + number_text(x.line_distance) + ", " +
+                              number_text(x.plane_distance) + " against tolerance " + number_text(x.tolerance));
                 out.push_back("affine dimension " + std::to_string(x.dimension) + ": the first extent not above it");
             },
             [&](const InitialSimplexEvent& x) {
-                out.push_back("farthest pair " + g3(x.pair_distance) + " apart");
-                out.push_back("off the line by " + g3(x.line_distance));
-                if (x.points.size() > 3) out.push_back("off the plane by " + g3(x.plane_distance));
-                out.push_back("tolerance " + g3(x.tolerance));
+                out.push_back("farthest pair " + number_text(x.pair_distance) + " apart");
+                out.push_back("off the line by " + number_text(x.line_distance));
+                if (x.points.size() > 3) out.push_back("off the plane by " + number_text(x.plane_distance));
+                out.push_back("tolerance " + number_text(x.tolerance));
             },
             [&](const ExtremePointEvent& x) {
                 out.push_back("point " + std::to_string(x.point) + " is farthest above face " + std::to_string(x.face) +
-                              ": " + g3(x.distance) + " > tolerance " + tol);
+                              ": " + number_text(x.distance) + " > tolerance " + tol);
             },
             [&](const VisibleFacesEvent& x) {
                 out.push_back("visible when EP is more than " + tol + " above:");
                 for (std::size_t i = 0; i < x.faces.size() && i < 64; ++i)
-                    out.push_back("  face " + std::to_string(x.faces[i]) + ": " + g3(x.distances[i]) + " > " + tol);
+                    out.push_back("  face " + std::to_string(x.faces[i]) + ": " + number_text(x.distances[i]) + " > " + tol);
                 if (x.faces.size() > 64) out.push_back("  ... " + std::to_string(x.faces.size() - 64) + " more");
             },
             [&](const HorizonEvent& x) {
@@ -260,15 +257,15 @@ std::vector<std::string> decision_lines(const Replay& replay) {
                 const char* rule = x.reason == MergeReason::Coplanar   ? "within tolerance of the plane: coplanar"
                                    : x.reason == MergeReason::Concave ? "above the plane by more than tolerance: concave"
                                                                       : "repairing an inverted face";
-                out.push_back("centroid distance " + g3(x.distance) + " against " + g3(x.tolerance) + ": " + rule);
+                out.push_back("centroid distance " + number_text(x.distance) + " against " + number_text(x.tolerance) + ": " + rule);
                 out.push_back("face " + std::to_string(x.face) + " absorbs " + std::to_string(x.absorbed) +
                               (x.also_absorbed.empty() ? "" : " and " + std::to_string(x.also_absorbed.size()) + " more"));
                 out.push_back("new polygon of " + std::to_string(x.polygon.size()) + " vertices, " +
                               std::to_string(x.removed_vertices.size()) + " removed");
             },
             [&](const InvertedFaceEvent& x) {
-                out.push_back("reference point " + g3(x.reference_distance) + " from the face (must be below 0)");
-                out.push_back("area " + g3(x.area) + " (degenerate when below tolerance)");
+                out.push_back("reference point " + number_text(x.reference_distance) + " from the face (must be below 0)");
+                out.push_back("area " + number_text(x.area) + " (degenerate when below tolerance)");
                 out.push_back("repair: merge into face " + std::to_string(x.neighbor));
             },
             [&](const PointsReassignedEvent& x) {
@@ -285,7 +282,7 @@ std::vector<std::string> decision_lines(const Replay& replay) {
                 out.push_back(std::to_string(x.iterations) + " iterations, " + std::to_string(x.merges) + " merges, " +
                               std::to_string(x.inverted_repairs) + " repairs");
                 out.push_back(std::to_string(x.vertices) + " vertices, " + std::to_string(x.faces) + " faces, " +
-                              std::to_string(x.edges) + " edges, tolerance " + g3(x.tolerance));
+                              std::to_string(x.edges) + " edges, tolerance " + number_text(x.tolerance));
             },
         },
         *e);

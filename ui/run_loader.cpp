@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "hullscope/point_io.hpp"
+#include "hullscope/text.hpp"
 #include "hullscope/trace_io.hpp"
 #include "hullscope/validate.hpp"
 
@@ -12,11 +13,6 @@ namespace hullscope::ui {
 
 namespace {
 
-std::string shortest(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 std::string base_name(const std::string& path) {
     const std::size_t slash = path.rfind('/');
@@ -51,9 +47,9 @@ std::string RunRequest::name() const {
             if (kind == "lattice") s += " k=" + std::to_string(params.k > 0 ? params.k : gen::lattice_side(params.n));
             else s += " n=" + std::to_string(params.n);
             if (kind != "lattice" && kind != "cylinder") s += " seed=" + std::to_string(params.seed);
-            if (kind == "shell") s += " width=" + shortest(params.width);
-            if (kind == "clusters") s += " spread=" + shortest(params.spread) + " centres=" + std::to_string(params.centres);
-            if (kind == "far") s += " offset=" + shortest(params.offset);
+            if (kind == "shell") s += " width=" + number_text(params.width, 6);
+            if (kind == "clusters") s += " spread=" + number_text(params.spread, 6) + " centres=" + std::to_string(params.centres);
+            if (kind == "far") s += " offset=" + number_text(params.offset, 6);
             return s;
         }
     }

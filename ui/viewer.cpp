@@ -22,6 +22,7 @@
 #include "hullscope/overlay.hpp"
 #include "hullscope/renderer.hpp"
 #include "hullscope/replay_scene.hpp"
+#include "hullscope/text.hpp"
 
 #include "file_dialog.hpp"
 #include "inspect.hpp"
@@ -38,11 +39,6 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-std::string g3(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
 
 // Median, 95th percentile and maximum of a sample, for the statistics file.
 nlohmann::ordered_json summary(std::vector<double> v) {
@@ -409,7 +405,7 @@ void Viewer::install(LoadedRun loaded) {
     if (!same_source) selected_point_ = selected_face_ = -1;
     applied_filter_.reset();
     message_ = "opened " + run_->request.name() + ": " + std::to_string(replay.points().size()) + " points, " +
-               std::to_string(replay.step_count() - 1) + " events in " + g3(run_->seconds) + " s";
+               std::to_string(replay.step_count() - 1) + " events in " + number_text(run_->seconds) + " s";
     message_is_error_ = false;
     message_at_ = Clock::now();
     settings_ = run_->request;
@@ -832,7 +828,7 @@ void Viewer::inspector_tab() {
             ImGui::Text("of face %d", r.now.face);
         }
         if (r.has_face)
-            ImGui::Text("%s above its face's plane (tolerance %s)", g3(r.distance).c_str(), g3(r.tolerance).c_str());
+            ImGui::Text("%s above its face's plane (tolerance %s)", number_text(r.distance).c_str(), number_text(r.tolerance).c_str());
         std::string faces;
         for (int f : r.faces_assigned) faces += (faces.empty() ? "" : ", ") + std::to_string(f);
         ImGui::TextWrapped("assigned to: %s", faces.empty() ? "no face" : faces.c_str());
@@ -848,7 +844,7 @@ void Viewer::inspector_tab() {
             ImGui::TextWrapped("vertices: %s", v.c_str());
             ImGui::Text("plane: n = (%.5f, %.5f, %.5f)", r.normal.x, r.normal.y, r.normal.z);
             ImGui::Text("       offset %.9g", r.offset);
-            ImGui::Text("%s %s", s.dimension() == 2 ? "length" : "area", g3(r.area).c_str());
+            ImGui::Text("%s %s", s.dimension() == 2 ? "length" : "area", number_text(r.area).c_str());
         }
         ImGui::Text("made at step %zu", r.created_step);
         if (r.deleted_step) ImGui::Text("deleted at step %zu", r.deleted_step);
@@ -964,7 +960,7 @@ void Viewer::run_tab() {
     if (!(settings_.tolerance >= 0) || !std::isfinite(settings_.tolerance)) settings_.tolerance = 0;
     changed |= ImGui::IsItemDeactivatedAfterEdit();
     ImGui::TextDisabled("0 derives it from the data");
-    if (run_) ImGui::Text("this run: %s", g3(run_->replay->state().tolerance()).c_str());
+    if (run_) ImGui::Text("this run: %s", number_text(run_->replay->state().tolerance()).c_str());
     if (ImGui::Button("re-run", ImVec2(-1, 0)) || (changed && settings_.source != RunRequest::Source::File)) rerun();
     else if (changed && !settings_.path.empty()) rerun();
     ImGui::TextDisabled("a re-run keeps the current step where it still exists");
@@ -974,7 +970,7 @@ void Viewer::run_tab() {
         ImGui::Text("%s", run_->request.name().c_str());
         ImGui::Text("%zu points, %zu events, %d-D", r.points().size(), r.step_count() - 1, r.state().dimension());
         if (run_->from_trace) ImGui::TextDisabled("from a trace");
-        ImGui::Text("opened in %s s", g3(run_->seconds).c_str());
+        ImGui::Text("opened in %s s", number_text(run_->seconds).c_str());
     }
 }
 

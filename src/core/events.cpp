@@ -1,5 +1,7 @@
 #include "hullscope/events.hpp"
 
+#include "hullscope/text.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -8,19 +10,6 @@
 
 namespace hullscope {
 
-namespace {
-
-std::string g3(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
-
-std::string plural(std::size_t n, const char* one, const char* many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-
-}  // namespace
 
 std::span<const std::string_view> event_type_names() {
     static constexpr std::string_view names[] = {
@@ -50,7 +39,7 @@ std::string describe_event(const Event& event) {
                 return s + ": " + plural(e.faces.size(), "face", "faces");
             },
             [](const ExtremePointEvent& e) {
-                return "EP = point " + std::to_string(e.point) + ", " + g3(e.distance) + " above face " +
+                return "EP = point " + std::to_string(e.point) + ", " + number_text(e.distance) + " above face " +
                        std::to_string(e.face);
             },
             [](const VisibleFacesEvent& e) { return plural(e.faces.size(), "face sees", "faces see") + " EP"; },
@@ -65,12 +54,12 @@ std::string describe_event(const Event& event) {
             [](const MergeEvent& e) {
                 std::string s = "face " + std::to_string(e.face) + " absorbs " + std::to_string(e.absorbed);
                 for (int f : e.also_absorbed) s += " + " + std::to_string(f);
-                return s + " (" + std::string(merge_reason_name(e.reason)) + "): distance " + g3(e.distance) +
-                       " vs tolerance " + g3(e.tolerance);
+                return s + " (" + std::string(merge_reason_name(e.reason)) + "): distance " + number_text(e.distance) +
+                       " vs tolerance " + number_text(e.tolerance);
             },
             [](const InvertedFaceEvent& e) {
                 return "face " + std::to_string(e.face) + " inverted (reference distance " +
-                       g3(e.reference_distance) + ", area " + g3(e.area) + "): merge into " +
+                       number_text(e.reference_distance) + ", area " + number_text(e.area) + "): merge into " +
                        std::to_string(e.neighbor);
             },
             [](const PointsReassignedEvent& e) {

@@ -1,5 +1,7 @@
 #include "hullscope/replay_scene.hpp"
 
+#include "hullscope/text.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <array>
@@ -61,17 +63,6 @@ Rgba face_color(int id, std::uint32_t created, std::size_t step) {
     return scaled(ramp(t), jitter, 255);
 }
 
-std::string fmt(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
-
-std::string g3(double v) { return fmt("%.3g", v); }
-
-std::string plural(std::size_t n, const char* one, const char* many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-}
 
 std::string title_of(const Replay::State& s, std::size_t steps) {
     std::string t = "step " + std::to_string(s.step()) + " / " + std::to_string(steps - 1);
@@ -392,7 +383,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         if (const Event* e = s.event()) overlay.caption.push_back(describe_event(*e));
         std::string about = options.source.empty() ? std::string() : options.source + "  ·  ";
         about += plural(n, "point", "points") + "  ·  " + std::to_string(s.dimension()) + "-D run";
-        if (s.tolerance() > 0) about += "  ·  tolerance " + g3(s.tolerance());
+        if (s.tolerance() > 0) about += "  ·  tolerance " + number_text(s.tolerance());
         overlay.caption.push_back(about);
 
         struct Kind {
