@@ -751,7 +751,9 @@ void Viewer::events_panel() {
                 ImGui::TableNextColumn();
                 ImGui::TextColored(type_color(e), "%s", std::string(event_type_name(e)).c_str());
                 ImGui::TableNextColumn();
-                ImGui::TextUnformatted(describe_event(e).c_str());
+                const std::string what = describe_event(e);
+                ImGui::TextUnformatted(what.c_str());
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", what.c_str());
             }
         }
         ImGui::EndTable();

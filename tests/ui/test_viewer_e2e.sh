@@ -31,6 +31,14 @@ pass() { echo "ok: $*"; }
 printf '3\n8\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n' >"$OUT/cube8.txt"
 printf '3\n5\n0 0 0\n1 0 0\nnot a number\n' >"$OUT/bad.txt"
 
+if [ -n "${HULLSCOPE_SANITIZED:-}" ]; then
+    # Mesa's GLX driver leaves 112 bytes behind when GLFW unloads it at exit; once unloaded,
+    # LeakSanitizer cannot name the module, so it cannot be suppressed by name. Leaks stay
+    # checked everywhere else (ASan's other checks stay on here; the viewer's model is
+    # leak-checked by test_viewer_model).
+    export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+    echo "note: leak detection off for the window process (Mesa's unloaded driver)"
+fi
 "$HS" view --step 8 --break merge --stats "$OUT/stats.json" >"$OUT/viewer.out" 2>"$OUT/viewer.err" &
 VIEWER=$!
 cleanup() { kill $VIEWER 2>/dev/null; wait $VIEWER 2>/dev/null; }
