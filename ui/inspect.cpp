@@ -248,9 +248,11 @@ std::vector<std::string> decision_lines(const Replay& replay) {
                 }
             },
             [&](const NewFacesEvent& x) {
-                out.push_back(std::to_string(x.faces.size()) + " triangles from the horizon to apex " +
-                              std::to_string(x.apex));
-                out.push_back(std::to_string(x.deleted_faces.size()) + " visible faces deleted, " +
+                const bool flat = s.dimension() == 2;
+                out.push_back(std::to_string(x.faces.size()) + (flat ? " edges" : " triangles") +
+                              " from the horizon to apex " + std::to_string(x.apex));
+                out.push_back(std::to_string(x.deleted_faces.size()) + (flat ? " visible edges" : " visible faces") +
+                              " deleted, " +
                               std::to_string(x.removed_vertices.size()) + " vertices inside them dropped");
             },
             [&](const MergeEvent& x) {
