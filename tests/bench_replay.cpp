@@ -1,6 +1,7 @@
 // Replay speed and size: for a 10^6-point uniform cube and a 10^5-point sphere, the trace's
 // bytes per input point, the events, the build time with the log, the engine's index memory,
-// and the time to seek to random steps and to step forward and back by one.
+// and the time to seek to random steps and to step forward and back by one: as measured on the
+// first pass, and each move's least CPU time over three passes of the same moves.
 //
 //   bench_replay            the full sizes (README "Replay and traces")
 //   bench_replay --quick    small sizes, so that ctest proves it still runs
@@ -95,54 +96,82 @@ void run_case(const char* name, std::vector<Vec3> points, std::size_t seeks) {
                 mib(mem.total()), static_cast<double>(mem.total()) / static_cast<double>(n), mib(mem.point_history),
                 mib(mem.face_changes), mib(mem.polygons), mib(mem.keyframes), mem.keyframe_count, mib(mem.state));
 
+    // The same moves, kPasses times: the first pass is reported as measured; each move's
+    // least CPU time over the passes is what it costs once the scheduler's and the other
+    // processes' interruptions (one of them lands on some move of a million on a shared
+    // machine) are taken out.
+    constexpr int kPasses = 3;
     const std::size_t steps = replay.step_count();
     gen::Rng rng(42);
-    std::vector<double> seek_ms, seek_cpu;
+    std::vector<std::size_t> targets(seeks);
+    for (std::size_t& k : targets) k = rng.below(steps);
+    std::vector<double> seek_ms, seek_cpu, seek_least(seeks, 1e300);
     seek_ms.reserve(seeks);
     seek_cpu.reserve(seeks);
-    for (std::size_t i = 0; i < seeks; ++i) {
-        const std::size_t k = rng.below(steps);
-        const double c0 = cpu_ms();
-        t0 = Clock::now();
-        replay.seek(k);
-        seek_ms.push_back(ms_since(t0));
-        seek_cpu.push_back(cpu_ms() - c0);
+    for (int pass = 0; pass < kPasses; ++pass) {
+        replay.seek(0);
+        for (std::size_t i = 0; i < seeks; ++i) {
+            const double c0 = cpu_ms();
+            t0 = Clock::now();
+            replay.seek(targets[i]);
+            const double t = ms_since(t0), c = cpu_ms() - c0;
+            if (pass == 0) {
+                seek_ms.push_back(t);
+                seek_cpu.push_back(c);
+            }
+            seek_least[i] = std::min(seek_least[i], c);
+        }
     }
-    Stats s = stats(seek_ms), sc = stats(seek_cpu);
+    Stats s = stats(seek_ms), sc = stats(seek_cpu), sl = stats(seek_least);
     std::printf("seek to a random step   median %.4f ms, p99 %.4f ms, max %.4f ms (%zu seeks over %zu steps)\n", s.median,
                 s.p99, s.max, seeks, steps);
     std::printf("  the same, CPU time    median %.4f ms, p99 %.4f ms, max %.4f ms\n", sc.median, sc.p99, sc.max);
 
     // Every step, forward from 0 to the end, then back.
-    replay.seek(0);
-    std::vector<double> fwd, bwd, fwd_cpu, bwd_cpu;
+    std::vector<double> fwd, bwd, fwd_cpu, bwd_cpu, fwd_least(steps, 1e300), bwd_least(steps, 1e300);
     fwd.reserve(steps);
     bwd.reserve(steps);
     fwd_cpu.reserve(steps);
     bwd_cpu.reserve(steps);
-    for (;;) {
-        const double c0 = cpu_ms();
-        t0 = Clock::now();
-        const bool moved = replay.forward();
-        const double t = ms_since(t0), c = cpu_ms() - c0;
-        if (!moved) break;
-        fwd.push_back(t);
-        fwd_cpu.push_back(c);
+    for (int pass = 0; pass < kPasses; ++pass) {
+        replay.seek(0);
+        for (;;) {
+            const double c0 = cpu_ms();
+            t0 = Clock::now();
+            const bool moved = replay.forward();
+            const double t = ms_since(t0), c = cpu_ms() - c0;
+            if (!moved) break;
+            if (pass == 0) {
+                fwd.push_back(t);
+                fwd_cpu.push_back(c);
+            }
+            fwd_least[replay.step()] = std::min(fwd_least[replay.step()], c);
+        }
+        for (;;) {
+            const std::size_t from = replay.step();
+            const double c0 = cpu_ms();
+            t0 = Clock::now();
+            const bool moved = replay.back();
+            const double t = ms_since(t0), c = cpu_ms() - c0;
+            if (!moved) break;
+            if (pass == 0) {
+                bwd.push_back(t);
+                bwd_cpu.push_back(c);
+            }
+            bwd_least[from] = std::min(bwd_least[from], c);
+        }
     }
-    for (;;) {
-        const double c0 = cpu_ms();
-        t0 = Clock::now();
-        const bool moved = replay.back();
-        const double t = ms_since(t0), c = cpu_ms() - c0;
-        if (!moved) break;
-        bwd.push_back(t);
-        bwd_cpu.push_back(c);
-    }
+    fwd_least.erase(fwd_least.begin());  // step 0 is reached by no forward() and left by no back()
+    bwd_least.erase(bwd_least.begin());
     Stats f = stats(fwd), b = stats(bwd), fc = stats(fwd_cpu), bc = stats(bwd_cpu);
+    Stats fl = stats(fwd_least), bl = stats(bwd_least);
     std::printf("step forward (every)    median %.5f ms, p99 %.5f ms, max %.4f ms; CPU max %.4f ms\n", f.median, f.p99,
                 f.max, fc.max);
     std::printf("step back (every)       median %.5f ms, p99 %.5f ms, max %.4f ms; CPU max %.4f ms\n", b.median, b.p99,
                 b.max, bc.max);
+    std::printf("least CPU of %d passes   seek median %.4f ms, p99 %.4f ms, max %.4f ms; step forward max %.4f ms, "
+                "back max %.4f ms\n",
+                kPasses, sl.median, sl.p99, sl.max, fl.max, bl.max);
 
     // What a viewer then reads: every point's status at a step, and the live faces.
     replay.seek(steps / 2);

@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <span>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -168,75 +171,164 @@ TEST(Replay, ForwardThenBackIsIdentical) {
     }
 }
 
-// The iteration context names the right events, and faces carry their age.
+// The iteration context as the header defines it, worked out here in one pass over the
+// events (event indices, -1 for none): what the engine's scan back from the current event
+// must find at every step, however the step was reached.
+struct ExpectedContext {
+    long ep = -1, visible = -1, horizon = -1, new_faces = -1, inverted = -1;
+};
+
+std::vector<ExpectedContext> expected_contexts(EventLog::Events events) {
+    std::vector<ExpectedContext> out(1);  // step 0: nothing
+    ExpectedContext c;
+    for (std::size_t j = 0; j < events.size(); ++j) {
+        const Event& e = events[j];
+        const long at = static_cast<long>(j);
+        if (std::holds_alternative<ExtremePointEvent>(e)) {
+            c = ExpectedContext{};
+            c.ep = at;
+        } else if (std::holds_alternative<InitialSimplexEvent>(e) || std::holds_alternative<DimensionEvent>(e) ||
+                   std::holds_alternative<DoneEvent>(e)) {
+            c = ExpectedContext{};  // no iteration under way
+        } else if (c.ep >= 0) {
+            if (std::holds_alternative<VisibleFacesEvent>(e)) c.visible = at;
+            if (std::holds_alternative<HorizonEvent>(e)) c.horizon = at;
+            if (std::holds_alternative<NewFacesEvent>(e)) c.new_faces = at;
+            if (std::holds_alternative<InvertedFaceEvent>(e)) c.inverted = at;
+        }
+        out.push_back(c);
+    }
+    return out;
+}
+
+template <class T, class F> auto part_of(EventLog::Events events, long at, F get) {
+    using Span = decltype(get(std::declval<const T&>()));
+    return at < 0 ? Span() : get(std::get<T>(events[static_cast<std::size_t>(at)]));
+}
+
+template <class T> const T* event_at(EventLog::Events events, long at) {
+    return at < 0 ? nullptr : std::get_if<T>(&events[static_cast<std::size_t>(at)]);
+}
+
+template <class T> bool same_span(std::span<const T> a, std::span<const T> b) {
+    return a.data() == b.data() && a.size() == b.size();
+}
+
+// The replay at step k (reached by whatever moves) against the expected context and the
+// faces' ages as the current event implies them.
+void expect_context_at(const Replay& replay, std::size_t k, const std::vector<ExpectedContext>& expected) {
+    SCOPED_TRACE("step " + std::to_string(k));
+    const auto& s = replay.state();
+    const auto events = replay.events();
+    ASSERT_EQ(s.step(), k);
+    if (k == 0) {
+        EXPECT_EQ(s.event(), nullptr);
+        EXPECT_EQ(s.event_type(), "");
+        EXPECT_FALSE(s.in_iteration());
+        EXPECT_EQ(s.iteration(), 0);
+        EXPECT_TRUE(s.changed_points().empty());
+        EXPECT_EQ(s.face_count(), 0u);
+        return;
+    }
+    const Event& e = events[k - 1];
+    const ExpectedContext& c = expected[k];
+    ASSERT_EQ(s.event(), &e);
+    EXPECT_EQ(s.event_type(), event_type_names()[e.index()]);
+    EXPECT_EQ(s.in_iteration(), c.ep >= 0);
+    const auto* ep = event_at<ExtremePointEvent>(events, c.ep);
+    EXPECT_EQ(s.extreme_point(), ep);
+    EXPECT_TRUE(same_span(s.visible_faces(),
+                          part_of<VisibleFacesEvent>(events, c.visible, [](const auto& v) { return v.faces; })));
+    EXPECT_TRUE(same_span(s.visible_distances(),
+                          part_of<VisibleFacesEvent>(events, c.visible, [](const auto& v) { return v.distances; })));
+    EXPECT_TRUE(same_span(s.horizon(), part_of<HorizonEvent>(events, c.horizon, [](const auto& h) { return h.edges; })));
+    EXPECT_TRUE(
+        same_span(s.new_faces(), part_of<NewFacesEvent>(events, c.new_faces, [](const auto& n) { return n.faces; })));
+    EXPECT_TRUE(same_span(s.deleted_faces(),
+                          part_of<NewFacesEvent>(events, c.new_faces, [](const auto& n) { return n.deleted_faces; })));
+    const auto* merge = std::get_if<MergeEvent>(&e);
+    EXPECT_EQ(s.merge(), merge);
+    // The inverted face under repair: the current event, or the one the current merge repairs.
+    const bool repairing = std::holds_alternative<InvertedFaceEvent>(e) ||
+                           (merge != nullptr && merge->reason == MergeReason::Inverted);
+    EXPECT_EQ(s.inverted_face(), repairing ? event_at<InvertedFaceEvent>(events, c.inverted) : nullptr);
+    int iteration = ep != nullptr ? ep->iteration : 0;
+    if (const auto* d = std::get_if<DoneEvent>(&e)) iteration = d->iterations;
+    std::visit([&](const auto& x) {
+        if constexpr (requires { x.iteration; }) iteration = x.iteration;
+    }, e);
+    EXPECT_EQ(s.iteration(), iteration);
+
+    if (const auto* v = std::get_if<VisibleFacesEvent>(&e)) {
+        for (int f : v->faces) EXPECT_TRUE(s.face_live(f));  // deleted at new_faces
+    }
+    if (const auto* nf = std::get_if<NewFacesEvent>(&e)) {
+        for (int f : nf->faces) {
+            ASSERT_TRUE(s.face_live(f));
+            EXPECT_EQ(s.face_by_id(f).created_step, k);
+            EXPECT_EQ(s.face_by_id(f).created_iteration, nf->iteration);
+        }
+        for (int f : nf->deleted_faces) EXPECT_FALSE(s.face_live(f));
+    }
+    if (merge != nullptr) {
+        ASSERT_TRUE(s.face_live(merge->face));
+        EXPECT_EQ(s.face_by_id(merge->face).polygon_step, k);
+        EXPECT_FALSE(s.face_live(merge->absorbed));
+        for (int f : merge->also_absorbed) EXPECT_FALSE(s.face_live(f));
+    }
+    ASSERT_EQ(s.live_face_ids().size(), s.face_count());
+    for (std::size_t i = 0; i < s.face_count(); ++i) {
+        ReplayFace f = s.face(i);
+        EXPECT_EQ(f.id, s.live_face_ids()[i]);
+        EXPECT_TRUE(s.face_live(f.id));
+        EXPECT_LE(f.created_step, f.polygon_step);
+        EXPECT_LE(f.polygon_step, k);
+        EXPECT_LE(f.created_iteration, s.iteration());
+        EXPECT_GE(f.polygon.size(), s.dimension() == 2 ? 2u : 3u);
+    }
+}
+
+// The iteration context names the right events, and faces carry their age: at every step
+// forward, back, and after seeks.
 TEST(Replay, IterationContext) {
-    Input in = inputs()[1];  // the lattice and points inside: merges
+    auto all = inputs();
+    // Near-duplicate clusters: cone faces come out inverted and are repaired by merges.
+    const Input clusters{"clusters", gen::clusters(100, 5)};
+    for (const Input& in : {all[1], all[0], all[3], all[5], all[9], clusters}) {  // merges, flat, 2-D
+        SCOPED_TRACE(in.name);
+        Replay replay(in.points, record(in));
+        const auto expected = expected_contexts(replay.events());
+        if (std::string(in.name) == "clusters") {
+            int repairs = 0;
+            for (const Event& e : replay.events()) {
+                const auto* m = std::get_if<MergeEvent>(&e);
+                repairs += m != nullptr && m->reason == MergeReason::Inverted;
+            }
+            EXPECT_GT(repairs, 0);
+        }
+        ASSERT_EQ(expected.size(), replay.step_count());
+        expect_context_at(replay, 0, expected);
+        for (std::size_t k = 1; replay.forward(); ++k) ASSERT_NO_FATAL_FAILURE(expect_context_at(replay, k, expected));
+        for (std::size_t k = replay.step(); replay.back();) ASSERT_NO_FATAL_FAILURE(expect_context_at(replay, --k, expected));
+        gen::Rng rng(3);
+        for (int i = 0; i < 200; ++i) {
+            const std::size_t k = rng.below(replay.step_count());
+            replay.seek(k);
+            ASSERT_NO_FATAL_FAILURE(expect_context_at(replay, k, expected));
+        }
+    }
+}
+
+// The lattice and points inside: merges; the finished hull is the lattice's cube, 8 vertices
+// and 6 faces.
+TEST(Replay, LatticeEndsAsACube) {
+    Input in = inputs()[1];
     Replay replay(in.points, record(in));
     const auto& s = replay.state();
-    EXPECT_EQ(s.event(), nullptr);
-    EXPECT_EQ(s.event_type(), "");
-    EXPECT_FALSE(s.in_iteration());
     EXPECT_EQ(s.dimension(), 3);
     int merges = 0;
-    while (replay.forward()) {
-        const Event& e = *s.event();
-        ASSERT_EQ(&e, &replay.events()[s.step() - 1]);
-        EXPECT_EQ(s.event_type(), event_type_name(e));
-        if (const auto* ep = std::get_if<ExtremePointEvent>(&e)) {
-            ASSERT_EQ(s.extreme_point(), ep);
-            EXPECT_EQ(s.iteration(), ep->iteration);
-            EXPECT_TRUE(s.visible_faces().empty());
-            EXPECT_TRUE(s.horizon().empty());
-            EXPECT_EQ(s.point_status(ep->point), PointStatus::Vertex);
-        }
-        if (const auto* v = std::get_if<VisibleFacesEvent>(&e)) {
-            EXPECT_EQ(s.visible_faces().data(), v->faces.data());
-            EXPECT_EQ(s.visible_distances().size(), v->faces.size());
-            ASSERT_NE(s.extreme_point(), nullptr);
-            for (int f : v->faces) EXPECT_TRUE(s.face_live(f));  // deleted at new_faces
-        }
-        if (const auto* h = std::get_if<HorizonEvent>(&e)) {
-            EXPECT_EQ(s.horizon().data(), h->edges.data());
-        }
-        if (const auto* nf = std::get_if<NewFacesEvent>(&e)) {
-            EXPECT_EQ(s.new_faces().data(), nf->faces.data());
-            EXPECT_FALSE(s.horizon().empty());
-            for (int f : nf->faces) {
-                ASSERT_TRUE(s.face_live(f));
-                EXPECT_EQ(s.face_by_id(f).created_step, s.step());
-                EXPECT_EQ(s.face_by_id(f).created_iteration, nf->iteration);
-            }
-            for (int f : nf->deleted_faces) EXPECT_FALSE(s.face_live(f));
-        }
-        if (const auto* m = std::get_if<MergeEvent>(&e)) {
-            ++merges;
-            ASSERT_EQ(s.merge(), m);
-            EXPECT_EQ(s.face_by_id(m->face).polygon_step, s.step());
-            EXPECT_FALSE(s.face_live(m->absorbed));
-            if (m->reason == MergeReason::Inverted) {
-                EXPECT_NE(s.inverted_face(), nullptr);
-            }
-        } else {
-            EXPECT_EQ(s.merge(), nullptr);
-        }
-        if (const auto* inv = std::get_if<InvertedFaceEvent>(&e)) {
-            EXPECT_EQ(s.inverted_face(), inv);
-        }
-        if (std::holds_alternative<DoneEvent>(e)) {
-            EXPECT_FALSE(s.in_iteration());
-        }
-        for (std::size_t i = 0; i < s.face_count(); ++i) {
-            ReplayFace f = s.face(i);
-            EXPECT_EQ(f.id, s.live_face_ids()[i]);
-            EXPECT_LE(f.created_step, f.polygon_step);
-            EXPECT_LE(f.polygon_step, s.step());
-            EXPECT_LE(f.created_iteration, s.iteration());
-            EXPECT_GE(f.polygon.size(), 3u);
-        }
-        for (int p : s.changed_points()) EXPECT_LT(static_cast<std::size_t>(p), s.point_count());
-    }
+    while (replay.forward()) merges += s.merge() != nullptr;
     EXPECT_GT(merges, 0);
-    // The finished hull: the lattice's cube, 8 vertices and 6 faces.
     EXPECT_EQ(s.face_count(), 6u);
     std::vector<PointStatus> status(s.point_count());
     std::vector<int> face(s.point_count());
@@ -244,6 +336,140 @@ TEST(Replay, IterationContext) {
     EXPECT_EQ(std::count(status.begin(), status.end(), PointStatus::Vertex), 8);
     EXPECT_EQ(std::count(status.begin(), status.end(), PointStatus::Assigned), 0);
     EXPECT_EQ(std::count(status.begin(), status.end(), PointStatus::Unprocessed), 0);
+}
+
+// Every point whose status or face differs between two neighbouring steps (all points read
+// with fill_points on both) is listed by changed_points() of the later step, that is, of the
+// event between them: after forward() the list of the step reached, after back() the list of
+// the step left. The documented exception: coplanar points handed by a merge from an absorbed
+// face to the survivor.
+struct PointTable {
+    std::vector<PointStatus> status;
+    std::vector<int> face;
+};
+
+PointTable read_points(const Replay& r) {
+    PointTable t{std::vector<PointStatus>(r.state().point_count()), std::vector<int>(r.state().point_count())};
+    r.state().fill_points(t.status, t.face);
+    return t;
+}
+
+// `earlier` and `later` are the tables at steps k - 1 and k, `listed` is changed_points() at
+// step k, the event between them events()[k - 1]. Returns how many changed points were
+// checked.
+std::size_t expect_changes_listed(const PointTable& earlier, const PointTable& later, std::span<const int> listed,
+                                  const Event& event, std::size_t k) {
+    std::vector<char> in_list(earlier.status.size(), 0);
+    for (int p : listed) {
+        EXPECT_GE(p, 0) << "step " << k;
+        EXPECT_LT(static_cast<std::size_t>(p), in_list.size()) << "step " << k;
+        if (p >= 0 && static_cast<std::size_t>(p) < in_list.size()) in_list[static_cast<std::size_t>(p)] = 1;
+    }
+    const auto* merge = std::get_if<MergeEvent>(&event);
+    auto absorbed = [&](int f) {
+        return f == merge->absorbed ||
+               std::find(merge->also_absorbed.begin(), merge->also_absorbed.end(), f) != merge->also_absorbed.end();
+    };
+    std::size_t changes = 0;
+    for (std::size_t p = 0; p < in_list.size(); ++p) {
+        if (earlier.status[p] == later.status[p] && earlier.face[p] == later.face[p]) continue;
+        ++changes;
+        if (in_list[p]) continue;
+        const bool handed_over = merge != nullptr && earlier.status[p] == PointStatus::Coplanar &&
+                                 later.status[p] == PointStatus::Coplanar && absorbed(earlier.face[p]) &&
+                                 later.face[p] == merge->face;
+        EXPECT_TRUE(handed_over) << "step " << k << " (" << event_type_name(event) << "): point " << p
+                                 << " went from " << point_status_name(earlier.status[p]) << " " << earlier.face[p]
+                                 << " to " << point_status_name(later.status[p]) << " " << later.face[p]
+                                 << " but is not in changed_points()";
+        if (!handed_over) return changes;  // one message a step is enough
+    }
+    return changes;
+}
+
+TEST(Replay, ChangedPointsListEveryChange) {
+    const std::vector<Input> runs = {
+        inputs()[1],                                        // the lattice and points inside: merges
+        {"cube-surface", gen::cube_surface(1500, 5)},      // merges handing coplanar points on
+        {"sphere", gen::on_sphere(1500, 4)},
+        {"square (2-D input)", gen::uniform_square(400, 9), 2},
+    };
+    for (const Input& in : runs) {
+        SCOPED_TRACE(in.name);
+        Replay replay(in.points, record(in));
+        const auto events = replay.events();
+        EXPECT_TRUE(replay.state().changed_points().empty());
+        PointTable here = read_points(replay);
+        std::vector<std::vector<int>> lists(1);  // changed_points() at each step, going forward
+        std::size_t changes = 0, handovers = 0;
+        while (replay.forward()) {
+            const std::size_t k = replay.step();
+            PointTable next = read_points(replay);
+            const auto listed = replay.state().changed_points();
+            lists.emplace_back(listed.begin(), listed.end());
+            changes += expect_changes_listed(here, next, listed, events[k - 1], k);
+            if (std::holds_alternative<MergeEvent>(events[k - 1]))
+                for (std::size_t p = 0; p < next.face.size(); ++p)
+                    handovers += here.status[p] == PointStatus::Coplanar && next.status[p] == PointStatus::Coplanar &&
+                                 here.face[p] != next.face[p];
+            here = std::move(next);
+        }
+        EXPECT_GT(changes, in.points.size());  // the check saw real changes
+        if (std::string(in.name) == "cube-surface") {
+            EXPECT_GT(handovers, 0u);  // and the exception was met
+        }
+        // Back: the step left lists what the step reached differs by.
+        while (replay.step() > 0) {
+            const std::size_t k = replay.step();
+            const std::vector<int> listed(replay.state().changed_points().begin(),
+                                          replay.state().changed_points().end());
+            EXPECT_EQ(listed, lists[k]);  // the same list, however the step was reached
+            ASSERT_TRUE(replay.back());
+            PointTable prev = read_points(replay);
+            expect_changes_listed(prev, here, listed, events[k - 1], k);
+            here = std::move(prev);
+        }
+        // After seeks too: one step on from anywhere.
+        gen::Rng rng(8);
+        for (int i = 0; i < 100; ++i) {
+            const std::size_t k = 1 + rng.below(replay.step_count() - 1);
+            replay.seek(k - 1);
+            PointTable before = read_points(replay);
+            replay.forward();
+            ASSERT_EQ(replay.step(), k);
+            expect_changes_listed(before, read_points(replay), replay.state().changed_points(), events[k - 1], k);
+        }
+    }
+}
+
+// A run long enough for many keyframes: seeks that restore them (and walk from them forward or
+// back) match HullState, and so do steps after a restore.
+TEST(Replay, SeeksAcrossKeyframes) {
+    const std::vector<Vec3> pts = gen::on_sphere(10000, 13);
+    Replay replay(pts, record({"sphere", pts}));
+    ASSERT_GE(replay.memory().keyframe_count, 20u);
+    gen::Rng rng(17);
+    std::vector<std::size_t> targets;
+    for (int i = 0; i < 30; ++i) targets.push_back(rng.below(replay.step_count()));
+    targets.push_back(replay.step_count() - 1);
+    std::sort(targets.begin(), targets.end());
+    HullState reference(pts.size());
+    std::size_t applied = 0;
+    for (std::size_t k : targets) {
+        while (applied < k) reference.apply(replay.events()[applied++]);
+        const Snapshot want = snapshot(reference, pts.size());
+        for (std::size_t from : {std::size_t(0), replay.step_count() - 1, rng.below(replay.step_count())}) {
+            replay.seek(from);
+            replay.seek(k);
+            ASSERT_EQ(replay.step(), k);
+            ASSERT_TRUE(snapshot(replay) == want) << "step " << k << " from " << from;
+        }
+        // One step each way from a restored keyframe's neighbourhood.
+        if (replay.forward()) {
+            ASSERT_TRUE(replay.back());
+            ASSERT_TRUE(snapshot(replay) == want) << "forward and back at " << k;
+        }
+    }
 }
 
 // 2-D runs: faces are edges; the fallbacks without faces: their vertices.

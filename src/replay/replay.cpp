@@ -1,6 +1,8 @@
 #include "hullscope/replay.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -13,11 +15,18 @@ namespace hullscope {
 
 namespace {
 
-
-// A keyframe is taken once the face records since the last one outnumber the live faces (and
-// this floor), so keyframes together hold about as much as the face records, and a seek
-// restores one live set and walks at most about one live set of records.
-constexpr std::size_t kMinKeyframeOps = 2048;
+// Keyframes (see Impl::build): the cost model counts one unit per live face a restore writes
+// and per bitset word it reads, and kWalkCost units per face record walked (a record is a
+// scattered read-modify-write of the live list, a restored face a sequential write).
+constexpr std::uint64_t kWalkCost = 4;
+// A keyframe is due once the records since the last one number an eighth of what restoring
+// one costs: a seek restores the nearer keyframe and walks at most half a gap, a quarter of a
+// restore (kWalkCost / 16), so it costs at most about 1.25 restores, and keyframes hold about
+// a bit per face id each. Floors: kMinKeyframeOps records (walking that many costs a few
+// microseconds), and twice the keyframe's bitset words, so that keyframes never hold more
+// bytes than the face records between them.
+constexpr std::uint64_t kKeyframeGap = 8;
+constexpr std::uint64_t kMinKeyframeOps = 2048;
 
 }  // namespace
 
@@ -44,7 +53,10 @@ struct Replay::Impl {
     int dropped_axis = -1;
     double tolerance = 0;
 
-    // Every polygon a face ever had: versions index the arena.
+    // Every polygon a face ever had, grouped by face: face f's versions are
+    // versions[version_begin[f] .. version_begin[f + 1]), in the order they were set (so by
+    // step), each a range of the arena. A live face's polygon at step k is its last version
+    // set at or before k, so the state needs no per-face version and moving does not touch it.
     struct Version {
         std::uint64_t offset;
         std::uint32_t size;
@@ -52,15 +64,14 @@ struct Replay::Impl {
     };
     std::vector<int> arena;
     std::vector<Version> versions;
+    std::vector<std::uint32_t> version_begin;       // by face id, faces + 1
     std::vector<std::uint32_t> face_created_step;  // by face id
     std::vector<int> face_created_iteration;
 
-    // Face records: event i changes face `face` from version `from` to `to` (-1: not live),
-    // records [op_offset[i], op_offset[i + 1]). Applied in order forward, undone in reverse.
-    struct Op {
-        int face, from, to;
-    };
-    std::vector<Op> ops;
+    // Face records: event i makes or unmakes the faces ops[op_offset[i] .. op_offset[i + 1]):
+    // each record toggles its face's liveness (polygon changes of a live face need none), the
+    // same record forward and back, so a walk over many steps is one loop over the records.
+    std::vector<int> ops;
     std::vector<std::uint64_t> op_offset;
 
     // Point histories: point p's records [hist_offset[p], hist_offset[p + 1]), by step.
@@ -90,17 +101,23 @@ struct Replay::Impl {
         return f;
     }
 
-    // Keyframes: the live (face, version) pairs at step kf_step[j], kf[kf_offset[j] ..
-    // kf_offset[j + 1]). Keyframe 0 is step 0 (empty).
-    std::vector<std::size_t> kf_step;
-    std::vector<std::uint64_t> kf_offset;
-    std::vector<std::pair<int, int>> kf;
+    // Keyframes: the live faces at step `step` as a bitset by face id, the words
+    // kf_bits[offset .. offset + words) (faces from 64 * words on are not live), `live` of
+    // them set. Keyframe 0 is step 0 (empty).
+    struct Keyframe {
+        std::size_t step;
+        std::uint64_t offset;
+        std::uint32_t words, live;
+    };
+    std::vector<Keyframe> keyframes;
+    std::vector<std::uint64_t> kf_bits;
 
-    // The current state.
+    // The current state: the live faces as a bitset by face id, and as a list (unordered) with
+    // each live face's index in it.
     std::size_t step = 0;
-    std::vector<int> cur_version;  // by face id, -1 when not live
-    std::vector<int> live;         // live face ids, unordered
-    std::vector<int> live_pos;     // by face id: index in live, -1 when not live
+    std::vector<std::uint64_t> live_bits;
+    std::vector<int> live;
+    std::vector<int> live_pos;  // by face id: index in live (meaningful while live)
 
     // The iteration under way at the current step (events indices, or -1).
     struct Context {
@@ -109,29 +126,44 @@ struct Replay::Impl {
     } ctx;
 
     void build();
-    void apply(const Op& op, bool forward);
+    void toggle(int f);
     void move_to(std::size_t k);
     void restore_keyframe(std::size_t j);
     void refresh_context();
+    bool is_live(int f) const {
+        return f >= 0 && static_cast<std::size_t>(f) < live_pos.size() &&
+               (live_bits[static_cast<std::size_t>(f) >> 6] >> (f & 63) & 1u);
+    }
+    // The version of live face f at the current step.
+    const Version& version_of(int f) const {
+        const Version* first = versions.data() + version_begin[f];
+        const Version* last = versions.data() + version_begin[f + 1];
+        if (last - first > 1) {
+            const auto at = static_cast<std::uint32_t>(step);
+            const Version* it =
+                std::upper_bound(first, last, at, [](std::uint32_t s, const Version& v) { return s < v.step; });
+            if (it != first) return it[-1];
+        }
+        return *first;
+    }
     const Event& event(std::size_t i) const { return log.events()[i]; }
 };
 
-void Replay::Impl::apply(const Op& op, bool forward) {
-    const int to = forward ? op.to : op.from;
-    const int from = forward ? op.from : op.to;
-    const int f = op.face;
-    cur_version[f] = to;
-    if (from < 0 && to >= 0) {
-        live_pos[f] = static_cast<int>(live.size());
-        live.push_back(f);
-    } else if (from >= 0 && to < 0) {
+// Face f comes to life, or leaves it.
+void Replay::Impl::toggle(int f) {
+    std::uint64_t& word = live_bits[static_cast<std::size_t>(f) >> 6];
+    const std::uint64_t bit = std::uint64_t(1) << (f & 63);
+    if (word & bit) {
         const int pos = live_pos[f];
         const int last = live.back();
         live[pos] = last;
         live_pos[last] = pos;
         live.pop_back();
-        live_pos[f] = -1;
+    } else {
+        live_pos[f] = static_cast<int>(live.size());
+        live.push_back(f);
     }
+    word ^= bit;
 }
 
 // Walks the events once, as HullState applies them, recording what each changes.
@@ -154,13 +186,16 @@ void Replay::Impl::build() {
     }
     const std::size_t faces = static_cast<std::size_t>(max_face + 1);
     auto face_ok = [&](int f) { return f >= 0 && static_cast<std::size_t>(f) < faces; };
-    cur_version.assign(faces, -1);
+    live_bits.assign((faces + 63) / 64, 0);
     live_pos.assign(faces, -1);
     face_created_step.assign(faces, 0);
     face_created_iteration.assign(faces, 0);
 
-    // The walk's own state: points as now, and the faces containing each vertex (so a removed
-    // vertex is dropped from its faces without scanning them all).
+    // The walk's own state: each face's version now (-1: not live; indices in the order set,
+    // regrouped by face at the end), points as now, and the faces containing each vertex (so a
+    // removed vertex is dropped from its faces without scanning them all).
+    std::vector<int> cur(faces, -1);
+    std::vector<int> version_face;  // by version, in the order set: its face
     std::vector<PointStatus> status(n, PointStatus::Unprocessed);
     std::vector<int> assigned(n, -1);
     std::vector<std::vector<int>> faces_of(n);
@@ -174,10 +209,11 @@ void Replay::Impl::build() {
     };
     std::vector<TmpRec> recs;
     op_offset.assign(1, 0);
+    op_offset.reserve(event_count + 1);
     changed_offset.assign(1, 0);
-    kf_step.assign(1, 0);
-    kf_offset.assign(2, 0);
-    std::size_t ops_at_keyframe = 0;
+    changed_offset.reserve(event_count + 1);
+    keyframes.assign(1, Keyframe{0, 0, 0, 0});
+    std::size_t ops_at_keyframe = 0, max_live = 0;
 
     std::uint32_t at = 0;  // the step being recorded
     int iteration = 0;
@@ -195,9 +231,9 @@ void Replay::Impl::build() {
         return std::span<const int>(arena.data() + v.offset, v.size);
     };
     auto change = [&](int f, int to) {
-        const Op op{f, cur_version[f], to};
-        if (op.from >= 0)
-            for (int v : polygon_of(op.from)) {
+        const int from = cur[f];
+        if (from >= 0)
+            for (int v : polygon_of(from)) {
                 if (!point_ok(v)) continue;
                 auto& list = faces_of[v];
                 auto it = std::find(list.begin(), list.end(), f);
@@ -209,21 +245,26 @@ void Replay::Impl::build() {
         if (to >= 0)
             for (int v : polygon_of(to))
                 if (point_ok(v)) faces_of[v].push_back(f);
-        ops.push_back(op);
-        apply(op, true);
+        cur[f] = to;
+        if ((from < 0) != (to < 0)) {  // made or unmade: a record; a new polygon needs none
+            ops.push_back(f);
+            toggle(f);
+            max_live = std::max(max_live, live.size());
+        }
     };
     auto set_polygon = [&](int f, std::span<const int> polygon) {
         if (!face_ok(f)) return;
-        if (cur_version[f] < 0) {
+        if (cur[f] < 0) {
             face_created_step[f] = at;
             face_created_iteration[f] = iteration;
         }
         versions.push_back({arena.size(), static_cast<std::uint32_t>(polygon.size()), at});
+        version_face.push_back(f);
         arena.insert(arena.end(), polygon.begin(), polygon.end());
         change(f, static_cast<int>(versions.size() - 1));
     };
     auto kill = [&](int f) {
-        if (face_ok(f) && cur_version[f] >= 0) change(f, -1);
+        if (face_ok(f) && cur[f] >= 0) change(f, -1);
     };
     auto create_all = [&](std::span<const int> ids, std::span<const int> verts) {
         if (ids.empty()) return;
@@ -234,6 +275,7 @@ void Replay::Impl::build() {
     // Marks for one merge's removed vertices and the faces holding them.
     std::uint32_t stamp = 0;
     std::vector<std::uint32_t> removed_mark(n, 0), face_mark(faces, 0);
+    std::size_t made = 0;  // 1 + the largest face id made so far: the bitset words in use
 
     for (std::size_t i = 0; i < event_count; ++i) {
         at = static_cast<std::uint32_t>(i + 1);
@@ -306,9 +348,9 @@ void Replay::Impl::build() {
                         }
                 }
                 for (int f : holders) {
-                    if (cur_version[f] < 0) continue;
+                    if (cur[f] < 0) continue;
                     scratch.clear();
-                    for (int x : polygon_of(cur_version[f]))
+                    for (int x : polygon_of(cur[f]))
                         if (!point_ok(x) || removed_mark[x] != stamp) scratch.push_back(x);
                     set_polygon(f, scratch);
                 }
@@ -332,19 +374,33 @@ void Replay::Impl::build() {
         }, events[i]);
         op_offset.push_back(ops.size());
         changed_offset.push_back(recs.size());
-        if (ops.size() - ops_at_keyframe >= std::max(live.size(), kMinKeyframeOps)) {
-            kf_step.push_back(at);
-            const std::size_t first = kf.size();
-            for (int f : live) kf.emplace_back(f, cur_version[f]);
-            // By id, so that restoring writes the per-face arrays in order (and a restored
-            // live list is sorted).
-            std::sort(kf.begin() + static_cast<std::ptrdiff_t>(first), kf.end());
-            kf_offset.push_back(kf.size());
+        // A keyframe once the records since the last one outnumber an eighth of a restore
+        // (kKeyframeGap) and the floors; its bitset covers the faces made so far.
+        const std::size_t since = ops.size() - ops_at_keyframe;
+        if (since == 0) continue;
+        for (std::size_t o = op_offset[i]; o < ops.size(); ++o)
+            made = std::max(made, static_cast<std::size_t>(ops[o]) + 1);
+        const std::size_t words = (made + 63) / 64;
+        if (since >= std::max<std::size_t>({kMinKeyframeOps, 2 * words, (live.size() + words) / kKeyframeGap})) {
+            keyframes.push_back({at, kf_bits.size(), static_cast<std::uint32_t>(words),
+                                 static_cast<std::uint32_t>(live.size())});
+            kf_bits.insert(kf_bits.end(), live_bits.begin(), live_bits.begin() + static_cast<std::ptrdiff_t>(words));
             ops_at_keyframe = ops.size();
         }
     }
     // A 2-D run has edges (2 vertices a face) even when its DimensionEvent is missing.
     if (!versions.empty() && dimension == 3 && versions.front().size == 2) dimension = 2;
+
+    // Versions regrouped by face (a stable counting sort: each face's stay in the order set).
+    version_begin.assign(faces + 1, 0);
+    for (int f : version_face) ++version_begin[static_cast<std::size_t>(f) + 1];
+    for (std::size_t f = 0; f < faces; ++f) version_begin[f + 1] += version_begin[f];
+    {
+        std::vector<Version> grouped(versions.size());
+        std::vector<std::uint32_t> fill(version_begin.begin(), version_begin.end() - 1);
+        for (std::size_t v = 0; v < versions.size(); ++v) grouped[fill[version_face[v]]++] = versions[v];
+        versions = std::move(grouped);
+    }
 
     if (absorbed_order.empty()) {  // no merge: no hand-over to resolve, so keep no arrays
         alias_parent = {};
@@ -385,99 +441,112 @@ void Replay::Impl::build() {
         for (const TmpRec& r : recs) hist[fill[r.point]++] = {r.at, r.face, r.status};
     }
 
-    // Back to step 0.
-    for (int f : live) {
-        cur_version[f] = -1;
-        live_pos[f] = -1;
-    }
+    // Back to step 0. The live list keeps room for the most faces ever live, so that no move
+    // allocates.
+    std::fill(live_bits.begin(), live_bits.end(), 0);
     live.clear();
+    live.reserve(max_live);
     step = 0;
     ops.shrink_to_fit();
     arena.shrink_to_fit();
-    versions.shrink_to_fit();
-    kf.shrink_to_fit();
+    kf_bits.shrink_to_fit();
+    keyframes.shrink_to_fit();
     refresh_context();
 }
 
 void Replay::Impl::restore_keyframe(std::size_t j) {
-    for (int f : live) {
-        cur_version[f] = -1;
-        live_pos[f] = -1;
+    const Keyframe& kf = keyframes[j];
+    const std::uint64_t* bits = kf_bits.data() + kf.offset;
+    const std::size_t words = kf.words;
+    // The words past the keyframe's are cleared through the live list when it is the shorter
+    // (so that stepping back to an early keyframe, say step 0, costs little), else wholesale.
+    if (live.size() < live_bits.size() - words) {
+        for (int f : live)
+            if (static_cast<std::size_t>(f) >= 64 * words) live_bits[static_cast<std::size_t>(f) >> 6] = 0;
+    } else {
+        std::fill(live_bits.begin() + static_cast<std::ptrdiff_t>(words), live_bits.end(), 0);
     }
-    live.clear();
-    for (std::uint64_t i = kf_offset[j]; i < kf_offset[j + 1]; ++i) {
-        auto [f, v] = kf[i];
-        cur_version[f] = v;
-        live_pos[f] = static_cast<int>(live.size());
-        live.push_back(f);
+    std::copy(bits, bits + words, live_bits.begin());
+    // The set bits in order: the live list comes out sorted by id, and live_pos is written in
+    // ascending order (both sequential: a restore costs about a memory pass over them).
+    live.resize(kf.live);
+    int* out = live.data();
+    int* pos = live_pos.data();
+    int i = 0;
+    for (std::size_t w = 0; w < words; ++w) {
+        const int base = static_cast<int>(w * 64);
+        for (std::uint64_t b = bits[w]; b != 0; b &= b - 1) {
+            const int f = base + std::countr_zero(b);
+            out[i] = f;
+            pos[f] = i++;
+        }
     }
-    step = kf_step[j];
+    step = kf.step;
 }
 
 // To step k by the cheapest of: walking from here, or from the keyframe before or after k.
 void Replay::Impl::move_to(std::size_t k) {
-    auto walk = [&](std::size_t target) {
-        while (step < target) {
-            for (std::uint64_t o = op_offset[step]; o < op_offset[step + 1]; ++o) apply(ops[o], true);
-            ++step;
-        }
-        while (step > target) {
-            --step;
-            for (std::uint64_t o = op_offset[step + 1]; o > op_offset[step]; --o) apply(ops[o - 1], false);
-        }
-    };
     auto ops_between = [&](std::size_t a, std::size_t b) {
         return a < b ? op_offset[b] - op_offset[a] : op_offset[a] - op_offset[b];
     };
-    std::uint64_t best = ops_between(step, k);
-    std::size_t best_kf = kf_step.size();  // none: walk from here
+    std::uint64_t best = kWalkCost * ops_between(step, k);
+    std::size_t best_kf = keyframes.size();  // none: walk from here
     const std::size_t after = static_cast<std::size_t>(
-        std::upper_bound(kf_step.begin(), kf_step.end(), k) - kf_step.begin());
+        std::upper_bound(keyframes.begin(), keyframes.end(), k,
+                         [](std::size_t s, const Keyframe& kf) { return s < kf.step; }) -
+        keyframes.begin());
     for (std::size_t j : {after - 1, after}) {  // after >= 1: keyframe 0 is step 0
-        if (j >= kf_step.size()) continue;
-        const std::uint64_t cost = live.size() + (kf_offset[j + 1] - kf_offset[j]) + ops_between(kf_step[j], k);
+        if (j >= keyframes.size()) continue;
+        const Keyframe& kf = keyframes[j];
+        const std::uint64_t cost = std::uint64_t(kf.live) + kf.words + kWalkCost * ops_between(kf.step, k);
         if (cost < best) {
             best = cost;
             best_kf = j;
         }
     }
-    if (best_kf < kf_step.size()) restore_keyframe(best_kf);
-    walk(k);
+    if (best_kf < keyframes.size()) restore_keyframe(best_kf);
+    // The records between here and k, in one loop: each toggles its face, forward or back.
+    if (step < k) {
+        for (std::uint64_t o = op_offset[step], end = op_offset[k]; o < end; ++o) toggle(ops[o]);
+    } else {
+        for (std::uint64_t o = op_offset[step], end = op_offset[k]; o > end; --o) toggle(ops[o - 1]);
+    }
+    step = k;
 }
 
+// One scan back from the current event to the start of its iteration (so bounded by the
+// iteration's length), keeping the latest event of each kind met on the way.
 void Replay::Impl::refresh_context() {
     ctx = Context{};
     if (step == 0) return;
     const std::size_t cur = step - 1;
-    // Back to the event that began the iteration: bounded by the iteration's length.
-    std::size_t start = cur;
-    bool in_iteration = false;
+    long visible = -1, horizon = -1, new_faces = -1, inverted = -1;
     for (std::size_t j = cur + 1; j-- > 0;) {
         const Event& ev = event(j);
-        if (std::holds_alternative<ExtremePointEvent>(ev)) {
-            start = j;
-            in_iteration = true;
+        const long at = static_cast<long>(j);
+        if (const auto* ep = std::get_if<ExtremePointEvent>(&ev)) {
+            ctx.ep = at;
+            ctx.iteration = ep->iteration;
+            ctx.visible = visible;
+            ctx.horizon = horizon;
+            ctx.new_faces = new_faces;
+            ctx.inverted = inverted;
             break;
         }
         if (std::holds_alternative<InitialSimplexEvent>(ev) || std::holds_alternative<DimensionEvent>(ev) ||
-            std::holds_alternative<DoneEvent>(ev)) {
-            start = j;
-            break;
+            std::holds_alternative<DoneEvent>(ev))
+            break;  // not in an iteration
+        if (std::holds_alternative<VisibleFacesEvent>(ev)) {
+            if (visible < 0) visible = at;
+        } else if (std::holds_alternative<HorizonEvent>(ev)) {
+            if (horizon < 0) horizon = at;
+        } else if (std::holds_alternative<NewFacesEvent>(ev)) {
+            if (new_faces < 0) new_faces = at;
+        } else if (std::holds_alternative<InvertedFaceEvent>(ev)) {
+            if (inverted < 0) inverted = at;
         }
-        start = j;
     }
     const Event& now = event(cur);
-    if (in_iteration) {
-        ctx.ep = static_cast<long>(start);
-        ctx.iteration = std::get<ExtremePointEvent>(event(start)).iteration;
-        for (std::size_t j = start; j <= cur; ++j) {
-            const Event& ev = event(j);
-            if (std::holds_alternative<VisibleFacesEvent>(ev)) ctx.visible = static_cast<long>(j);
-            else if (std::holds_alternative<HorizonEvent>(ev)) ctx.horizon = static_cast<long>(j);
-            else if (std::holds_alternative<NewFacesEvent>(ev)) ctx.new_faces = static_cast<long>(j);
-            else if (std::holds_alternative<InvertedFaceEvent>(ev)) ctx.inverted = static_cast<long>(j);
-        }
-    }
     if (const auto* d = std::get_if<DoneEvent>(&now)) ctx.iteration = d->iterations;
     if (const auto* m = std::get_if<MergeEvent>(&now)) {
         ctx.merge = static_cast<long>(cur);
@@ -549,11 +618,11 @@ Replay::Memory Replay::memory() const {
     out.point_history = bytes(m.hist) + bytes(m.hist_offset) + bytes(m.changed) + bytes(m.changed_offset) +
                         bytes(m.alias_parent) + bytes(m.alias_jump) + bytes(m.alias_step) + bytes(m.alias_jump_step);
     out.face_changes = bytes(m.ops) + bytes(m.op_offset);
-    out.polygons = bytes(m.arena) + bytes(m.versions) + bytes(m.face_created_step) +
+    out.polygons = bytes(m.arena) + bytes(m.versions) + bytes(m.version_begin) + bytes(m.face_created_step) +
                    bytes(m.face_created_iteration);
-    out.keyframes = bytes(m.kf) + bytes(m.kf_offset) + bytes(m.kf_step);
-    out.state = bytes(m.cur_version) + bytes(m.live) + bytes(m.live_pos);
-    out.keyframe_count = m.kf_step.size();
+    out.keyframes = bytes(m.kf_bits) + bytes(m.keyframes);
+    out.state = bytes(m.live_bits) + bytes(m.live) + bytes(m.live_pos);
+    out.keyframe_count = m.keyframes.size();
     return out;
 }
 
@@ -595,7 +664,7 @@ std::span<const int> Replay::State::live_face_ids() const { return r_->impl_->li
 ReplayFace Replay::State::face_by_id(int id) const {
     const auto& m = *r_->impl_;
     if (!face_live(id)) return {};
-    const auto& v = m.versions[m.cur_version[id]];
+    const auto& v = m.version_of(id);
     return {id, std::span<const int>(m.arena.data() + v.offset, v.size), m.face_created_iteration[id],
             m.face_created_step[id], v.step};
 }
@@ -610,8 +679,7 @@ std::vector<ReplayFace> Replay::State::faces() const {
 }
 
 bool Replay::State::face_live(int id) const {
-    const auto& m = *r_->impl_;
-    return id >= 0 && static_cast<std::size_t>(id) < m.cur_version.size() && m.cur_version[id] >= 0;
+    return r_->impl_->is_live(id);
 }
 
 bool Replay::State::in_iteration() const { return r_->impl_->ctx.ep >= 0; }

@@ -11,14 +11,17 @@
 // Steps. A run of N events has N + 1 steps: step 0 is the empty state before any event, step
 // k (1..N) the state after events [0, k), led to by event k - 1. step_count() is N + 1.
 //
-// How (see replay.cpp): the constructor walks the events once and records, per event, the face
-// changes it makes as (face, old version, new version) records, so that one event is applied or
-// undone in time proportional to the faces it touches; every point's status changes are kept
-// per point, sorted by step, so that a point's status at any step is a binary search and moving
-// costs nothing for points; a merge's hand-over of coplanar points is kept once, as an alias
-// from the absorbed face to the survivor (with jump pointers, O(log) hops to resolve), not once
-// a point; snapshots of the live faces are taken whenever the face changes since the last
-// snapshot outweigh the live set, so a seek costs at most about three live sets.
+// How (see replay.cpp): the constructor walks the events once and records, per event, the faces
+// it makes or unmakes (one record a face, the same record undone going back), so that one event
+// is applied or undone in time proportional to the faces it makes or deletes, and a walk over
+// many steps is one loop over their records; every polygon a face had is kept with the step
+// that set it, so a live face's polygon at any step is looked up, not replayed; every point's
+// status changes are kept per point, sorted by step, so that a point's status at any step is a
+// binary search and moving costs nothing for points; a merge's hand-over of coplanar points is
+// kept once, as an alias from the absorbed face to the survivor (with jump pointers, O(log)
+// hops to resolve), not once a point; keyframes of the live faces (a bit per face id) are taken
+// whenever the records since the last one number an eighth of a restore (the live faces), so a
+// seek restores one keyframe and walks at most a sixteenth of a live set of records.
 #pragma once
 
 #include <cstddef>
@@ -136,11 +139,13 @@ public:
         int assigned_face(int p) const { return point(p).face; }
         // Every point's status and face at once (sizes point_count()); O(n log h).
         void fill_points(std::span<PointStatus> status, std::span<int> face) const;
-        // Points whose status or face the current event changed (so a renderer can update
-        // only those after forward() or back()); empty at step 0. Not listed: the coplanar
-        // points that a merge hands from the absorbed faces to the survivor (status stays
-        // Coplanar, face changes); after a merge step, re-read the points coplanar to
-        // merge()->absorbed and also_absorbed if the face matters.
+        // Points whose status or face the current event changed, that is, the points that
+        // differ between steps step() - 1 and step() (so a renderer can update only those:
+        // after forward(), the list of the step reached; before back(), the list of the step
+        // about to be left); empty at step 0. Not listed: the coplanar points that a merge
+        // hands from the absorbed faces to the survivor (status stays Coplanar, face changes);
+        // after a merge step, re-read the points coplanar to merge()->absorbed and
+        // also_absorbed if the face matters.
         std::span<const int> changed_points() const;
 
     private:
