@@ -50,12 +50,8 @@ HeadlessRenderer& renderer() {
 // The step just after the nth (1-based) event named type; the last step for "final".
 std::size_t step_of(const Replay& replay, const std::string& type, int nth) {
     if (type == "final") return replay.step_count() - 1;
-    int seen = 0;
-    std::size_t k = 0;
-    for (const Event& e : replay.events()) {
-        ++k;
-        if (event_type_name(e) == type && ++seen == nth) return k;
-    }
+    std::size_t seen = 0;
+    if (auto step = step_after_event(replay.log(), type, static_cast<std::size_t>(nth), &seen)) return *step;
     ADD_FAILURE() << "the run has " << seen << " " << type << " events, not " << nth;
     return 0;
 }

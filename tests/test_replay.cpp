@@ -694,3 +694,26 @@ TEST(Trace, OpenRunReadsPointFilesAndTraces) {
 }
 
 }  // namespace
+
+TEST(Replay, StepAfterEvent) {
+    std::vector<Vec3> points = gen::lattice(4);
+    EventLog log;
+    QuickHull3D().build(points, {}, &log);
+    std::size_t merges = 0;
+    for (const Event& e : log.events()) merges += std::holds_alternative<MergeEvent>(e);
+    ASSERT_GT(merges, 1u);
+    for (std::size_t nth = 1; nth <= merges; ++nth) {
+        const std::optional<std::size_t> step = step_after_event(log, "merge", nth);
+        ASSERT_TRUE(step) << nth;
+        EXPECT_TRUE(std::holds_alternative<MergeEvent>(log.events()[*step - 1]));
+        std::size_t before = 0;
+        for (std::size_t i = 0; i + 1 < *step; ++i) before += std::holds_alternative<MergeEvent>(log.events()[i]);
+        EXPECT_EQ(before, nth - 1) << "the step after the " << nth << "-th merge";
+    }
+    std::size_t count = 0;
+    EXPECT_FALSE(step_after_event(log, "merge", merges + 1, &count));
+    EXPECT_EQ(count, merges);
+    EXPECT_FALSE(step_after_event(log, "merge", 0));
+    EXPECT_FALSE(step_after_event(log, "no_such_type", 1, &count));
+    EXPECT_EQ(count, 0u);
+}

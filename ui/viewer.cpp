@@ -140,8 +140,10 @@ private:
     // drawn again when the scene, the camera or the viewport changes.
     FrameOptions frame_options_;
     bool show_overlay_ = true;
-    Frame frame_;
-    bool frame_dirty_ = true, view_dirty_ = true;
+    // Two frames of the step: in full, and lighter (fewer points drawn) for a moving view. Each
+    // is built when first needed after the step or the toggles change.
+    Frame frame_, moving_frame_;
+    bool frame_dirty_ = true, view_dirty_ = true, full_stale_ = true, moving_stale_ = true;
     double frame_build_ms_ = 0, view_draw_ms_ = 0;
     std::size_t face_count_ = 0, vertex_count_ = 0;
 
@@ -1097,10 +1099,6 @@ void Viewer::draw_view() {
         fit_pending_ = false;
     }
     if (frame_dirty_) {
-        const Clock::time_point t0 = Clock::now();
-        frame_options_.selected_point = selected_point_;
-        frame_options_.selected_face = selected_face_;
-        frame_ = scenes_->build(frame_options_);
         const Replay::State& s = run_->replay->state();
         face_count_ = s.face_count();
         std::vector<int> vertices;
@@ -1108,14 +1106,26 @@ void Viewer::draw_view() {
             for (int v : s.face(i).polygon) vertices.push_back(v);
         std::sort(vertices.begin(), vertices.end());
         vertex_count_ = static_cast<std::size_t>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
-        frame_build_ms_ = ms_between(t0, Clock::now());
-        scene_ms_.push_back(frame_build_ms_);
+        full_stale_ = moving_stale_ = true;
         frame_dirty_ = false;
         view_dirty_ = true;
     }
     const bool moving = dragging_ || player_.playing() || ms_between(last_motion_, Clock::now()) < 250;
     if (view_dirty_ && moving) refine_pending_ = true;
     if (!moving && refine_pending_) view_dirty_ = true, refine_pending_ = false;
+    if (moving ? moving_stale_ : full_stale_) {
+        const Clock::time_point t0 = Clock::now();
+        FrameOptions o = frame_options_;
+        o.selected_point = selected_point_;
+        o.selected_face = selected_face_;
+        if (moving) o.point_budget = 25000;
+        (moving ? moving_frame_ : frame_) = scenes_->build(o);
+        (moving ? moving_stale_ : full_stale_) = false;
+        frame_build_ms_ = ms_between(t0, Clock::now());
+        scene_ms_.push_back(frame_build_ms_);
+        view_dirty_ = true;
+    }
+    const Frame& frame = moving ? moving_frame_ : frame_;
     std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_target_;
     if (!target || target->width() != w || target->height() != h) {
         if (shown_target_ == (target ? &*target : nullptr)) shown_target_ = nullptr;
@@ -1126,13 +1136,13 @@ void Viewer::draw_view() {
     if (view_dirty_ || !shown_target_) {
         const Clock::time_point t0 = Clock::now();
         target->bind();
-        renderer_->draw(frame_.scene, camera_, w, h);
-        if (show_overlay_) overlay_->draw(frame_.overlay, camera_, w, h);
+        renderer_->draw(frame.scene, camera_, w, h);
+        if (show_overlay_) overlay_->draw(frame.overlay, camera_, w, h);
         else {
             OverlayContent labels_only;
             labels_only.compact = true;
-            labels_only.labels = frame_.overlay.labels;
-            labels_only.arrows = frame_.overlay.arrows;
+            labels_only.labels = frame.overlay.labels;
+            labels_only.arrows = frame.overlay.arrows;
             overlay_->draw(labels_only, camera_, w, h);
         }
         target->resolve();
@@ -1150,6 +1160,12 @@ void Viewer::screenshot() {
     if (!run_) return;
     // The frame `hullscope render` draws: 1280x720, caption and legend, this camera.
     constexpr int w = 1280, h = 720;
+    if (full_stale_) {
+        FrameOptions o = frame_options_;
+        o.selected_point = selected_point_, o.selected_face = selected_face_;
+        frame_ = scenes_->build(o);
+        full_stale_ = false;
+    }
     OffscreenTarget target(gl_, w, h);
     target.bind();
     Camera camera = camera_;

@@ -170,15 +170,11 @@ int RenderCommand::run() const {
         if (colon != std::string::npos && (!parse_count(o.event.substr(colon + 1), nth) || nth == 0))
             return usage("--event must be TYPE:N with N from 1, not '" + o.event + "'");
         std::size_t seen = 0;
-        std::size_t index = 0;
-        for (const Event& e : replay.events()) {
-            if (event_type_name(e) == type && ++seen == nth) break;
-            ++index;
-        }
-        if (seen < nth)
+        const std::optional<std::size_t> step = step_after_event(replay.log(), type, nth, &seen);
+        if (!step)
             return usage("--event " + o.event + ": the run has " + std::to_string(seen) + " " + type +
                          " event" + (seen == 1 ? "" : "s"));
-        chosen.push_back(index + 1);
+        chosen.push_back(*step);
     } else if (!o.steps.empty()) {
         const std::size_t colon = o.steps.find(':');
         std::size_t a = 0, b = 0;

@@ -758,6 +758,17 @@ std::span<const int> Replay::State::changed_points() const {
 
 // ---- open_run -------------------------------------------------------------------------------
 
+std::optional<std::size_t> step_after_event(const EventLog& log, std::string_view type, std::size_t nth,
+                                            std::size_t* count) {
+    std::size_t seen = 0, step = 0;
+    for (const Event& e : log.events()) {
+        ++step;
+        if (event_type_name(e) == type && ++seen == nth && nth > 0) return step;
+    }
+    if (count) *count = seen;
+    return std::nullopt;
+}
+
 Run open_run(const std::string& path, const HullOptions& options) {
     Run run;
     run.source = path;

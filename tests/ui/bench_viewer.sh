@@ -15,7 +15,7 @@ if [ -z "${HULLSCOPE_BENCH_INNER:-}" ]; then
     HULLSCOPE_BENCH_INNER=1 exec xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp" "$0" "$@"
 fi
 steps=$("$HS" trace "$FILE" --out "$OUT/run.trace" | python3 -c 'import json,sys; print(json.loads(sys.stdin.read())["events"])')
-"$HS" view "$OUT/run.trace" --step $((steps / 2)) --stats "$OUT/stats.json" 2>"$OUT/viewer.err" &
+"$HS" view "$OUT/run.trace" --step $((steps / 2)) ${VIEW_ARGS:-} --stats "$OUT/stats.json" 2>"$OUT/viewer.err" &
 pid=$!
 wid=
 for _ in $(seq 1 300); do wid=$(xdotool search --name '^hullscope' 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done

@@ -26,6 +26,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -55,6 +56,12 @@ struct Run {
 // build found no hull (too few points, degenerate, failed) is still returned with its events.
 // Throws ReadError (point_io.hpp) for an unreadable or malformed file.
 Run open_run(const std::string& path, const HullOptions& options = {});
+
+// The step just after the nth event (1: the first) of type `type` ("horizon", "merge", ...),
+// as `render --event TYPE:N` names it; nothing when the run has fewer (then *count, when given,
+// is how many it has).
+std::optional<std::size_t> step_after_event(const EventLog& log, std::string_view type, std::size_t nth,
+                                            std::size_t* count = nullptr);
 
 // The name of a point status as the renderer and JSON show it ("unprocessed", "assigned",
 // "coplanar", "interior", "vertex").
