@@ -219,16 +219,17 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     // Past a budget only every stride-th point of a status is drawn (the legend says so), which
     // keeps a frame of a large run affordable on a software rasteriser: interior points are done
     // with, so they get the smaller budget; vertices are always drawn.
-    constexpr std::size_t kInteriorBudget = 30000, kOpenBudget = 150000;
+    const std::size_t open_budget = std::max<std::size_t>(1, options.point_budget);
+    const std::size_t interior_budget = std::max<std::size_t>(1, open_budget / 5);
     std::array<std::size_t, 5> of_status{};
     for (PointStatus st : status) of_status[static_cast<std::size_t>(st)]++;
     auto stride_for = [](std::size_t count, std::size_t budget) {
         return std::max<std::size_t>(1, (count + budget - 1) / budget);
     };
     std::array<std::size_t, 5> stride{};
-    for (std::size_t i = 0; i < 5; ++i) stride[i] = stride_for(of_status[i], kOpenBudget);
+    for (std::size_t i = 0; i < 5; ++i) stride[i] = stride_for(of_status[i], open_budget);
     stride[static_cast<std::size_t>(PointStatus::Interior)] =
-        stride_for(of_status[static_cast<std::size_t>(PointStatus::Interior)], kInteriorBudget);
+        stride_for(of_status[static_cast<std::size_t>(PointStatus::Interior)], interior_budget);
     stride[static_cast<std::size_t>(PointStatus::Vertex)] = 1;
     std::array<std::size_t, 5> seen{};
     scene.points.reserve(n);

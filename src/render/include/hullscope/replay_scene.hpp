@@ -32,6 +32,10 @@ struct FrameOptions {
     float face_opacity = 1.0f;   // scales the faces' alpha, 0 to 1
     int selected_point = -1;     // ringed (the inspector's), -1 none
     int selected_face = -1;      // outlined, -1 none
+    // Points drawn of each status but vertices (interior points: a fifth of it); past it only
+    // every k-th is drawn and the legend says "1 in k drawn". The viewer lowers it while the
+    // view moves: a software rasteriser's cost is mostly its point sprites.
+    std::size_t point_budget = 150000;
 };
 
 struct Frame {
