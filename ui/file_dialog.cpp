@@ -28,12 +28,16 @@ void FileDialog::list(const std::string& folder) {
         error_ = "cannot list " + folder + ": " + ec.message();
         return;
     }
-    folder_ = folder;
-    for (const fs::directory_entry& e : it) {
-        const std::string name = e.path().filename().string();
+    folder_ = fs::path(folder).lexically_normal().string();
+    if (folder_.size() > 1 && folder_.back() == '/') folder_.pop_back();  // so that "../" goes up
+    // Stepped with an error code: a folder that changes while listed must not throw.
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        const std::string name = it->path().filename().string();
         if (name.empty() || name[0] == '.') continue;
-        entries_.push_back({name, e.is_directory(ec)});
+        std::error_code dir_ec;
+        entries_.push_back({name, it->is_directory(dir_ec)});
     }
+    listed_frame_ = ImGui::GetFrameCount();
     // Folders first, then by name: the same order every time.
     std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
         return a.folder != b.folder ? a.folder : a.name < b.name;
@@ -83,8 +87,9 @@ std::optional<std::string> FileDialog::draw() {
                 list((fs::path(folder_) / e.name).string());
                 break;  // the entries changed under the loop
             }
+            const bool again = path_ == e.name;  // the double-click's first click was on this entry
             path_ = e.name;
-            if (ImGui::IsMouseDoubleClicked(0)) {
+            if (ImGui::IsMouseDoubleClicked(0) && again && ImGui::GetFrameCount() > listed_frame_ + 1) {
                 chosen = (fs::path(folder_) / e.name).string();
                 shown_ = false;
                 ImGui::CloseCurrentPopup();

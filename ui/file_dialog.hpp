@@ -19,6 +19,7 @@ private:
     void list(const std::string& folder);
     bool opening_ = false, shown_ = false, focus_ = false;
     std::string folder_, path_, error_;
+    int listed_frame_ = 0;  // the frame the entries were listed in (a double-click spans it)
     struct Entry {
         std::string name;
         bool folder;

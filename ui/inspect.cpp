@@ -126,7 +126,8 @@ FaceReport inspect_face(const Replay& replay, int face) {
     const Replay::State& s = replay.state();
     const EventLog::Events events = replay.events();
     std::vector<int> last_polygon;  // from the events, for a face no longer live
-    for (std::size_t i = 0; i < events.size(); ++i) {
+    // Only what has happened by the current step: a face made later is "not made yet".
+    for (std::size_t i = 0; i < events.size() && i < s.step(); ++i) {
         const Event& e = events[i];
         auto made = [&](std::span<const int> faces, std::span<const int> vertices, std::size_t per) {
             const long k = find(faces, face);

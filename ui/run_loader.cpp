@@ -57,6 +57,11 @@ std::string RunRequest::name() const {
 }
 
 RunLoader::~RunLoader() {
+    // A build cannot be stopped halfway; the one under way finishes, the waiting one is dropped.
+    {
+        std::lock_guard lock(mutex_);
+        waiting_.reset();
+    }
     if (thread_.joinable()) thread_.join();
 }
 
@@ -203,6 +208,10 @@ void RunChecker::start(std::vector<Vec3> points, HullOptions options) {
             }
         };
         const HullStatus status = qh.start(pts, options);
+        if (status != HullStatus::Ok && status != HullStatus::TooFewPoints) {
+            broken = 0;
+            detail = std::string("the build failed to start: ") + hull_status_name(status);
+        }
         if (status == HullStatus::Ok) {
             IncrementalValidator validator(qh);
             ValidationReport report = validator.check();
@@ -212,6 +221,10 @@ void RunChecker::start(std::vector<Vec3> points, HullOptions options) {
                 report = validator.check();
                 if (!report.ok()) broken = qh.iteration(), note(report);
                 progress_ = std::min(0.99f, static_cast<float>(qh.iteration() / n));
+            }
+            if (broken < 0 && !cancel_ && qh.status() != HullStatus::Ok) {
+                broken = qh.iteration();
+                detail = std::string("the build failed: ") + hull_status_name(qh.status());
             }
             if (broken < 0 && !cancel_) {
                 // Lower-dimensional runs end at start(); their hull is checked as it came out.

@@ -9,12 +9,13 @@ namespace hullscope::ui {
 
 namespace {
 
-// Window pixel of a point, and its depth along the view (w); false behind the eye.
+// Window pixel of a point, and its depth (NDC z, which orders points in orthographic views too);
+// false behind the eye.
 bool project(const glm::mat4& vp, glm::vec3 p, glm::vec2 viewport, glm::vec2& px, float& depth) {
     const glm::vec4 c = vp * glm::vec4(p, 1.0f);
     if (!(c.w > 1e-12f)) return false;
     px = {(c.x / c.w + 1.0f) * 0.5f * viewport.x, (1.0f - c.y / c.w) * 0.5f * viewport.y};
-    depth = c.w;
+    depth = c.z / c.w;
     return true;
 }
 
@@ -68,7 +69,7 @@ Ray pick_ray(const Camera& camera, glm::vec2 pixel, glm::vec2 viewport) {
 }
 
 int pick_point(std::span<const glm::vec3> positions, const Camera& camera, glm::vec2 pixel, glm::vec2 viewport,
-               float radius_px) {
+               float radius_px, std::span<const char> pickable) {
     const glm::mat4 vp = camera.view_projection(viewport.x / std::max(1.0f, viewport.y));
     struct Hit {
         int index;
@@ -77,6 +78,7 @@ int pick_point(std::span<const glm::vec3> positions, const Camera& camera, glm::
     std::vector<Hit> hits;
     float nearest = radius_px;
     for (std::size_t i = 0; i < positions.size(); ++i) {
+        if (!pickable.empty() && (i >= pickable.size() || !pickable[i])) continue;
         glm::vec2 px;
         float depth = 0;
         if (!project(vp, positions[i], viewport, px, depth)) continue;

@@ -30,8 +30,9 @@ Ray pick_ray(const Camera& camera, glm::vec2 pixel, glm::vec2 viewport);
 
 // The point nearest the cursor on screen within `radius_px`, the nearest to the eye on a tie;
 // -1 when none.
+// `pickable`, when not empty, says which points may be picked (those drawn).
 int pick_point(std::span<const glm::vec3> positions, const Camera& camera, glm::vec2 pixel, glm::vec2 viewport,
-               float radius_px = 8.0f);
+               float radius_px = 8.0f, std::span<const char> pickable = {});
 // The live face whose polygon the ray meets first (of a 2-D run: the edge nearest the cursor
 // within radius_px); -1 when none.
 int pick_face(const Replay::State& state, std::span<const glm::vec3> positions, const Camera& camera,

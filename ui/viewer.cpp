@@ -93,6 +93,8 @@ private:
     void seek(std::size_t step);
     void step_by(int delta);
     void play_frame(double seconds);
+    void start_play();  // from the current step; the first frame's time excludes the idle wait
+    bool play_fresh_ = false;
     void refresh_checker();
     // --- drawing ---
     void panels();
@@ -412,6 +414,8 @@ void Viewer::install(LoadedRun loaded) {
     message_at_ = Clock::now();
     settings_ = run_->request;
     stop_reason_.clear();
+    point_report_.reset(), face_report_.reset();
+    report_step_ = static_cast<std::size_t>(-1);
     if (run_->from_trace && !run_->request.rebuild) settings_.tolerance = run_->options.tolerance;
 
     // Where to stand: the step asked for, the step kept across a re-run, or the first horizon.
@@ -429,7 +433,7 @@ void Viewer::install(LoadedRun loaded) {
     checker_applied_ = true;  // refresh_checker() starts a check of this run when one is wanted
     frame_dirty_ = view_dirty_ = true;
     scroll_to_current_ = true;
-    if (first && options_.play) player_.play();
+    if (first && options_.play) start_play();
 }
 
 void Viewer::refresh_checker() {
@@ -472,8 +476,15 @@ void Viewer::step_by(int delta) {
     seek(delta < 0 ? now - 1 : now + 1);
 }
 
+void Viewer::start_play() {
+    player_.play();
+    play_fresh_ = true;
+    stop_reason_.clear();
+}
+
 void Viewer::play_frame(double seconds) {
     if (!player_.playing()) return;
+    if (play_fresh_) seconds = std::min(seconds, 1.0 / 60), play_fresh_ = false;
     Replay& replay = *run_->replay;
     for (std::size_t n = player_.advance(seconds); n > 0; --n) {
         if (replay.step() + 1 >= replay.step_count()) {
@@ -532,7 +543,7 @@ void Viewer::keys() {
         switch (k.key) {
             case GLFW_KEY_SPACE:
                 if (player_.playing()) player_.pause();
-                else if (replay.step() + 1 < replay.step_count()) player_.play(), stop_reason_.clear();
+                else if (replay.step() + 1 < replay.step_count()) start_play();
                 break;
             case GLFW_KEY_RIGHT:
             case GLFW_KEY_PAGE_DOWN: player_.pause(), step_by(+1); break;
@@ -572,7 +583,15 @@ void Viewer::view_input() {
             // A click, not a drag (the farthest the mouse went while down): pick.
             if (io.MouseDragMaxDistanceSqr[0] < 16 && scenes_) {
                 const glm::vec2 px(mouse.x - view_.x, mouse.y - view_.y), size(view_.w, view_.h);
-                const int p = pick_point(scenes_->positions(), camera_, px, size);
+                // Only points of the statuses shown can be picked.
+                const Replay::State& s = run_->replay->state();
+                std::vector<PointStatus> status(s.point_count());
+                std::vector<int> face(s.point_count());
+                s.fill_points(status, face);
+                std::vector<char> pickable(status.size());
+                for (std::size_t i = 0; i < status.size(); ++i)
+                    pickable[i] = frame_options_.point_status[static_cast<std::size_t>(status[i])];
+                const int p = pick_point(scenes_->positions(), camera_, px, size, 8.0f, pickable);
                 if (p >= 0) selected_point_ = p, selected_face_ = -1;
                 else {
                     const int f = pick_face(run_->replay->state(), scenes_->positions(), camera_, px, size);
@@ -674,7 +693,7 @@ void Viewer::timeline_panel() {
     if (button("<", "one step back (Left)")) player_.pause(), step_by(-1);
     if (button(player_.playing() ? "Pause" : "Play", "play / pause (Space)")) {
         if (player_.playing()) player_.pause();
-        else player_.play(), stop_reason_.clear();
+        else start_play();
     }
     if (button(">", "one step on (Right)")) player_.pause(), step_by(+1);
     if (button(">>", "the next iteration (Up)")) player_.pause(), seek(next_iteration_step(replay, replay.step()));
@@ -937,14 +956,13 @@ void Viewer::run_tab() {
             ImGui::EndCombo();
         }
         if (const gen::Kind* k = gen::find_kind(settings_.kind)) ImGui::TextWrapped("%s", k->what);
-        int n = static_cast<int>(std::min<std::size_t>(settings_.params.n, 100'000'000));
-        ImGui::InputInt("points", &n, 100, 10000);
+        // Written back only when edited: a seed above 2^31 from --seed stays as it is.
+        int n = static_cast<int>(std::min<std::size_t>(settings_.params.n, 10'000'000));
+        if (ImGui::InputInt("points", &n, 100, 10000)) settings_.params.n = static_cast<std::size_t>(std::clamp(n, 1, 10'000'000));
         changed |= ImGui::IsItemDeactivatedAfterEdit();
-        settings_.params.n = static_cast<std::size_t>(std::clamp(n, 1, 10'000'000));
         int seed = static_cast<int>(settings_.params.seed & 0x7fffffff);
-        ImGui::InputInt("seed", &seed);
+        if (ImGui::InputInt("seed", &seed)) settings_.params.seed = static_cast<std::uint64_t>(std::max(0, seed));
         changed |= ImGui::IsItemDeactivatedAfterEdit();
-        settings_.params.seed = static_cast<std::uint64_t>(std::max(0, seed));
         if (settings_.kind == "shell") {
             ImGui::InputDouble("width", &settings_.params.width, 0, 0, "%.3g");
             settings_.params.width = std::clamp(settings_.params.width, 0.0, 2.0);
@@ -1085,7 +1103,9 @@ void Viewer::progress_overlay() {
 void Viewer::draw_view() {
     redraw_ = Redraw::None;
     if (!run_ || !scenes_) return;
-    const int w = static_cast<int>(view_.w), h = static_cast<int>(view_.h);
+    // ImGui's coordinates are window points; the targets are in framebuffer pixels.
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    const int w = static_cast<int>(view_.w * scale.x), h = static_cast<int>(view_.h * scale.y);
     if (w < 16 || h < 16) return;
     if (fit_pending_) {
         fit_camera();
@@ -1148,19 +1168,20 @@ void Viewer::draw_view() {
         target->resolve();
         shown_target_ = &*target;
         redraw_ = moving ? Redraw::Moving : Redraw::Still;
+        if (moving) refine_pending_ = true;  // the full picture follows once the motion stops
         view_draw_ms_ = ms_between(t0, Clock::now());
         view_dirty_ = false;
     }
     int fh = 0;
     glfwGetFramebufferSize(window_, nullptr, &fh);
-    shown_target_->present(0, static_cast<int>(view_.x), fh - static_cast<int>(view_.y) - h);
+    shown_target_->present(0, static_cast<int>(view_.x * scale.x), fh - static_cast<int>(view_.y * scale.y) - h);
 }
 
 void Viewer::screenshot() {
     if (!run_) return;
     // The frame `hullscope render` draws: 1280x720, caption and legend, this camera.
     constexpr int w = 1280, h = 720;
-    if (full_stale_) {
+    if (full_stale_ || frame_dirty_) {
         FrameOptions o = frame_options_;
         o.selected_point = selected_point_, o.selected_face = selected_face_;
         frame_ = scenes_->build(o);

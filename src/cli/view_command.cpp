@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include "hullscope/camera.hpp"
@@ -113,8 +115,11 @@ int ViewCommand::run() const {
         v.run.params.n = o.n;
         v.run.params.seed = o.seed;
     } else if (!o.input.empty()) {
+        if (o.input == "-" && isatty(STDIN_FILENO))
+            return usage("standard input is a terminal: pipe the points in (rbox 500 D3 | hullscope view -)");
         v.run.source = ui::RunRequest::Source::File;
         v.run.path = o.input;
+        v.run.rebuild = o.eps != 0;  // a trace keeps its tolerance unless --eps asks for another
     }
     v.run.tolerance = o.eps;
     if (o.step >= 0) v.step = static_cast<std::size_t>(o.step);
