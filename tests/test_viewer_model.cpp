@@ -249,6 +249,21 @@ TEST(Inspect, FaceLifetimeMatchesTheLiveSet) {
     EXPECT_FALSE(r.state().face_live(2));
 }
 
+TEST(Inspect, AFaceNotMadeYetIsNotReportedDeleted) {
+    Replay r = replay_of(gen::demo_points());
+    r.seek(r.step_count() - 1);
+    const int late = r.state().live_face_ids().back();  // alive at the end, made late
+    const FaceReport at_end = inspect_face(r, late);
+    ASSERT_GT(at_end.created_step, 2u);
+    r.seek(at_end.created_step - 1);
+    const FaceReport early = inspect_face(r, late);
+    EXPECT_FALSE(early.live);
+    EXPECT_EQ(early.created_step, 0u) << "not made yet";
+    EXPECT_EQ(early.deleted_step, 0u);
+    EXPECT_TRUE(early.polygon.empty());
+    for (const HistoryEntry& e : early.history) EXPECT_LE(e.step, r.step());
+}
+
 TEST(Inspect, PolygonPlane) {
     const std::vector<Vec3> pts = {{0, 0, 1}, {2, 0, 1}, {2, 2, 1}, {0, 2, 1}};
     const std::vector<int> square = {0, 1, 2, 3};
@@ -323,6 +338,24 @@ TEST(ViewControl, PickThePointUnderTheCursor) {
         EXPECT_EQ(pick_point(pts, c, px + glm::vec2(2, -2), viewport), i);
     }
     EXPECT_EQ(pick_point(pts, c, {5, 5}, viewport), -1);
+    // Hidden points cannot be picked; the nearest shown one within reach is.
+    const glm::vec4 clip = vp * glm::vec4(pts[1], 1);
+    const glm::vec2 px((clip.x / clip.w + 1) * 0.5f * viewport.x, (1 - clip.y / clip.w) * 0.5f * viewport.y);
+    const std::vector<char> only_0_and_2 = {1, 0, 1};
+    EXPECT_EQ(pick_point(pts, c, px, viewport, 8.0f, only_0_and_2), -1);
+    EXPECT_EQ(pick_point(pts, c, px, viewport, 8.0f, std::vector<char>{0, 1, 0}), 1);
+}
+
+TEST(ViewControl, OrthographicPickPrefersTheFrontPoint) {
+    // Two points on one line of sight: in an orthographic view the nearer one wins.
+    Camera c;
+    c.orthographic = true;
+    c.yaw = 0, c.pitch = 0;  // looking from +x
+    const std::vector<glm::vec3> pts = {{-0.5f, 0, 0}, {0.5f, 0, 0}};
+    const glm::vec2 viewport(400, 300);
+    EXPECT_EQ(pick_point(pts, c, viewport * 0.5f, viewport), 1);
+    c.yaw = 180;  // from -x
+    EXPECT_EQ(pick_point(pts, c, viewport * 0.5f, viewport), 0);
 }
 
 TEST(ViewControl, PickTheFrontFaceUnderTheCursor) {
