@@ -24,6 +24,7 @@
 #include "hullscope/validate.hpp"
 
 #include "cli_checks.hpp"
+#include "hull_summary.hpp"
 #include "gen_command.hpp"
 #include "render_command.hpp"
 #include "trace_command.hpp"
@@ -76,23 +77,6 @@ HullOptions hull_options(const Options& o, const PointSet& set) {
     return h;
 }
 
-// The one-line summary that `hull` and `demo` print, in a fixed key order.
-nlohmann::ordered_json summary(const Hull& hull, std::size_t points, int dimension, double ms) {
-    return {{"points", points},
-            {"dimension", dimension},
-            {"affine_dimension", hull.dimension},
-            {"fallback", fallback_name(hull.fallback)},
-            {"extents", {hull.extents[0], hull.extents[1], hull.extents[2]}},
-            {"vertices", hull.vertices.size()},
-            {"faces", hull.faces.size()},
-            {"edges", hull.edge_count()},
-            {"merges", hull.merges},
-            {"inverted_repairs", hull.inverted_repairs},
-            {"iterations", hull.iterations},
-            {"tolerance", hull.tolerance},
-            {"ms", ms},
-            {"status", hull_status_name(hull.status)}};
-}
 
 // Builds `repeat` times; the median wall time, not the mean, so one slow run does not count.
 Hull timed_build(std::span<const Vec3> points, const HullOptions& options, int repeat, double& ms) {
@@ -145,8 +129,7 @@ std::optional<int> checked_build(std::span<const Vec3> points, const HullOptions
 }
 
 int no_hull(const Hull& hull) {
-    std::cerr << "hullscope: " << (hull.message.empty() ? hull_status_name(hull.status) : hull.message)
-              << '\n';
+    std::cerr << cli::no_hull_message(hull) << '\n';
     return kNoHull;
 }
 
@@ -155,7 +138,7 @@ int run_hull(const Options& o) {
     HullOptions options = hull_options(o, set);
     double ms = 0;
     Hull hull = timed_build(set.points, options, o.repeat, ms);
-    auto line = summary(hull, set.points.size(), set.dimension, ms);
+    auto line = cli::hull_summary(hull, set.points.size(), set.dimension, ms);
     if (hull.status != HullStatus::Ok) {
         std::cout << line.dump() << std::endl;
         return no_hull(hull);
@@ -233,7 +216,7 @@ int run_demo() {
         for (int v : hull.faces[f].vertices) std::cout << ' ' << hull.vertices[v];
         std::cout << "   normal " << format_vec(hull.faces[f].plane.normal) << '\n';
     }
-    std::cout << summary(hull, points.size(), 3, ms).dump() << std::endl;
+    std::cout << cli::hull_summary(hull, points.size(), 3, ms).dump() << std::endl;
     return kDone;
 }
 

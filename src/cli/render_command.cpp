@@ -24,6 +24,8 @@
 #include "hullscope/replay.hpp"
 #include "hullscope/replay_scene.hpp"
 
+#include "cli_checks.hpp"
+
 namespace hullscope::cli {
 
 namespace {
@@ -59,23 +61,6 @@ Exit codes:
   1  no off-screen OpenGL 3.3 context, or a file could not be written
   2  bad usage: a step or event out of range, a bad --size or --camera
   3  the input cannot be read or is malformed)";
-
-struct Size {
-    int w = 1280, h = 720;
-};
-
-std::optional<Size> parse_size(const std::string& text) {
-    const std::size_t x = text.find('x');
-    if (x == std::string::npos) return std::nullopt;
-    Size s;
-    auto a = std::from_chars(text.data(), text.data() + x, s.w);
-    auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), s.h);
-    if (a.ec != std::errc() || a.ptr != text.data() + x || b.ec != std::errc() ||
-        b.ptr != text.data() + text.size())
-        return std::nullopt;
-    if (s.w < 16 || s.h < 16 || s.w > 8192 || s.h > 8192) return std::nullopt;
-    return s;
-}
 
 bool parse_count(std::string_view text, std::size_t& out) {
     auto r = std::from_chars(text.data(), text.data() + text.size(), out);
@@ -146,7 +131,7 @@ bool RenderCommand::parsed() const { return sub_->parsed(); }
 
 int RenderCommand::run() const {
     const Options& o = *o_;
-    const std::optional<Size> size = parse_size(o.size);
+    const std::optional<Size> size = parse_size(o.size, 16, 16);
     if (!size) return usage("--size must be WxH, each from 16 to 8192, not '" + o.size + "'");
     if (o.sheet && !o.step.empty()) return usage("--sheet takes --steps A:B or the whole run, not --step");
     if (o.sheet && !o.event.empty()) return usage("--sheet takes --steps A:B or the whole run, not --event");

@@ -2,6 +2,7 @@
 #include "trace_command.hpp"
 
 #include "cli_checks.hpp"
+#include "hull_summary.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -108,24 +109,15 @@ int TraceCommand::run() const {
         std::cerr << "hullscope trace: " << e.what() << '\n';
         return kWriteFailed;
     }
-    nlohmann::ordered_json line = {{"points", set.points.size()},
-                                   {"dimension", set.dimension},
-                                   {"affine_dimension", hull.dimension},
-                                   {"vertices", hull.vertices.size()},
-                                   {"faces", hull.faces.size()},
-                                   {"edges", hull.edge_count()},
-                                   {"merges", hull.merges},
-                                   {"inverted_repairs", hull.inverted_repairs},
-                                   {"iterations", hull.iterations},
-                                   {"tolerance", hull.tolerance},
-                                   {"events", log.size()},
-                                   {"bytes", bytes.size()},
-                                   {"ms", std::chrono::duration<double, std::milli>(t1 - t0).count()},
-                                   {"status", hull_status_name(hull.status)},
-                                   {"out", o.out}};
+    // The `hull` line, and what the trace holds.
+    nlohmann::ordered_json line = hull_summary(hull, set.points.size(), set.dimension,
+                                               std::chrono::duration<double, std::milli>(t1 - t0).count());
+    line["events"] = log.size();
+    line["bytes"] = bytes.size();
+    line["out"] = o.out;
     std::cout << line.dump() << std::endl;
     if (hull.status != HullStatus::Ok) {
-        std::cerr << "hullscope: " << (hull.message.empty() ? hull_status_name(hull.status) : hull.message) << '\n';
+        std::cerr << no_hull_message(hull) << '\n';
         return kNoHull;
     }
     return kDone;

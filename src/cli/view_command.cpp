@@ -151,12 +151,9 @@ int ViewCommand::run() const {
         if (std::string e = apply_camera_json(o.camera, probe); !e.empty()) return usage(e);
         v.camera_json = o.camera;
     }
-    const std::size_t x = o.size.find('x');
-    int w = 0, h = 0;
-    if (x == std::string::npos || !parse_int(o.size.substr(0, x), w) || !parse_int(o.size.substr(x + 1), h) || w < 640 ||
-        h < 400 || w > 8192 || h > 8192)
-        return usage("--size must be WxH, at least 640x400, not '" + o.size + "'");
-    v.width = w, v.height = h;
+    const std::optional<Size> size = parse_size(o.size, 640, 400);
+    if (!size) return usage("--size must be WxH, at least 640x400 and at most 8192x8192, not '" + o.size + "'");
+    v.width = size->w, v.height = size->h;
     v.play = o.play;
     v.speed = o.speed;
     v.stats_path = o.stats;

@@ -89,13 +89,14 @@ Renderer::Renderer(const GlApi& gl) : gl_(gl), impl_(std::make_unique<Impl>()) {
     gl.BindBuffer(GL_ARRAY_BUFFER, m.strip_vbo);
     gl.BufferData(GL_ARRAY_BUFFER, sizeof strip, strip, GL_STATIC_DRAW);
 
-    auto instanced = [&](GLuint vao, GLuint vbo, GLuint attrib, GLint size, GLenum type, GLboolean norm,
-                         GLsizei stride, std::size_t at) {
+    // One vertex attribute of `vao`, read from `vbo`: per vertex, or per instance (divisor 1).
+    auto attribute = [&](GLuint vao, GLuint vbo, GLuint attrib, GLint size, GLenum type, GLboolean norm,
+                         GLsizei stride, std::size_t at, GLuint divisor = 0) {
         gl.BindVertexArray(vao);
         gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
         gl.EnableVertexAttribArray(attrib);
         gl.VertexAttribPointer(attrib, size, type, norm, stride, offset(at));
-        gl.VertexAttribDivisor(attrib, 1);
+        if (divisor) gl.VertexAttribDivisor(attrib, divisor);
     };
     GLuint vaos[3], vbos[3];
     gl.GenVertexArrays(3, vaos);
@@ -103,35 +104,22 @@ Renderer::Renderer(const GlApi& gl) : gl_(gl), impl_(std::make_unique<Impl>()) {
     m.point_vao = vaos[0], m.segment_vao = vaos[1], m.face_vao = vaos[2];
     m.point_vbo = vbos[0], m.segment_vbo = vbos[1], m.face_vbo = vbos[2];
 
-    gl.BindVertexArray(m.point_vao);
-    gl.BindBuffer(GL_ARRAY_BUFFER, m.point_vbo);
     constexpr GLsizei ps = sizeof(PointSprite);
-    gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, ps, offset(offsetof(PointSprite, position)));
-    gl.EnableVertexAttribArray(1);
-    gl.VertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, ps, offset(offsetof(PointSprite, size_px)));
-    gl.EnableVertexAttribArray(2);
-    gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, ps, offset(offsetof(PointSprite, color)));
+    attribute(m.point_vao, m.point_vbo, 0, 3, GL_FLOAT, GL_FALSE, ps, offsetof(PointSprite, position));
+    attribute(m.point_vao, m.point_vbo, 1, 1, GL_FLOAT, GL_FALSE, ps, offsetof(PointSprite, size_px));
+    attribute(m.point_vao, m.point_vbo, 2, 4, GL_UNSIGNED_BYTE, GL_TRUE, ps, offsetof(PointSprite, color));
 
-    gl.BindVertexArray(m.segment_vao);
-    gl.BindBuffer(GL_ARRAY_BUFFER, m.strip_vbo);
-    gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, offset(0));
     constexpr GLsizei ss = sizeof(Segment);
-    instanced(m.segment_vao, m.segment_vbo, 1, 3, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, a));
-    instanced(m.segment_vao, m.segment_vbo, 2, 3, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, b));
-    instanced(m.segment_vao, m.segment_vbo, 3, 1, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, width_px));
-    instanced(m.segment_vao, m.segment_vbo, 4, 4, GL_UNSIGNED_BYTE, GL_TRUE, ss, offsetof(Segment, color));
+    attribute(m.segment_vao, m.strip_vbo, 0, 2, GL_FLOAT, GL_FALSE, 0, 0);
+    attribute(m.segment_vao, m.segment_vbo, 1, 3, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, a), 1);
+    attribute(m.segment_vao, m.segment_vbo, 2, 3, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, b), 1);
+    attribute(m.segment_vao, m.segment_vbo, 3, 1, GL_FLOAT, GL_FALSE, ss, offsetof(Segment, width_px), 1);
+    attribute(m.segment_vao, m.segment_vbo, 4, 4, GL_UNSIGNED_BYTE, GL_TRUE, ss, offsetof(Segment, color), 1);
 
-    gl.BindVertexArray(m.face_vao);
-    gl.BindBuffer(GL_ARRAY_BUFFER, m.face_vbo);
     constexpr GLsizei fs = sizeof(FaceVertex);
-    gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, fs, offset(offsetof(FaceVertex, position)));
-    gl.EnableVertexAttribArray(1);
-    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, fs, offset(offsetof(FaceVertex, normal)));
-    gl.EnableVertexAttribArray(2);
-    gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, fs, offset(offsetof(FaceVertex, color)));
+    attribute(m.face_vao, m.face_vbo, 0, 3, GL_FLOAT, GL_FALSE, fs, offsetof(FaceVertex, position));
+    attribute(m.face_vao, m.face_vbo, 1, 3, GL_FLOAT, GL_FALSE, fs, offsetof(FaceVertex, normal));
+    attribute(m.face_vao, m.face_vbo, 2, 4, GL_UNSIGNED_BYTE, GL_TRUE, fs, offsetof(FaceVertex, color));
     gl.BindVertexArray(0);
     static_assert(sizeof(PointSprite) == 20 && sizeof(Segment) == 32 && sizeof(FaceVertex) == 28);
 }

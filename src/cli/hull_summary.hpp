@@ -1,0 +1,37 @@
+// The one JSON line that `hull`, `demo` and `trace` print about a build, in a fixed key order,
+// and the sentence they print when there is no hull.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "hullscope/events.hpp"
+#include "hullscope/quickhull.hpp"
+
+namespace hullscope::cli {
+
+inline nlohmann::ordered_json hull_summary(const Hull& hull, std::size_t points, int dimension, double ms) {
+    return {{"points", points},
+            {"dimension", dimension},
+            {"affine_dimension", hull.dimension},
+            {"fallback", fallback_name(hull.fallback)},
+            {"extents", {hull.extents[0], hull.extents[1], hull.extents[2]}},
+            {"vertices", hull.vertices.size()},
+            {"faces", hull.faces.size()},
+            {"edges", hull.edge_count()},
+            {"merges", hull.merges},
+            {"inverted_repairs", hull.inverted_repairs},
+            {"iterations", hull.iterations},
+            {"tolerance", hull.tolerance},
+            {"ms", ms},
+            {"status", hull_status_name(hull.status)}};
+}
+
+// "hullscope: <why there is no hull>"
+inline std::string no_hull_message(const Hull& hull) {
+    return "hullscope: " + (hull.message.empty() ? std::string(hull_status_name(hull.status)) : hull.message);
+}
+
+}  // namespace hullscope::cli
