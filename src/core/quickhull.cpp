@@ -15,8 +15,14 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <tuple>
+#include <type_traits>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 // The per-point lambdas of distribute() must be inlined into its loops; GCC otherwise calls
 // them once a point through a closure, which halves the speed of the hottest loop.
@@ -42,6 +48,51 @@ struct ConflictPoint {
     Vec3 p() const { return {x, y, z}; }
 };
 
+// Memory for conflict lists and per-point slots. The first lists of a large input hold most
+// of its points, and touching tens of megabytes of fresh pages 4 KiB at a time cost about a
+// fifth of a first 10^6-point build (page faults, measured in a VM); big blocks are therefore
+// aligned to 2 MiB and offered to the kernel for transparent huge pages (Linux, where THP is
+// "madvise"). Trivial types only: the memory is not initialised.
+struct FreeDeleter {
+    void operator()(void* p) const { std::free(p); }
+};
+template <class T> using BigBuffer = std::unique_ptr<T[], FreeDeleter>;
+
+template <class T> BigBuffer<T> allocate_big(std::size_t n) {
+    static_assert(std::is_trivial_v<T>);
+    constexpr std::size_t kHugePage = std::size_t(2) << 20;
+    const std::size_t bytes = n * sizeof(T);
+    void* p = nullptr;
+    if (bytes >= kHugePage) {
+        const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+        p = std::aligned_alloc(kHugePage, rounded);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+        if (p) madvise(p, rounded, MADV_HUGEPAGE);  // a hint: failure only costs speed
+#endif
+    } else {
+        p = std::malloc(bytes > 0 ? bytes : 1);
+    }
+    if (!p) throw std::bad_alloc();
+    return BigBuffer<T>(static_cast<T*>(p));
+}
+
+// A per-point scratch array that keeps its capacity.
+template <class T> class Scratch {
+public:
+    T* reserve(std::size_t n) {  // room for n; the content is not kept
+        if (n > capacity_) {
+            data_ = allocate_big<T>(n);
+            capacity_ = n;
+        }
+        return data_.get();
+    }
+    T* data() { return data_.get(); }
+
+private:
+    BigBuffer<T> data_;
+    std::size_t capacity_ = 0;
+};
+
 // A face's outside points: a buffer sized exactly before it is filled (see distribute), kept
 // with its capacity in a pool.
 class PointList {
@@ -54,7 +105,7 @@ public:
     void clear() { size_ = 0; }
     void start_fill(std::size_t n) {  // drops the content; room for n points
         if (n > capacity_) {
-            data_ = std::make_unique_for_overwrite<ConflictPoint[]>(n);
+            data_ = allocate_big<ConflictPoint>(n);
             capacity_ = n;
         }
         size_ = 0;
@@ -66,7 +117,7 @@ public:
     void grow(std::size_t extra) {  // room for `extra` more, keeping the content
         if (size_ + extra <= capacity_) return;
         std::size_t cap = std::max(size_ + extra, 2 * capacity_);
-        auto bigger = std::make_unique_for_overwrite<ConflictPoint[]>(cap);
+        BigBuffer<ConflictPoint> bigger = allocate_big<ConflictPoint>(cap);
         std::copy(begin(), end(), bigger.get());
         data_ = std::move(bigger);
         capacity_ = cap;
@@ -80,7 +131,7 @@ public:
     ConflictPoint& back() { return data_[size_ - 1]; }
 
 private:
-    std::unique_ptr<ConflictPoint[]> data_;
+    BigBuffer<ConflictPoint> data_;
     std::size_t size_ = 0, capacity_ = 0;
 };
 
@@ -174,7 +225,11 @@ struct QuickHull3D::Impl {
     std::vector<double> cand_best;
     std::vector<PointList*> cand_list;
     std::vector<ConflictPoint*> cand_out;
-    std::vector<int> target;  // per point being distributed: candidate index or -1
+    std::vector<int> cand_step;
+    std::vector<double> cand_dist;  // one point's distances to the candidates
+    std::vector<int> cand_ids;
+    ConflictPoint interior_sink{};
+    Scratch<int> target;  // per point being distributed: its slot (see distribute)
     PointMoves moves;  // only with a listener
     std::vector<int> ev_removed, ev_polygon, ev_also,
         ev_face_vertices, cone_outer, ev_ids, ev_deleted;
@@ -237,61 +292,65 @@ struct QuickHull3D::Impl {
     void distribute(Visit&& visit, std::size_t expected, std::span<const int> candidates) {
         const int k = static_cast<int>(candidates.size());
         cand_planes.resize(k);
-        cand_count.assign(2 * k, 0);  // [0, k): conflict lists, [k, 2k): coplanar lists
+        // Slots: [0, k) conflict lists, [k, 2k) coplanar lists, [2k, 3k) interior (counted
+        // but never stored), so that every point has a slot and the loop needs no branch.
+        cand_count.assign(3 * k, 0);
         cand_best.assign(k, -1.0);
         cand_best_at.assign(k, -1);
+        cand_dist.resize(k);
         for (int j = 0; j < k; ++j) cand_planes[j] = mesh.faces[candidates[j]].plane;
-        target.resize(expected);
         // Everything the loop touches in locals, and the loop compiled twice: without a
         // listener it makes no calls, so nothing has to be reloaded from memory a point.
-        int* slot_of = target.data();
+        int* slot_of = target.reserve(expected);
         int* count = cand_count.data();
         double* farthest = cand_best.data();
         int* farthest_at = cand_best_at.data();
+        double* dist = cand_dist.data();
         const Plane* planes = cand_planes.data();
         const double tol = eps;
         // kPlanes > 0 fixes the number of candidates at compile time (the simplex's four),
         // so the plane loop unrolls.
-        auto first_pass = [&]<bool kListening, int kPlanes>() {
+        auto first_pass = [&]<int kPlanes>() {
         const int planes_count = kPlanes > 0 ? kPlanes : k;
         visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
-            // Branch-free maximum: which plane wins is random, so branches would mispredict.
-            int best_j = 0;
+            // Which plane wins, and whether a point is outside, are random, so every choice
+            // here is arithmetic: a branch would mispredict on a large share of the points
+            // (measured: this loop took twice as long with the choices as branches). The
+            // winner is the first plane at the largest distance.
+            double fixed[kPlanes > 0 ? kPlanes : 1];
+            double* d = kPlanes > 0 ? fixed : dist;
             double best = -HUGE_VAL;
             for (int j = 0; j < planes_count; ++j) {
                 const Plane& pl = planes[j];
-                double d = pl.normal.x * cp.x + pl.normal.y * cp.y + pl.normal.z * cp.z - pl.offset;
-                bool better = d > best;
-                best = better ? d : best;
-                best_j = better ? j : best_j;
+                d[j] = pl.normal.x * cp.x + pl.normal.y * cp.y + pl.normal.z * cp.z - pl.offset;
+                best = std::max(best, d[j]);
             }
-            int slot = -1;
-            if (best > tol) {
-                slot = best_j;
-                if (best > farthest[best_j]) {
-                    farthest[best_j] = best;
-                    farthest_at[best_j] = count[best_j];
-                }
-                if constexpr (kListening) {
-                    moves.assigned.push_back(cp.index);
-                    moves.assigned_to.push_back(mesh.faces[candidates[best_j]].id);
-                }
-            } else if (best > -tol) {
-                slot = k + best_j;
-                if constexpr (kListening) {
-                    moves.coplanar.push_back(cp.index);
-                    moves.coplanar_to.push_back(mesh.faces[candidates[best_j]].id);
-                }
-            } else if constexpr (kListening) {
-                moves.discarded.push_back(cp.index);
+            int best_j = 0;
+            bool before = true;  // no plane so far is at the largest distance
+            for (int j = 0; j + 1 < planes_count; ++j) {
+                before = before & (d[j] != best);
+                best_j += before;
             }
-            if (slot >= 0) ++count[slot];
+            const bool outside = best > tol;
+            const int slot = best_j + k * (static_cast<int>(best <= tol) + static_cast<int>(best <= -tol));
+            if (outside & (best > farthest[best_j])) {  // rare once a far point is found
+                farthest[best_j] = best;
+                farthest_at[best_j] = count[best_j];
+            }
+            ++count[slot];
             *slot_of++ = slot;
         });
         };
-        if (listener) first_pass.template operator()<true, 0>();
-        else if (k == 4) first_pass.template operator()<false, 4>();
-        else first_pass.template operator()<false, 0>();
+        // Cones of up to eight faces (most of them) get a loop unrolled for their size.
+        switch (k) {
+            case 3: first_pass.template operator()<3>(); break;
+            case 4: first_pass.template operator()<4>(); break;
+            case 5: first_pass.template operator()<5>(); break;
+            case 6: first_pass.template operator()<6>(); break;
+            case 7: first_pass.template operator()<7>(); break;
+            case 8: first_pass.template operator()<8>(); break;
+            default: first_pass.template operator()<0>(); break;
+        }
         cand_list.assign(2 * k, nullptr);
         for (int j = 0; j < k; ++j) {
             Face& f = mesh.faces[candidates[j]];
@@ -311,7 +370,10 @@ struct QuickHull3D::Impl {
             }
             if (cand_count[k + j] > 0 && f.coplanar == kNone) f.coplanar = acquire_list();
         }
-        cand_out.assign(2 * k, nullptr);
+        // Interior slots all write to one scratch point and do not advance (see the loop).
+        cand_out.assign(3 * k, &interior_sink);
+        cand_step.assign(3 * k, 0);
+        for (int slot = 0; slot < 2 * k; ++slot) cand_step[slot] = 1;
         for (int j = 0; j < k; ++j) {  // pointers only once the pool has stopped growing
             const Face& f = mesh.faces[candidates[j]];
             if (cand_count[j] > 0) {
@@ -327,10 +389,45 @@ struct QuickHull3D::Impl {
             if (cand_list[slot]) cand_out[slot] = cand_list[slot]->end_for_writing();
         const int* t = target.data();
         ConflictPoint** out = cand_out.data();
-        visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
-            int slot = *t++;
-            if (slot >= 0) *out[slot]++ = cp;
-        });
+        const int* advance = cand_step.data();
+        if (!listener) {
+            visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
+                const int slot = *t++;
+                *out[slot] = cp;
+                out[slot] += advance[slot];
+            });
+        } else {
+            // The moves for the replay, in the order the points came, written as the lists
+            // are: without a branch on where each point went.
+            std::size_t class_count[3] = {0, 0, 0};  // outside, coplanar, interior
+            for (int slot = 0; slot < 3 * k; ++slot) class_count[slot / k] += cand_count[slot];
+            const std::size_t a0 = moves.assigned.size(), c0 = moves.coplanar.size();
+            const std::size_t d0 = moves.discarded.size();
+            moves.assigned.resize(a0 + class_count[0]);
+            moves.assigned_to.resize(a0 + class_count[0]);
+            moves.coplanar.resize(c0 + class_count[1]);
+            moves.coplanar_to.resize(c0 + class_count[1]);
+            moves.discarded.resize(d0 + class_count[2]);
+            int face_sink = 0;
+            int* index_out[3] = {moves.assigned.data() + a0, moves.coplanar.data() + c0,
+                                 moves.discarded.data() + d0};
+            int* face_out[3] = {moves.assigned_to.data() + a0, moves.coplanar_to.data() + c0,
+                                &face_sink};
+            const int face_advance[3] = {1, 1, 0};
+            cand_ids.resize(k);
+            for (int j = 0; j < k; ++j) cand_ids[j] = mesh.faces[candidates[j]].id;
+            const int* ids = cand_ids.data();
+            visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
+                const int slot = *t++;
+                *out[slot] = cp;
+                out[slot] += advance[slot];
+                const int cls = static_cast<int>(slot >= k) + static_cast<int>(slot >= 2 * k);
+                const int j = slot - cls * k;
+                *index_out[cls]++ = cp.index;
+                *face_out[cls] = ids[j];
+                face_out[cls] += face_advance[cls];
+            });
+        }
         for (int slot = 0; slot < 2 * k; ++slot)
             if (cand_list[slot]) cand_list[slot]->commit(cand_count[slot]);
         emit_assignment();
@@ -393,7 +490,7 @@ struct QuickHull3D::Impl {
     // ---- start: checks, tolerance, initial simplex ----------------------------------------
 
     HullStatus start(std::span<const Vec3> points, const HullOptions& options, HullListener* l) {
-        *this = Impl{};  // keeps nothing of a previous run but is cheap: vectors are empty
+        reset();
         pts = points;
         listener = l;
         const int n = static_cast<int>(points.size());
@@ -537,6 +634,25 @@ struct QuickHull3D::Impl {
                 if (i != a && i != b && i != c && i != d) fn(ConflictPoint{points[i].x, points[i].y, points[i].z, i});
         }, n - 4, simplex_faces);
         return status;
+    }
+
+    // Forgets the previous run but keeps the capacity of the big buffers (the conflict-list
+    // pool, the mesh, the per-point slots): a caller building many hulls with one QuickHull3D
+    // then stops paying the kernel for fresh pages on every build (about a sixth of the time
+    // of a 10^6-point hull). Lists come back out of the pool in the order a fresh run takes.
+    void reset() {
+        std::vector<PointList> pool = std::move(lists);
+        HalfEdgeMesh kept_mesh = std::move(mesh);
+        Scratch<int> kept_target = std::move(target);
+        PointMoves kept_moves = std::move(moves);
+        *this = Impl{};
+        moves = std::move(kept_moves);
+        lists = std::move(pool);
+        for (PointList& l : lists) l.clear();
+        for (int l = static_cast<int>(lists.size()) - 1; l >= 0; --l) free_lists.push_back(l);
+        mesh = std::move(kept_mesh);
+        mesh.clear();
+        target = std::move(kept_target);
     }
 
     // No hull at all: no points, non-finite or out-of-range coordinates.
