@@ -477,25 +477,25 @@ TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {
     ASSERT_TRUE(checker.result());
     EXPECT_EQ(*checker.result(), -1) << "the demo keeps every invariant";
 
-    // A fuzzer's open finding: near-duplicate points at 1e54, where a point ends 4.4 tolerances
-    // outside a face at iteration 6 (what `hullscope hull --check` reports).
-    std::vector<Vec3> pts = read_points(std::string(HULLSCOPE_TEST_DATA) + "/fuzz/open/huge_near_duplicates.txt").points;
+    // An open finding: a slab 6e-14 thick, where a point is 5.7 tolerances above a face at
+    // iteration 2, past the validator's 4 (what `hullscope hull --check` reports).
+    std::vector<Vec3> pts = read_points(std::string(HULLSCOPE_TEST_DATA) + "/fuzz/open/thin_slab.txt").points;
     checker.start(pts, {});
     for (int i = 0; i < 3000 && checker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::string detail;
     ASSERT_TRUE(checker.result(&detail));
-    EXPECT_EQ(*checker.result(), 6) << detail;
+    EXPECT_EQ(*checker.result(), 2) << detail;
     EXPECT_NE(detail.find("outside"), std::string::npos) << detail;
     Replay r = replay_of(pts);
-    const std::size_t step = step_after_iteration(r, 6);
+    const std::size_t step = step_after_iteration(r, 2);
     ASSERT_LT(step, r.step_count());
     r.seek(step);
-    EXPECT_EQ(r.state().iteration(), 6);
+    EXPECT_EQ(r.state().iteration(), 2);
     ASSERT_LT(step, r.events().size());
-    // The step is the last of iteration 6: the next event starts iteration 7 or ends the run.
+    // The step is the last of iteration 2: the next event starts iteration 3 or ends the run.
     const Event& next = r.events()[step];
     EXPECT_TRUE(std::holds_alternative<DoneEvent>(next) ||
-                (std::holds_alternative<ExtremePointEvent>(next) && std::get<ExtremePointEvent>(next).iteration == 7));
+                (std::holds_alternative<ExtremePointEvent>(next) && std::get<ExtremePointEvent>(next).iteration == 3));
 }
 
 }  // namespace

@@ -1149,6 +1149,12 @@ struct QuickHull3D::Impl {
         }
         Face& gf = mesh.faces[g];
         const int g_id = gf.id;
+        // A coplanar merge keeps the larger face's plane, the one the smaller was judged
+        // against: refitting to the union let each merge of a chain tilt the plane by up to a
+        // tolerance, and on thin slabs and near-duplicate clusters points ended tens of
+        // tolerances outside (README, Known limits; tests/data/fuzz). Concave and inverted
+        // merges refit, since neither plane describes the union there.
+        const Plane kept_plane = mesh.faces[f].area >= gf.area ? mesh.faces[f].plane : gf.plane;
         mesh.faces[f].area_vector += gf.area_vector;
         gf.state = FaceState::Merged;
         gf.edge = kNone;
@@ -1159,6 +1165,7 @@ struct QuickHull3D::Impl {
 
         if (!remove_redundant_vertices(f)) return true;  // failed; finished is set
         compute_plane(f);
+        if (reason == MergeReason::Coplanar) mesh.faces[f].plane = kept_plane;
         if (listener) {
             ev_polygon.clear();
             int x0 = mesh.faces[f].edge, x = x0;
