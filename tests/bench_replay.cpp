@@ -55,6 +55,30 @@ Stats stats(std::vector<double> v) {
     return s;
 }
 
+// Times of one kind of move (a seek, a step forward, a step back) over several passes: every
+// sample of the first pass, wall and CPU, and per slot the least CPU time of all passes.
+struct MoveTimes {
+    std::vector<double> wall, cpu, least;
+    explicit MoveTimes(std::size_t slots) : least(slots, 1e300) {
+        wall.reserve(slots);
+        cpu.reserve(slots);
+    }
+    // Times move(), which says whether it moved; a move that did not is not counted.
+    template <class Move> bool time(int pass, std::size_t slot, Move&& move) {
+        const double c0 = cpu_ms();
+        const Clock::time_point t0 = Clock::now();
+        const bool moved = move();
+        const double t = ms_since(t0), c = cpu_ms() - c0;
+        if (!moved) return false;
+        if (pass == 0) {
+            wall.push_back(t);
+            cpu.push_back(c);
+        }
+        least[slot] = std::min(least[slot], c);
+        return true;
+    }
+};
+
 // The process's peak resident memory so far, in MiB (Linux), or -1.
 double peak_rss_mib() {
     std::ifstream status("/proc/self/status");
@@ -105,66 +129,29 @@ void run_case(const char* name, std::vector<Vec3> points, std::size_t seeks) {
     gen::Rng rng(42);
     std::vector<std::size_t> targets(seeks);
     for (std::size_t& k : targets) k = rng.below(steps);
-    std::vector<double> seek_ms, seek_cpu, seek_least(seeks, 1e300);
-    seek_ms.reserve(seeks);
-    seek_cpu.reserve(seeks);
+    MoveTimes seek_times(seeks);
     for (int pass = 0; pass < kPasses; ++pass) {
         replay.seek(0);
-        for (std::size_t i = 0; i < seeks; ++i) {
-            const double c0 = cpu_ms();
-            t0 = Clock::now();
-            replay.seek(targets[i]);
-            const double t = ms_since(t0), c = cpu_ms() - c0;
-            if (pass == 0) {
-                seek_ms.push_back(t);
-                seek_cpu.push_back(c);
-            }
-            seek_least[i] = std::min(seek_least[i], c);
-        }
+        for (std::size_t i = 0; i < seeks; ++i)
+            seek_times.time(pass, i, [&] { replay.seek(targets[i]); return true; });
     }
-    Stats s = stats(seek_ms), sc = stats(seek_cpu), sl = stats(seek_least);
+    Stats s = stats(seek_times.wall), sc = stats(seek_times.cpu), sl = stats(seek_times.least);
     std::printf("seek to a random step   median %.4f ms, p99 %.4f ms, max %.4f ms (%zu seeks over %zu steps)\n", s.median,
                 s.p99, s.max, seeks, steps);
     std::printf("  the same, CPU time    median %.4f ms, p99 %.4f ms, max %.4f ms\n", sc.median, sc.p99, sc.max);
 
-    // Every step, forward from 0 to the end, then back.
-    std::vector<double> fwd, bwd, fwd_cpu, bwd_cpu, fwd_least(steps, 1e300), bwd_least(steps, 1e300);
-    fwd.reserve(steps);
-    bwd.reserve(steps);
-    fwd_cpu.reserve(steps);
-    bwd_cpu.reserve(steps);
+    // Every step, forward from 0 to the end, then back; each move is filed under the step it
+    // leaves.
+    MoveTimes fwd(steps), bwd(steps);
     for (int pass = 0; pass < kPasses; ++pass) {
         replay.seek(0);
-        for (;;) {
-            const double c0 = cpu_ms();
-            t0 = Clock::now();
-            const bool moved = replay.forward();
-            const double t = ms_since(t0), c = cpu_ms() - c0;
-            if (!moved) break;
-            if (pass == 0) {
-                fwd.push_back(t);
-                fwd_cpu.push_back(c);
-            }
-            fwd_least[replay.step()] = std::min(fwd_least[replay.step()], c);
-        }
-        for (;;) {
-            const std::size_t from = replay.step();
-            const double c0 = cpu_ms();
-            t0 = Clock::now();
-            const bool moved = replay.back();
-            const double t = ms_since(t0), c = cpu_ms() - c0;
-            if (!moved) break;
-            if (pass == 0) {
-                bwd.push_back(t);
-                bwd_cpu.push_back(c);
-            }
-            bwd_least[from] = std::min(bwd_least[from], c);
-        }
+        while (fwd.time(pass, replay.step(), [&] { return replay.forward(); })) {}
+        while (bwd.time(pass, replay.step(), [&] { return replay.back(); })) {}
     }
-    fwd_least.erase(fwd_least.begin());  // step 0 is reached by no forward() and left by no back()
-    bwd_least.erase(bwd_least.begin());
-    Stats f = stats(fwd), b = stats(bwd), fc = stats(fwd_cpu), bc = stats(bwd_cpu);
-    Stats fl = stats(fwd_least), bl = stats(bwd_least);
+    fwd.least.pop_back();  // the last step is left by no forward(), step 0 by no back()
+    bwd.least.erase(bwd.least.begin());
+    Stats f = stats(fwd.wall), b = stats(bwd.wall), fc = stats(fwd.cpu), bc = stats(bwd.cpu);
+    Stats fl = stats(fwd.least), bl = stats(bwd.least);
     std::printf("step forward (every)    median %.5f ms, p99 %.5f ms, max %.4f ms; CPU max %.4f ms\n", f.median, f.p99,
                 f.max, fc.max);
     std::printf("step back (every)       median %.5f ms, p99 %.5f ms, max %.4f ms; CPU max %.4f ms\n", b.median, b.p99,

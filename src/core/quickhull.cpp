@@ -49,10 +49,10 @@ struct ConflictPoint {
 };
 
 // Memory for conflict lists and per-point slots. The first lists of a large input hold most
-// of its points, and touching tens of megabytes of fresh pages 4 KiB at a time cost about a
-// fifth of a first 10^6-point build (page faults, measured in a VM); big blocks are therefore
-// aligned to 2 MiB and offered to the kernel for transparent huge pages (Linux, where THP is
-// "madvise"). Trivial types only: the memory is not initialised.
+// of its points, and faulting in tens of megabytes of fresh pages 4 KiB at a time is a visible
+// share of a first build; big blocks are therefore aligned to 2 MiB and offered to the kernel
+// for transparent huge pages (Linux, where THP is "madvise"): a first build of 10^6 points in
+// a cube went from 76 to 69 ms (least of 6). Trivial types only: the memory is not initialised.
 struct FreeDeleter {
     void operator()(void* p) const { std::free(p); }
 };
@@ -225,7 +225,6 @@ struct QuickHull3D::Impl {
     std::vector<double> cand_best;
     std::vector<PointList*> cand_list;
     std::vector<ConflictPoint*> cand_out;
-    std::vector<int> cand_step;
     std::vector<double> cand_dist;  // one point's distances to the candidates
     std::vector<int> cand_ids;
     ConflictPoint interior_sink{};
@@ -299,8 +298,8 @@ struct QuickHull3D::Impl {
         cand_best_at.assign(k, -1);
         cand_dist.resize(k);
         for (int j = 0; j < k; ++j) cand_planes[j] = mesh.faces[candidates[j]].plane;
-        // Everything the loop touches in locals, and the loop compiled twice: without a
-        // listener it makes no calls, so nothing has to be reloaded from memory a point.
+        // Everything the loops touch in locals: they make no calls, so nothing has to be
+        // reloaded from memory a point.
         int* slot_of = target.reserve(expected);
         int* count = cand_count.data();
         double* farthest = cand_best.data();
@@ -308,8 +307,7 @@ struct QuickHull3D::Impl {
         double* dist = cand_dist.data();
         const Plane* planes = cand_planes.data();
         const double tol = eps;
-        // kPlanes > 0 fixes the number of candidates at compile time (the simplex's four),
-        // so the plane loop unrolls.
+        // kPlanes > 0 fixes the number of candidates at compile time, so the plane loop unrolls.
         auto first_pass = [&]<int kPlanes>() {
         const int planes_count = kPlanes > 0 ? kPlanes : k;
         visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
@@ -370,10 +368,8 @@ struct QuickHull3D::Impl {
             }
             if (cand_count[k + j] > 0 && f.coplanar == kNone) f.coplanar = acquire_list();
         }
-        // Interior slots all write to one scratch point and do not advance (see the loop).
+        // Interior slots all write to one scratch point, which does not advance.
         cand_out.assign(3 * k, &interior_sink);
-        cand_step.assign(3 * k, 0);
-        for (int slot = 0; slot < 2 * k; ++slot) cand_step[slot] = 1;
         for (int j = 0; j < k; ++j) {  // pointers only once the pool has stopped growing
             const Face& f = mesh.faces[candidates[j]];
             if (cand_count[j] > 0) {
@@ -387,19 +383,14 @@ struct QuickHull3D::Impl {
         }
         for (int slot = 0; slot < 2 * k; ++slot)
             if (cand_list[slot]) cand_out[slot] = cand_list[slot]->end_for_writing();
-        const int* t = target.data();
-        ConflictPoint** out = cand_out.data();
-        const int* advance = cand_step.data();
-        if (!listener) {
-            visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
-                const int slot = *t++;
-                *out[slot] = cp;
-                out[slot] += advance[slot];
-            });
-        } else {
-            // The moves for the replay, in the order the points came, written as the lists
-            // are: without a branch on where each point went.
-            std::size_t class_count[3] = {0, 0, 0};  // outside, coplanar, interior
+        // Second pass: copy each point to its list. With a listener, the replay's moves are
+        // written in the same pass, in the order the points came, again without a branch on
+        // where each point went (the moves are sized from the counts first).
+        int* index_out[3] = {nullptr, nullptr, nullptr};  // outside, coplanar, interior
+        int* face_out[3] = {nullptr, nullptr, nullptr};   // interior: a sink that does not advance
+        int face_sink = 0;
+        if (listener) {
+            std::size_t class_count[3] = {0, 0, 0};
             for (int slot = 0; slot < 3 * k; ++slot) class_count[slot / k] += cand_count[slot];
             const std::size_t a0 = moves.assigned.size(), c0 = moves.coplanar.size();
             const std::size_t d0 = moves.discarded.size();
@@ -408,26 +399,33 @@ struct QuickHull3D::Impl {
             moves.coplanar.resize(c0 + class_count[1]);
             moves.coplanar_to.resize(c0 + class_count[1]);
             moves.discarded.resize(d0 + class_count[2]);
-            int face_sink = 0;
-            int* index_out[3] = {moves.assigned.data() + a0, moves.coplanar.data() + c0,
-                                 moves.discarded.data() + d0};
-            int* face_out[3] = {moves.assigned_to.data() + a0, moves.coplanar_to.data() + c0,
-                                &face_sink};
-            const int face_advance[3] = {1, 1, 0};
+            index_out[0] = moves.assigned.data() + a0;
+            index_out[1] = moves.coplanar.data() + c0;
+            index_out[2] = moves.discarded.data() + d0;
+            face_out[0] = moves.assigned_to.data() + a0;
+            face_out[1] = moves.coplanar_to.data() + c0;
+            face_out[2] = &face_sink;
             cand_ids.resize(k);
             for (int j = 0; j < k; ++j) cand_ids[j] = mesh.faces[candidates[j]].id;
-            const int* ids = cand_ids.data();
+        }
+        const int* t = target.data();
+        ConflictPoint** out = cand_out.data();
+        const int* ids = cand_ids.data();
+        auto second_pass = [&]<bool kRecording>() {
             visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
                 const int slot = *t++;
                 *out[slot] = cp;
-                out[slot] += advance[slot];
-                const int cls = static_cast<int>(slot >= k) + static_cast<int>(slot >= 2 * k);
-                const int j = slot - cls * k;
-                *index_out[cls]++ = cp.index;
-                *face_out[cls] = ids[j];
-                face_out[cls] += face_advance[cls];
+                out[slot] += slot < 2 * k;  // interior points stay on the sink
+                if constexpr (kRecording) {
+                    const int cls = static_cast<int>(slot >= k) + static_cast<int>(slot >= 2 * k);
+                    *index_out[cls]++ = cp.index;
+                    *face_out[cls] = ids[slot - cls * k];
+                    face_out[cls] += cls < 2;
+                }
             });
-        }
+        };
+        if (listener) second_pass.template operator()<true>();
+        else second_pass.template operator()<false>();
         for (int slot = 0; slot < 2 * k; ++slot)
             if (cand_list[slot]) cand_list[slot]->commit(cand_count[slot]);
         emit_assignment();
@@ -637,9 +635,10 @@ struct QuickHull3D::Impl {
     }
 
     // Forgets the previous run but keeps the capacity of the big buffers (the conflict-list
-    // pool, the mesh, the per-point slots): a caller building many hulls with one QuickHull3D
-    // then stops paying the kernel for fresh pages on every build (about a sixth of the time
-    // of a 10^6-point hull). Lists come back out of the pool in the order a fresh run takes.
+    // pool, the mesh, the per-point slots, the recorded moves): a caller building many hulls
+    // with one QuickHull3D then stops paying the kernel for fresh pages on every build (page
+    // faults were about 15% of perf's samples of a repeated 10^6-point cube build). Lists come
+    // back out of the pool in the order a fresh run takes.
     void reset() {
         std::vector<PointList> pool = std::move(lists);
         HalfEdgeMesh kept_mesh = std::move(mesh);
