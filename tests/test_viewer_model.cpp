@@ -14,6 +14,7 @@
 #include "hullscope/generators.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/replay_scene.hpp"
+#include "hullscope/text.hpp"
 #include "hullscope/trace_io.hpp"
 
 #include "inspect.hpp"
@@ -64,8 +65,8 @@ TEST(Timeline, IterationJumpsLandOnIterationStarts) {
     }
 }
 
-// Whenever a point's status or face changes between two steps, a breakpoint on it stops at the
-// later step; and it stops nowhere else but at the events that name it.
+// Whenever a point's status changes between two steps, a breakpoint on it stops at the later
+// step; and it stops nowhere its status and face stay and it is not the extreme point.
 TEST(Breakpoints, OnPointStopsWhereItsStatusChanges) {
     Replay r = replay_of(gen::uniform_ball(300, 5));
     const std::size_t last = r.step_count() - 1;
@@ -74,10 +75,17 @@ TEST(Breakpoints, OnPointStopsWhereItsStatusChanges) {
     for (int p : {0, 7, 42, 299}) {
         Breakpoints b;
         b.points = {p};
+        const std::size_t i = static_cast<std::size_t>(p);
         for (std::size_t k = 1; k <= last; ++k) {
-            const bool changed = states[k].status[static_cast<std::size_t>(p)] != states[k - 1].status[static_cast<std::size_t>(p)];
+            const bool changed = states[k].status[i] != states[k - 1].status[i];
             if (changed) {
                 EXPECT_FALSE(b.hit(r, k).empty()) << "point " << p << " changed at step " << k;
+            }
+            // Nowhere else: only where its status or face changes, or where it becomes EP.
+            const auto* ep = std::get_if<ExtremePointEvent>(&r.events()[k - 1]);
+            const bool named = changed || states[k].face[i] != states[k - 1].face[i] || (ep && ep->point == p);
+            if (!named) {
+                EXPECT_TRUE(b.hit(r, k).empty()) << "point " << p << " stopped at step " << k;
             }
         }
         // Walking next_hit visits exactly the steps hit() names.
@@ -102,10 +110,15 @@ TEST(Breakpoints, OnFaceStopsWhereItIsMadeAndDeleted) {
     for (int f : ids) {
         Breakpoints b;
         b.faces = {f};
-        for (std::size_t k = 1; k <= last; ++k)
+        for (std::size_t k = 1; k <= last; ++k) {
             if (states[k].live.count(f) != states[k - 1].live.count(f)) {
                 EXPECT_FALSE(b.hit(r, k).empty()) << "face " << f << " came or went at step " << k;
             }
+            // Never where the face exists neither before nor after the event.
+            if (!states[k].live.count(f) && !states[k - 1].live.count(f)) {
+                EXPECT_TRUE(b.hit(r, k).empty()) << "face " << f << " stopped at step " << k;
+            }
+        }
     }
 }
 
@@ -283,7 +296,12 @@ TEST(Inspect, DecisionLinesCarryTheNumbers) {
     for (std::size_t k = 0; k < r.step_count(); ++k) {
         r.seek(k);
         const std::vector<std::string> lines = decision_lines(r);
-        EXPECT_FALSE(lines.empty()) << k;
+        ASSERT_FALSE(lines.empty()) << k;  // every branch gives a line; the numbers are what counts
+        if (k > 0)
+            if (const auto* ep = std::get_if<ExtremePointEvent>(&r.events()[k - 1])) {
+                const std::string expected = hullscope::number_text(ep->distance) + " > tolerance " + hullscope::number_text(r.state().tolerance());
+                EXPECT_NE(lines[0].find(expected), std::string::npos) << lines[0];
+            }
         if (const auto* m = r.state().merge()) {
             char distance[32];
             std::snprintf(distance, sizeof distance, "%.3g", m->distance);
@@ -356,6 +374,55 @@ TEST(ViewControl, OrthographicPickPrefersTheFrontPoint) {
     EXPECT_EQ(pick_point(pts, c, viewport * 0.5f, viewport), 1);
     c.yaw = 180;  // from -x
     EXPECT_EQ(pick_point(pts, c, viewport * 0.5f, viewport), 0);
+}
+
+// The legend counts the state, whatever the picture leaves out; the frame says which points
+// it drew, and picking uses that.
+TEST(SceneFrame, LegendCountsAllPointsAndDrawnPointsFollowTheToggles) {
+    Replay r = replay_of(gen::uniform_ball(3000, 2));
+    ReplayScene scene(r);
+    auto orphans_in = [](const Frame& f) -> long {
+        for (const LegendEntry& e : f.overlay.legend)
+            if (e.label.rfind("outside a deleted face  ", 0) == 0) return std::stol(e.label.substr(24));
+        return 0;
+    };
+    FrameOptions thin;
+    thin.point_budget = 20;  // 1 in k drawn of every status but the vertices
+    FrameOptions no_outside;
+    no_outside.point_status[static_cast<std::size_t>(PointStatus::Assigned)] = false;
+    int steps_with_orphans = 0;
+    for (std::size_t k = 0; k < r.step_count(); k += 7) {
+        r.seek(k);
+        const Snapshot s = snapshot(r);
+        long expected = 0;
+        std::size_t vertices = 0;
+        for (std::size_t i = 0; i < s.status.size(); ++i) {
+            expected += s.status[i] == PointStatus::Assigned && !s.live.count(s.face[i]);
+            vertices += s.status[i] == PointStatus::Vertex;
+        }
+        steps_with_orphans += expected > 0;
+        const Frame full = scene.build(), thinned = scene.build(thin), hidden = scene.build(no_outside);
+        EXPECT_EQ(orphans_in(full), expected) << "step " << k;
+        EXPECT_EQ(orphans_in(thinned), expected) << "step " << k;
+        EXPECT_EQ(orphans_in(hidden), expected) << "step " << k;
+        EXPECT_EQ(full.vertex_count, vertices) << "step " << k;
+        ASSERT_EQ(hidden.drawn_points.size(), s.status.size());
+        std::size_t drawn_full = 0, drawn_thin = 0;
+        for (std::size_t i = 0; i < s.status.size(); ++i) {
+            EXPECT_TRUE(full.drawn_points[i]) << "step " << k << " point " << i;
+            if (s.status[i] == PointStatus::Assigned) {
+                EXPECT_FALSE(hidden.drawn_points[i]);
+            }
+            if (s.status[i] == PointStatus::Vertex) {
+                EXPECT_TRUE(thinned.drawn_points[i]);
+            }
+            drawn_full += full.drawn_points[i] != 0, drawn_thin += thinned.drawn_points[i] != 0;
+        }
+        if (s.status.size() - vertices > 200) {
+            EXPECT_LT(drawn_thin, drawn_full) << "step " << k;
+        }
+    }
+    EXPECT_GT(steps_with_orphans, 0) << "the run never has an orphan where it was looked at";
 }
 
 TEST(ViewControl, PickTheFrontFaceUnderTheCursor) {
@@ -445,7 +512,9 @@ TEST(RunLoader, DemoGeneratorFileTraceAndErrors) {
     LoadedRun rebuilt = wait_for(loader);
     ASSERT_TRUE(rebuilt.replay) << rebuilt.error;
     EXPECT_FALSE(rebuilt.from_trace);
-    EXPECT_EQ(rebuilt.options.tolerance, 0);
+    // Built again with the tolerance derived from the data, not the trace's 1e-3.
+    EXPECT_GT(rebuilt.replay->state().tolerance(), 0);
+    EXPECT_LT(rebuilt.replay->state().tolerance(), 1e-6);
 }
 
 TEST(RunLoader, TheLatestRequestWins) {

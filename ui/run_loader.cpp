@@ -1,6 +1,7 @@
 #include "run_loader.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <iterator>
 
@@ -14,16 +15,12 @@ namespace hullscope::ui {
 namespace {
 
 
-std::string base_name(const std::string& path) {
-    const std::size_t slash = path.rfind('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 // Points settled so far (discarded as interior, or taken as EP) over all points: how far the
 // build has come, near enough for a progress bar.
 class ProgressListener final : public HullListener {
 public:
-    ProgressListener(std::atomic<float>& progress, std::size_t points) : progress_(progress), n_(points) {}
+    explicit ProgressListener(std::atomic<float>& progress) : progress_(progress) {}
+    void expect(std::size_t points) { n_ = points; }
     void on_event(const Event& e) override {
         if (const auto* d = std::get_if<PointsDiscardedEvent>(&e)) settled_ += d->points.size();
         else if (std::holds_alternative<ExtremePointEvent>(e)) ++settled_;
@@ -33,7 +30,7 @@ public:
 
 private:
     std::atomic<float>& progress_;
-    std::size_t n_, settled_ = 0;
+    std::size_t n_ = 0, settled_ = 0;
 };
 
 }  // namespace
@@ -41,7 +38,7 @@ private:
 std::string RunRequest::name() const {
     switch (source) {
         case Source::Demo: return "demo";
-        case Source::File: return path == "-" ? std::string("standard input") : base_name(path);
+        case Source::File: return path == "-" ? std::string("standard input") : std::filesystem::path(path).filename().string();
         case Source::Generator: {
             std::string s = "gen " + kind;
             if (kind == "lattice") s += " k=" + std::to_string(params.k > 0 ? params.k : gen::lattice_side(params.n));
@@ -103,61 +100,42 @@ void RunLoader::work(RunRequest request) {
         out.request = request;
         try {
             set_stage("reading", -1);
-            Run run;
             HullOptions options;
             options.tolerance = request.tolerance;
-            auto build = [&](std::vector<Vec3> points, int dimension, std::string source) {
-                run = Run{};
-                run.source = std::move(source);
-                run.points = std::move(points);
-                run.input_dimension = dimension;
-                run.options = options;
-                run.options.input_dimension = dimension;
-                set_stage("building", 0);
-                ProgressListener progress(progress_, run.points.size());
-                struct Both final : HullListener {
-                    HullListener *a, *b;
-                    Both(HullListener* x, HullListener* y) : a(x), b(y) {}
-                    void on_event(const Event& e) override { a->on_event(e), b->on_event(e); }
-                } both(&run.log, &progress);
-                QuickHull3D().build(run.points, run.options, &both);
-            };
+            ProgressListener progress(progress_);
+            Run run;
             if (request.source == RunRequest::Source::Demo) {
-                build(gen::demo_points(), 3, "demo");
+                std::vector<Vec3> points = gen::demo_points();
+                set_stage("building", 0);
+                progress.expect(points.size());
+                run = build_run(std::move(points), 3, "demo", options, &progress);
             } else if (request.source == RunRequest::Source::Generator) {
                 const gen::Kind* kind = gen::find_kind(request.kind);
                 if (!kind) throw std::runtime_error("unknown generator '" + request.kind + "'");
                 gen::Params p = request.params;
                 if (request.kind == "lattice" && p.k <= 0) p.k = gen::lattice_side(p.n);
                 if (request.kind == "cylinder") gen::cylinder_shape(p.n, p.rings, p.per_ring);
-                build(kind->make(p), kind->dimension, request.name());
+                std::vector<Vec3> points = kind->make(p);
+                set_stage("building", 0);
+                progress.expect(points.size());
+                run = build_run(std::move(points), kind->dimension, request.name(), options, &progress);
             } else {
-                // A trace is shown as recorded, or its points built again (rebuild).
-                auto from_trace = [&](Trace t) {
-                    if (request.rebuild) return build(std::move(t.points), t.input_dimension, request.path);
-                    run.source = request.path, run.from_trace = true;
-                    run.points = std::move(t.points), run.input_dimension = t.input_dimension;
-                    run.options = t.options, run.writer_version = std::move(t.writer_version);
-                    run.log = std::move(t.log);
+                // A trace is shown as recorded, or its points built again (rebuild). Standard
+                // input is read once and kept, for re-runs.
+                if (request.path == "-" && !stdin_data_)
+                    stdin_data_.emplace(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+                OpenOptions open;
+                open.hull = options;
+                open.rebuild = request.rebuild;
+                open.also = &progress;
+                open.stdin_data = stdin_data_ ? &*stdin_data_ : nullptr;
+                open.before_build = [&](std::size_t points) {
+                    set_stage("building", 0);
+                    progress.expect(points);
                 };
-                if (request.path == "-") {
-                    if (!stdin_data_)
-                        stdin_data_.emplace(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-                    if (is_trace(*stdin_data_)) from_trace(decode_trace(*stdin_data_, "<stdin>"));
-                    else {
-                        PointSet set = parse_points(*stdin_data_, "<stdin>");
-                        build(std::move(set.points), set.dimension, "-");
-                    }
-                } else {
-                    if (file_is_trace(request.path)) from_trace(read_trace(request.path));
-                    else {
-                        PointSet set = read_points(request.path);  // names a missing or unreadable file
-                        build(std::move(set.points), set.dimension, request.path);
-                    }
-                }
+                run = open_run(request.path, open);
             }
             set_stage("indexing", -1);
-            out.points = run.points;
             out.options = run.options;
             out.from_trace = run.from_trace;
             out.replay = std::make_unique<Replay>(std::move(run));

@@ -34,7 +34,6 @@ struct LoadedRun {
     RunRequest request;
     std::string error;                // non-empty: the run could not be made, replay is null
     std::unique_ptr<Replay> replay;
-    std::vector<Vec3> points;         // a copy, for the validator's re-run
     HullOptions options;              // as the run was made
     bool from_trace = false;
     double seconds = 0;               // wall time to read, build and index

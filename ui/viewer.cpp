@@ -128,6 +128,7 @@ private:
     // still picture is drawn again in full once the motion stops.
     std::optional<OffscreenTarget> still_target_, moving_target_;
     OffscreenTarget* shown_target_ = nullptr;
+    const Frame* shown_frame_ = nullptr;  // the frame drawn into shown_target_
     bool refine_pending_ = false;
     Clock::time_point last_motion_{};
 
@@ -370,6 +371,7 @@ int Viewer::run() {
         if (!out) std::cerr << "hullscope view: cannot write " << options_.stats_path << '\n';
     }
     shown_target_ = nullptr;
+    shown_frame_ = nullptr;
     still_target_.reset();
     moving_target_.reset();
     overlay_.reset();
@@ -419,12 +421,7 @@ void Viewer::install(LoadedRun loaded) {
     if (run_->from_trace && !run_->request.rebuild) settings_.tolerance = run_->options.tolerance;
 
     // Where to stand: the step asked for, the step kept across a re-run, or the first horizon.
-    std::size_t step = 0;
-    for (std::size_t i = 0; i < replay.events().size(); ++i)
-        if (std::holds_alternative<HorizonEvent>(replay.events()[i])) {
-            step = i + 1;
-            break;
-        }
+    std::size_t step = step_after_event(replay.log(), "horizon", 1).value_or(0);
     if (first && options_.step) step = *options_.step;
     else if (same_source) step = run_->request.keep_step;
     replay.seek(std::min(step, replay.step_count() - 1));
@@ -439,7 +436,8 @@ void Viewer::install(LoadedRun loaded) {
 void Viewer::refresh_checker() {
     if (!run_) return;
     if (breaks_.invalid && checked_run_ != run_serial_) {
-        checker_.start(run_->points, run_->options);
+        const std::span<const Vec3> points = run_->replay->points();
+        checker_.start(std::vector<Vec3>(points.begin(), points.end()), run_->options);
         checker_applied_ = false;
         checked_run_ = run_serial_;
     }
@@ -583,14 +581,10 @@ void Viewer::view_input() {
             // A click, not a drag (the farthest the mouse went while down): pick.
             if (io.MouseDragMaxDistanceSqr[0] < 16 && scenes_) {
                 const glm::vec2 px(mouse.x - view_.x, mouse.y - view_.y), size(view_.w, view_.h);
-                // Only points of the statuses shown can be picked.
-                const Replay::State& s = run_->replay->state();
-                std::vector<PointStatus> status(s.point_count());
-                std::vector<int> face(s.point_count());
-                s.fill_points(status, face);
-                std::vector<char> pickable(status.size());
-                for (std::size_t i = 0; i < status.size(); ++i)
-                    pickable[i] = frame_options_.point_status[static_cast<std::size_t>(status[i])];
+                // Only the points the picture shows can be picked (not those hidden by a
+                // toggle or left out past the point budget).
+                const std::vector<char> none;
+                const std::vector<char>& pickable = shown_frame_ ? shown_frame_->drawn_points : none;
                 const int p = pick_point(scenes_->positions(), camera_, px, size, 8.0f, pickable);
                 if (p >= 0) selected_point_ = p, selected_face_ = -1;
                 else {
@@ -1121,11 +1115,6 @@ void Viewer::draw_view() {
     if (frame_dirty_) {
         const Replay::State& s = run_->replay->state();
         face_count_ = s.face_count();
-        std::vector<int> vertices;
-        for (std::size_t i = 0; i < s.face_count(); ++i)
-            for (int v : s.face(i).polygon) vertices.push_back(v);
-        std::sort(vertices.begin(), vertices.end());
-        vertex_count_ = static_cast<std::size_t>(std::unique(vertices.begin(), vertices.end()) - vertices.begin());
         full_stale_ = moving_stale_ = true;
         frame_dirty_ = false;
         view_dirty_ = true;
@@ -1140,6 +1129,7 @@ void Viewer::draw_view() {
         o.selected_face = selected_face_;
         if (moving) o.point_budget = 25000;
         (moving ? moving_frame_ : frame_) = scenes_->build(o);
+        vertex_count_ = (moving ? moving_frame_ : frame_).vertex_count;
         (moving ? moving_stale_ : full_stale_) = false;
         frame_build_ms_ = ms_between(t0, Clock::now());
         scene_ms_.push_back(frame_build_ms_);
@@ -1148,7 +1138,7 @@ void Viewer::draw_view() {
     const Frame& frame = moving ? moving_frame_ : frame_;
     std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_target_;
     if (!target || target->width() != w || target->height() != h) {
-        if (shown_target_ == (target ? &*target : nullptr)) shown_target_ = nullptr;
+        if (shown_target_ == (target ? &*target : nullptr)) shown_target_ = nullptr, shown_frame_ = nullptr;
         target.reset();
         target.emplace(gl_, w, h, moving ? 0 : 4);
         view_dirty_ = true;
@@ -1167,6 +1157,7 @@ void Viewer::draw_view() {
         }
         target->resolve();
         shown_target_ = &*target;
+        shown_frame_ = &frame;
         redraw_ = moving ? Redraw::Moving : Redraw::Still;
         if (moving) refine_pending_ = true;  // the full picture follows once the motion stops
         view_draw_ms_ = ms_between(t0, Clock::now());

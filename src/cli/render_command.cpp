@@ -121,7 +121,7 @@ RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->add_flag("--point-labels", o.point_labels, "label every point with its index");
     sub_->add_flag("--face-labels", o.face_labels, "label every face with its id");
     sub_->add_option("--eps", o.eps, "tolerance for a point file (0: derived from the data)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(CLI::Validator(check_eps, ""))
         ->option_text("E");
 }
 

@@ -214,15 +214,26 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     std::vector<PointStatus> status(n);
     std::vector<int> face_of(n);
     s.fill_points(status, face_of);
-    std::size_t orphans = 0;  // outside points of a face deleted, until they are sorted again
+    // An outside point whose face is deleted, until it is sorted again, is an orphan.
+    auto face_live = [&](int f) {
+        return f >= 0 && static_cast<std::size_t>(f) < color_of.size() && color_of[static_cast<std::size_t>(f)].a != 0;
+    };
     const float base = std::max(2.0f, (n <= 2000 ? 5.0f : n <= 20000 ? 4.0f : n <= 200000 ? 3.0f : 2.0f) * scale);
     // Past a budget only every stride-th point of a status is drawn (the legend says so), which
     // keeps a frame of a large run affordable on a software rasteriser: interior points are done
     // with, so they get the smaller budget; vertices are always drawn.
     const std::size_t open_budget = std::max<std::size_t>(1, options.point_budget);
     const std::size_t interior_budget = std::max<std::size_t>(1, open_budget / 5);
+    // Counted over all points, before toggles and thinning choose what is drawn: the legend
+    // and the caption give the state, not the picture.
     std::array<std::size_t, 5> of_status{};
-    for (PointStatus st : status) of_status[static_cast<std::size_t>(st)]++;
+    std::size_t orphans = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        of_status[static_cast<std::size_t>(status[i])]++;
+        orphans += status[i] == PointStatus::Assigned && !face_live(face_of[i]);
+    }
+    frame.vertex_count = of_status[static_cast<std::size_t>(PointStatus::Vertex)];
+    frame.drawn_points.assign(n, 0);
     auto stride_for = [](std::size_t count, std::size_t budget) {
         return std::max<std::size_t>(1, (count + budget - 1) / budget);
     };
@@ -251,17 +262,13 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         if (seen[static_cast<std::size_t>(st)]++ % stride[static_cast<std::size_t>(st)] != 0 &&
             static_cast<int>(i) != options.selected_point)
             continue;
+        frame.drawn_points[i] = 1;
         PointSprite sp{positions_[i], base, kUnprocessed};
         switch (st) {
         case PointStatus::Unprocessed: break;
         case PointStatus::Assigned: {
             const int f = face_of[i];
-            if (f >= 0 && static_cast<std::size_t>(f) < color_of.size() && color_of[f].a != 0) {
-                sp.color = color_of[f];
-            } else {
-                sp.color = kOrphan;
-                ++orphans;
-            }
+            sp.color = face_live(f) ? color_of[static_cast<std::size_t>(f)] : kOrphan;
             sp.size_px = base + 1;
             if (options.conflict_lines && f >= 0 && static_cast<std::size_t>(f) < centre_of.size() &&
                 !std::isnan(centre_of[static_cast<std::size_t>(f)].x))

@@ -769,42 +769,49 @@ std::optional<std::size_t> step_after_event(const EventLog& log, std::string_vie
     return std::nullopt;
 }
 
-Run open_run(const std::string& path, const HullOptions& options) {
+Run build_run(std::vector<Vec3> points, int input_dimension, std::string source, const HullOptions& options,
+              HullListener* also) {
     Run run;
-    run.source = path;
+    run.source = std::move(source);
+    run.points = std::move(points);
+    run.input_dimension = input_dimension;
+    run.options = options;
+    run.options.input_dimension = input_dimension;
+    struct Tee final : HullListener {
+        HullListener *a, *b;
+        Tee(HullListener* x, HullListener* y) : a(x), b(y) {}
+        void on_event(const Event& e) override { a->on_event(e), b->on_event(e); }
+    } tee(&run.log, also);
+    QuickHull3D().build(run.points, run.options, also ? static_cast<HullListener*>(&tee) : &run.log);
+    return run;
+}
+
+Run open_run(const std::string& path, const OpenOptions& options) {
+    auto build = [&](std::vector<Vec3> points, int dimension) {
+        if (options.before_build) options.before_build(points.size());
+        return build_run(std::move(points), dimension, path, options.hull, options.also);
+    };
     auto from_trace = [&](Trace t) {
+        if (options.rebuild) return build(std::move(t.points), t.input_dimension);
+        Run run;
+        run.source = path;
         run.from_trace = true;
         run.points = std::move(t.points);
         run.input_dimension = t.input_dimension;
         run.options = t.options;
         run.writer_version = std::move(t.writer_version);
         run.log = std::move(t.log);
-    };
-    auto build = [&](PointSet set) {
-        run.points = std::move(set.points);
-        run.input_dimension = set.dimension;
-        run.options = options;
-        run.options.input_dimension = set.dimension;
-        QuickHull3D().build(run.points, run.options, &run.log);
-    };
-    if (path == "-") {
-        std::string data((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
-        if (is_trace(data)) from_trace(decode_trace(data, "<stdin>"));
-        else build(parse_points(data, "<stdin>"));
         return run;
+    };
+    auto from_points = [&](PointSet set) { return build(std::move(set.points), set.dimension); };
+    if (path == "-") {
+        std::string read;
+        if (!options.stdin_data) read.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+        const std::string& data = options.stdin_data ? *options.stdin_data : read;
+        return is_trace(data) ? from_trace(decode_trace(data, "<stdin>")) : from_points(parse_points(data, "<stdin>"));
     }
-    char head[8] = {};
-    std::size_t got = 0;
-    {
-        std::ifstream in(path, std::ios::binary);
-        if (in) {
-            in.read(head, sizeof head);
-            got = static_cast<std::size_t>(in.gcount());
-        }
-    }
-    if (is_trace(std::string_view(head, got))) from_trace(read_trace(path));
-    else build(read_points(path));  // also names a missing or unreadable file
-    return run;
+    // read_points also names a missing or unreadable file.
+    return file_is_trace(path) ? from_trace(read_trace(path)) : from_points(read_points(path));
 }
 
 }  // namespace hullscope

@@ -252,6 +252,8 @@ run "--repeat abc" 2 "$HS" hull "$DATA/cube8.xyz" --repeat abc
 run "--eps -1" 2 "$HS" hull "$DATA/cube8.xyz" --eps -1
 run "--eps nan" 2 "$HS" hull "$DATA/cube8.xyz" --eps nan
 run "--eps inf" 2 "$HS" hull "$DATA/cube8.xyz" --eps inf
+run "render --eps nan" 2 "$HS" render "$DATA/cube8.xyz" --eps nan --out "$TMP/nan.png"
+run "view --eps inf" 2 "$HS" view "$DATA/cube8.xyz" --eps inf
 run "--out with an unknown extension" 2 "$HS" hull "$DATA/cube8.xyz" --out "$TMP/x.stl"
 [[ ! -e "$TMP/x.stl" ]] && pass "nothing written for x.stl" || fail "nothing written for x.stl"
 

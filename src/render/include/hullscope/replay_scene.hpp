@@ -41,6 +41,8 @@ struct FrameOptions {
 struct Frame {
     Scene scene;
     OverlayContent overlay;
+    std::vector<char> drawn_points;  // per input point: 1 if the frame draws it (for picking)
+    std::size_t vertex_count = 0;    // hull vertices at this step
 };
 
 class ReplayScene {

@@ -26,6 +26,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -50,12 +51,29 @@ struct Run {
     EventLog log;                     // the events, in order
 };
 
+// How open_run treats what it finds.
+struct OpenOptions {
+    HullOptions hull;                      // for a point file (and a trace that is rebuilt)
+    bool rebuild = false;                  // a trace: build its points again with `hull`
+    HullListener* also = nullptr;          // told every event of a build as well (progress)
+    std::function<void(std::size_t points)> before_build;  // called with the count, if it builds
+    const std::string* stdin_data = nullptr;  // for "-": these bytes instead of reading std::cin
+};
+
 // Opens `path` as a trace when its content starts with the trace magic (trace_io.hpp), else as
 // a point file (read_points) and builds it with QuickHull3D and an EventLog, with `options`.
 // A trace keeps its own recorded options; `options` applies to point files only. A run whose
 // build found no hull (too few points, degenerate, failed) is still returned with its events.
 // Throws ReadError (point_io.hpp) for an unreadable or malformed file.
-Run open_run(const std::string& path, const HullOptions& options = {});
+Run open_run(const std::string& path, const OpenOptions& options);
+inline Run open_run(const std::string& path, const HullOptions& options = {}) {
+    OpenOptions open;
+    open.hull = options;
+    return open_run(path, open);
+}
+// A run built now from points held in memory (a generator's, the demo's).
+Run build_run(std::vector<Vec3> points, int input_dimension, std::string source, const HullOptions& options,
+              HullListener* also = nullptr);
 
 // The step just after the nth event (1: the first) of type `type` ("horizon", "merge", ...),
 // as `render --event TYPE:N` names it; nothing when the run has fewer (then *count, when given,
