@@ -214,6 +214,25 @@ TEST(Inspect, PointHistoryIsWhereItsStatusChanged) {
     }
 }
 
+// A report kept across steps and brought up to date says what a fresh one says.
+TEST(Inspect, UpdatedPointReportMatchesAFreshOne) {
+    Replay r = replay_of(gen::uniform_ball(400, 3));
+    for (int p : {1, 50, 333}) {
+        r.seek(0);
+        PointReport kept = inspect_point(r, p);
+        for (std::size_t k = 1; k < r.step_count(); k += 3) {
+            r.seek(k);
+            update_point_report(r, kept);
+            const PointReport fresh = inspect_point(r, p);
+            ASSERT_EQ(kept.now.status, fresh.now.status) << "point " << p << " step " << k;
+            EXPECT_EQ(kept.now.face, fresh.now.face);
+            EXPECT_EQ(kept.has_face, fresh.has_face);
+            EXPECT_EQ(kept.distance, fresh.distance);
+            EXPECT_EQ(kept.history.size(), fresh.history.size());
+        }
+    }
+}
+
 TEST(Inspect, AssignedPointsAreAboveTheirFaceAndFacesHaveOutwardPlanes) {
     Replay r = replay_of(gen::uniform_ball(500, 9));
     r.seek(r.step_count() / 2);

@@ -60,14 +60,94 @@ void polygon_plane(std::span<const Vec3> points, std::span<const int> polygon, V
     offset = dot(normal, c);
 }
 
-PointReport inspect_point(const Replay& replay, int point) {
-    PointReport r;
+std::string point_event_text(const Event& e, int point, int* assigned_to) {
+    return std::visit(
+        Overloaded{
+            [&](const InitialSimplexEvent& x) {
+                return find(x.points, point) >= 0 ? std::string("a vertex of the initial simplex") : "";
+            },
+            [&](const ExtremePointEvent& x) {
+                return x.point == point ? "extreme point, " + number_text(x.distance) + " above " + id("face", x.face) : "";
+            },
+            [&](const PointsReassignedEvent& x) {
+                const long k = find(x.points, point);
+                if (k < 0) return std::string();
+                const int f = x.faces[static_cast<std::size_t>(k)];
+                if (assigned_to) *assigned_to = f;
+                return "assigned to " + id("face", f);
+            },
+            [&](const PointsDiscardedEvent& x) {
+                return find(x.points, point) >= 0 ? std::string("inside the hull, discarded") : "";
+            },
+            [&](const PointsCoplanarEvent& x) {
+                const long k = find(x.points, point);
+                return k >= 0 ? "coplanar with " + id("face", x.faces[static_cast<std::size_t>(k)]) : "";
+            },
+            [&](const NewFacesEvent& x) {
+                if (x.apex == point) return std::string("apex of the cone: a hull vertex");
+                return find(x.removed_vertices, point) >= 0 ? std::string("no longer a vertex (inside the cone)") : "";
+            },
+            [&](const MergeEvent& x) {
+                return find(x.removed_vertices, point) >= 0 ? "no longer a vertex (merge into " + id("face", x.face) + ")"
+                                                            : "";
+            },
+            [](const auto&) { return std::string(); },
+        },
+        e);
+}
+
+std::string face_event_text(const Event& e, int face) {
+    return std::visit(
+        Overloaded{
+            [&](const InitialSimplexEvent& x) {
+                return find(x.faces, face) >= 0 ? std::string("made by the initial simplex") : "";
+            },
+            [&](const ExtremePointEvent& x) {
+                return x.face == face ? "its farthest point " + std::to_string(x.point) + " is EP (" +
+                                            number_text(x.distance) + " above)"
+                                      : "";
+            },
+            [&](const VisibleFacesEvent& x) {
+                const long k = find(x.faces, face);
+                return k >= 0 ? "sees EP, " + number_text(x.distances[static_cast<std::size_t>(k)]) + " above" : "";
+            },
+            [&](const HorizonEvent& x) {
+                for (const HorizonEdge& h : x.edges)
+                    if (h.outside == face) return std::string("on the horizon: it does not see EP");
+                return std::string();
+            },
+            [&](const NewFacesEvent& x) {
+                if (find(x.faces, face) >= 0) return "made by the cone at apex " + std::to_string(x.apex);
+                return find(x.deleted_faces, face) >= 0 ? std::string("deleted: it saw EP") : "";
+            },
+            [&](const MergeEvent& x) {
+                const std::string why = std::string(merge_reason_name(x.reason)) + ", distance " +
+                                        number_text(x.distance) + " vs " + number_text(x.tolerance);
+                if (x.face == face) {
+                    std::string a = id("face", x.absorbed);
+                    for (int f : x.also_absorbed) a += " + " + std::to_string(f);
+                    return "absorbs " + a + " (" + why + ")";
+                }
+                if (x.absorbed == face || find(x.also_absorbed, face) >= 0)
+                    return "absorbed by " + id("face", x.face) + " (" + why + ")";
+                return std::string();
+            },
+            [&](const InvertedFaceEvent& x) {
+                return x.face == face ? "inverted: reference distance " + number_text(x.reference_distance) + ", area " +
+                                            number_text(x.area) + "; to merge into " + id("face", x.neighbor)
+                                      : "";
+            },
+            [](const auto&) { return std::string(); },
+        },
+        e);
+}
+
+void update_point_report(const Replay& replay, PointReport& r) {
     const Replay::State& s = replay.state();
-    if (point < 0 || static_cast<std::size_t>(point) >= s.point_count()) return r;
-    r.point = point;
-    r.position = replay.points()[static_cast<std::size_t>(point)];
-    r.now = s.point(point);
+    r.now = s.point(r.point);
     r.tolerance = s.tolerance();
+    r.has_face = false;
+    r.distance = 0;
     if ((r.now.status == PointStatus::Assigned || r.now.status == PointStatus::Coplanar) && s.face_live(r.now.face)) {
         const ReplayFace f = s.face_by_id(r.now.face);
         Vec3 n;
@@ -77,45 +157,21 @@ PointReport inspect_point(const Replay& replay, int point) {
         r.has_face = true;
         r.distance = dot(n, r.position) - offset;
     }
+}
+
+PointReport inspect_point(const Replay& replay, int point) {
+    PointReport r;
+    if (point < 0 || static_cast<std::size_t>(point) >= replay.state().point_count()) return r;
+    r.point = point;
+    r.position = replay.points()[static_cast<std::size_t>(point)];
+    update_point_report(replay, r);
     const EventLog::Events events = replay.events();
     for (std::size_t i = 0; i < events.size(); ++i) {
-        const Event& e = events[i];
-        std::string what = std::visit(
-            Overloaded{
-                [&](const InitialSimplexEvent& x) {
-                    return find(x.points, point) >= 0 ? std::string("a vertex of the initial simplex") : "";
-                },
-                [&](const ExtremePointEvent& x) {
-                    return x.point == point ? "extreme point, " + number_text(x.distance) + " above " + id("face", x.face) : "";
-                },
-                [&](const PointsReassignedEvent& x) {
-                    const long k = find(x.points, point);
-                    if (k < 0) return std::string();
-                    const int f = x.faces[static_cast<std::size_t>(k)];
-                    r.faces_assigned.push_back(f);
-                    return "assigned to " + id("face", f);
-                },
-                [&](const PointsDiscardedEvent& x) {
-                    return find(x.points, point) >= 0 ? std::string("inside the hull, discarded") : "";
-                },
-                [&](const PointsCoplanarEvent& x) {
-                    const long k = find(x.points, point);
-                    return k >= 0 ? "coplanar with " + id("face", x.faces[static_cast<std::size_t>(k)]) : "";
-                },
-                [&](const NewFacesEvent& x) {
-                    if (x.apex == point) return std::string("apex of the cone: a hull vertex");
-                    return find(x.removed_vertices, point) >= 0 ? std::string("no longer a vertex (inside the cone)")
-                                                                : "";
-                },
-                [&](const MergeEvent& x) {
-                    return find(x.removed_vertices, point) >= 0
-                               ? "no longer a vertex (merge into " + id("face", x.face) + ")"
-                               : "";
-                },
-                [](const auto&) { return std::string(); },
-            },
-            e);
-        if (!what.empty()) r.history.push_back({i + 1, iteration_of(e), std::move(what)});
+        int assigned_to = -1;
+        std::string what = point_event_text(events[i], point, &assigned_to);
+        if (what.empty()) continue;
+        if (assigned_to >= 0) r.faces_assigned.push_back(assigned_to);
+        r.history.push_back({i + 1, iteration_of(events[i]), std::move(what)});
     }
     return r;
 }
@@ -129,62 +185,30 @@ FaceReport inspect_face(const Replay& replay, int face) {
     // Only what has happened by the current step: a face made later is "not made yet".
     for (std::size_t i = 0; i < events.size() && i < s.step(); ++i) {
         const Event& e = events[i];
-        auto made = [&](std::span<const int> faces, std::span<const int> vertices, std::size_t per) {
+        std::string what = face_event_text(e, face);
+        if (what.empty()) continue;
+        r.history.push_back({i + 1, iteration_of(e), std::move(what)});
+        // When it was made and deleted, and its polygon then.
+        auto made = [&](std::span<const int> faces, std::span<const int> vertices) {
             const long k = find(faces, face);
-            if (k < 0) return false;
-            last_polygon.assign(vertices.begin() + k * static_cast<long>(per),
-                                vertices.begin() + (k + 1) * static_cast<long>(per));
+            if (k < 0) return;
+            const long per = faces.empty() ? 3 : static_cast<long>(vertices.size() / faces.size());
+            last_polygon.assign(vertices.begin() + k * per, vertices.begin() + (k + 1) * per);
             r.created_step = i + 1;
-            return true;
         };
-        std::string what = std::visit(
-            Overloaded{
-                [&](const InitialSimplexEvent& x) {
-                    const std::size_t per = x.faces.empty() ? 3 : x.face_vertices.size() / x.faces.size();
-                    return made(x.faces, x.face_vertices, per) ? std::string("made by the initial simplex") : "";
-                },
-                [&](const ExtremePointEvent& x) {
-                    return x.face == face ? "its farthest point " + std::to_string(x.point) + " is EP (" +
-                                                number_text(x.distance) + " above)"
-                                          : "";
-                },
-                [&](const VisibleFacesEvent& x) {
-                    const long k = find(x.faces, face);
-                    return k >= 0 ? "sees EP, " + number_text(x.distances[static_cast<std::size_t>(k)]) + " above" : "";
-                },
-                [&](const NewFacesEvent& x) {
-                    const std::size_t per = x.faces.empty() ? 3 : x.face_vertices.size() / x.faces.size();
-                    if (made(x.faces, x.face_vertices, per)) return "made by the cone at apex " + std::to_string(x.apex);
-                    if (find(x.deleted_faces, face) >= 0) {
-                        r.deleted_step = i + 1;
-                        return std::string("deleted: it saw EP");
-                    }
-                    return std::string();
-                },
-                [&](const MergeEvent& x) {
-                    const std::string why = std::string(merge_reason_name(x.reason)) + ", distance " +
-                                            number_text(x.distance) + " vs " + number_text(x.tolerance);
-                    if (x.face == face) {
-                        last_polygon.assign(x.polygon.begin(), x.polygon.end());
-                        std::string a = id("face", x.absorbed);
-                        for (int f : x.also_absorbed) a += " + " + std::to_string(f);
-                        return "absorbs " + a + " (" + why + ")";
-                    }
-                    if (x.absorbed == face || find(x.also_absorbed, face) >= 0) {
-                        r.deleted_step = i + 1;
-                        return "absorbed by " + id("face", x.face) + " (" + why + ")";
-                    }
-                    return std::string();
-                },
-                [&](const InvertedFaceEvent& x) {
-                    return x.face == face ? "inverted: reference distance " + number_text(x.reference_distance) + ", area " +
-                                                number_text(x.area) + "; to merge into " + id("face", x.neighbor)
-                                          : "";
-                },
-                [](const auto&) { return std::string(); },
-            },
-            e);
-        if (!what.empty()) r.history.push_back({i + 1, iteration_of(e), std::move(what)});
+        std::visit(Overloaded{
+                       [&](const InitialSimplexEvent& x) { made(x.faces, x.face_vertices); },
+                       [&](const NewFacesEvent& x) {
+                           made(x.faces, x.face_vertices);
+                           if (find(x.deleted_faces, face) >= 0) r.deleted_step = i + 1;
+                       },
+                       [&](const MergeEvent& x) {
+                           if (x.face == face) last_polygon.assign(x.polygon.begin(), x.polygon.end());
+                           else r.deleted_step = i + 1;  // absorbed: the text above says so
+                       },
+                       [](const auto&) {},
+                   },
+                   e);
     }
     r.live = s.face_live(face);
     if (r.live) {

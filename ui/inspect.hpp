@@ -29,6 +29,9 @@ struct PointReport {
     std::vector<HistoryEntry> history;  // every event that moved it
 };
 PointReport inspect_point(const Replay& replay, int point);
+// Only what depends on the current step (now, has_face, distance, tolerance): the history is
+// the whole run's, so a report kept across steps needs only this.
+void update_point_report(const Replay& replay, PointReport& report);
 
 struct FaceReport {
     int face = -1;
@@ -43,6 +46,12 @@ struct FaceReport {
     std::vector<HistoryEntry> history;  // made, saw EP, merges, repair, deleted
 };
 FaceReport inspect_face(const Replay& replay, int face);
+
+// What event `e` did to a point or a face, as their histories say it; "" when it did not concern
+// them. The breakpoints on points and faces stop where these are not empty. A reassignment also
+// gives the face the point went to in *assigned_to.
+std::string point_event_text(const Event& e, int point, int* assigned_to = nullptr);
+std::string face_event_text(const Event& e, int face);
 
 // The current event's decision with its numbers, one line each: the extreme point's distance,
 // each visible face's distance against the tolerance, the merge's measured distance against

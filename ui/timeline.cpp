@@ -1,5 +1,7 @@
 #include "timeline.hpp"
 
+#include "inspect.hpp"
+
 #include <algorithm>
 #include <cctype>
 
@@ -17,50 +19,6 @@ std::string lower(std::string_view s) {
     std::string out(s);
     for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return out;
-}
-
-// What event `e` does to point p, or "".
-std::string point_role(const Event& e, int p) {
-    return std::visit(
-        Overloaded{
-            [&](const InitialSimplexEvent& x) { return contains(x.points, p) ? std::string("in the simplex") : ""; },
-            [&](const ExtremePointEvent& x) { return x.point == p ? std::string("becomes EP") : ""; },
-            [&](const PointsReassignedEvent& x) { return contains(x.points, p) ? std::string("reassigned") : ""; },
-            [&](const PointsDiscardedEvent& x) { return contains(x.points, p) ? std::string("interior") : ""; },
-            [&](const PointsCoplanarEvent& x) { return contains(x.points, p) ? std::string("coplanar") : ""; },
-            [&](const NewFacesEvent& x) {
-                return contains(x.removed_vertices, p) ? std::string("no longer a vertex") : "";
-            },
-            [&](const MergeEvent& x) { return contains(x.removed_vertices, p) ? std::string("no longer a vertex") : ""; },
-            [](const auto&) { return std::string(); },
-        },
-        e);
-}
-
-// What event `e` does to face f, or "".
-std::string face_role(const Event& e, int f) {
-    return std::visit(
-        Overloaded{
-            [&](const InitialSimplexEvent& x) { return contains(x.faces, f) ? std::string("made") : ""; },
-            [&](const ExtremePointEvent& x) { return x.face == f ? std::string("gives EP") : ""; },
-            [&](const VisibleFacesEvent& x) { return contains(x.faces, f) ? std::string("sees EP") : ""; },
-            [&](const HorizonEvent& x) {
-                for (const HorizonEdge& h : x.edges)
-                    if (h.outside == f) return std::string("on the horizon");
-                return std::string();
-            },
-            [&](const NewFacesEvent& x) {
-                if (contains(x.faces, f)) return std::string("made");
-                return contains(x.deleted_faces, f) ? std::string("deleted") : "";
-            },
-            [&](const MergeEvent& x) {
-                if (x.face == f) return std::string("absorbs a face");
-                return x.absorbed == f || contains(x.also_absorbed, f) ? std::string("absorbed") : "";
-            },
-            [&](const InvertedFaceEvent& x) { return x.face == f ? std::string("inverted") : ""; },
-            [](const auto&) { return std::string(); },
-        },
-        e);
 }
 
 }  // namespace
@@ -92,9 +50,9 @@ std::string Breakpoints::hit(const Replay& replay, std::size_t step) const {
     if (const auto* ep = std::get_if<ExtremePointEvent>(&e); ep && contains(iterations, ep->iteration))
         return "iteration " + std::to_string(ep->iteration);
     for (int p : points)
-        if (std::string role = point_role(e, p); !role.empty()) return "point " + std::to_string(p) + " " + role;
+        if (std::string what = point_event_text(e, p); !what.empty()) return "point " + std::to_string(p) + ": " + what;
     for (int f : faces)
-        if (std::string role = face_role(e, f); !role.empty()) return "face " + std::to_string(f) + " " + role;
+        if (std::string what = face_event_text(e, f); !what.empty()) return "face " + std::to_string(f) + ": " + what;
     return "";
 }
 

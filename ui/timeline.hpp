@@ -25,14 +25,18 @@ std::size_t previous_iteration_step(const Replay& replay, std::size_t step);
 
 struct Breakpoints {
     std::array<bool, kEventTypeCount> types{};  // by Event alternative (event_type_names())
-    std::vector<int> points;      // when the point becomes EP, is reassigned, discarded, coplanar
-    std::vector<int> faces;       // when the face is made, seen, merged, repaired or deleted
+    // Points and faces: at every event of their history in the inspector (point_event_text,
+    // face_event_text): a point in the simplex, EP, apex, reassigned, discarded, coplanar, no
+    // longer a vertex; a face made, giving EP, seeing it, on the horizon, merging, inverted,
+    // deleted.
+    std::vector<int> points;
+    std::vector<int> faces;
     std::vector<int> iterations;  // when the iteration starts (its extreme_point event)
     bool invalid = false;         // at the first step the validator finds an invariant broken
     std::optional<std::size_t> invalid_step;  // that step, once a check of the run found one
 
     bool empty() const;
-    // Why arriving at `step` stops play ("merge", "point 17 reassigned", ...), or "" to go on.
+    // Why arriving at `step` stops play ("merge", "point 17: assigned to face 40", ...), or "" to go on.
     std::string hit(const Replay& replay, std::size_t step) const;
     // The first step after `from` (at most `last`) that hit() stops at, if any.
     std::optional<std::size_t> next_hit(const Replay& replay, std::size_t from, std::size_t last) const;

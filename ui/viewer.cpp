@@ -61,19 +61,10 @@ void section(const char* text) {
     ImGui::Separator();
 }
 
-// The event list's colour for a type: the renderer's colours for the marks they make.
+// The event list's colour for a type: the renderer's colour for the marks it makes.
 ImVec4 type_color(const Event& e) {
-    auto c = [](int r, int g, int b) { return ImVec4(r / 255.0f, g / 255.0f, b / 255.0f, 1.0f); };
-    switch (e.index()) {
-        case 2: return c(255, 110, 130);   // extreme_point
-        case 3: return c(235, 90, 100);    // visible_faces
-        case 4: return c(255, 214, 10);    // horizon
-        case 5: return c(90, 215, 255);    // new_faces
-        case 6: return c(255, 120, 220);   // merge
-        case 7: return c(255, 150, 40);    // inverted_face
-        case 11: return c(140, 230, 140);  // done
-        default: return c(170, 176, 186);
-    }
+    const Rgba c = event_color(e);
+    return ImVec4(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f);
 }
 
 struct Viewport {
@@ -173,6 +164,10 @@ private:
     std::string camera_text_;
     std::string message_;  // the last error or notice, shown in the status bar and a banner
     bool message_is_error_ = false;
+    // The status bar's message, shown for a while (errors in red).
+    void notify(std::string text, bool error) {
+        message_ = std::move(text), message_is_error_ = error, message_at_ = Clock::now();
+    }
     Clock::time_point message_at_{};
     FileDialog file_dialog_;
     std::string title_;
@@ -285,13 +280,7 @@ int Viewer::run() {
         set_imgui_gl_api(gl_);
         ImGui_ImplOpenGL3_Init("#version 330 core");
 
-        for (const std::string& t : options_.break_types)
-            for (std::size_t i = 0; i < kEventTypeCount; ++i)
-                if (event_type_names()[i] == t) breaks_.types[i] = true;
-        breaks_.points = options_.break_points;
-        breaks_.faces = options_.break_faces;
-        breaks_.iterations = options_.break_iterations;
-        breaks_.invalid = options_.break_invalid;
+        breaks_ = options_.breaks;
         player_.set_speed(options_.speed);
         settings_ = options_.run;
         loader_.start(options_.run);
@@ -389,9 +378,7 @@ void Viewer::poll_loader() {
     if (!loaded) return;
     if (!loaded->error.empty()) {
         // The run shown stays as it was.
-        message_ = "could not open " + loaded->request.name() + ": " + loaded->error;
-        message_is_error_ = true;
-        message_at_ = Clock::now();
+        notify("could not open " + loaded->request.name() + ": " + loaded->error, true);
         std::cerr << "hullscope view: " << message_ << '\n';
         return;
     }
@@ -410,10 +397,9 @@ void Viewer::install(LoadedRun loaded) {
     if (selected_point_ >= 0 && static_cast<std::size_t>(selected_point_) >= replay.points().size()) selected_point_ = -1;
     if (!same_source) selected_point_ = selected_face_ = -1;
     applied_filter_.reset();
-    message_ = "opened " + run_->request.name() + ": " + std::to_string(replay.points().size()) + " points, " +
-               std::to_string(replay.step_count() - 1) + " events in " + number_text(run_->seconds) + " s";
-    message_is_error_ = false;
-    message_at_ = Clock::now();
+    notify("opened " + run_->request.name() + ": " + std::to_string(replay.points().size()) + " points, " +
+               std::to_string(replay.step_count() - 1) + " events in " + number_text(run_->seconds) + " s",
+           false);
     settings_ = run_->request;
     stop_reason_.clear();
     point_report_.reset(), face_report_.reset();
@@ -446,10 +432,9 @@ void Viewer::refresh_checker() {
     if (std::optional<int> broken = checker_.result(&detail)) {
         if (*broken >= 0) {
             breaks_.invalid_step = step_after_iteration(*run_->replay, *broken);
-            message_ = "the validator found a broken invariant after iteration " + std::to_string(*broken) + " (step " +
-                       std::to_string(*breaks_.invalid_step) + "): " + detail;
-            message_is_error_ = true;
-            message_at_ = Clock::now();
+            notify("the validator found a broken invariant after iteration " + std::to_string(*broken) + " (step " +
+                       std::to_string(*breaks_.invalid_step) + "): " + detail,
+                   true);
         }
         checker_applied_ = true;
     }
@@ -494,9 +479,7 @@ void Viewer::play_frame(double seconds) {
         if (std::string why = breaks_.hit(replay, replay.step()); !why.empty()) {
             player_.pause();
             stop_reason_ = "breakpoint: " + why;
-            message_ = "stopped at step " + std::to_string(replay.step()) + ", " + stop_reason_;
-            message_is_error_ = false;
-            message_at_ = Clock::now();
+            notify("stopped at step " + std::to_string(replay.step()) + ", " + stop_reason_, false);
             return;
         }
     }
@@ -808,8 +791,12 @@ void Viewer::inspector_tab() {
         selected_face_ = pick_face_input_, selected_point_ = -1, report_step_ = static_cast<std::size_t>(-1), frame_dirty_ = true;
     ImGui::TextDisabled("or click a point or a face in the view");
     if (report_step_ != s.step()) {
-        point_report_.reset(), face_report_.reset();
-        if (selected_point_ >= 0) point_report_ = inspect_point(replay, selected_point_);
+        // A point's history is the whole run's: kept while the point stays selected (a load
+        // resets the report), and only its state now is brought up to the step.
+        if (selected_point_ < 0) point_report_.reset();
+        else if (point_report_ && point_report_->point == selected_point_) update_point_report(replay, *point_report_);
+        else point_report_ = inspect_point(replay, selected_point_);
+        face_report_.reset();
         if (selected_face_ >= 0) face_report_ = inspect_face(replay, selected_face_);
         report_step_ = s.step();
     }
@@ -910,7 +897,7 @@ void Viewer::breakpoints_tab() {
         }
         ImGui::NewLine();
     };
-    id_list("on a point", breaks_.points, add_point_, "when it becomes EP, is reassigned, interior or coplanar");
+    id_list("on a point", breaks_.points, add_point_, "at every event of its history: EP, reassigned, interior, coplanar, ...");
     id_list("on a face", breaks_.faces, add_face_, "when it is made, sees EP, is merged, repaired or deleted");
     id_list("on an iteration", breaks_.iterations, add_iteration_, "when it starts (its extreme point)");
     section("on the validator");
@@ -924,7 +911,7 @@ void Viewer::breakpoints_tab() {
         ImGui::Separator();
         if (ImGui::Button("next breakpoint")) {
             if (auto k = breaks_.next_hit(*run_->replay, run_->replay->step(), run_->replay->step_count() - 1)) seek(*k);
-            else message_ = "no breakpoint after this step", message_is_error_ = false, message_at_ = Clock::now();
+            else notify("no breakpoint after this step", false);
         }
     }
 }
@@ -1037,17 +1024,17 @@ void Viewer::camera_tab() {
         ImGui::SetClipboardText(camera_text_.c_str());
     }
     ImGui::SameLine();
+    bool apply = false;
     if (ImGui::Button("paste")) {
         if (const char* clip = ImGui::GetClipboardText()) camera_text_ = clip;
-        Camera c = camera_;
-        if (std::string e = apply_camera_json(camera_text_, c); e.empty()) camera_ = c, changed = true;
-        else message_ = e, message_is_error_ = true, message_at_ = Clock::now();
+        apply = true;
     }
     ImGui::SameLine();
-    if (ImGui::Button("apply")) {
+    apply |= ImGui::Button("apply");
+    if (apply) {
         Camera c = camera_;
         if (std::string e = apply_camera_json(camera_text_, c); e.empty()) camera_ = c, changed = true;
-        else message_ = e, message_is_error_ = true, message_at_ = Clock::now();
+        else notify(e, true);
     }
     ImGui::InputTextMultiline("##json", &camera_text_, ImVec2(-1, 90));
     if (changed) view_dirty_ = true;
@@ -1105,7 +1092,7 @@ void Viewer::draw_view() {
         fit_camera();
         if (!camera_option_applied_ && !options_.camera_json.empty()) {
             if (std::string e = apply_camera_json(options_.camera_json, camera_); !e.empty()) {
-                message_ = e, message_is_error_ = true, message_at_ = Clock::now();
+                notify(e, true);
                 std::cerr << "hullscope view: " << e << '\n';
             }
         }
@@ -1187,9 +1174,8 @@ void Viewer::screenshot() {
     char name[160];
     std::snprintf(name, sizeof name, "hullscope-step%05zu.png", run_->replay->step());
     std::string error;
-    if (write_png(name, image, &error)) message_ = std::string("wrote ") + name, message_is_error_ = false;
-    else message_ = error, message_is_error_ = true;
-    message_at_ = Clock::now();
+    if (write_png(name, image, &error)) notify(std::string("wrote ") + name, false);
+    else notify(error, true);
     view_dirty_ = true;
 }
 

@@ -8,15 +8,14 @@
 #include <vector>
 
 #include "run_loader.hpp"
+#include "timeline.hpp"
 
 namespace hullscope::ui {
 
 struct ViewerOptions {
     RunRequest run;                          // what to open first (the demo by default)
     std::optional<std::size_t> step;         // where to stand (default: the first horizon)
-    std::vector<std::string> break_types;    // event type names to break on
-    std::vector<int> break_points, break_faces, break_iterations;
-    bool break_invalid = false;
+    Breakpoints breaks;                      // set when the window opens
     std::string camera_json;                 // over the framing of the points
     int width = 1400, height = 860;          // the window
     bool play = false;                       // start playing

@@ -1,6 +1,7 @@
 // `hullscope view`: the options of the interactive viewer, checked, handed to ui::run_viewer.
 #include "view_command.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <iostream>
 #include <string>
@@ -127,23 +128,23 @@ int ViewCommand::run() const {
         const std::size_t colon = b.find(':');
         int id = 0;
         if (b == "invalid") {
-            v.break_invalid = true;
+            v.breaks.invalid = true;
         } else if (colon != std::string::npos) {
             const std::string what = b.substr(0, colon);
             if (!parse_int(b.substr(colon + 1), id)) return usage("--break " + b + ": N must be a whole number");
-            if (what == "point") v.break_points.push_back(id);
-            else if (what == "face") v.break_faces.push_back(id);
-            else if (what == "iteration") v.break_iterations.push_back(id);
+            if (what == "point") v.breaks.points.push_back(id);
+            else if (what == "face") v.breaks.faces.push_back(id);
+            else if (what == "iteration") v.breaks.iterations.push_back(id);
             else return usage("--break " + b + ": expected point:N, face:N or iteration:N");
         } else {
-            bool known = false;
-            for (std::string_view t : event_type_names()) known |= t == b;
-            if (!known) {
+            const std::span<const std::string_view> names = event_type_names();
+            const auto type = std::find(names.begin(), names.end(), b);
+            if (type == names.end()) {
                 std::string types;
-                for (std::string_view t : event_type_names()) types += (types.empty() ? "" : ", ") + std::string(t);
+                for (std::string_view t : names) types += (types.empty() ? "" : ", ") + std::string(t);
                 return usage("--break " + b + ": not an event type (" + types + "), point:N, face:N, iteration:N or invalid");
             }
-            v.break_types.push_back(b);
+            v.breaks.types[static_cast<std::size_t>(type - names.begin())] = true;
         }
     }
     if (!o.camera.empty()) {

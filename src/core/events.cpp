@@ -3,7 +3,6 @@
 #include "hullscope/text.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 #include <iterator>
 #include <string>

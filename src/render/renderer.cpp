@@ -229,7 +229,6 @@ OffscreenTarget::OffscreenTarget(const GlApi& gl, int width, int height, int sam
     GLint max_samples = 0;
     gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     samples = std::min(samples, static_cast<int>(max_samples));
-    samples_ = samples;
     GLuint rb[3];
     gl.GenRenderbuffers(3, rb);
     msaa_color_ = rb[0], msaa_depth_ = rb[1], color_ = rb[2];

@@ -6,8 +6,8 @@
 #include <limits>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
+#include <optional>
 #include <variant>
 
 namespace hullscope {
@@ -74,6 +74,20 @@ std::string title_of(const Replay::State& s, std::size_t steps) {
 
 }  // namespace
 
+Rgba event_color(const Event& e) {
+    return std::visit(Overloaded{
+                          [](const ExtremePointEvent&) { return kExtreme; },
+                          [](const VisibleFacesEvent&) { return kVisible; },
+                          [](const HorizonEvent&) { return kHorizon; },
+                          [](const NewFacesEvent&) { return kNew; },
+                          [](const MergeEvent&) { return kMerged; },
+                          [](const InvertedFaceEvent&) { return kRepaired; },
+                          [](const DoneEvent&) { return kSelected; },
+                          [](const auto&) { return Rgba{170, 176, 186, 255}; },
+                      },
+                      e);
+}
+
 std::vector<Rgba> face_age_ramp() { return {kRamp.begin(), kRamp.end()}; }
 
 ReplayScene::ReplayScene(const Replay& replay) : replay_(replay) {
@@ -133,6 +147,15 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     }
     auto at = [&](int p) { return positions_[static_cast<std::size_t>(p)]; };
     auto valid = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < n; };
+    // The mean of a polygon's valid corners (conflict lines and face labels point there).
+    auto mean_of = [&](std::span<const int> polygon) -> std::optional<glm::vec3> {
+        glm::vec3 c(0.0f);
+        int k = 0;
+        for (int p : polygon)
+            if (valid(p)) c += at(p), ++k;
+        if (k == 0) return std::nullopt;
+        return c / static_cast<float>(k);
+    };
 
     // Faces: fans of their polygons, an edge a pair of points in 2-D.
     std::vector<ReplayFace> faces = s.faces();
@@ -248,13 +271,8 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     std::vector<glm::vec3> centre_of;
     if (options.conflict_lines) {
         centre_of.assign(color_of.size(), glm::vec3(std::numeric_limits<float>::quiet_NaN()));
-        for (const ReplayFace& f : faces) {
-            glm::vec3 c(0.0f);
-            int k = 0;
-            for (int p : f.polygon)
-                if (valid(p)) c += at(p), ++k;
-            if (k && f.id >= 0) centre_of[static_cast<std::size_t>(f.id)] = c / static_cast<float>(k);
-        }
+        for (const ReplayFace& f : faces)
+            if (const auto c = mean_of(f.polygon); c && f.id >= 0) centre_of[static_cast<std::size_t>(f.id)] = *c;
     }
     for (std::size_t i = 0; i < n; ++i) {
         const PointStatus st = status[i];
@@ -372,14 +390,9 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         for (std::size_t i = 0; i < n; ++i)
             overlay.labels.push_back({positions_[i], std::to_string(i), {210, 214, 222, 255}, false});
     if (options.face_labels)
-        for (const ReplayFace& f : faces) {
-            glm::vec3 c(0.0f);
-            int k = 0;
-            for (int p : f.polygon)
-                if (valid(p)) c += at(p), ++k;
-            if (k) overlay.labels.push_back({c / static_cast<float>(k), "f" + std::to_string(f.id),
-                                             {255, 236, 180, 255}, false});
-        }
+        for (const ReplayFace& f : faces)
+            if (const auto c = mean_of(f.polygon))
+                overlay.labels.push_back({*c, "f" + std::to_string(f.id), {255, 236, 180, 255}, false});
 
     // Caption and legend.
     overlay.title = title_of(s, replay_.step_count());

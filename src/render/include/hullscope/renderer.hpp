@@ -51,14 +51,12 @@ public:
     // with its lower left corner at (x, y).
     void resolve();
     void present(unsigned framebuffer, int x, int y);
-    int samples() const { return samples_; }
     int width() const { return width_; }
     int height() const { return height_; }
 
 private:
     const GlApi& gl_;
     int width_, height_;
-    int samples_ = 1;
     unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, fbo_ = 0, color_ = 0;
 };
 

@@ -45,6 +45,10 @@ struct Frame {
     std::size_t vertex_count = 0;    // hull vertices at this step
 };
 
+// The colour frames mark an event's work with (EP, the visible faces, the horizon, the cone,
+// merges, repairs), for lists of events beside the picture; a neutral grey for the rest.
+Rgba event_color(const Event& e);
+
 class ReplayScene {
 public:
     // Keeps the points as floats relative to the centre of their bounding box (so that far
