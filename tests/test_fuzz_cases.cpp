@@ -1,5 +1,6 @@
 // Every point set the hull fuzzer found (tests/data/fuzz, described in its README) must now give
-// a valid hull that contains all of its points, by both checkers.
+// a valid hull that contains all of its points, by both checkers, and keep every invariant
+// after every iteration (what `hullscope hull --check` checks).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,6 +36,16 @@ TEST(FuzzCases, EveryReproducerGivesAValidHull) {
         for (const auto& issue : report.issues) ADD_FAILURE() << issue.invariant << ": " << issue.detail;
         const auto problems = test::check_hull(hull, set.points);
         EXPECT_TRUE(problems.empty()) << test::join_lines(problems);
+
+        if (hull.dimension < 3) continue;  // no mesh to check step by step (as --check)
+        QuickHull3D stepped;
+        ASSERT_EQ(stepped.start(set.points, options), HullStatus::Ok);
+        IncrementalValidator validator(stepped);
+        do {
+            const ValidationReport now = validator.check();
+            ASSERT_TRUE(now.ok()) << "iteration " << stepped.iteration() << ": " << now.issues[0].invariant
+                                  << ": " << now.issues[0].detail;
+        } while (stepped.step());
     }
 }
 

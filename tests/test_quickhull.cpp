@@ -248,6 +248,26 @@ std::vector<Vec3> jittered_copies(std::uint64_t seed) {
     return pts;
 }
 
+// Slabs 45 and 15 tolerances thick (the second kept in 3-D by an explicit tolerance), where
+// chains of coplanar merges once left points and corners tens to thousands of tolerances off
+// (README, Known limits): every finished hull now keeps every invariant.
+TEST(QuickHull, ThinSlabsKeepEveryInvariant) {
+    for (auto [thickness, explicit_tolerance] : {std::pair{3e-14, false}, std::pair{1e-14, true}}) {
+        for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+            gen::Rng rng(seed);
+            std::vector<Vec3> pts(1000);
+            for (Vec3& p : pts) p = {rng.uniform11(), rng.uniform11(), thickness * rng.uniform11()};
+            HullOptions options;
+            if (explicit_tolerance) options.tolerance = derived_tolerance(pts);
+            const Hull hull = QuickHull3D().build(pts, options);
+            ASSERT_EQ(hull.status, HullStatus::Ok) << "t " << thickness << ", seed " << seed;
+            const ValidationReport report = validate(hull, pts);
+            EXPECT_TRUE(report.ok()) << "t " << thickness << ", seed " << seed << ": "
+                                     << (report.ok() ? "" : report.issues[0].detail);
+        }
+    }
+}
+
 class ReplayEveryIteration : public ::testing::TestWithParam<int> {};
 
 TEST_P(ReplayEveryIteration, MatchesTheBuilder) {

@@ -293,7 +293,7 @@ void expect_context_at(const Replay& replay, std::size_t k, const std::vector<Ex
 TEST(Replay, IterationContext) {
     auto all = inputs();
     // Near-duplicate clusters: cone faces come out inverted and are repaired by merges.
-    const Input clusters{"clusters", gen::clusters(100, 23)};
+    const Input clusters{"clusters", gen::clusters(100, 23, 3e-14, 16)};
     for (const Input& in : {all[1], all[0], all[3], all[5], all[9], clusters}) {  // merges, flat, 2-D
         SCOPED_TRACE(in.name);
         Replay replay(in.points, record(in));

@@ -25,9 +25,9 @@
 namespace hullscope::ui {
 namespace {
 
-Replay replay_of(std::vector<Vec3> points) {
+Replay replay_of(std::vector<Vec3> points, const HullOptions& options = {}) {
     EventLog log;
-    QuickHull3D().build(points, {}, &log);
+    QuickHull3D().build(points, options, &log);
     return Replay(std::move(points), std::move(log));
 }
 
@@ -565,25 +565,29 @@ TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {
     ASSERT_TRUE(checker.result());
     EXPECT_EQ(*checker.result(), -1) << "the demo keeps every invariant";
 
-    // An open finding: a slab 6e-14 thick, where a point is 5.7 tolerances above a face at
-    // iteration 2, past the validator's 4 (what `hullscope hull --check` reports).
-    std::vector<Vec3> pts = read_points(std::string(HULLSCOPE_TEST_DATA) + "/fuzz/open/thin_slab.txt").points;
-    checker.start(pts, {});
+    // A tolerance the user set below the rounding of the planes: 1e-16 on points in [-1, 1]³,
+    // whose planes are good to about 2e-16. The validator's limit is 4e-16, and at iteration 10
+    // a merged face's vertex is 4.4e-16 off its plane (what `hullscope hull --check` reports).
+    const std::vector<Vec3> pts = gen::uniform_cube(300, 1);
+    HullOptions tight;
+    tight.tolerance = 1e-16;
+    checker.start(pts, tight);
     for (int i = 0; i < 3000 && checker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::string detail;
     ASSERT_TRUE(checker.result(&detail));
-    EXPECT_EQ(*checker.result(), 2) << detail;
-    EXPECT_NE(detail.find("outside"), std::string::npos) << detail;
-    Replay r = replay_of(pts);
-    const std::size_t step = step_after_iteration(r, 2);
+    EXPECT_EQ(*checker.result(), 10) << detail;
+    EXPECT_NE(detail.find("flat"), std::string::npos) << detail;
+    // The viewer stops where the checker says: the step after iteration 10's last event.
+    Replay r = replay_of(pts, tight);
+    const std::size_t step = step_after_iteration(r, 10);
     ASSERT_LT(step, r.step_count());
     r.seek(step);
-    EXPECT_EQ(r.state().iteration(), 2);
+    EXPECT_EQ(r.state().iteration(), 10);
     ASSERT_LT(step, r.events().size());
-    // The step is the last of iteration 2: the next event starts iteration 3 or ends the run.
+    // The step is the last of iteration 10: the next event starts iteration 11 or ends the run.
     const Event& next = r.events()[step];
     EXPECT_TRUE(std::holds_alternative<DoneEvent>(next) ||
-                (std::holds_alternative<ExtremePointEvent>(next) && std::get<ExtremePointEvent>(next).iteration == 3));
+                (std::holds_alternative<ExtremePointEvent>(next) && std::get<ExtremePointEvent>(next).iteration == 11));
 }
 
 }  // namespace

@@ -281,10 +281,11 @@ std::vector<std::string> decision_lines(const Replay& replay) {
                               std::to_string(x.removed_vertices.size()) + " vertices inside them dropped");
             },
             [&](const MergeEvent& x) {
-                const char* rule = x.reason == MergeReason::Coplanar   ? "within tolerance of the plane: coplanar"
-                                   : x.reason == MergeReason::Concave ? "above the plane by more than tolerance: concave"
+                const char* rule = x.reason == MergeReason::Coplanar
+                                       ? "centroid and corners within tolerance of the larger plane: coplanar"
+                                   : x.reason == MergeReason::Concave ? "a centroid or corner above a plane by more than tolerance: concave"
                                                                       : "repairing an inverted face";
-                out.push_back("centroid distance " + number_text(x.distance) + " against " + number_text(x.tolerance) + ": " + rule);
+                out.push_back("distance " + number_text(x.distance) + " against " + number_text(x.tolerance) + ": " + rule);
                 out.push_back("face " + std::to_string(x.face) + " absorbs " + std::to_string(x.absorbed) +
                               (x.also_absorbed.empty() ? "" : " and " + std::to_string(x.also_absorbed.size()) + " more"));
                 out.push_back("new polygon of " + std::to_string(x.polygon.size()) + " vertices, " +

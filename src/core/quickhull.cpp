@@ -128,6 +128,7 @@ public:
         size_ += other.size_;
     }
     void pop_back() { --size_; }
+    void truncate(std::size_t n) { size_ = std::min(size_, n); }
     ConflictPoint& back() { return data_[size_ - 1]; }
 
 private:
@@ -215,6 +216,13 @@ struct QuickHull3D::Impl {
     std::vector<HorizonEdge> horizon_out;
     std::vector<ConflictPoint> orphans;  // points dropped by a refitted face
     std::vector<ConflictPoint> refit_scratch;
+    struct Lifted {
+        int face;
+        double distance;
+        ConflictPoint point;
+    };
+    std::vector<int> beside, beside_new;
+    std::vector<Lifted> lifted;
     static constexpr std::uint8_t kRequeues = 3;
     std::vector<std::uint8_t> requeued;  // per point: times merged away and sorted again
     std::vector<int> vertex_stamp;  // per point, only with a listener (see build_cone)
@@ -807,6 +815,7 @@ struct QuickHull3D::Impl {
         merge_new_faces();
         if (finished) return false;
         reassign_orphans();
+        recheck_coplanar_beside_cone();
         return true;
     }
 
@@ -921,6 +930,9 @@ struct QuickHull3D::Impl {
                  std::to_string(horizon.size()) + ")");
             return false;
         }
+        shallow_horizon = false;
+        for (int h : horizon)
+            shallow_horizon = shallow_horizon || shallow(mesh.edges[h].face, mesh.twin_face(h));
         if (listener) {
             horizon_out.clear();
             for (int h : horizon)
@@ -1072,6 +1084,18 @@ struct QuickHull3D::Impl {
         }
     }
 
+    // The least and greatest distance of face f's corners from a plane.
+    std::pair<double, double> corner_range(int f, const Plane& plane) const {
+        double lo = INFINITY, hi = -INFINITY;
+        int e0 = mesh.faces[f].edge, e = e0;
+        do {
+            const double d = plane.distance(pts[mesh.edges[e].vert]);
+            lo = std::min(lo, d), hi = std::max(hi, d);
+            e = mesh.edges[e].next;
+        } while (e != e0);
+        return {lo, hi};
+    }
+
     // Looks for one neighbour of f to merge with; merges it and returns true, or returns false.
     bool merge_adjacent(int f, MergeTest test) {
         int e0 = mesh.faces[f].edge, e = e0;
@@ -1094,6 +1118,21 @@ struct QuickHull3D::Impl {
                 double other = f_larger ? f_above_g : g_above_f;
                 if (measured > -eps) do_merge = true;
                 else if (other > -eps) mesh.faces[f].flagged = true;
+            }
+            if (do_merge && measured <= eps) {
+                // Coplanar by the centroids. A coplanar merge keeps the larger face's plane, so
+                // the smaller face's corners must lie within the tolerance of it, not only its
+                // centroid (a triangle's apex is three times as far off). A corner of either
+                // face above the other's plane makes the pair concave (merged and refitted);
+                // the smaller's corner below the larger plane leaves a convex edge. (The larger
+                // face's corners matter when the smaller is a sliver: its plane, fixed by a
+                // short height, can pass well below the larger face's far corners.)
+                const bool f_larger = a.area > b.area;
+                const int lesser = f_larger ? g : f, greater = f_larger ? f : g;
+                auto [lo, hi] = corner_range(lesser, mesh.faces[greater].plane);
+                hi = std::max(hi, corner_range(greater, mesh.faces[lesser].plane).second);
+                if (hi > eps) measured = hi;
+                else if (lo <= -eps) do_merge = false;
             }
             if (do_merge) {
                 MergeReason reason = measured > eps ? MergeReason::Concave : MergeReason::Coplanar;
@@ -1340,6 +1379,102 @@ struct QuickHull3D::Impl {
         }
         orphan_lists.clear();
         orphans.clear();
+    }
+
+    // A point within the tolerance of its face's plane may lie well beside the face: where two
+    // planes meet at a small sine (nearly one plane, or a knife edge such as a slab's rim, where
+    // top and bottom meet at about 1e-13 radians), the tolerance reaches tolerance / sine past
+    // their edge, and a new face across that edge can pass several tolerances below such a
+    // point. So once the cone is merged and the orphans sorted, the coplanar points of the faces
+    // it touches (and its own, some inherited in merges) are tried against the new faces beside
+    // them; a point more than the tolerance above one becomes that face's outside point. Only
+    // small sines can put a point that far beside a face, between the face and the new one or
+    // the deleted one across the horizon, so pairs are tried when the face and the new face meet
+    // at a small sine, or any horizon edge joined two such faces. Trying every pair scanned the
+    // long coplanar lists on the flat sides of a box at every step: 10^5 points on a cube's
+    // faces took four times as long.
+    static constexpr double kShallowCos = 1 - 1e-9;  // sines under about 4.5e-5
+    bool shallow_horizon = false;                    // set by find_horizon
+    bool shallow(int f, int g) const {  // planes meeting at a small sine
+        return std::fabs(dot(mesh.faces[f].plane.normal, mesh.faces[g].plane.normal)) > kShallowCos;
+    }
+    void recheck_coplanar_beside_cone() {
+        ++visit_stamp;
+        beside.clear();
+        auto add = [&](int f) {
+            if (mesh.faces[f].visit == visit_stamp) return;
+            mesh.faces[f].visit = visit_stamp;
+            beside.push_back(f);
+        };
+        for (int f : new_faces) {
+            if (mesh.faces[f].state != FaceState::Live) continue;
+            add(f);
+            int e0 = mesh.faces[f].edge, e = e0;
+            do { add(mesh.twin_face(e)); e = mesh.edges[e].next; } while (e != e0);
+        }
+        lifted.clear();
+        for (int g : beside) {
+            Face& gf = mesh.faces[g];
+            if (gf.coplanar == kNone) continue;
+            beside_new.clear();
+            int e0 = gf.edge, e = e0;
+            do {
+                const int h = mesh.twin_face(e);
+                if (mesh.faces[h].created == iteration &&
+                    (shallow_horizon || shallow(g, h)) &&
+                    std::find(beside_new.begin(), beside_new.end(), h) == beside_new.end())
+                    beside_new.push_back(h);
+                e = mesh.edges[e].next;
+            } while (e != e0);
+            if (beside_new.empty()) continue;
+            PointList& list = lists[gf.coplanar];
+            std::size_t kept = 0;
+            for (std::size_t i = 0; i < list.size(); ++i) {
+                const ConflictPoint cp = list[i];
+                double best = eps;
+                int to = kNone;
+                for (int h : beside_new) {
+                    const double d = mesh.faces[h].plane.distance(cp.p());
+                    if (d > best) best = d, to = h;
+                }
+                if (to == kNone) list[kept++] = cp;
+                else lifted.push_back({to, best, cp});
+            }
+            list.truncate(kept);
+            if (kept == 0) {
+                free_lists.push_back(gf.coplanar);
+                gf.coplanar = kNone;
+            }
+        }
+        if (lifted.empty()) return;
+        std::stable_sort(lifted.begin(), lifted.end(), [](const Lifted& a, const Lifted& b) { return a.face < b.face; });
+        for (std::size_t i = 0; i < lifted.size();) {
+            const int h = lifted[i].face;
+            std::size_t j = i;
+            while (j < lifted.size() && lifted[j].face == h) ++j;
+            Face& hf = mesh.faces[h];
+            if (hf.conflict == kNone) {
+                hf.conflict = acquire_list();
+                lists[hf.conflict].start_fill(0);
+                hf.farthest = kNone;
+            }
+            PointList& list = lists[hf.conflict];
+            list.grow(j - i);
+            for (std::size_t x = i; x < j; ++x) {
+                if (hf.farthest == kNone || lifted[x].distance > hf.farthest_distance) {
+                    hf.farthest = static_cast<int>(list.size());
+                    hf.farthest_distance = lifted[x].distance;
+                }
+                list.push_back(lifted[x].point);
+                if (listener) {
+                    moves.assigned.push_back(lifted[x].point.index);
+                    moves.assigned_to.push_back(hf.id);
+                }
+            }
+            queue_face(h, list.size());
+            i = j;
+        }
+        emit_assignment();
     }
 
     void finish() {

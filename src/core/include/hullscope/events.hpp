@@ -109,8 +109,9 @@ struct NewFacesEvent {
 };
 
 enum class MergeReason : std::uint8_t {
-    Coplanar,   // the smaller face's centroid lies within tolerance of the other's plane
-    Concave,    // ... lies above it by more than the tolerance: the edge is concave
+    Coplanar,   // the smaller face's centroid and corners lie within tolerance of the larger's plane
+    Concave,    // a centroid, or a corner of a pair coplanar by centroids, lies above the other's
+                // plane by more than the tolerance: the edge is concave
     Inverted,   // repair of a face whose normal points inward or whose area vanished
 };
 
@@ -125,7 +126,7 @@ struct MergeEvent {
     int face = -1;
     int absorbed = -1;
     MergeReason reason = MergeReason::Coplanar;
-    double distance = 0;   // the measured centroid-to-plane distance (see MergeReason)
+    double distance = 0;   // the measured distance to the plane: the centroid's, or the corner's (see MergeReason)
     double tolerance = 0;  // what it was compared against
     std::span<const int> also_absorbed;
     std::span<const int> polygon;
