@@ -204,7 +204,20 @@ TEST(Render, CoreProfileContext) {
     EXPECT_FALSE(renderer().gl_renderer().empty());
 }
 
+TEST(Render, OffscreenContextIsSoftware) {  // OSMesa rasterises on the CPU, whichever driver
+    EXPECT_TRUE(is_software_renderer(renderer().gl_renderer())) << renderer().gl_renderer();
+}
+
 // ---- no GL ---------------------------------------------------------------------------------------
+
+TEST(RenderInfo, SoftwareRendererNames) {
+    EXPECT_TRUE(is_software_renderer("llvmpipe (LLVM 15.0.6, 256 bits)"));
+    EXPECT_TRUE(is_software_renderer("softpipe"));
+    EXPECT_TRUE(is_software_renderer("Software Rasterizer"));
+    EXPECT_FALSE(is_software_renderer("NVIDIA GeForce RTX 3070/PCIe/SSE2"));
+    EXPECT_FALSE(is_software_renderer("AMD Radeon RX 6800 (navi21, LLVM 15.0.6, DRM 3.49, 6.1.0)"));
+    EXPECT_FALSE(is_software_renderer(""));
+}
 
 TEST(RenderPng, RoundTrip) {
     Image image(7, 5);

@@ -114,10 +114,13 @@ private:
     GlApi gl_;
     std::optional<Renderer> renderer_;
     std::optional<Overlay> overlay_;
-    // The 3-D view's targets: multisampled when still, single-sampled while it moves (a drag,
-    // play, a held key), since multisampling is what a software rasteriser pays most for; the
-    // still picture is drawn again in full once the motion stops.
+    // The 3-D view's targets: single-sampled while it moves (a drag, play, a held key) and
+    // thinned to a point budget; the still picture is drawn again in full once the motion
+    // stops, multisampled (still_samples_) unless the rasteriser is software. llvmpipe pays
+    // 2.5 to 3 times as much for 4x multisampling, and the shaders already smooth the edges
+    // of points and lines, so the picture changes little (face outlines, point rims).
     std::optional<OffscreenTarget> still_target_, moving_target_;
+    int still_samples_ = 4;
     OffscreenTarget* shown_target_ = nullptr;
     const Frame* shown_frame_ = nullptr;  // the frame drawn into shown_target_
     bool refine_pending_ = false;
@@ -253,6 +256,7 @@ int Viewer::run() {
             throw RenderError("the window's OpenGL lacks " + missing);
         renderer_.emplace(gl_);
         overlay_.emplace(gl_);
+        still_samples_ = options_.samples >= 0 ? options_.samples : is_software_renderer(gl_renderer_string(gl_)) ? 0 : 4;
 
         IMGUI_CHECKVERSION();
         ImGuiContext* context = ImGui::CreateContext();
@@ -349,6 +353,7 @@ int Viewer::run() {
                                     {"step", run_ && run_->replay ? run_->replay->step() : 0},
                                     {"renderer", renderer_ ? gl_renderer_string(gl_) : ""},
                                     {"view", {static_cast<int>(view_.w), static_cast<int>(view_.h)}},
+                                    {"still_samples", still_samples_},
                                     {"frames", summary(frame_ms_)},
                                     {"idle_frames", summary(idle_ms_)},
                                     {"moving_redraws", summary(moving_redraw_ms_)},
@@ -1127,7 +1132,7 @@ void Viewer::draw_view() {
     if (!target || target->width() != w || target->height() != h) {
         if (shown_target_ == (target ? &*target : nullptr)) shown_target_ = nullptr, shown_frame_ = nullptr;
         target.reset();
-        target.emplace(gl_, w, h, moving ? 0 : 4);
+        target.emplace(gl_, w, h, moving ? 0 : still_samples_);
         view_dirty_ = true;
     }
     if (view_dirty_ || !shown_target_) {

@@ -22,6 +22,7 @@ struct ViewerOptions {
     double speed = 20;                       // steps a second
     std::string stats_path;                  // write frame-time statistics (JSON) there on exit
     double quit_after = 0;                   // seconds; 0 runs until the window is closed
+    int samples = -1;                        // of the still 3-D view; -1: 4, or 0 on a software rasteriser
 };
 
 // Exit codes of run_viewer.

@@ -38,6 +38,10 @@ horizon, ...), point:N, face:N, iteration:N, or invalid (the first step at
 which the validator finds a broken invariant). --camera takes the JSON of
 `hullscope render --camera` (the Camera tab copies the view's).
 
+--samples N sets the multisampling of the still 3-D view (the picture while it
+moves is single-sampled): 4 by default, 0 on a software rasteriser such as
+llvmpipe, whose shaders already smooth the edges of points and lines.
+
 --stats PATH writes frame times (all frames, frames that redrew the 3-D view,
 and key press to new frame) as JSON when the window closes; --quit-after S
 closes it after S seconds (for measurements and tests).
@@ -69,6 +73,7 @@ struct ViewCommand::Options {
     std::size_t n = 1000;
     std::uint64_t seed = 1;
     long long step = -1;
+    int samples = -1;
     double eps = 0, speed = 20, quit_after = 0;
     bool play = false;
 };
@@ -95,6 +100,9 @@ ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->add_option("--speed", o.speed, "play speed in steps a second (default 20)")
         ->check(CLI::Range(0.25, 10000.0))
         ->option_text("S");
+    sub_->add_option("--samples", o.samples, "multisampling of the still view: 0, 2, 4 or 8 (default 4, 0 on a software rasteriser)")
+        ->check(CLI::IsMember({0, 2, 4, 8}))
+        ->option_text("N");
     sub_->add_option("--stats", o.stats, "write frame-time statistics as JSON on exit")->option_text("PATH");
     sub_->add_option("--quit-after", o.quit_after, "close the window after S seconds")
         ->check(CLI::NonNegativeNumber)
@@ -159,6 +167,7 @@ int ViewCommand::run() const {
     v.speed = o.speed;
     v.stats_path = o.stats;
     v.quit_after = o.quit_after;
+    v.samples = o.samples;
     return ui::run_viewer(v);
 }
 

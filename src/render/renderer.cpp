@@ -306,4 +306,10 @@ std::string gl_string(const GlApi& gl, GLenum name) {
 std::string gl_renderer_string(const GlApi& gl) { return gl_string(gl, GL_RENDERER); }
 std::string gl_version_string(const GlApi& gl) { return gl_string(gl, GL_VERSION); }
 
+bool is_software_renderer(std::string_view gl_renderer) {
+    for (std::string_view name : {"llvmpipe", "softpipe", "Software Rasterizer"})
+        if (gl_renderer.find(name) != std::string_view::npos) return true;
+    return false;
+}
+
 }  // namespace hullscope

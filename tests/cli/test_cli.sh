@@ -236,6 +236,8 @@ run "view --break nonsense" 2 "$HS" view --break nonsense &&
 run "view --gen with FILE" 2 "$HS" view "$DATA/cube8.xyz" --gen ball
 run "view --gen unknown" 2 "$HS" view --gen nosuchkind
 run "view --camera bad" 2 "$HS" view --camera '{"zoom": 1}'
+run "view --samples 3" 2 "$HS" view --samples 3 &&
+    expect "view --samples: names the allowed counts" '"0,2,4,8" in err'
 run "--help" 0 "$HS" --help &&
     expect "--help names the subcommands and exit codes" \
         'all(w in out for w in ["hull", "events", "demo", "Exit codes"])'

@@ -150,6 +150,10 @@ else
 fi
 [ -s "$OUT/stats.json" ] && pass "frame statistics written: $(tr -d '\n ' <"$OUT/stats.json" | cut -c1-200)" ||
     fail "no --stats file"
+# Under Xvfb the window's GL is llvmpipe: the still view is single-sampled by default.
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); sys.exit(not ("llvmpipe" in j["renderer"] and j["still_samples"] == 0))' \
+    "$OUT/stats.json" 2>/dev/null && pass "llvmpipe: the still view single-sampled" ||
+    fail "expected still_samples 0 on llvmpipe in $OUT/stats.json"
 trap - EXIT
 
 if [ $failures -gt 0 ]; then

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "hullscope/camera.hpp"
 #include "hullscope/gl_api.hpp"
@@ -63,5 +64,7 @@ private:
 // GL_RENDERER / GL_VERSION of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
 std::string gl_renderer_string(const GlApi& gl);
 std::string gl_version_string(const GlApi& gl);
+// Whether a GL_RENDERER string names one of Mesa's CPU rasterisers (llvmpipe, softpipe, swrast).
+bool is_software_renderer(std::string_view gl_renderer);
 
 }  // namespace hullscope
