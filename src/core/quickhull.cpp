@@ -3,7 +3,8 @@
 // Structure follows the seed (Randy Gaul, "Convex Hull Generation with Quick Hull") and the
 // merging scheme of John Lloyd's QuickHull3D: after each cone is built, new faces are merged with
 // neighbours that are coplanar or concave within the tolerance, first judged against the larger
-// face, then against either, so the hull stays convex and its faces become true polygons.
+// face (a pair coplanar by its centroids by its corners as well), then against either, so the
+// hull stays convex and its faces become true polygons.
 //
 // Hot-path notes: conflict lists hold copies of the points' coordinates, so redistributing
 // orphans streams through contiguous memory instead of gathering from the input; lists are
@@ -273,7 +274,8 @@ struct QuickHull3D::Impl {
     // faces), while its coplanar points stay coplanar, now to f: a merge moves the plane by
     // less than a tolerance, and sorting them all again at every merge would make inputs with
     // many points on flat sides quadratic. (As in Qhull, they are sorted again only when their
-    // face is deleted or refitted.)
+    // face is deleted or refitted, and tried against new faces beside it at a small sine: see
+    // recheck_coplanar_beside_cone.)
     void absorb_lists(int f, Face& g) {
         Face& keep = mesh.faces[f];
         int from = g.coplanar;
@@ -291,7 +293,8 @@ struct QuickHull3D::Impl {
     // goes to the conflict list of the face it is farthest above; a point within the tolerance
     // of its nearest plane is coplanar and kept in that face's coplanar list, to be looked at
     // again if the face is deleted or refitted (merges move planes by up to a tolerance, and
-    // would otherwise leave such points outside); any other point is interior, for good.
+    // would otherwise leave such points outside) or a new face is made beside it at a small
+    // sine; any other point is interior, for good.
     // Two passes, a counting sort: the first finds each point's list, the second copies it
     // into a list sized exactly, so lists never regrow. visit(fn) calls fn(ConflictPoint) for
     // every point, in the same order both times.
@@ -571,9 +574,15 @@ struct QuickHull3D::Impl {
         double line_distance = std::sqrt(best) / pair_distance;
         extents[1] = line_distance;
         if (line_distance <= eps) return segment_hull(a, b, c, options.input_dimension);
-        // The point farthest from the plane a-b-c.
-        Vec3 normal = cross(ab, points[c] - pa);
-        normal = normal * (1.0 / length(normal));
+        // The point farthest from the plane a-b-c, whose normal comes from the two shorter edges
+        // of the triangle: a and b are the farthest pair, so ab is nearly its longest edge, and
+        // on a needle (c near a) the cross product of ab and ac lost all precision; b, a
+        // vertex, was then 1e-2 off the plane and chosen as the fourth point (tests/data/fuzz).
+        Face base_plane;
+        triangle_plane(pa, points[b], points[c], base_plane);
+        const Vec3 area = base_plane.area_vector;  // divided, so that an axis comes out exactly 1
+        const double area_length = length(area);
+        const Vec3 normal{area.x / area_length, area.y / area_length, area.z / area_length};
         int d = -1;
         double signed_best = 0;
         best = -1;
@@ -1192,7 +1201,8 @@ struct QuickHull3D::Impl {
         // tolerance, and on thin slabs and near-duplicate clusters points ended tens of
         // tolerances outside (README, Known limits; tests/data/fuzz). Concave and inverted
         // merges refit, since neither plane describes the union there.
-        const Plane kept_plane = mesh.faces[f].area >= gf.area ? mesh.faces[f].plane : gf.plane;
+        // (On equal areas g's, as merge_adjacent takes g for the larger and checks f's corners.)
+        const Plane kept_plane = mesh.faces[f].area > gf.area ? mesh.faces[f].plane : gf.plane;
         mesh.faces[f].area_vector += gf.area_vector;
         gf.state = FaceState::Merged;
         gf.edge = kNone;

@@ -144,7 +144,8 @@ struct InvertedFaceEvent {
 };
 
 // Outside points moved to the conflict list of a face (after the simplex, or orphaned by the
-// deletion or merging of their face). points[i] goes to faces[i].
+// deletion or merging of their face, or coplanar points now above a new face beside their
+// face). points[i] goes to faces[i].
 struct PointsReassignedEvent {
     int iteration = 0;
     std::span<const int> points;
@@ -160,7 +161,8 @@ struct PointsDiscardedEvent {
 
 // Points within the tolerance of the plane of faces[i] (and above no face): on the hull's
 // surface as far as the tolerance can tell, so not vertices. They are looked at again when
-// their face is deleted or refitted, since merges move planes.
+// their face is deleted or refitted, since merges move planes, and against new faces made
+// beside their face at a small sine (then a points_reassigned event moves them).
 struct PointsCoplanarEvent {
     int iteration = 0;
     std::span<const int> points;
