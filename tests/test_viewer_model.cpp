@@ -565,9 +565,9 @@ TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {
     ASSERT_TRUE(checker.result());
     EXPECT_EQ(*checker.result(), -1) << "the demo keeps every invariant";
 
-    // A tolerance the user set below the rounding of the planes: 1e-16 on points in [-1, 1]³,
-    // whose planes are good to about 2e-16. The validator's limit is 4e-16, and at iteration 10
-    // a merged face's vertex is 4.4e-16 off its plane (what `hullscope hull --check` reports).
+    // A tolerance the user set below the rounding of the planes: 1e-16 on points in [-1, 1]³
+    // (derived: 2.0e-15). The validator's limit is 4e-16, and at iteration 10 a merged face's
+    // vertex is 4.4e-16 off its plane (what `hullscope hull --check --eps 1e-16` reports).
     const std::vector<Vec3> pts = gen::uniform_cube(300, 1);
     HullOptions tight;
     tight.tolerance = 1e-16;

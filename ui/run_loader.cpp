@@ -103,22 +103,24 @@ void RunLoader::work(RunRequest request) {
             HullOptions options;
             options.tolerance = request.tolerance;
             ProgressListener progress(progress_);
+            auto building = [&](std::size_t points) {
+                set_stage("building", 0);
+                progress.expect(points);
+            };
+            auto build = [&](std::vector<Vec3> points, int dimension, std::string source) {
+                building(points.size());
+                return build_run(std::move(points), dimension, std::move(source), options, &progress);
+            };
             Run run;
             if (request.source == RunRequest::Source::Demo) {
-                std::vector<Vec3> points = gen::demo_points();
-                set_stage("building", 0);
-                progress.expect(points.size());
-                run = build_run(std::move(points), 3, "demo", options, &progress);
+                run = build(gen::demo_points(), 3, "demo");
             } else if (request.source == RunRequest::Source::Generator) {
                 const gen::Kind* kind = gen::find_kind(request.kind);
                 if (!kind) throw std::runtime_error("unknown generator '" + request.kind + "'");
                 gen::Params p = request.params;
                 if (request.kind == "lattice" && p.k <= 0) p.k = gen::lattice_side(p.n);
                 if (request.kind == "cylinder") gen::cylinder_shape(p.n, p.rings, p.per_ring);
-                std::vector<Vec3> points = kind->make(p);
-                set_stage("building", 0);
-                progress.expect(points.size());
-                run = build_run(std::move(points), kind->dimension, request.name(), options, &progress);
+                run = build(kind->make(p), kind->dimension, request.name());
             } else {
                 // A trace is shown as recorded, or its points built again (rebuild). Standard
                 // input is read once and kept, for re-runs.
@@ -129,10 +131,7 @@ void RunLoader::work(RunRequest request) {
                 open.rebuild = request.rebuild;
                 open.also = &progress;
                 open.stdin_data = stdin_data_ ? &*stdin_data_ : nullptr;
-                open.before_build = [&](std::size_t points) {
-                    set_stage("building", 0);
-                    progress.expect(points);
-                };
+                open.before_build = building;
                 run = open_run(request.path, open);
             }
             set_stage("indexing", -1);

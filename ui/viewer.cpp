@@ -903,7 +903,7 @@ void Viewer::breakpoints_tab() {
         ImGui::NewLine();
     };
     id_list("on a point", breaks_.points, add_point_, "at every event of its history: EP, reassigned, interior, coplanar, ...");
-    id_list("on a face", breaks_.faces, add_face_, "when it is made, sees EP, is merged, repaired or deleted");
+    id_list("on a face", breaks_.faces, add_face_, "at every event of its history: made, gives or sees EP, on the horizon, merged, ...");
     id_list("on an iteration", breaks_.iterations, add_iteration_, "when it starts (its extreme point)");
     section("on the validator");
     if (ImGui::Checkbox("the first step with a broken invariant", &breaks_.invalid) && breaks_.invalid) checked_run_ = 0;

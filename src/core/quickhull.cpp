@@ -137,15 +137,19 @@ private:
     std::size_t size_ = 0, capacity_ = 0;
 };
 
-// Plane through a triangle, from the two edges that meet at the vertex opposite the longest
-// edge: the cross product of the two shorter edges loses the least precision.
-void triangle_plane(Vec3 a, Vec3 b, Vec3 c, Face& face) {
+// Twice a triangle's area along its normal, from the two edges that meet at the vertex opposite
+// the longest edge: the cross product of the two shorter edges loses the least precision.
+Vec3 triangle_area_vector(Vec3 a, Vec3 b, Vec3 c) {
     Vec3 ab = b - a, bc = c - b, ca = a - c;
     double lab = length_squared(ab), lbc = length_squared(bc), lca = length_squared(ca);
-    Vec3 n;
-    if (lab >= lbc && lab >= lca) n = accurate_cross(bc, ca);       // longest ab: edges at c
-    else if (lbc >= lab && lbc >= lca) n = accurate_cross(ca, ab);  // longest bc: edges at a
-    else n = accurate_cross(ab, bc);                                // longest ca: edges at b
+    if (lab >= lbc && lab >= lca) return accurate_cross(bc, ca);       // longest ab: edges at c
+    if (lbc >= lab && lbc >= lca) return accurate_cross(ca, ab);       // longest bc: edges at a
+    return accurate_cross(ab, bc);                                     // longest ca: edges at b
+}
+
+// A triangle's plane, area and centroid.
+void triangle_plane(Vec3 a, Vec3 b, Vec3 c, Face& face) {
+    const Vec3 n = triangle_area_vector(a, b, c);
     double len = length(n);
     face.area_vector = n;
     face.area = 0.5 * len;
@@ -578,9 +582,7 @@ struct QuickHull3D::Impl {
         // of the triangle: a and b are the farthest pair, so ab is nearly its longest edge, and
         // on a needle (c near a) the cross product of ab and ac lost all precision; b, a
         // vertex, was then 1e-2 off the plane and chosen as the fourth point (tests/data/fuzz).
-        Face base_plane;
-        triangle_plane(pa, points[b], points[c], base_plane);
-        const Vec3 area = base_plane.area_vector;  // divided, so that an axis comes out exactly 1
+        const Vec3 area = triangle_area_vector(pa, points[b], points[c]);  // divided, so an axis comes out exactly 1
         const double area_length = length(area);
         const Vec3 normal{area.x / area_length, area.y / area_length, area.z / area_length};
         int d = -1;
@@ -1093,6 +1095,10 @@ struct QuickHull3D::Impl {
         }
     }
 
+    // Of two faces about to merge, the one whose plane a coplanar merge keeps and the other is
+    // judged against: the larger, and g on equal areas.
+    bool first_is_larger(int f, int g) const { return mesh.faces[f].area > mesh.faces[g].area; }
+
     // The least and greatest distance of face f's corners from a plane.
     std::pair<double, double> corner_range(int f, const Plane& plane) const {
         double lo = INFINITY, hi = -INFINITY;
@@ -1114,6 +1120,7 @@ struct QuickHull3D::Impl {
             const Face& b = mesh.faces[g];
             double g_above_f = a.plane.distance(b.centroid);
             double f_above_g = b.plane.distance(a.centroid);
+            const bool f_larger = first_is_larger(f, g);
             bool do_merge = false;
             double measured = 0;
             if (test == MergeTest::Either) {
@@ -1122,7 +1129,6 @@ struct QuickHull3D::Impl {
             } else {
                 // Judge the smaller face against the larger face's plane, which is more
                 // reliable; a doubt the other way only flags f for the second pass.
-                bool f_larger = a.area > b.area;
                 measured = f_larger ? g_above_f : f_above_g;
                 double other = f_larger ? f_above_g : g_above_f;
                 if (measured > -eps) do_merge = true;
@@ -1136,7 +1142,6 @@ struct QuickHull3D::Impl {
                 // the smaller's corner below the larger plane leaves a convex edge. (The larger
                 // face's corners matter when the smaller is a sliver: its plane, fixed by a
                 // short height, can pass well below the larger face's far corners.)
-                const bool f_larger = a.area > b.area;
                 const int lesser = f_larger ? g : f, greater = f_larger ? f : g;
                 auto [lo, hi] = corner_range(lesser, mesh.faces[greater].plane);
                 hi = std::max(hi, corner_range(greater, mesh.faces[lesser].plane).second);
@@ -1201,8 +1206,7 @@ struct QuickHull3D::Impl {
         // tolerance, and on thin slabs and near-duplicate clusters points ended tens of
         // tolerances outside (README, Known limits; tests/data/fuzz). Concave and inverted
         // merges refit, since neither plane describes the union there.
-        // (On equal areas g's, as merge_adjacent takes g for the larger and checks f's corners.)
-        const Plane kept_plane = mesh.faces[f].area > gf.area ? mesh.faces[f].plane : gf.plane;
+        const Plane kept_plane = first_is_larger(f, g) ? mesh.faces[f].plane : gf.plane;
         mesh.faces[f].area_vector += gf.area_vector;
         gf.state = FaceState::Merged;
         gf.edge = kNone;
@@ -1321,6 +1325,18 @@ struct QuickHull3D::Impl {
         refit_lists(h);
     }
 
+    // Appends cp, d above hf, to hf's conflict list (which has room for it), keeping track of
+    // the farthest point and recording the move.
+    void push_outside(Face& hf, const ConflictPoint& cp, double d) {
+        PointList& list = lists[hf.conflict];
+        if (hf.farthest == kNone || d > hf.farthest_distance) {
+            hf.farthest = static_cast<int>(list.size());
+            hf.farthest_distance = d;
+        }
+        list.push_back(cp);
+        if (listener) moves.assigned.push_back(cp.index), moves.assigned_to.push_back(hf.id);
+    }
+
     // h's plane moved (it lost a vertex): its outside and coplanar points are sorted again
     // against the new plane. Points now below it by more than the tolerance become orphans.
     void refit_lists(int h) {
@@ -1352,13 +1368,7 @@ struct QuickHull3D::Impl {
         for (const ConflictPoint& cp : refit_scratch) {
             double d = hf.plane.distance(cp.p());
             if (d > eps) {
-                PointList& list = lists[hf.conflict];
-                if (hf.farthest == kNone || d > hf.farthest_distance) {
-                    hf.farthest = static_cast<int>(list.size());
-                    hf.farthest_distance = d;
-                }
-                list.push_back(cp);
-                if (listener) { moves.assigned.push_back(cp.index); moves.assigned_to.push_back(hf.id); }
+                push_outside(hf, cp, d);
             } else if (d > -eps) {
                 lists[hf.coplanar].push_back(cp);
                 if (listener) { moves.coplanar.push_back(cp.index); moves.coplanar_to.push_back(hf.id); }
@@ -1463,25 +1473,10 @@ struct QuickHull3D::Impl {
             std::size_t j = i;
             while (j < lifted.size() && lifted[j].face == h) ++j;
             Face& hf = mesh.faces[h];
-            if (hf.conflict == kNone) {
-                hf.conflict = acquire_list();
-                lists[hf.conflict].start_fill(0);
-                hf.farthest = kNone;
-            }
-            PointList& list = lists[hf.conflict];
-            list.grow(j - i);
-            for (std::size_t x = i; x < j; ++x) {
-                if (hf.farthest == kNone || lifted[x].distance > hf.farthest_distance) {
-                    hf.farthest = static_cast<int>(list.size());
-                    hf.farthest_distance = lifted[x].distance;
-                }
-                list.push_back(lifted[x].point);
-                if (listener) {
-                    moves.assigned.push_back(lifted[x].point.index);
-                    moves.assigned_to.push_back(hf.id);
-                }
-            }
-            queue_face(h, list.size());
+            if (hf.conflict == kNone) hf.conflict = acquire_list(), hf.farthest = kNone;  // pooled lists come back empty
+            lists[hf.conflict].grow(j - i);
+            for (std::size_t x = i; x < j; ++x) push_outside(hf, lifted[x].point, lifted[x].distance);
+            queue_face(h, lists[hf.conflict].size());
             i = j;
         }
         emit_assignment();
