@@ -9,6 +9,8 @@ target_include_directories(hullscope_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 hullscope_warnings(hullscope_core)
+# Same bits on every machine: no multiply-add is fused unless the code asks for it.
+target_compile_options(hullscope_core PRIVATE -ffp-contract=off)
 set_target_properties(hullscope_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)
 
 install(TARGETS hullscope_core EXPORT hullscopeTargets

@@ -21,6 +21,8 @@
 #include <tuple>
 #include <type_traits>
 
+#include "farthest_plane.hpp"
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -139,6 +141,13 @@ private:
 
 // Twice a triangle's area along its normal, from the two edges that meet at the vertex opposite
 // the longest edge: the cross product of the two shorter edges loses the least precision.
+// Built twice where the compiler can dispatch on the CPU: without FMA in the baseline x86-64
+// instruction set every std::fma is a call into libm, which made this function 9% of a
+// 10^5-point sphere's build. Both clones give the same bits (a fused multiply-add is exactly
+// rounded either way; the core is built with -ffp-contract=off, so nothing else is fused).
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
+__attribute__((target_clones("fma", "default")))
+#endif
 Vec3 triangle_area_vector(Vec3 a, Vec3 b, Vec3 c) {
     Vec3 ab = b - a, bc = c - b, ca = a - c;
     double lab = length_squared(ab), lbc = length_squared(bc), lca = length_squared(ca);
@@ -238,7 +247,7 @@ struct QuickHull3D::Impl {
     std::vector<double> cand_best;
     std::vector<PointList*> cand_list;
     std::vector<ConflictPoint*> cand_out;
-    std::vector<double> cand_dist;  // one point's distances to the candidates
+    detail::PlaneSet plane_set;  // cand_planes, arranged for farthest_plane
     std::vector<int> cand_ids;
     ConflictPoint interior_sink{};
     Scratch<int> target;  // per point being distributed: its slot (see distribute)
@@ -311,39 +320,21 @@ struct QuickHull3D::Impl {
         cand_count.assign(3 * k, 0);
         cand_best.assign(k, -1.0);
         cand_best_at.assign(k, -1);
-        cand_dist.resize(k);
         for (int j = 0; j < k; ++j) cand_planes[j] = mesh.faces[candidates[j]].plane;
+        plane_set.assign(cand_planes);
         // Everything the loops touch in locals: they make no calls, so nothing has to be
         // reloaded from memory a point.
         int* slot_of = target.reserve(expected);
         int* count = cand_count.data();
         double* farthest = cand_best.data();
         int* farthest_at = cand_best_at.data();
-        double* dist = cand_dist.data();
-        const Plane* planes = cand_planes.data();
+        const detail::PlaneSet& planes = plane_set;
         const double tol = eps;
         // kPlanes > 0 fixes the number of candidates at compile time, so the plane loop unrolls.
         auto first_pass = [&]<int kPlanes>() {
-        const int planes_count = kPlanes > 0 ? kPlanes : k;
         visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
-            // Which plane wins, and whether a point is outside, are random, so every choice
-            // here is arithmetic: a branch would mispredict on a large share of the points
-            // (measured: this loop took twice as long with the choices as branches). The
-            // winner is the first plane at the largest distance.
-            double fixed[kPlanes > 0 ? kPlanes : 1];
-            double* d = kPlanes > 0 ? fixed : dist;
-            double best = -HUGE_VAL;
-            for (int j = 0; j < planes_count; ++j) {
-                const Plane& pl = planes[j];
-                d[j] = pl.normal.x * cp.x + pl.normal.y * cp.y + pl.normal.z * cp.z - pl.offset;
-                best = std::max(best, d[j]);
-            }
-            int best_j = 0;
-            bool before = true;  // no plane so far is at the largest distance
-            for (int j = 0; j + 1 < planes_count; ++j) {
-                before = before & (d[j] != best);
-                best_j += before;
-            }
+            // Whether a point is outside is random too, so the slot is arithmetic.
+            const auto [best, best_j] = detail::farthest_plane<kPlanes>(planes, cp.x, cp.y, cp.z);
             const bool outside = best > tol;
             const int slot = best_j + k * (static_cast<int>(best <= tol) + static_cast<int>(best <= -tol));
             if (outside & (best > farthest[best_j])) {  // rare once a far point is found
@@ -810,6 +801,7 @@ struct QuickHull3D::Impl {
         const double ep_distance = sf.farthest_distance;
         slist[sf.farthest] = slist.back();
         slist.pop_back();
+        __builtin_prefetch(&pts[ep.index]);  // the new vertex: the repair reads it
         if (listener) {
             ExtremePointEvent ev;
             ev.iteration = iteration;
@@ -917,6 +909,9 @@ struct QuickHull3D::Impl {
                 if (mesh.faces[mesh.twin_face(e)].state != FaceState::Visible) {
                     if (first == kNone) first = e;
                     ++boundary;
+                    // The cone's planes read this point soon; on a large hull the vertices are
+                    // far apart in memory (the misses were a fifth of step() on a sphere).
+                    __builtin_prefetch(&pts[mesh.tail(e)]);
                 }
                 e = mesh.edges[e].next;
             } while (e != e0);
@@ -1017,7 +1012,8 @@ struct QuickHull3D::Impl {
             int outer = cone_outer[3 * i + 2];
             mesh.edges[e].twin = outer;
             mesh.edges[outer].twin = e;
-            compute_plane(f);
+            // The apex from ep itself, the same coordinates: pts[ep] is often a cache miss.
+            triangle_plane(pts[tri[0]], pts[tri[1]], ep.p(), mesh.faces[f]);
             new_faces.push_back(f);
         }
         for (int i = 0; i < h; ++i) {  // face i's edge head->apex is face i+1's apex->tail
@@ -1421,8 +1417,8 @@ struct QuickHull3D::Impl {
     void recheck_coplanar_beside_cone() {
         ++visit_stamp;
         beside.clear();
-        auto add = [&](int f) {
-            if (mesh.faces[f].visit == visit_stamp) return;
+        auto add = [&](int f) {  // the faces with coplanar points, once each
+            if (mesh.faces[f].coplanar == kNone || mesh.faces[f].visit == visit_stamp) return;
             mesh.faces[f].visit = visit_stamp;
             beside.push_back(f);
         };
@@ -1435,7 +1431,6 @@ struct QuickHull3D::Impl {
         lifted.clear();
         for (int g : beside) {
             Face& gf = mesh.faces[g];
-            if (gf.coplanar == kNone) continue;
             beside_new.clear();
             int e0 = gf.edge, e = e0;
             do {

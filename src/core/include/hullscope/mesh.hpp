@@ -24,22 +24,26 @@ struct HalfEdge {
 
 enum class FaceState : std::uint8_t { Live, Visible, Merged };
 
-struct Face {
+// Two cache lines: the walk over the mesh (plane, visit, state, edge) reads only the first.
+// On a 10^5-point sphere the faces fill 25 MB, and each face the walk looked at cost three
+// cache lines when these fields were spread over the struct.
+struct alignas(64) Face {
     Plane plane;          // unit normal pointing outward
-    int id = kNone;       // unique within the run (slots are reused, ids are not)
-    Vec3 centroid;        // of the polygon's vertices
-    Vec3 area_vector;     // twice the area along the normal (Newell's vector)
-    double area = 0;
     int edge = kNone;     // any half-edge of the polygon
+    int visit = 0;        // walk stamp, private to the builder
+    int id = kNone;       // unique within the run (slots are reused, ids are not)
     int conflict = kNone; // index of its conflict list (outside points) in the pool, or kNone
     int coplanar = kNone; // index of its list of points within tolerance of its plane
     int farthest = kNone; // position of the farthest point in that list
-    double farthest_distance = 0;
     int created = 0;      // iteration that made it (0: the initial simplex), for the viewer
-    int visit = 0;        // walk stamp, private to the builder
     FaceState state = FaceState::Live;
     bool flagged = false; // seen non-convex during the first merge pass
+    Vec3 centroid;        // of the polygon's vertices
+    Vec3 area_vector;     // twice the area along the normal (Newell's vector)
+    double area = 0;
+    double farthest_distance = 0;
 };
+static_assert(sizeof(Face) == 128);
 
 struct HalfEdgeMesh {
     std::vector<HalfEdge> edges;
