@@ -5,8 +5,11 @@
 //   bench_hull --repeat 9           runs per measurement
 //   bench_hull --quick              small sizes, one run (ctest's bench_smoke: proves it runs)
 //
-// Times are wall-clock (steady_clock) medians in milliseconds. hullscope reuses one QuickHull3D
-// per input, as a caller building many hulls would; the logged run gets a fresh EventLog each
+// Times are wall-clock (steady_clock) medians in milliseconds. Each round times hullscope, then
+// hullscope with an EventLog, then Qhull, and the ratios are the medians of each round's
+// ratios: on a shared machine whose speed drifts by tens of percent over seconds, timing all
+// runs of one program before the next made the ratios swing more than the code did.
+// hullscope reuses one QuickHull3D per input, as a caller building many hulls would; the logged run gets a fresh EventLog each
 // time, made before the clock starts and destroyed after it stops. Qhull's time covers
 // qh_new_qhull, collecting the vertices and freeing its memory (see qhull_reference.hpp).
 #include <algorithm>
@@ -109,20 +112,26 @@ int main(int argc, char** argv) {
 
         QuickHull3D qh;
         Hull hull;
-        std::vector<double> plain, logged;
-        for (int r = 0; r < repeat; ++r) plain.push_back(time_ms([&] { hull = qh.build(pts); }));
+        std::vector<double> plain, logged, qhull, vs_qhull, vs_plain;
         std::size_t events = 0;
-        for (int r = 0; r < repeat; ++r) {
-            EventLog log;
-            logged.push_back(time_ms([&] { qh.build(pts, {}, &log); }));
-            events = log.size();
+        test::QhullTiming ref;
+        for (int r = 0; r < repeat; ++r) {  // one of each a round (see the top of the file)
+            plain.push_back(time_ms([&] { hull = qh.build(pts); }));
+            {
+                EventLog log;
+                logged.push_back(time_ms([&] { qh.build(pts, {}, &log); }));
+                events = log.size();
+            }
+            ref = test::time_qhull(pts, 1);
+            qhull.push_back(ref.median_ms);
+            vs_qhull.push_back(plain.back() / qhull.back());
+            vs_plain.push_back(logged.back() / plain.back());
         }
-        const test::QhullTiming ref = test::time_qhull(pts, repeat);
 
-        const double hs = median(plain), hl = median(logged), qt = ref.median_ms;
+        const double hs = median(plain), hl = median(logged), qt = median(qhull);
         const bool same = ref.result.ok && ref.result.vertices.size() == hull.vertices.size();
         std::printf("%-15s %9zu %11.2f %11.2f %9.2f %8.2f %8.2f %9zu %9zu%s\n", in.name.c_str(),
-                    pts.size(), hs, hl, qt, qt > 0 ? hs / qt : 0.0, hs > 0 ? hl / hs : 0.0,
+                    pts.size(), hs, hl, qt, median(vs_qhull), median(vs_plain),
                     hull.vertices.size(), ref.result.vertices.size(), same ? "" : "  (differ)");
         if (hull.status != HullStatus::Ok) {
             std::printf("  hullscope: %s: %s\n", hull_status_name(hull.status),

@@ -127,6 +127,8 @@ std::string_view fallback_name(Fallback fallback) {
 }
 
 // Blocks of raw bytes that never move once allocated; a span is kept whole inside one block.
+// Not zeroed (for_overwrite): every byte handed out is written by the copy at once, and zeroing
+// first doubled the memory traffic of a 10^6-point run's first, 8 MB, reassignment event.
 struct EventLog::Arena {
     static constexpr std::size_t kBlock = 1 << 20;
     std::vector<std::unique_ptr<std::byte[]>> blocks;  // the last one is being filled
@@ -136,11 +138,11 @@ struct EventLog::Arena {
     void* allocate(std::size_t bytes) {
         bytes = (bytes + 15) & ~std::size_t(15);
         if (bytes > kBlock) {
-            large.push_back(std::make_unique<std::byte[]>(bytes));
+            large.push_back(std::make_unique_for_overwrite<std::byte[]>(bytes));
             return large.back().get();
         }
         if (used + bytes > kBlock) {
-            blocks.push_back(std::make_unique<std::byte[]>(kBlock));
+            blocks.push_back(std::make_unique_for_overwrite<std::byte[]>(kBlock));
             used = 0;
         }
         void* p = blocks.back().get() + used;

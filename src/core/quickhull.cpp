@@ -148,16 +148,20 @@ private:
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
 __attribute__((target_clones("fma", "default")))
 #endif
-Vec3 triangle_area_vector(Vec3 a, Vec3 b, Vec3 c) {
-    Vec3 ab = b - a, bc = c - b, ca = a - c;
-    double lab = length_squared(ab), lbc = length_squared(bc), lca = length_squared(ca);
-    if (lab >= lbc && lab >= lca) return accurate_cross(bc, ca);       // longest ab: edges at c
-    if (lbc >= lab && lbc >= lca) return accurate_cross(ca, ab);       // longest bc: edges at a
-    return accurate_cross(ab, bc);                                     // longest ca: edges at b
+Vec3 triangle_area_vector(const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 edge[3] = {b - a, c - b, a - c};  // ab, bc, ca
+    const double lab = length_squared(edge[0]), lbc = length_squared(edge[1]);
+    const double lca = length_squared(edge[2]);
+    // The longest edge (ties to ab, then bc), picked by arithmetic: which one it is is random,
+    // and the branches mispredicted. Its two successors meet at the opposite vertex.
+    const int not_ab = !((lab >= lbc) & (lab >= lca));
+    const int longest = not_ab * (2 - static_cast<int>(lbc >= lca));
+    static constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
+    return accurate_cross(edge[kNext[longest]], edge[kAfter[longest]]);
 }
 
 // A triangle's plane, area and centroid.
-void triangle_plane(Vec3 a, Vec3 b, Vec3 c, Face& face) {
+void triangle_plane(const Vec3& a, const Vec3& b, const Vec3& c, Face& face) {
     const Vec3 n = triangle_area_vector(a, b, c);
     double len = length(n);
     face.area_vector = n;
@@ -909,9 +913,11 @@ struct QuickHull3D::Impl {
                 if (mesh.faces[mesh.twin_face(e)].state != FaceState::Visible) {
                     if (first == kNone) first = e;
                     ++boundary;
-                    // The cone's planes read this point soon; on a large hull the vertices are
-                    // far apart in memory (the misses were a fifth of step() on a sphere).
+                    // The cone's planes read this point soon, and the merge test the face
+                    // across (its centroid and area, in its second cache line); on a large hull
+                    // both are far apart in memory (the misses were a fifth of step() on a sphere).
                     __builtin_prefetch(&pts[mesh.tail(e)]);
+                    __builtin_prefetch(&mesh.faces[mesh.twin_face(e)].centroid);
                 }
                 e = mesh.edges[e].next;
             } while (e != e0);
@@ -954,8 +960,17 @@ struct QuickHull3D::Impl {
 
     // No vertex twice on the loop: a pinched horizon would give the cone a non-manifold apex.
     bool horizon_is_simple() {
+        const std::size_t h = horizon.size();
+        if (h <= 16) {  // most horizons: every pair, cheaper than sorting
+            int tails[16];
+            for (std::size_t i = 0; i < h; ++i) tails[i] = mesh.tail(horizon[i]);
+            bool repeated = false;
+            for (std::size_t i = 0; i < h; ++i)
+                for (std::size_t j = i + 1; j < h; ++j) repeated |= tails[i] == tails[j];
+            return !repeated;
+        }
         horizon_tails.clear();
-        for (int h : horizon) horizon_tails.push_back(mesh.tail(h));
+        for (int edge : horizon) horizon_tails.push_back(mesh.tail(edge));
         std::sort(horizon_tails.begin(), horizon_tails.end());
         return std::adjacent_find(horizon_tails.begin(), horizon_tails.end()) == horizon_tails.end();
     }
@@ -1051,13 +1066,14 @@ struct QuickHull3D::Impl {
             Face& face = mesh.faces[f];
             if (face.state != FaceState::Live) continue;
             int longest = face.edge;
-            double longest_length = 0;
+            double longest_squared = 0;  // one square root a face, not one an edge
             int e = face.edge;
             do {
-                double len = length(pts[mesh.head(e)] - pts[mesh.tail(e)]);
-                if (len > longest_length) { longest_length = len; longest = e; }
+                double squared = length_squared(pts[mesh.head(e)] - pts[mesh.tail(e)]);
+                if (squared > longest_squared) { longest_squared = squared; longest = e; }
                 e = mesh.edges[e].next;
             } while (e != face.edge);
+            const double longest_length = std::sqrt(longest_squared);
             double height = longest_length > 0 ? 2 * face.area / longest_length : 0;
             double ref_distance = face.plane.distance(reference);
             if (ref_distance < 0 && height > eps) continue;
