@@ -198,6 +198,26 @@ TEST(Render, SameArgumentsSamePixels) {
     EXPECT_TRUE(a.image.rgba == b.image.rgba);
 }
 
+TEST(Render, PictureInPartsIsThePictureInOneGo) {
+    // The viewer draws a heavy still picture over several frames (Renderer's DrawCall): every
+    // layer cut into parts, each finished before the next, must give exactly the same pixels.
+    for (const char* input : {"ball200.txt", "clusters100.txt", "lattice3.txt", "square100.txt"}) {
+        Replay replay(open_run((kGoldens / "inputs" / input).string()));
+        replay.seek(replay.step_count() / 2);
+        ReplayScene scenes(replay);
+        const Frame frame = scenes.build({});
+        const Camera camera = scenes.camera(kWidth, kHeight);
+        const Image whole = renderer().render(frame.scene, frame.overlay, camera, kWidth, kHeight);
+        expect_a_picture(whole);
+        const std::size_t calls = draw_calls(frame.scene, 7).size();
+        EXPECT_GT(calls, 8u) << input;
+        for (std::size_t part : {1, 7, 64}) {
+            const Image parts = renderer().render(frame.scene, frame.overlay, camera, kWidth, kHeight, part);
+            EXPECT_TRUE(parts.rgba == whole.rgba) << input << " in parts of " << part;
+        }
+    }
+}
+
 TEST(Render, CoreProfileContext) {
     const std::string version = renderer().gl_version();
     EXPECT_NE(version.find("Core Profile"), std::string::npos) << version;

@@ -119,7 +119,17 @@ private:
     // stops, multisampled (still_samples_) unless the rasteriser is software. llvmpipe pays
     // 2.5 to 3 times as much for 4x multisampling, and the shaders already smooth the edges
     // of points and lines, so the picture changes little (face outlines, point rims).
-    std::optional<OffscreenTarget> still_target_, moving_target_;
+    // The still picture has two targets: it is drawn into the one not on screen, and a heavy
+    // picture is drawn over several frames (still_calls_, from still_next_ on), each within
+    // kStillBudgetMs, and shown once it is whole. One go would take a frame of about 50 ms on
+    // a 10^5-point run under llvmpipe; the panels and the copy take about 15 of the 33.
+    std::optional<OffscreenTarget> still_targets_[2], moving_target_;
+    std::vector<DrawCall> still_calls_;
+    std::size_t still_next_ = 0;
+    static constexpr double kStillBudgetMs = 8;
+    static constexpr std::size_t kStillPart = 4096;  // primitives a call: about 1-2 ms each
+    void draw_still_parts(const Frame& frame, OffscreenTarget& target, int w, int h);
+    void draw_overlay(const Frame& frame, int w, int h);
     int still_samples_ = 4;
     OffscreenTarget* shown_target_ = nullptr;
     const Frame* shown_frame_ = nullptr;  // the frame drawn into shown_target_
@@ -295,7 +305,8 @@ int Viewer::run() {
         while (!glfwWindowShouldClose(window_)) {
             // Sleep while nothing moves; wake for input, play, a build under way, or a message.
             const bool busy = player_.playing() || loader_.busy() || checker_.busy() || !checker_applied_ ||
-                              frame_dirty_ || view_dirty_ || refine_pending_ || options_.quit_after > 0;
+                              frame_dirty_ || view_dirty_ || refine_pending_ || !still_calls_.empty() ||
+                              options_.quit_after > 0;
             begin_input_frame();
             if (busy) glfwPollEvents();
             else glfwWaitEventsTimeout(0.25);
@@ -366,8 +377,9 @@ int Viewer::run() {
     }
     shown_target_ = nullptr;
     shown_frame_ = nullptr;
-    still_target_.reset();
+    for (auto& t : still_targets_) t.reset();
     moving_target_.reset();
+    still_calls_.clear();
     overlay_.reset();
     renderer_.reset();
     glfwDestroyWindow(window_);
@@ -1128,25 +1140,21 @@ void Viewer::draw_view() {
         view_dirty_ = true;
     }
     const Frame& frame = moving ? moving_frame_ : frame_;
-    std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_target_;
+    const bool first_shown = shown_target_ && still_targets_[0] && shown_target_ == &*still_targets_[0];
+    std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_targets_[first_shown ? 1 : 0];
     if (!target || target->width() != w || target->height() != h) {
         if (shown_target_ == (target ? &*target : nullptr)) shown_target_ = nullptr, shown_frame_ = nullptr;
         target.reset();
         target.emplace(gl_, w, h, moving ? 0 : still_samples_);
         view_dirty_ = true;
     }
-    if (view_dirty_ || !shown_target_) {
+    if (moving) still_calls_.clear();  // a motion abandons a still picture half drawn
+    if ((view_dirty_ || !shown_target_) && (moving || !shown_target_)) {
+        // In one go: the moving picture, and the very first one (nothing to show meanwhile).
         const Clock::time_point t0 = Clock::now();
         target->bind();
         renderer_->draw(frame.scene, camera_, w, h);
-        if (show_overlay_) overlay_->draw(frame.overlay, camera_, w, h);
-        else {
-            OverlayContent labels_only;
-            labels_only.compact = true;
-            labels_only.labels = frame.overlay.labels;
-            labels_only.arrows = frame.overlay.arrows;
-            overlay_->draw(labels_only, camera_, w, h);
-        }
+        draw_overlay(frame, w, h);
         target->resolve();
         shown_target_ = &*target;
         shown_frame_ = &frame;
@@ -1154,10 +1162,45 @@ void Viewer::draw_view() {
         if (moving) refine_pending_ = true;  // the full picture follows once the motion stops
         view_draw_ms_ = ms_between(t0, Clock::now());
         view_dirty_ = false;
+        still_calls_.clear();
+    } else if (view_dirty_) {
+        still_calls_ = draw_calls(frame.scene, kStillPart);
+        still_next_ = 0;
+        view_dirty_ = false;
     }
+    if (!still_calls_.empty()) draw_still_parts(frame, *target, w, h);
     int fh = 0;
     glfwGetFramebufferSize(window_, nullptr, &fh);
     shown_target_->present(0, static_cast<int>(view_.x * scale.x), fh - static_cast<int>(view_.y * scale.y) - h);
+}
+
+void Viewer::draw_overlay(const Frame& frame, int w, int h) {
+    if (show_overlay_) return overlay_->draw(frame.overlay, camera_, w, h);
+    OverlayContent labels_only;
+    labels_only.compact = true;
+    labels_only.labels = frame.overlay.labels;
+    labels_only.arrows = frame.overlay.arrows;
+    overlay_->draw(labels_only, camera_, w, h);
+}
+
+// The next parts of the still picture, as many as the budget allows (at least one). Each is
+// finished before the clock is read: llvmpipe would otherwise do the work at the next copy.
+void Viewer::draw_still_parts(const Frame& frame, OffscreenTarget& target, int w, int h) {
+    const Clock::time_point t0 = Clock::now();
+    target.bind();
+    do {
+        renderer_->draw(frame.scene, camera_, w, h, std::span(&still_calls_[still_next_++], 1));
+        gl_.Finish();
+    } while (still_next_ < still_calls_.size() && ms_between(t0, Clock::now()) < kStillBudgetMs);
+    if (still_next_ == still_calls_.size()) {
+        draw_overlay(frame, w, h);
+        target.resolve();
+        shown_target_ = &target;
+        shown_frame_ = &frame;
+        still_calls_.clear();
+    }
+    redraw_ = Redraw::Still;
+    view_draw_ms_ = ms_between(t0, Clock::now());
 }
 
 void Viewer::screenshot() {

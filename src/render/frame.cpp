@@ -37,7 +37,7 @@ HeadlessRenderer::~HeadlessRenderer() {
 }
 
 Image HeadlessRenderer::render(const Scene& scene, const OverlayContent& overlay, const Camera& camera,
-                               int width, int height) {
+                               int width, int height, std::size_t part_size) {
     Impl& m = *impl_;
     if (!m.context->make_current()) throw RenderError("cannot make the off-screen context current");
     if (!m.target || m.target->width() != width || m.target->height() != height) {
@@ -45,7 +45,14 @@ Image HeadlessRenderer::render(const Scene& scene, const OverlayContent& overlay
         m.target.emplace(m.gl, width, height);
     }
     m.target->bind();
-    m.renderer->draw(scene, camera, width, height);
+    if (part_size == SIZE_MAX) {
+        m.renderer->draw(scene, camera, width, height);
+    } else {  // as the viewer draws a still picture over several frames: each part finished
+        for (const DrawCall& call : draw_calls(scene, part_size)) {
+            m.renderer->draw(scene, camera, width, height, std::span(&call, 1));
+            m.gl.Finish();
+        }
+    }
     m.overlay->draw(overlay, camera, width, height);
     return m.target->read();
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -135,7 +136,30 @@ Renderer::~Renderer() {
     gl_.DeleteProgram(m.faces.id);
 }
 
+std::vector<DrawCall> draw_calls(const Scene& scene, std::size_t max_primitives) {
+    using Layer = DrawCall::Layer;
+    max_primitives = std::max<std::size_t>(max_primitives, 1);
+    std::vector<DrawCall> calls{{Layer::Clear, 0, 0}};
+    auto add = [&](Layer layer, std::size_t count) {
+        for (std::size_t first = 0; first < count; first += max_primitives)
+            calls.push_back({layer, first, std::min(max_primitives, count - first)});
+    };
+    add(Layer::Points, scene.points.size());
+    add(Layer::Edges, scene.edges.size());
+    add(Layer::BackFaces, scene.faces.size() / 3);
+    add(Layer::FrontFaces, scene.faces.size() / 3);
+    add(Layer::TopFaces, scene.top_faces.size() / 3);
+    add(Layer::TopSegments, scene.top_segments.size());
+    add(Layer::TopPoints, scene.top_points.size());
+    return calls;
+}
+
 void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height) {
+    draw(scene, camera, width, height, draw_calls(scene));
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, int width, int height,
+                    std::span<const DrawCall> calls) {
     const GlApi& gl = gl_;
     Impl& m = *impl_;
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
@@ -143,83 +167,84 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     const glm::vec3 eye = camera.eye();
 
     gl.Viewport(0, 0, width, height);
-    gl.ClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f, 1.0f);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.Enable(GL_BLEND);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_SCISSOR_TEST);
     gl.Enable(GL_PROGRAM_POINT_SIZE);  // sizes from the vertex shader
+    gl.DepthFunc(GL_LESS);
 
     auto use = [&](const Program& p) {
         gl.UseProgram(p.id);
         gl.UniformMatrix4fv(p.view_projection, 1, GL_FALSE, glm::value_ptr(vp));
         if (p.viewport >= 0) gl.Uniform2f(p.viewport, static_cast<float>(width), static_cast<float>(height));
     };
-    auto draw_points = [&](const std::vector<PointSprite>& points, float bias) {
-        if (points.empty()) return;
+    // Each call uploads only its own range, so that a picture drawn in many calls uploads
+    // every primitive once.
+    auto draw_points = [&](const std::vector<PointSprite>& points, const DrawCall& c, float bias) {
         use(m.points);
         gl.Uniform1f(m.points.depth_bias, bias);
         gl.Uniform1f(m.points.rim_px, 1.0f);
         gl.BindVertexArray(m.point_vao);
         gl.BindBuffer(GL_ARRAY_BUFFER, m.point_vbo);
-        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(PointSprite)),
-                      points.data(), GL_STREAM_DRAW);
-        gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points.size()));
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(c.count * sizeof(PointSprite)),
+                      points.data() + c.first, GL_STREAM_DRAW);
+        gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(c.count));
     };
-    auto draw_segments = [&](const std::vector<Segment>& segments, float bias) {
-        if (segments.empty()) return;
+    auto draw_segments = [&](const std::vector<Segment>& segments, const DrawCall& c, float bias) {
         use(m.segments);
         gl.Uniform1f(m.segments.depth_bias, bias);
         gl.BindVertexArray(m.segment_vao);
         gl.BindBuffer(GL_ARRAY_BUFFER, m.segment_vbo);
-        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(segments.size() * sizeof(Segment)),
-                      segments.data(), GL_STREAM_DRAW);
-        gl.DrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(segments.size()));
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(c.count * sizeof(Segment)),
+                      segments.data() + c.first, GL_STREAM_DRAW);
+        gl.DrawArraysInstanced(GL_TRIANGLES, 0, 6, static_cast<GLsizei>(c.count));
     };
-    auto upload_faces = [&](const std::vector<FaceVertex>& faces, float lit) {
+    auto draw_faces = [&](const std::vector<FaceVertex>& faces, const DrawCall& c, float lit) {
         use(m.faces);
         gl.Uniform3f(m.faces.eye, eye.x, eye.y, eye.z);
         gl.Uniform1f(m.faces.lit, lit);
         gl.Uniform1f(m.faces.back_dim, 0.6f);
         gl.BindVertexArray(m.face_vao);
         gl.BindBuffer(GL_ARRAY_BUFFER, m.face_vbo);
-        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(faces.size() * sizeof(FaceVertex)),
-                      faces.data(), GL_STREAM_DRAW);
+        gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(c.count * 3 * sizeof(FaceVertex)),
+                      faces.data() + c.first * 3, GL_STREAM_DRAW);
+        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(c.count * 3));
     };
 
-    // Opaque things first, writing depth: points, then edges nudged towards the eye so that
-    // the faces drawn next do not cover them.
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
+    using Layer = DrawCall::Layer;
+    for (const DrawCall& c : calls) {
+        // Opaque things first, writing depth: points, then edges nudged towards the eye so
+        // that the faces drawn next do not cover them. Then the translucent faces, without
+        // writing depth: Scene::faces is a convex surface, so its back faces all lie behind its
+        // front faces, and drawing the back ones first blends correctly. On top of everything,
+        // with no depth test: highlights, then the markers.
+        const bool depth_tested = c.layer <= Layer::FrontFaces;
+        if (depth_tested) gl.Enable(GL_DEPTH_TEST);
+        else gl.Disable(GL_DEPTH_TEST);
+        gl.DepthMask(c.layer == Layer::BackFaces || c.layer == Layer::FrontFaces ? GL_FALSE : GL_TRUE);
+        switch (c.layer) {
+        case Layer::Clear:
+            gl.ClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f,
+                          scene.background.b / 255.0f, 1.0f);
+            gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            break;
+        case Layer::Points: draw_points(scene.points, c, 3e-4f); break;
+        case Layer::Edges: draw_segments(scene.edges, c, 2e-4f); break;
+        case Layer::BackFaces:
+        case Layer::FrontFaces:
+            gl.Enable(GL_CULL_FACE);
+            gl.FrontFace(GL_CCW);
+            gl.CullFace(c.layer == Layer::BackFaces ? GL_FRONT : GL_BACK);
+            draw_faces(scene.faces, c, scene.lit ? 1.0f : 0.0f);
+            gl.Disable(GL_CULL_FACE);
+            break;
+        case Layer::TopFaces: draw_faces(scene.top_faces, c, 0.0f); break;
+        case Layer::TopSegments: draw_segments(scene.top_segments, c, 0.0f); break;
+        case Layer::TopPoints: draw_points(scene.top_points, c, 0.0f); break;
+        }
+    }
     gl.DepthMask(GL_TRUE);
-    draw_points(scene.points, 3e-4f);
-    draw_segments(scene.edges, 2e-4f);
-
-    // Translucent faces, without writing depth. Scene::faces is a convex surface, so its back
-    // faces all lie behind its front faces: drawing the back ones first blends correctly.
-    if (!scene.faces.empty()) {
-        gl.DepthMask(GL_FALSE);
-        upload_faces(scene.faces, scene.lit ? 1.0f : 0.0f);
-        gl.Enable(GL_CULL_FACE);
-        gl.FrontFace(GL_CCW);
-        gl.CullFace(GL_FRONT);
-        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.faces.size()));
-        gl.CullFace(GL_BACK);
-        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.faces.size()));
-        gl.Disable(GL_CULL_FACE);
-        gl.DepthMask(GL_TRUE);
-    }
-
-    // On top of everything: highlights, then the markers.
-    gl.Disable(GL_DEPTH_TEST);
-    if (!scene.top_faces.empty()) {
-        upload_faces(scene.top_faces, 0.0f);
-        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene.top_faces.size()));
-    }
-    draw_segments(scene.top_segments, 0.0f);
-    draw_points(scene.top_points, 0.0f);
-
     gl.BindVertexArray(0);
     gl.UseProgram(0);
 }

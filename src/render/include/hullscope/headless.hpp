@@ -1,6 +1,9 @@
 // Frames to images with no display: an off-screen context, the renderer and the overlay.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+
 #include <memory>
 #include <string>
 
@@ -18,8 +21,9 @@ public:
     HeadlessRenderer(const HeadlessRenderer&) = delete;
     HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
 
+    // part_size: draw the scene as its draw_calls() of that many primitives, one at a time.
     Image render(const Scene& scene, const OverlayContent& overlay, const Camera& camera, int width,
-                 int height);
+                 int height, std::size_t part_size = SIZE_MAX);
 
     std::string gl_renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string gl_version() const;   // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"

@@ -2,10 +2,14 @@
 // read frames back from.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hullscope/camera.hpp"
 #include "hullscope/gl_api.hpp"
@@ -19,6 +23,19 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// One part of a picture: the clear, or a range of one layer's primitives (points, segments or
+// triangles), in the order the layers are drawn. A picture drawn as its calls one after
+// another, in any number of draw()s, is the picture one draw() makes: the viewer spreads a
+// heavy still picture over several frames that way, each within a time budget.
+struct DrawCall {
+    enum class Layer { Clear, Points, Edges, BackFaces, FrontFaces, TopFaces, TopSegments, TopPoints };
+    Layer layer = Layer::Clear;
+    std::size_t first = 0, count = 0;
+};
+
+// The calls of a whole picture, each layer cut into parts of at most max_primitives.
+std::vector<DrawCall> draw_calls(const Scene& scene, std::size_t max_primitives = SIZE_MAX);
+
 class Renderer {
 public:
     // Compiles the shaders (embedded from shaders/) in the current context. Throws RenderError.
@@ -29,6 +46,9 @@ public:
 
     // Clears and draws into the framebuffer bound, over a viewport of width x height.
     void draw(const Scene& scene, const Camera& camera, int width, int height);
+    // Only these parts of the picture (see DrawCall), in order.
+    void draw(const Scene& scene, const Camera& camera, int width, int height,
+              std::span<const DrawCall> calls);
 
 
 private:
