@@ -35,6 +35,7 @@ FarthestPlane fast(const PlaneSet& s, Vec3 p) {
     }
 }
 
+// The same plane, and the same distance as a number (a zero's sign may differ, see the header).
 void expect_same(const PlaneSet& s, Vec3 p, const char* what) {
     const FarthestPlane want = farthest_plane_plain(s, p.x, p.y, p.z);
     const FarthestPlane got = fast(s, p), generic = fixed<0>(s, p);
@@ -51,7 +52,9 @@ TEST(FarthestPlane, MatchesThePlainLoopOnRandomPlanes) {
     std::normal_distribution<double> gauss;
     std::uniform_real_distribution<double> uni(-1, 1);
     PlaneSet set;
-    for (int count = 1; count <= 13; ++count) {
+    // Up to 13 planes and down again: a set reused with fewer planes must not see the old ones.
+    for (int step = 0; step < 25; ++step) {
+        const int count = step < 13 ? step + 1 : 25 - step;
         for (int trial = 0; trial < 200; ++trial) {
             std::vector<Plane> planes(count);
             for (Plane& pl : planes) {
@@ -59,7 +62,7 @@ TEST(FarthestPlane, MatchesThePlainLoopOnRandomPlanes) {
                 pl.normal = n * (1.0 / length(n));
                 pl.offset = uni(rng);
             }
-            set.assign(planes);  // reused: a smaller set after a larger must not see the old planes
+            set.assign(planes);
             const double scale = std::pow(10.0, static_cast<int>(rng() % 21) - 10);
             for (int i = 0; i < 20; ++i)
                 expect_same(set, Vec3{uni(rng), uni(rng), uni(rng)} * scale, "random point");

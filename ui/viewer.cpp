@@ -123,7 +123,11 @@ private:
     // picture is drawn over several frames (still_calls_, from still_next_ on), each within
     // kStillBudgetMs, and shown once it is whole. One go would take a frame of about 50 ms on
     // a 10^5-point run under llvmpipe; the panels and the copy take about 15 of the 33.
+    // still_frames_[i] is the frame drawn into still_targets_[i]: frame_ may be rebuilt (a
+    // toggle, a selection) while the old picture stays on screen, and picking must use the
+    // frame of the picture shown.
     std::optional<OffscreenTarget> still_targets_[2], moving_target_;
+    Frame still_frames_[2];
     std::vector<DrawCall> still_calls_;
     std::size_t still_next_ = 0;
     static constexpr double kStillBudgetMs = 8;
@@ -380,6 +384,7 @@ int Viewer::run() {
     for (auto& t : still_targets_) t.reset();
     moving_target_.reset();
     still_calls_.clear();
+    for (Frame& f : still_frames_) f = Frame{};
     overlay_.reset();
     renderer_.reset();
     glfwDestroyWindow(window_);
@@ -1104,7 +1109,10 @@ void Viewer::draw_view() {
     // ImGui's coordinates are window points; the targets are in framebuffer pixels.
     const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
     const int w = static_cast<int>(view_.w * scale.x), h = static_cast<int>(view_.h * scale.y);
-    if (w < 16 || h < 16) return;
+    if (w < 16 || h < 16) {
+        still_calls_.clear();  // nothing left pending, so that the loop may sleep
+        return;
+    }
     if (fit_pending_) {
         fit_camera();
         if (!camera_option_applied_ && !options_.camera_json.empty()) {
@@ -1139,9 +1147,10 @@ void Viewer::draw_view() {
         scene_ms_.push_back(frame_build_ms_);
         view_dirty_ = true;
     }
-    const Frame& frame = moving ? moving_frame_ : frame_;
     const bool first_shown = shown_target_ && still_targets_[0] && shown_target_ == &*still_targets_[0];
-    std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_targets_[first_shown ? 1 : 0];
+    const int back = first_shown ? 1 : 0;
+    std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_targets_[back];
+    Frame& frame = moving ? moving_frame_ : still_frames_[back];
     if (!target || target->width() != w || target->height() != h) {
         if (shown_target_ == (target ? &*target : nullptr)) shown_target_ = nullptr, shown_frame_ = nullptr;
         target.reset();
@@ -1149,8 +1158,11 @@ void Viewer::draw_view() {
         view_dirty_ = true;
     }
     if (moving) still_calls_.clear();  // a motion abandons a still picture half drawn
-    if ((view_dirty_ || !shown_target_) && (moving || !shown_target_)) {
-        // In one go: the moving picture, and the very first one (nothing to show meanwhile).
+    // In one go: the moving picture, the very first one (nothing to show meanwhile), and one
+    // of a new size (the old picture would be shown at the old size until the new is whole).
+    const bool resized = shown_target_ && (shown_target_->width() != w || shown_target_->height() != h);
+    if ((view_dirty_ || !shown_target_ || resized) && (moving || !shown_target_ || resized)) {
+        if (!moving) frame = frame_;
         const Clock::time_point t0 = Clock::now();
         target->bind();
         renderer_->draw(frame.scene, camera_, w, h);
@@ -1164,6 +1176,7 @@ void Viewer::draw_view() {
         view_dirty_ = false;
         still_calls_.clear();
     } else if (view_dirty_) {
+        frame = frame_;  // a copy, a few MB at most: the parts take several frames
         still_calls_ = draw_calls(frame.scene, kStillPart);
         still_next_ = 0;
         view_dirty_ = false;

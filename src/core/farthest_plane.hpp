@@ -1,6 +1,6 @@
 // Which of a few planes a point is farthest above: the innermost question of QuickHull, asked
 // of every point each time its face is deleted (most of a large build's time). Internal to the
-// core; a header only so that a test can hold the SSE2 path to the plain one, bit for bit.
+// core; a header only so that a test can hold the SSE2 path to the plain one.
 #pragma once
 
 #include <algorithm>
@@ -71,7 +71,9 @@ inline FarthestPlane farthest_plane_plain(const PlaneSet& s, double x, double y,
 
 // The same answer, two planes at a time. kPlanes > 0 fixes the count at compile time, so the
 // loops unroll; 0 takes it from the set. The same products and sums in the same order give the
-// same bits; max is exact, and the first plane at the largest distance is found from a mask of
+// same distances; max is exact (though a zero may come back with the other sign, which nothing
+// sees: the builder compares it only with the tolerance), and the first plane at the largest
+// distance is found from a mask of
 // the equal ones, with no branch (the winner is random, a branch would mispredict: measured,
 // the plain loop with branches took twice as long as one with arithmetic choices). Always
 // inlined: a call a point cost 5% of a 10^6-point build.

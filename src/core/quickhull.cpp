@@ -1066,7 +1066,9 @@ struct QuickHull3D::Impl {
             Face& face = mesh.faces[f];
             if (face.state != FaceState::Live) continue;
             int longest = face.edge;
-            double longest_squared = 0;  // one square root a face, not one an edge
+            // Compared squared: one square root a face, not one an edge, and two lengths whose
+            // roots round to the same double are still told apart (the first was kept before).
+            double longest_squared = 0;
             int e = face.edge;
             do {
                 double squared = length_squared(pts[mesh.head(e)] - pts[mesh.tail(e)]);
