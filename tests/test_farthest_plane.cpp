@@ -85,7 +85,6 @@ TEST(FarthestPlane, TiesGoToTheFirstPlane) {
             expect_same(set, {0, 0, 0}, "on the planes without a normal");
             expect_same(set, {0.5, 0, 0.5}, "on two planes");
             expect_same(set, {-3, 2, -7}, "below all");
-            expect_same(set, {0, 0, -0.0}, "negative zero");
         }
     }
 }

@@ -21,25 +21,27 @@ namespace hullscope::detail {
 // infinitely far below (zero normal, offset +inf), so that the SSE2 path takes them two at a time.
 class PlaneSet {
 public:
-    void assign(std::span<const Plane> planes) {
-        count_ = static_cast<int>(planes.size());
-        const std::size_t padded = (planes.size() + 1) / 2 * 2;
+    // Room for count planes (the pad included); set() each of them next.
+    void resize(int count) {
+        count_ = count;
+        const std::size_t padded = (static_cast<std::size_t>(count) + 1) / 2 * 2;
         if (nx_.size() < padded) {  // grows only: set once an iteration, a few planes each
             nx_.resize(padded);
             ny_.resize(padded);
             nz_.resize(padded);
             off_.resize(padded);
         }
-        for (std::size_t j = 0; j < planes.size(); ++j) {
-            nx_[j] = planes[j].normal.x;
-            ny_[j] = planes[j].normal.y;
-            nz_[j] = planes[j].normal.z;
-            off_[j] = planes[j].offset;
-        }
-        if (padded > planes.size()) {
-            nx_[padded - 1] = ny_[padded - 1] = nz_[padded - 1] = 0.0;
-            off_[padded - 1] = HUGE_VAL;
-        }
+        if (padded > static_cast<std::size_t>(count)) set(count, Plane{{0, 0, 0}, HUGE_VAL});
+    }
+    void set(int j, const Plane& plane) {
+        nx_[j] = plane.normal.x;
+        ny_[j] = plane.normal.y;
+        nz_[j] = plane.normal.z;
+        off_[j] = plane.offset;
+    }
+    void assign(std::span<const Plane> planes) {
+        resize(static_cast<int>(planes.size()));
+        for (std::size_t j = 0; j < planes.size(); ++j) set(static_cast<int>(j), planes[j]);
     }
     int count() const { return count_; }
     const double* nx() const { return nx_.data(); }
@@ -73,14 +75,14 @@ inline FarthestPlane farthest_plane_plain(const PlaneSet& s, double x, double y,
 // loops unroll; 0 takes it from the set. The same products and sums in the same order give the
 // same distances; max is exact (though a zero may come back with the other sign, which nothing
 // sees: the builder compares it only with the tolerance), and the first plane at the largest
-// distance is found from a mask of
-// the equal ones, with no branch (the winner is random, a branch would mispredict: measured,
+// distance is found from a mask of the equal ones, with no branch (the winner is random, a
+// branch would mispredict: measured,
 // the plain loop with branches took twice as long as one with arithmetic choices). Always
 // inlined: a call a point cost 5% of a 10^6-point build.
 template <int kPlanes = 0>
 [[gnu::always_inline]] inline FarthestPlane farthest_plane(const PlaneSet& s, double x, double y, double z) {
 #if defined(__SSE2__)
-    constexpr int kMaxGroups = 4;  // up to 8 planes in registers, more through memory
+    constexpr int kMaxGroups = 4;  // up to 8 planes kept in registers; more are computed again
     const int groups = ((kPlanes > 0 ? kPlanes : s.count()) + 1) / 2;
     const __m128d vx = _mm_set1_pd(x), vy = _mm_set1_pd(y), vz = _mm_set1_pd(z);
     auto distances = [&](int g) {
@@ -89,12 +91,12 @@ template <int kPlanes = 0>
         const __m128d c = _mm_mul_pd(_mm_loadu_pd(s.nz() + 2 * g), vz);
         return _mm_sub_pd(_mm_add_pd(_mm_add_pd(a, b), c), _mm_loadu_pd(s.off() + 2 * g));
     };
+    auto largest = [](__m128d top) { return _mm_cvtsd_f64(_mm_max_sd(top, _mm_unpackhi_pd(top, top))); };
     if constexpr (kPlanes > 0 && kPlanes <= 2 * kMaxGroups) {
         __m128d d[kMaxGroups];
         __m128d top = d[0] = distances(0);
         for (int g = 1; g < groups; ++g) top = _mm_max_pd(top, d[g] = distances(g));
-        top = _mm_max_sd(top, _mm_unpackhi_pd(top, top));
-        const double best = _mm_cvtsd_f64(top);
+        const double best = largest(top);
         const __m128d vb = _mm_set1_pd(best);
         unsigned equal = 0;
         for (int g = 0; g < groups; ++g)
@@ -103,8 +105,7 @@ template <int kPlanes = 0>
     }
     __m128d top = distances(0);
     for (int g = 1; g < groups; ++g) top = _mm_max_pd(top, distances(g));
-    top = _mm_max_sd(top, _mm_unpackhi_pd(top, top));
-    const double best = _mm_cvtsd_f64(top);
+    const double best = largest(top);
     const __m128d vb = _mm_set1_pd(best);
     for (int g = 0;; ++g) {  // some plane is at the largest distance
         const int equal = _mm_movemask_pd(_mm_cmpeq_pd(distances(g), vb));

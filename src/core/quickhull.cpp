@@ -246,12 +246,11 @@ struct QuickHull3D::Impl {
     std::vector<int> vertex_stamp;  // per point, only with a listener (see build_cone)
     int stamp = 0;
     std::vector<int> orphan_lists;       // lists of deleted faces, still to distribute
-    std::vector<Plane> cand_planes;
     std::vector<int> cand_count, cand_best_at;
     std::vector<double> cand_best;
     std::vector<PointList*> cand_list;
     std::vector<ConflictPoint*> cand_out;
-    detail::PlaneSet plane_set;  // cand_planes, arranged for farthest_plane
+    detail::PlaneSet plane_set;  // the candidates' planes, arranged for farthest_plane
     std::vector<int> cand_ids;
     ConflictPoint interior_sink{};
     Scratch<int> target;  // per point being distributed: its slot (see distribute)
@@ -318,14 +317,13 @@ struct QuickHull3D::Impl {
     template <class Visit>
     void distribute(Visit&& visit, std::size_t expected, std::span<const int> candidates) {
         const int k = static_cast<int>(candidates.size());
-        cand_planes.resize(k);
         // Slots: [0, k) conflict lists, [k, 2k) coplanar lists, [2k, 3k) interior (counted
         // but never stored), so that every point has a slot and the loop needs no branch.
         cand_count.assign(3 * k, 0);
         cand_best.assign(k, -1.0);
         cand_best_at.assign(k, -1);
-        for (int j = 0; j < k; ++j) cand_planes[j] = mesh.faces[candidates[j]].plane;
-        plane_set.assign(cand_planes);
+        plane_set.resize(k);
+        for (int j = 0; j < k; ++j) plane_set.set(j, mesh.faces[candidates[j]].plane);
         // Everything the loops touch in locals: they make no calls, so nothing has to be
         // reloaded from memory a point.
         int* slot_of = target.reserve(expected);
@@ -910,14 +908,15 @@ struct QuickHull3D::Impl {
         for (int f : visible) {
             int e0 = mesh.faces[f].edge, e = e0;
             do {
-                if (mesh.faces[mesh.twin_face(e)].state != FaceState::Visible) {
+                const int across = mesh.twin_face(e);
+                if (mesh.faces[across].state != FaceState::Visible) {
                     if (first == kNone) first = e;
                     ++boundary;
                     // The cone's planes read this point soon, and the merge test the face
                     // across (its centroid and area, in its second cache line); on a large hull
                     // both are far apart in memory (the misses were a fifth of step() on a sphere).
                     __builtin_prefetch(&pts[mesh.tail(e)]);
-                    __builtin_prefetch(&mesh.faces[mesh.twin_face(e)].centroid);
+                    __builtin_prefetch(&mesh.faces[across].centroid);
                 }
                 e = mesh.edges[e].next;
             } while (e != e0);
@@ -1067,7 +1066,7 @@ struct QuickHull3D::Impl {
             if (face.state != FaceState::Live) continue;
             int longest = face.edge;
             // Compared squared: one square root a face, not one an edge, and two lengths whose
-            // roots round to the same double are still told apart (the first was kept before).
+            // roots round to the same double are still told apart.
             double longest_squared = 0;
             int e = face.edge;
             do {
