@@ -253,25 +253,34 @@ OffscreenTarget::OffscreenTarget(const GlApi& gl, int width, int height, int sam
     : gl_(gl), width_(width), height_(height) {
     GLint max_samples = 0;
     gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    samples = std::min(samples, static_cast<int>(max_samples));
-    GLuint rb[3];
-    gl.GenRenderbuffers(3, rb);
-    msaa_color_ = rb[0], msaa_depth_ = rb[1], color_ = rb[2];
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    samples = std::clamp(samples, 0, static_cast<int>(max_samples));
+    // Single-sampled, the picture is drawn straight into the colour buffer that is read and
+    // presented: a resolve would copy every pixel for nothing.
+    const bool multisampled = samples > 0;
+    GLuint rb[3] = {};
+    gl.GenRenderbuffers(multisampled ? 3 : 2, rb);
+    color_ = rb[0], depth_ = rb[1], msaa_color_ = multisampled ? rb[2] : 0;
     gl.BindRenderbuffer(GL_RENDERBUFFER, color_);
     gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    GLuint fb[2];
-    gl.GenFramebuffers(2, fb);
-    msaa_fbo_ = fb[0], fbo_ = fb[1];
-    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-    const GLenum a = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth_);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    GLuint fb[2] = {};
+    gl.GenFramebuffers(multisampled ? 2 : 1, fb);
+    fbo_ = fb[0];
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    if (multisampled) {
+        draw_fbo_ = fb[1];
+        gl.BindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+        gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+    } else {
+        draw_fbo_ = fbo_;
+    }
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    const GLenum a = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     const GLenum b = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
     if (a != GL_FRAMEBUFFER_COMPLETE || b != GL_FRAMEBUFFER_COMPLETE)
         throw RenderError("cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
@@ -279,21 +288,20 @@ OffscreenTarget::OffscreenTarget(const GlApi& gl, int width, int height, int sam
 }
 
 OffscreenTarget::~OffscreenTarget() {
-    const GLuint fb[] = {msaa_fbo_, fbo_};
-    gl_.DeleteFramebuffers(2, fb);
-    const GLuint rb[] = {msaa_color_, msaa_depth_, color_};
-    gl_.DeleteRenderbuffers(3, rb);
+    const bool multisampled = draw_fbo_ != fbo_;
+    const GLuint fb[] = {fbo_, draw_fbo_};
+    gl_.DeleteFramebuffers(multisampled ? 2 : 1, fb);
+    const GLuint rb[] = {color_, depth_, msaa_color_};
+    gl_.DeleteRenderbuffers(multisampled ? 3 : 2, rb);
 }
 
 void OffscreenTarget::bind() {
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
     gl_.Viewport(0, 0, width_, height_);
 }
 
 Image OffscreenTarget::read() {
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
-    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    resolve();
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     Image image(width_, height_);
     std::vector<std::uint8_t> rows(image.rgba.size());
@@ -303,12 +311,13 @@ Image OffscreenTarget::read() {
     const std::size_t stride = std::size_t(width_) * 4;
     for (int y = 0; y < height_; ++y)
         std::copy_n(rows.data() + std::size_t(height_ - 1 - y) * stride, stride, image.pixel(0, y));
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
     return image;
 }
 
 void OffscreenTarget::resolve() {
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    if (draw_fbo_ == fbo_) return;
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
     gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }

@@ -78,7 +78,9 @@ public:
 private:
     const GlApi& gl_;
     int width_, height_;
-    unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0, fbo_ = 0, color_ = 0;
+    // fbo_ holds the picture (color_); draw_fbo_ is drawn into: fbo_ itself when single-sampled,
+    // else a multisampled one (msaa_color_) that resolve() copies into fbo_.
+    unsigned fbo_ = 0, color_ = 0, depth_ = 0, draw_fbo_ = 0, msaa_color_ = 0;
 };
 
 // GL_RENDERER / GL_VERSION of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
