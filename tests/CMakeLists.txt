@@ -58,6 +58,12 @@ target_link_libraries(bench_replay PRIVATE hullscope_core hullscope_gen hullscop
 hullscope_warnings(bench_replay)
 add_test(NAME bench_replay_smoke COMMAND bench_replay --quick)
 
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE hullscope_core hullscope_gen hullscope_replay hullscope_render)
+hullscope_warnings(bench_render)
+add_test(NAME bench_render_smoke COMMAND bench_render --quick)
+set_tests_properties(bench_render_smoke PROPERTIES ENVIRONMENT "LP_NUM_THREADS=2" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
 # The renderer, headless: golden screenshots in golden/ (see test_render.cpp for the tolerance
 # and HULLSCOPE_UPDATE_GOLDENS=1). llvmpipe's pixels do not depend on its thread count (checked
 # with 0, 1, 2 and 5); LP_NUM_THREADS is pinned all the same so every run does the same work,

@@ -1139,7 +1139,7 @@ void Viewer::draw_view() {
         FrameOptions o = frame_options_;
         o.selected_point = selected_point_;
         o.selected_face = selected_face_;
-        if (moving) o.point_budget = 25000;
+        if (moving) o.point_budget = kMovingPointBudget;
         (moving ? moving_frame_ : frame_) = scenes_->build(o);
         vertex_count_ = (moving ? moving_frame_ : frame_).vertex_count;
         (moving ? moving_stale_ : full_stale_) = false;

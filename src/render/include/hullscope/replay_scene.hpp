@@ -34,9 +34,14 @@ struct FrameOptions {
     int selected_face = -1;      // outlined, -1 none
     // Points drawn of each status but vertices (interior points: a fifth of it); past it only
     // every k-th is drawn and the legend says "1 in k drawn". The viewer lowers it while the
-    // view moves: a software rasteriser's cost is mostly its point sprites.
+    // view moves: point sprites are the largest part of a software rasteriser's work.
     std::size_t point_budget = 150000;
 };
+
+// The point budget of the viewer's frame while the view moves (a drag, play, a step key). On
+// the 10^5-point ball's middle step it draws 5,549 points where 25,000 drew 8,402, and
+// llvmpipe's points layer takes 2.3 ms where it took 3.0 (bench_render).
+constexpr std::size_t kMovingPointBudget = 10000;
 
 struct Frame {
     Scene scene;
