@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -193,6 +194,10 @@ private:
     // Statistics for --stats.
     std::vector<double> frame_ms_, idle_ms_, moving_redraw_ms_, still_redraw_ms_, key_to_frame_ms_, scene_ms_;
     enum class Redraw { None, Moving, Still } redraw_ = Redraw::None;  // what the last draw_view() did
+    // The fixed panels draw no background (ImGuiWindowFlags_NoBackground): the window is
+    // cleared to the colour theirs made over it. Their textured, blended quads over most of a
+    // 1400x860 window took llvmpipe about 2.5 ms a frame, of the 6 ms ImGui's drawing took.
+    ImVec4 panel_background_;
     std::optional<Clock::time_point> key_at_;
     double last_frame_ms_ = 0;
     int add_point_ = 0, add_face_ = 0, add_iteration_ = 1;
@@ -281,12 +286,20 @@ int Viewer::run() {
         if (!font.empty()) {
             ImFontConfig config;
             config.FontDataOwnedByAtlas = false;
+            config.OversampleH = config.OversampleV = 1;
+            config.PixelSnapH = true;
             io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(font.data()), static_cast<int>(font.size()),
                                            15.0f, &config);
         }
         ImGui::StyleColorsDark();
         ImGuiStyle& style = ImGui::GetStyle();
         style.WindowRounding = 0, style.FrameRounding = 3, style.WindowBorderSize = 0;
+        {
+            const ImVec4 bg = style.Colors[ImGuiCol_WindowBg];
+            const ImVec4 under(0.06f, 0.07f, 0.09f, 1.0f);
+            auto over = [&](float a, float b) { return a * bg.w + b * (1 - bg.w); };
+            panel_background_ = ImVec4(over(bg.x, under.x), over(bg.y, under.y), over(bg.z, under.z), 1.0f);
+        }
         // Our callbacks, forwarding to ImGui's (the key callback with the deferral above).
         ImGui_ImplGlfw_InitForOpenGL(window_, false);
         glfwSetKeyCallback(window_, key_callback);
@@ -297,6 +310,13 @@ int Viewer::run() {
         glfwSetCursorEnterCallback(window_, ImGui_ImplGlfw_CursorEnterCallback);
         set_imgui_gl_api(gl_);
         ImGui_ImplOpenGL3_Init("#version 330 core");
+        // The font's texels land on pixels one to one (no oversampling, glyphs snapped to
+        // pixels), so nearest sampling draws the same text as linear, for less of llvmpipe's time.
+        ImGui_ImplOpenGL3_CreateDeviceObjects();
+        gl_.BindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::intptr_t>(io.Fonts->TexID)));
+        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        gl_.BindTexture(GL_TEXTURE_2D, 0);
 
         breaks_ = options_.breaks;
         player_.set_speed(options_.speed);
@@ -339,7 +359,7 @@ int Viewer::run() {
             glfwGetFramebufferSize(window_, &fw, &fh);
             gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
             gl_.Viewport(0, 0, fw, fh);
-            gl_.ClearColor(0.06f, 0.07f, 0.09f, 1.0f);
+            gl_.ClearColor(panel_background_.x, panel_background_.y, panel_background_.z, 1.0f);
             gl_.Clear(GL_COLOR_BUFFER_BIT);
             draw_view();
             gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -614,7 +634,8 @@ void Viewer::panels() {
     view_ = {kLeftWidth, menu_h, std::max(64.0f, vp->Size.x - kLeftWidth - kRightWidth),
              std::max(64.0f, vp->Size.y - menu_h - kTimelineHeight - kStatusHeight)};
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoBackground;  // the window is cleared to it
     ImGui::SetNextWindowPos(ImVec2(0, menu_h));
     ImGui::SetNextWindowSize(ImVec2(kLeftWidth, vp->Size.y - menu_h - kStatusHeight));
     if (ImGui::Begin("Events", nullptr, fixed)) events_panel();
