@@ -395,6 +395,35 @@ TEST(ViewControl, OrthographicPickPrefersTheFrontPoint) {
     EXPECT_EQ(pick_point(pts, c, viewport * 0.5f, viewport), 0);
 }
 
+// The horizon toggle takes the horizon's segments, arrows and legend entry out of a frame, and
+// nothing else of the iteration.
+TEST(SceneFrame, HorizonToggleLeavesOutOnlyTheHorizon) {
+    Replay r = replay_of(gen::uniform_ball(500, 3));
+    ReplayScene scene(r);
+    FrameOptions without;
+    without.horizon = false;
+    int horizons = 0;
+    for (std::size_t k = 1; k < r.step_count(); ++k) {
+        r.seek(k);
+        if (!std::holds_alternative<HorizonEvent>(*r.state().event())) continue;
+        ++horizons;
+        const std::size_t edges = r.state().horizon().size();
+        const Frame with = scene.build(), less = scene.build(without);
+        EXPECT_EQ(with.scene.top_segments.size(), less.scene.top_segments.size() + edges) << "step " << k;
+        EXPECT_EQ(with.overlay.arrows.size(), less.overlay.arrows.size() + edges) << "step " << k;
+        EXPECT_EQ(with.scene.top_points.size(), less.scene.top_points.size()) << "step " << k;
+        EXPECT_EQ(with.scene.top_faces.size(), less.scene.top_faces.size()) << "step " << k;
+        auto has_horizon = [](const Frame& f) {
+            for (const LegendEntry& e : f.overlay.legend)
+                if (e.label.rfind("horizon", 0) == 0) return true;
+            return false;
+        };
+        EXPECT_TRUE(has_horizon(with)) << "step " << k;
+        EXPECT_FALSE(has_horizon(less)) << "step " << k;
+    }
+    EXPECT_GT(horizons, 10);
+}
+
 // The legend counts the state, whatever the picture leaves out; the frame says which points
 // it drew, and picking uses that.
 TEST(SceneFrame, LegendCountsAllPointsAndDrawnPointsFollowTheToggles) {
@@ -495,6 +524,37 @@ TEST(RunLoader, DemoGeneratorFileTraceAndErrors) {
     const std::span<const Vec3> got = sphere.replay->points();
     EXPECT_EQ(std::vector<Vec3>(got.begin(), got.end()), gen::on_sphere(500, 4));
     EXPECT_EQ(g.name(), "gen sphere n=500 seed=4");
+
+    // The Run tab's parameters of the other kinds reach the generators, as `hullscope gen`'s do.
+    RunRequest c = g;
+    c.kind = "cylinder";
+    c.params.rings = 3, c.params.per_ring = 7;
+    loader.start(c);
+    LoadedRun cyl = wait_for(loader);
+    ASSERT_TRUE(cyl.replay) << cyl.error;
+    EXPECT_EQ(cyl.replay->points().size(), 21u);
+    EXPECT_EQ(c.name(), "gen cylinder rings=3 per_ring=7");
+    c.params.rings = 5000, c.params.per_ring = 5000;  // 2.5 10^7 points: refused, not attempted
+    loader.start(c);
+    LoadedRun huge = wait_for(loader);
+    EXPECT_FALSE(huge.replay);
+    EXPECT_NE(huge.error.find("more than the viewer's 10^7"), std::string::npos) << huge.error;
+    RunRequest l = g;
+    l.kind = "lattice";
+    l.params.k = 4;
+    loader.start(l);
+    LoadedRun lat = wait_for(loader);
+    ASSERT_TRUE(lat.replay) << lat.error;
+    EXPECT_EQ(lat.replay->points().size(), 64u);
+    RunRequest cl = g;
+    cl.kind = "clusters";
+    cl.params.centres = 5;
+    cl.params.seed = 1ull << 40;  // above 2^31: the Run tab's seed is 64 bits, as gen's
+    loader.start(cl);
+    LoadedRun clu = wait_for(loader);
+    ASSERT_TRUE(clu.replay) << clu.error;
+    const std::span<const Vec3> cp = clu.replay->points();
+    EXPECT_EQ(std::vector<Vec3>(cp.begin(), cp.end()), gen::clusters(500, 1ull << 40, 1e-13, 5));
 
     const std::string dir = ::testing::TempDir();
     {

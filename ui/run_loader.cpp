@@ -14,6 +14,9 @@ namespace hullscope::ui {
 
 namespace {
 
+// The most points the viewer generates (its Run tab caps the count at this too).
+constexpr long long kMaxGeneratedPoints = 10'000'000;
+
 
 // Points settled so far (discarded as interior, or taken as EP) over all points: how far the
 // build has come, near enough for a progress bar.
@@ -41,8 +44,15 @@ std::string RunRequest::name() const {
         case Source::File: return path == "-" ? std::string("standard input") : std::filesystem::path(path).filename().string();
         case Source::Generator: {
             std::string s = "gen " + kind;
-            if (kind == "lattice") s += " k=" + std::to_string(params.k > 0 ? params.k : gen::lattice_side(params.n));
-            else s += " n=" + std::to_string(params.n);
+            if (kind == "lattice") {
+                s += " k=" + std::to_string(params.k > 0 ? params.k : gen::lattice_side(params.n));
+            } else if (kind == "cylinder") {
+                int rings = params.rings, per_ring = params.per_ring;
+                gen::cylinder_shape(params.n, rings, per_ring);
+                s += " rings=" + std::to_string(rings) + " per_ring=" + std::to_string(per_ring);
+            } else {
+                s += " n=" + std::to_string(params.n);
+            }
             if (kind != "lattice" && kind != "cylinder") s += " seed=" + std::to_string(params.seed);
             if (kind == "shell") s += " width=" + number_text(params.width, 6);
             if (kind == "clusters") s += " spread=" + number_text(params.spread, 6) + " centres=" + std::to_string(params.centres);
@@ -119,7 +129,14 @@ void RunLoader::work(RunRequest request) {
                 if (!kind) throw std::runtime_error("unknown generator '" + request.kind + "'");
                 gen::Params p = request.params;
                 if (request.kind == "lattice" && p.k <= 0) p.k = gen::lattice_side(p.n);
-                if (request.kind == "cylinder") gen::cylinder_shape(p.n, p.rings, p.per_ring);
+                if (request.kind == "cylinder") {
+                    gen::cylinder_shape(p.n, p.rings, p.per_ring);
+                    const long long total = static_cast<long long>(p.rings) * p.per_ring;
+                    if (total > kMaxGeneratedPoints)
+                        throw std::runtime_error("cylinder: " + std::to_string(p.rings) + " rings x " +
+                                                 std::to_string(p.per_ring) + " points is " + std::to_string(total) +
+                                                 " points, more than the viewer's 10^7");
+                }
                 run = build(kind->make(p), kind->dimension, request.name());
             } else {
                 // A trace is shown as recorded, or its points built again (rebuild). Standard

@@ -187,6 +187,11 @@ private:
         message_ = std::move(text), message_is_error_ = error, message_at_ = Clock::now();
     }
     Clock::time_point message_at_{};
+    bool message_shown() const {
+        return !message_.empty() && std::chrono::duration<double>(Clock::now() - message_at_).count() < 30;
+    }
+    // Why the run asked for on the command line could not be opened, while no run is shown.
+    std::string first_error_;
     FileDialog file_dialog_;
     std::string title_;
     std::vector<std::string> dropped_;
@@ -409,6 +414,7 @@ int Viewer::run() {
     renderer_.reset();
     glfwDestroyWindow(window_);
     glfwTerminate();
+    if (exit_code == kViewerDone && !run_ && !first_error_.empty()) exit_code = kViewerNoRun;
     return exit_code;
 }
 
@@ -422,6 +428,7 @@ void Viewer::poll_loader() {
         // The run shown stays as it was.
         notify("could not open " + loaded->request.name() + ": " + loaded->error, true);
         std::cerr << "hullscope view: " << message_ << '\n';
+        if (!run_) first_error_ = message_;
         return;
     }
     install(std::move(*loaded));
@@ -432,6 +439,7 @@ void Viewer::install(LoadedRun loaded) {
                              run_->request.path == loaded.request.path && run_->request.kind == loaded.request.kind;
     const bool first = !run_;
     run_ = std::move(loaded);
+    first_error_.clear();
     ++run_serial_;
     scenes_ = std::make_unique<ReplayScene>(*run_->replay);
     Replay& replay = *run_->replay;
@@ -697,7 +705,14 @@ void Viewer::menu_bar() {
 
 void Viewer::timeline_panel() {
     if (!run_) {
-        ImGui::TextDisabled("building the first run...");
+        if (loader_.busy() || first_error_.empty()) {
+            ImGui::TextDisabled("building the first run...");
+        } else {  // kept until a run opens: the status bar's notice fades
+            ImGui::PushTextWrapPos(0);
+            ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.42f, 1.0f), "%s", first_error_.c_str());
+            ImGui::PopTextWrapPos();
+            ImGui::TextDisabled("Open another: File > Open (Ctrl+O), or drop a file on the window.");
+        }
         return;
     }
     Replay& replay = *run_->replay;
@@ -979,14 +994,34 @@ void Viewer::run_tab() {
                 if (ImGui::Selectable(k.name, settings_.kind == k.name)) settings_.kind = k.name, changed = true;
             ImGui::EndCombo();
         }
-        if (const gen::Kind* k = gen::find_kind(settings_.kind)) ImGui::TextWrapped("%s", k->what);
-        // Written back only when edited: a seed above 2^31 from --seed stays as it is.
-        int n = static_cast<int>(std::min<std::size_t>(settings_.params.n, 10'000'000));
-        if (ImGui::InputInt("points", &n, 100, 10000)) settings_.params.n = static_cast<std::size_t>(std::clamp(n, 1, 10'000'000));
-        changed |= ImGui::IsItemDeactivatedAfterEdit();
-        int seed = static_cast<int>(settings_.params.seed & 0x7fffffff);
-        if (ImGui::InputInt("seed", &seed)) settings_.params.seed = static_cast<std::uint64_t>(std::max(0, seed));
-        changed |= ImGui::IsItemDeactivatedAfterEdit();
+        if (const gen::Kind* k = gen::find_kind(settings_.kind)) {
+            std::string what = k->what;  // written for gen's help: a line break and its indent
+            if (const std::size_t nl = what.find('\n'); nl != std::string::npos)
+                what.replace(nl, what.find_first_not_of(' ', nl + 1) - nl, " ");
+            ImGui::TextWrapped("%s", what.c_str());
+        }
+        // Each kind shows the parameters it takes, with gen's limits. 0 for the lattice's side
+        // or a cylinder's rings or points a ring: derived from the points wanted, as gen does.
+        const bool lattice = settings_.kind == "lattice", cylinder = settings_.kind == "cylinder";
+        auto whole = [&](const char* label, int& value, int lo, int hi) {
+            if (ImGui::InputInt(label, &value)) value = std::clamp(value, lo, hi);
+            changed |= ImGui::IsItemDeactivatedAfterEdit();
+        };
+        if (lattice) whole("k, a side", settings_.params.k, 0, 215);  // 215^3 < 10^7
+        if (cylinder) {
+            whole("rings", settings_.params.rings, 0, 10'000'000);
+            whole("per ring", settings_.params.per_ring, 0, 10'000'000);
+        }
+        if (lattice || cylinder) ImGui::TextDisabled("0: from the points wanted");
+        if (!lattice || settings_.params.k == 0) {
+            int n = static_cast<int>(std::min<std::size_t>(settings_.params.n, 10'000'000));
+            if (ImGui::InputInt("points", &n, 100, 10000)) settings_.params.n = static_cast<std::size_t>(std::clamp(n, 1, 10'000'000));
+            changed |= ImGui::IsItemDeactivatedAfterEdit();
+        }
+        if (!lattice && !cylinder) {  // the other kinds are random
+            ImGui::InputScalar("seed", ImGuiDataType_U64, &settings_.params.seed);
+            changed |= ImGui::IsItemDeactivatedAfterEdit();
+        }
         if (settings_.kind == "shell") {
             ImGui::InputDouble("width", &settings_.params.width, 0, 0, "%.3g");
             settings_.params.width = std::clamp(settings_.params.width, 0.0, 2.0);
@@ -994,6 +1029,9 @@ void Viewer::run_tab() {
         } else if (settings_.kind == "clusters") {
             ImGui::InputDouble("spread", &settings_.params.spread, 0, 0, "%.3g");
             settings_.params.spread = std::clamp(settings_.params.spread, 0.0, 1.0);
+            changed |= ImGui::IsItemDeactivatedAfterEdit();
+            int centres = static_cast<int>(std::min<std::size_t>(settings_.params.centres, 10'000'000));
+            if (ImGui::InputInt("centres", &centres)) settings_.params.centres = static_cast<std::size_t>(std::clamp(centres, 1, 10'000'000));
             changed |= ImGui::IsItemDeactivatedAfterEdit();
         } else if (settings_.kind == "far") {
             ImGui::InputDouble("offset", &settings_.params.offset, 0, 0, "%.6g");
@@ -1029,7 +1067,12 @@ void Viewer::display_tab() {
     ImGui::SameLine(120);
     changed |= ImGui::Checkbox("edges", &frame_options_.edges);
     changed |= ImGui::SliderFloat("face opacity", &frame_options_.face_opacity, 0.0f, 1.0f, "%.2f");
-    changed |= ImGui::Checkbox("the iteration (EP, visible faces, horizon, cone, merges)", &frame_options_.iteration);
+    changed |= ImGui::Checkbox("the iteration (EP, visible faces, cone, merges, repairs)", &frame_options_.iteration);
+    ImGui::Indent();
+    ImGui::BeginDisabled(!frame_options_.iteration);
+    changed |= ImGui::Checkbox("its horizon", &frame_options_.horizon);
+    ImGui::EndDisabled();
+    ImGui::Unindent();
     changed |= ImGui::Checkbox("conflict lists (a line from each outside point to its face)",
                                &frame_options_.conflict_lines);
     section("labels");
@@ -1097,7 +1140,7 @@ void Viewer::status_bar() {
                             vertex_count_, last_frame_ms_, frame_build_ms_, view_draw_ms_);
         ImGui::SameLine();
     }
-    if (!message_.empty() && std::chrono::duration<double>(Clock::now() - message_at_).count() < 30) {
+    if (message_shown()) {
         ImGui::TextDisabled("|");
         ImGui::SameLine();
         if (message_is_error_) ImGui::TextColored(ImVec4(1.0f, 0.42f, 0.42f, 1.0f), "%s", message_.c_str());
@@ -1271,7 +1314,7 @@ void Viewer::update_title() {
         if (player_.playing()) t += " [playing]";
     }
     if (loader_.busy()) t += " [loading]";
-    if (message_is_error_ && !message_.empty()) t += " [error]";
+    if ((message_is_error_ && message_shown()) || !first_error_.empty()) t += " [error]";
     if (t != title_) glfwSetWindowTitle(window_, t.c_str()), title_ = t;
 }
 

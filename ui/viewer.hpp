@@ -25,8 +25,9 @@ struct ViewerOptions {
     int samples = -1;                        // of the still 3-D view; -1: 4, or 0 on a software rasteriser
 };
 
-// Exit codes of run_viewer.
-enum ViewerExit : int { kViewerDone = 0, kViewerFailed = 1, kViewerUsage = 2, kViewerNoDisplay = 5 };
+// Exit codes of run_viewer. kViewerNoRun: closed without a run shown, the one asked for having
+// failed to open (its reader's message went to standard error and stayed in the window).
+enum ViewerExit : int { kViewerDone = 0, kViewerFailed = 1, kViewerUsage = 2, kViewerNoRun = 3, kViewerNoDisplay = 5 };
 
 // Opens the window and runs until it is closed. Returns a ViewerExit code, having said why on
 // standard error when it is not 0 (no display: one sentence naming `hullscope render`).

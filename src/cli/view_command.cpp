@@ -53,6 +53,8 @@ Exit codes:
   0  the window was closed
   1  the window's OpenGL could not draw, or --stats could not be written
   2  bad usage: an unknown --break, a bad --size or --camera, an unknown --gen
+  3  the input could not be opened (unreadable or malformed; the window says
+     why until another run opens) and no other run was opened before closing
   5  no display to open a window on)";
 
 bool parse_int(const std::string& text, int& out) {

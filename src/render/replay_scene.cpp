@@ -336,7 +336,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
             if (any) marks.push_back({LegendEntry::Mark::Line, kNew, "new faces (the cone)"});
         }
         // The horizon under the merged and repaired faces' outlines, which lie on it.
-        if (!s.horizon().empty() && s.in_iteration()) {
+        if (options.horizon && !s.horizon().empty() && s.in_iteration()) {
             for (const HorizonEdge& e : s.horizon()) {
                 if (!valid(e.tail) || !valid(e.head)) continue;
                 if (e.tail == e.head) {  // 2-D: the horizon is its two end vertices

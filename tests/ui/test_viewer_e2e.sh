@@ -2,8 +2,9 @@
 # The viewer as a person uses it: a real window under Xvfb, keys and mouse drags sent with
 # xdotool, screenshots taken with ImageMagick's import and compared with its compare. Checks that
 # stepping changes the view and the step shown (the window's title names the step), that play
-# stops at a breakpoint, that a drag turns the view, and that a bad file shows its error while
-# the run shown stays.
+# stops at a breakpoint, that a drag turns the view, that a bad file shows its error on screen
+# while the run shown stays, and that a bad file on the command line leaves its message in the
+# window and exits 3 when closed.
 #
 #   test_viewer_e2e.sh HULLSCOPE OUT_DIR
 #
@@ -70,6 +71,12 @@ differ() {
     compare -metric AE -fuzz 8% "$OUT/$1.png[$VIEW_REGION]" "$OUT/$2.png[$VIEW_REGION]" null: 2>&1 | cut -d' ' -f1
 }
 key() { xdotool key --clearmodifiers "$@"; }
+# Pixels of a screenshot's region in the viewer's error colour (ImGui text, rgb 255 107 107).
+red_pixels() {
+    convert "$OUT/$1.png[$2]" -fuzz 12% -fill black +opaque 'rgb(255,107,107)' -fill white -opaque 'rgb(255,107,107)' \
+        -format '%[fx:round(mean*w*h)]' info: 2>/dev/null
+}
+STATUS_REGION='1400x26+0+834'
 
 wait_title 'demo - step 8/36 horizon' && pass "opens the demo at step 8, the first horizon" ||
     fail "the title is '$(title)', not the demo at step 8"
@@ -130,6 +137,9 @@ wait_title 'demo - step 16/36 merge \(coplanar\) \[error\]' && pass "a bad file 
 grep -q "could not open bad.txt: .*bad.txt" "$OUT/viewer.err" && pass "the reader's message: $(grep 'could not open' "$OUT/viewer.err")" ||
     fail "no reader's message on standard error"
 shot bad_file
+r0=$(red_pixels orbit "$STATUS_REGION"); r1=$(red_pixels bad_file "$STATUS_REGION")
+[ "${r1:-0}" -gt $(( ${r0:-0} + 200 )) ] && pass "the error is on screen, in red in the status bar ($r1 pixels, $r0 before)" ||
+    fail "the status bar shows no error: $r1 red pixels, $r0 before"
 
 # A good file opens.
 key ctrl+o
@@ -154,6 +164,35 @@ fi
 python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); sys.exit(not ("llvmpipe" in j["renderer"] and j["still_samples"] == 0))' \
     "$OUT/stats.json" 2>/dev/null && pass "llvmpipe: the still view single-sampled" ||
     fail "expected still_samples 0 on llvmpipe in $OUT/stats.json"
+trap - EXIT
+
+# A bad file asked for on the command line: the window says why and stays until closed, and the
+# exit code says no run was shown.
+"$HS" view "$OUT/bad.txt" --quit-after 5 >"$OUT/viewer_bad.out" 2>"$OUT/viewer_bad.err" &
+VIEWER=$!
+trap cleanup EXIT
+WID=
+for _ in $(seq 1 100); do
+    WID=$(xdotool search --name '^hullscope' 2>/dev/null | head -1)
+    [ -n "$WID" ] && break
+    sleep 0.1
+done
+if [ -z "$WID" ]; then
+    fail "no window for a bad file on the command line"
+else
+    wait_title '\[error\]' && pass "a bad file on the command line: the title says [error]" ||
+        fail "with a bad file on the command line the title is '$(title)'"
+    shot bad_first
+    # The timeline's place, under the view: the message, kept.
+    r=$(red_pixels bad_first '680x90+340+742')
+    [ "${r:-0}" -gt 200 ] && pass "its message is shown where the timeline would be ($r red pixels)" ||
+        fail "no error message in the timeline's place ($r red pixels)"
+fi
+wait $VIEWER
+rc=$?
+[ $rc -eq 3 ] && pass "closed without a run: exit 3" || fail "with a bad file on the command line the viewer exited with $rc"
+grep -q "could not open bad.txt" "$OUT/viewer_bad.err" && pass "and said why on standard error" ||
+    fail "no message on standard error: $(cat "$OUT/viewer_bad.err")"
 trap - EXIT
 
 if [ $failures -gt 0 ]; then

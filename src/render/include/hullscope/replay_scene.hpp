@@ -28,6 +28,7 @@ struct FrameOptions {
     bool faces = true;           // the filled faces
     bool edges = true;           // the faces' edges
     bool iteration = true;       // EP, the faces that see it, the horizon, the cone, merges, repairs
+    bool horizon = true;         // the horizon, of the iteration (off: the rest of it without)
     bool conflict_lines = false; // a line from each outside point to its face's centre
     float face_opacity = 1.0f;   // scales the faces' alpha, 0 to 1
     int selected_point = -1;     // ringed (the inspector's), -1 none
