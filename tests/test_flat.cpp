@@ -297,7 +297,10 @@ TEST(Flat, EventsRebuildThePolygon) {
                 const auto& cone = std::get<NewFacesEvent>(ev[i + 3]);
                 EXPECT_EQ(vis.faces.front(), ep->face);
                 ASSERT_EQ(hor.edges.size(), 2u);
-                for (const HorizonEdge& e : hor.edges) EXPECT_EQ(e.tail, e.head);
+                for (const HorizonEdge& e : hor.edges) {
+                    EXPECT_EQ(e.tail, e.head);
+                    EXPECT_LE(e.outside_distance, simplex.tolerance);  // the edge that stays does not see EP
+                }
                 ASSERT_EQ(cone.faces.size(), 2u);
                 EXPECT_EQ(cone.apex, ep->point);
                 EXPECT_EQ(cone.face_vertices[0], hor.edges[0].tail);

@@ -948,13 +948,16 @@ TEST(EventJson, SpansDoublesAndReasons) {
     EXPECT_EQ(j["pair_distance"].get<double>(), 0.1 + 0.2);
     EXPECT_EQ(j["tolerance"].get<double>(), 3.3306690738754696e-16);
 
-    const HorizonEdge edges[] = {{1, 2, 10, 11}, {2, 3, 12, 13}};
+    const HorizonEdge edges[] = {{1, 2, 10, 11, -2.5e-16}, {2, 3, 12, 13}};
     HorizonEvent horizon;
     horizon.iteration = 5;
     horizon.edges = edges;
     j = event_to_json(horizon);
     EXPECT_EQ(j["iteration"], 5);
-    EXPECT_EQ(j["edges"][1], json({{"tail", 2}, {"head", 3}, {"inside", 12}, {"outside", 13}}));
+    EXPECT_EQ(j["edges"][0]["outside_distance"].get<double>(), -2.5e-16);
+    // Not recorded (a trace of format 1): null.
+    EXPECT_EQ(j["edges"][1],
+              json({{"tail", 2}, {"head", 3}, {"inside", 12}, {"outside", 13}, {"outside_distance", nullptr}}));
 
     const int polygon[] = {1, 2, 3, 4};
     const int removed[] = {8};

@@ -166,6 +166,11 @@ TEST(Events, StreamHasTheDocumentedShape) {
             // The horizon is one closed loop: each edge starts where the previous ended.
             for (std::size_t k = 0; k < hor->edges.size(); ++k)
                 EXPECT_EQ(hor->edges[k].head, hor->edges[(k + 1) % hor->edges.size()].tail);
+            // The faces across the horizon failed the visibility test, and say by how much.
+            for (const HorizonEdge& e : hor->edges) {
+                EXPECT_LE(e.outside_distance, hull.tolerance) << "face " << e.outside;
+                EXPECT_EQ(std::count(vis->faces.begin(), vis->faces.end(), e.outside), 0) << "face " << e.outside;
+            }
             EXPECT_EQ(cone->faces.size(), hor->edges.size());
             EXPECT_EQ(cone->apex, ep->point);
         }

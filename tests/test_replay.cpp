@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <span>
 #include <string>
@@ -588,6 +590,36 @@ void replay_all(Trace t) {
     replay.seek(replay.step_count() / 2);
     while (replay.back()) {
     }
+}
+
+// A trace of format 1 (written by hullscope before horizons kept their outside distances)
+// still reads: the same events as a build today, the outside distances not recorded.
+TEST(Trace, FormatOneStillReads) {
+    std::ifstream f(std::string(HULLSCOPE_TEST_DATA_DIR) + "/cube40_format1.trace", std::ios::binary);
+    ASSERT_TRUE(f) << "tests/data/cube40_format1.trace";
+    const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(bytes[8], 1);  // the format version's low byte
+    Trace old = decode_trace(bytes, "cube40_format1.trace");
+    EventLog now;
+    QuickHull3D().build(old.points, old.options, &now);
+    ASSERT_EQ(old.log.size(), now.size());
+    int horizons = 0;
+    for (std::size_t i = 0; i < now.size(); ++i) {
+        nlohmann::json a = event_to_json(old.log.events()[i]), b = event_to_json(now.events()[i]);
+        if (const auto* h = std::get_if<HorizonEvent>(&now.events()[i])) {
+            ++horizons;
+            const auto& oh = std::get<HorizonEvent>(old.log.events()[i]);
+            for (std::size_t k = 0; k < h->edges.size(); ++k) {
+                EXPECT_TRUE(std::isnan(oh.edges[k].outside_distance));
+                EXPECT_TRUE(std::isfinite(h->edges[k].outside_distance));
+            }
+            for (auto* j : {&a, &b})
+                for (auto& edge : j->at("edges")) edge.erase("outside_distance");
+        }
+        EXPECT_EQ(a.dump(), b.dump()) << "event " << i;
+    }
+    EXPECT_GT(horizons, 5);
+    replay_all(std::move(old));
 }
 
 TEST(Trace, FlippedBytesGiveAnErrorOrAValidTrace) {

@@ -326,6 +326,23 @@ TEST(Inspect, DecisionLinesCarryTheNumbers) {
             std::snprintf(distance, sizeof distance, "%.3g", m->distance);
             EXPECT_NE(lines[0].find(distance), std::string::npos) << lines[0];
         }
+        // Both sides of the visibility test: at the horizon each face that stays, with EP's
+        // distance above it; at the visible faces, the same faces, where the walk stopped.
+        auto has = [&](const std::string& text) {
+            return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+        };
+        const std::string le = " <= " + hullscope::number_text(r.state().tolerance());
+        const auto* h = k > 0 ? std::get_if<HorizonEvent>(&r.events()[k - 1]) : nullptr;
+        for (const HorizonEdge& e : h ? h->edges : std::span<const HorizonEdge>()) {
+            EXPECT_TRUE(has("| " + std::to_string(e.outside) + ": " + hullscope::number_text(e.outside_distance) + le))
+                << "step " << k << " face " << e.outside;
+            EXPECT_TRUE(e.outside_distance <= r.state().tolerance());
+        }
+        if (k > 0 && k < r.events().size() && std::holds_alternative<VisibleFacesEvent>(r.events()[k - 1])) {
+            for (const HorizonEdge& e : std::get<HorizonEvent>(r.events()[k]).edges)
+                EXPECT_TRUE(has("face " + std::to_string(e.outside) + ": " + hullscope::number_text(e.outside_distance) + le))
+                    << "step " << k << " face " << e.outside;
+        }
     }
 }
 

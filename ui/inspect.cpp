@@ -240,6 +240,10 @@ std::vector<std::string> decision_lines(const Replay& replay) {
     const Event* e = s.event();
     if (!e) return {"before the first event: nothing decided yet"};
     const std::string tol = number_text(s.tolerance());
+    // A face across the horizon: EP's distance above it, which failed the visibility test.
+    auto outside_text = [&](double d) {
+        return std::isnan(d) ? std::string("distance not recorded (a trace of format 1)") : number_text(d) + " <= " + tol;
+    };
     std::vector<std::string> out;
     std::visit(
         Overloaded{
@@ -263,14 +267,29 @@ std::vector<std::string> decision_lines(const Replay& replay) {
                 for (std::size_t i = 0; i < x.faces.size() && i < 64; ++i)
                     out.push_back("  face " + std::to_string(x.faces[i]) + ": " + number_text(x.distances[i]) + " > " + tol);
                 if (x.faces.size() > 64) out.push_back("  ... " + std::to_string(x.faces.size() - 64) + " more");
+                // The walk's other tests, the faces where it stopped: the next event, the
+                // horizon, records them (each once here, though it may border several edges).
+                const std::size_t next = s.step();  // events()[step] follows the current one
+                const auto* hor = next < replay.events().size() ? std::get_if<HorizonEvent>(&replay.events()[next]) : nullptr;
+                if (!hor || hor->iteration != x.iteration) return;
+                std::vector<std::pair<int, double>> stopped;
+                for (const HorizonEdge& h : hor->edges)
+                    if (std::none_of(stopped.begin(), stopped.end(), [&](const auto& f) { return f.first == h.outside; }))
+                        stopped.push_back({h.outside, h.outside_distance});
+                out.push_back("not visible, EP not more than " + tol + " above (the walk stops there):");
+                for (std::size_t i = 0; i < stopped.size() && i < 64; ++i)
+                    out.push_back("  face " + std::to_string(stopped[i].first) + ": " + outside_text(stopped[i].second));
+                if (stopped.size() > 64) out.push_back("  ... " + std::to_string(stopped.size() - 64) + " more");
             },
             [&](const HorizonEvent& x) {
                 out.push_back(std::to_string(x.edges.size()) + " edges between a face that sees EP and one that does not");
                 for (std::size_t i = 0; i < x.edges.size() && i < 64; ++i) {
                     const HorizonEdge& h = x.edges[i];
                     out.push_back("  " + std::to_string(h.tail) + " -> " + std::to_string(h.head) + "  (face " +
-                                  std::to_string(h.inside) + " | " + std::to_string(h.outside) + ")");
+                                  std::to_string(h.inside) + " | " + std::to_string(h.outside) + ": " +
+                                  outside_text(h.outside_distance) + ")");
                 }
+                if (x.edges.size() > 64) out.push_back("  ... " + std::to_string(x.edges.size() - 64) + " more");
             },
             [&](const NewFacesEvent& x) {
                 const bool flat = s.dimension() == 2;

@@ -814,7 +814,7 @@ struct QuickHull3D::Impl {
         }
 
         find_visible(start_face, ep.p());
-        if (!find_horizon()) return false;
+        if (!find_horizon(ep.p())) return false;
         build_cone(ep);
         repair_inverted();
         merge_new_faces();
@@ -902,7 +902,8 @@ struct QuickHull3D::Impl {
     }
 
     // The boundary of the visible region as one loop, in the visible faces' edge direction.
-    bool find_horizon() {
+    // p: the extreme point, whose distances above the faces across are reported to a listener.
+    bool find_horizon(Vec3 p) {
         horizon.clear();
         int first = kNone, boundary = 0;
         for (int f : visible) {
@@ -947,8 +948,9 @@ struct QuickHull3D::Impl {
         if (listener) {
             horizon_out.clear();
             for (int h : horizon)
+                // The walk's test again, the same arithmetic on the same plane: the same bits.
                 horizon_out.push_back({mesh.tail(h), mesh.head(h), id_of(mesh.edges[h].face),
-                                       id_of(mesh.twin_face(h))});
+                                       id_of(mesh.twin_face(h)), mesh.faces[mesh.twin_face(h)].plane.distance(p)});
             HorizonEvent ev;
             ev.iteration = iteration;
             ev.edges = horizon_out;

@@ -221,8 +221,8 @@ private:
             vis.faces = ev_ids_;
             vis.distances = ev_dist_;
             listener_->on_event(vis);
-            const HorizonEdge horizon[2] = {{h0, h0, edges_[first].id, edges_[before].id},
-                                            {h1, h1, edges_[last].id, edges_[after].id}};
+            const HorizonEdge horizon[2] = {{h0, h0, edges_[first].id, edges_[before].id, distance(before, p)},
+                                            {h1, h1, edges_[last].id, edges_[after].id, distance(after, p)}};
             HorizonEvent hor;
             hor.iteration = iteration_;
             hor.edges = horizon;

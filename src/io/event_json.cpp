@@ -1,5 +1,7 @@
 #include "hullscope/event_json.hpp"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 namespace hullscope {
@@ -18,7 +20,12 @@ template <class T> json array(std::span<const T> values) {
 json horizon_json(std::span<const HorizonEdge> edges) {
     json out = json::array();
     for (const HorizonEdge& e : edges)
-        out.push_back({{"tail", e.tail}, {"head", e.head}, {"inside", e.inside}, {"outside", e.outside}});
+        out.push_back({{"tail", e.tail},
+                       {"head", e.head},
+                       {"inside", e.inside},
+                       {"outside", e.outside},
+                       // null where not recorded (NaN, from a trace of format 1)
+                       {"outside_distance", std::isnan(e.outside_distance) ? json(nullptr) : json(e.outside_distance)}});
     return out;
 }
 

@@ -131,6 +131,7 @@ void encode_event(Out& o, const Event& event) {
                 o.varint(static_cast<std::int64_t>(h.head) - prev.head);
                 o.varint(static_cast<std::int64_t>(h.inside) - prev.inside);
                 o.varint(static_cast<std::int64_t>(h.outside) - prev.outside);
+                o.f64(h.outside_distance);
                 prev = h;
             }
         },
@@ -326,7 +327,7 @@ private:
     std::uint64_t bound_ = 0;
 };
 
-void decode_event(In& in, Checker& check, EventLog& log) {
+void decode_event(In& in, Checker& check, EventLog& log, std::uint32_t format_version) {
     const std::size_t start = in.pos();
     const std::uint8_t type = in.u8("event type");
     std::vector<int> a, b, c, d;
@@ -430,6 +431,7 @@ void decode_event(In& in, Checker& check, EventLog& log) {
                 h.head = in.delta(prev.head, "head");
                 h.inside = in.delta(prev.inside, "inside");
                 h.outside = in.delta(prev.outside, "outside");
+                if (format_version >= 2) h.outside_distance = in.f64("outside distance");
                 prev = h;
                 check.point(h.tail, eat, "tail");
                 check.point(h.head, eat, "head");
@@ -637,8 +639,8 @@ Trace decode_trace(std::string_view bytes, const std::string& source) {
     in.need(kTraceMagic.size(), "magic");
     for (std::size_t i = 0; i < kTraceMagic.size(); ++i) in.u8("magic");
     const std::uint32_t version = in.u32("format version");
-    if (version != kTraceFormatVersion)
-        in.fail(8, "unsupported trace format version " + std::to_string(version) + " (this hullscope reads version " +
+    if (version < 1 || version > kTraceFormatVersion)
+        in.fail(8, "unsupported trace format version " + std::to_string(version) + " (this hullscope reads versions 1 to " +
                        std::to_string(kTraceFormatVersion) + ")");
     const std::uint32_t dim = in.u32("input dimension");
     if (dim != 2 && dim != 3) in.fail(12, "input dimension " + std::to_string(dim) + " (expected 2 or 3)");
@@ -674,7 +676,7 @@ Trace decode_trace(std::string_view bytes, const std::string& source) {
     Checker check(in, t.points.size());
     for (std::uint64_t i = 0; i < m; ++i) {
         in.where = "event " + std::to_string(i) + " ";
-        decode_event(in, check, t.log);
+        decode_event(in, check, t.log, version);
     }
     in.where.clear();
     at = in.pos();

@@ -439,11 +439,11 @@ run "trace cube8.xyz --out" 0 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/cube8.tr
         'len(lines) == 1 and last["status"] == "ok" and (last["vertices"], last["faces"], last["edges"]) == (8, 6, 12)
          and last["events"] > 3 and last["out"].endswith("cube8.trace") and last["ms"] >= 0
          and __import__("os").path.getsize(last["out"]) == last["bytes"]'
-python3 - "$TMP/cube8.trace" <<'EOF' && pass "cube8.trace: magic, version 1, 3-D, 12 points" || fail "cube8.trace: magic, version 1, 3-D, 12 points"
+python3 - "$TMP/cube8.trace" <<'EOF' && pass "cube8.trace: magic, version 2, 3-D, 12 points" || fail "cube8.trace: magic, version 2, 3-D, 12 points"
 import struct, sys
 b = open(sys.argv[1], "rb").read()
 assert b[:8] == b"HSTRACE\x1a", b[:8]
-assert struct.unpack_from("<II", b, 8) == (1, 3)
+assert struct.unpack_from("<II", b, 8) == (2, 3)
 n = struct.unpack_from("<I", b, 24)[0]
 assert struct.unpack_from("<Q", b, 28 + n)[0] == 12
 EOF

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -85,10 +86,13 @@ struct VisibleFacesEvent {
 };
 
 // One horizon edge: tail -> head as it ran in the visible face `inside`; `outside` is the face
-// across it that stays on the hull.
+// across it that stays on the hull, because the walk found the extreme point not above it by
+// more than the tolerance: outside_distance is that distance (above `outside`'s plane, or its
+// line in 2-D), NaN where it was not recorded (traces of format 1).
 struct HorizonEdge {
     int tail = -1, head = -1;
     int inside = -1, outside = -1;
+    double outside_distance = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The horizon as one closed loop, counter-clockwise seen from the extreme point.

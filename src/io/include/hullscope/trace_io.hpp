@@ -2,7 +2,8 @@
 // binary file, so that a run can be replayed, shown or attached to a bug report without
 // building it again. `hullscope trace FILE --out run.trace` writes one.
 //
-// Format, version 1. All numbers little-endian; i32/u32 4 bytes, u64/f64 8 bytes (IEEE 754).
+// Format, version 2 (version 1, still read, lacks the horizon's outside_distance, read as NaN).
+// All numbers little-endian; i32/u32 4 bytes, u64/f64 8 bytes (IEEE 754).
 // An "array of T" is a u32 count followed by count values of T. An "array of ids" is a u32
 // count followed by count varints, each the difference from the value before it (the first
 // from 0): a varint is the difference zigzag-coded (0, -1, 1, -2, ... as 0, 1, 2, 3, ...) in
@@ -12,7 +13,7 @@
 //
 //   offset  field
 //   0       magic, 8 bytes: "HSTRACE" then 0x1A
-//   8       u32 format version (1)
+//   8       u32 format version (2; 1 is read too)
 //   12      u32 input dimension: 2 or 3 (2-D inputs are stored with z = 0)
 //   16      f64 tolerance option: 0 = derived from the data, else the --eps in force
 //   24      u32 length L (at most 255), then L bytes: the hullscope version that wrote it
@@ -29,7 +30,7 @@
 //     3 visible_faces    i32 iteration, array of ids faces, array of f64 distances
 //     4 horizon          i32 iteration, u32 count, count edges of 4 varints: tail, head, inside,
 //                        outside, each the difference from the same field of the edge before
-//                        (of 0, 0, 0, 0 for the first)
+//                        (of 0, 0, 0, 0 for the first), then f64 outside_distance (version 2)
 //     5 new_faces        i32 iteration, i32 apex, array of ids faces, array of ids
 //                        face_vertices, array of ids deleted_faces, array of ids
 //                        removed_vertices
@@ -68,7 +69,7 @@
 namespace hullscope {
 
 inline constexpr std::string_view kTraceMagic{"HSTRACE\x1a", 8};
-inline constexpr std::uint32_t kTraceFormatVersion = 1;
+inline constexpr std::uint32_t kTraceFormatVersion = 2;  // written; 1 and 2 are read
 
 // The hullscope version compiled in ("0.1.0"), written into every trace.
 std::string_view hullscope_version();
