@@ -233,6 +233,25 @@ TEST(Inspect, UpdatedPointReportMatchesAFreshOne) {
     }
 }
 
+TEST(Inspect, UpdatedFaceReportMatchesAFreshOne) {
+    Replay r = replay_of(gen::demo_points());  // merges: faces whose polygons change
+    for (int f : {0, 2, 9, 30}) {
+        r.seek(0);
+        FaceReport kept = inspect_face(r, f);
+        for (std::size_t k = 1; k < r.step_count(); ++k) {
+            r.seek(k);
+            update_face_report(r, kept);
+            const FaceReport fresh = inspect_face(r, f);
+            ASSERT_EQ(kept.live, fresh.live) << "face " << f << " step " << k;
+            EXPECT_EQ(kept.polygon, fresh.polygon) << "face " << f << " step " << k;
+            EXPECT_EQ(kept.area, fresh.area);
+            EXPECT_EQ(kept.conflict, fresh.conflict);
+            EXPECT_EQ(kept.coplanar, fresh.coplanar);
+            EXPECT_EQ(kept.history.size(), fresh.history.size());
+        }
+    }
+}
+
 TEST(Inspect, AssignedPointsAreAboveTheirFaceAndFacesHaveOutwardPlanes) {
     Replay r = replay_of(gen::uniform_ball(500, 9));
     r.seek(r.step_count() / 2);
@@ -281,7 +300,9 @@ TEST(Inspect, FaceLifetimeMatchesTheLiveSet) {
     EXPECT_FALSE(r.state().face_live(2));
 }
 
-TEST(Inspect, AFaceNotMadeYetIsNotReportedDeleted) {
+// A face's report is its whole life, whatever the step: before it is made, the step that will
+// make it and the polygon it will have; the merge that ends a face, before it happens.
+TEST(Inspect, AFaceReportCoversItsWholeLife) {
     Replay r = replay_of(gen::demo_points());
     r.seek(r.step_count() - 1);
     const int late = r.state().live_face_ids().back();  // alive at the end, made late
@@ -290,10 +311,36 @@ TEST(Inspect, AFaceNotMadeYetIsNotReportedDeleted) {
     r.seek(at_end.created_step - 1);
     const FaceReport early = inspect_face(r, late);
     EXPECT_FALSE(early.live);
-    EXPECT_EQ(early.created_step, 0u) << "not made yet";
+    EXPECT_FALSE(early.made_by(r.step()));
+    EXPECT_FALSE(early.deleted_by(r.step()));
+    EXPECT_EQ(early.created_step, at_end.created_step);
     EXPECT_EQ(early.deleted_step, 0u);
-    EXPECT_TRUE(early.polygon.empty());
-    for (const HistoryEntry& e : early.history) EXPECT_LE(e.step, r.step());
+    EXPECT_EQ(early.history.size(), at_end.history.size());
+    r.seek(at_end.created_step);
+    ASSERT_TRUE(r.state().face_live(late));
+    const std::span<const int> made = r.state().face_by_id(late).polygon;
+    EXPECT_EQ(early.polygon, std::vector<int>(made.begin(), made.end()));
+
+    // Faces merged away, seen from the step before their merge and from the first step.
+    int merged = 0;
+    for (std::size_t k = 1; k < r.step_count(); ++k) {
+        const auto* m = std::get_if<MergeEvent>(&r.events()[k - 1]);
+        if (!m) continue;
+        ++merged;
+        for (std::size_t at : {k - 1, std::size_t{0}}) {
+            r.seek(at);
+            const FaceReport f = inspect_face(r, m->absorbed);
+            EXPECT_EQ(f.deleted_step, k) << "face " << m->absorbed;
+            EXPECT_EQ(f.absorbed_by, m->face) << "face " << m->absorbed;
+            EXPECT_FALSE(f.deleted_by(at));
+        }
+    }
+    EXPECT_GT(merged, 0);
+    // An id the run never made.
+    const FaceReport none = inspect_face(r, 1 << 20);
+    EXPECT_EQ(none.created_step, 0u);
+    EXPECT_TRUE(none.history.empty());
+    EXPECT_TRUE(none.polygon.empty());
 }
 
 TEST(Inspect, PolygonPlane) {

@@ -179,21 +179,18 @@ PointReport inspect_point(const Replay& replay, int point) {
 FaceReport inspect_face(const Replay& replay, int face) {
     FaceReport r;
     r.face = face;
-    const Replay::State& s = replay.state();
     const EventLog::Events events = replay.events();
-    std::vector<int> last_polygon;  // from the events, for a face no longer live
-    // Only what has happened by the current step: a face made later is "not made yet".
-    for (std::size_t i = 0; i < events.size() && i < s.step(); ++i) {
+    for (std::size_t i = 0; i < events.size(); ++i) {
         const Event& e = events[i];
         std::string what = face_event_text(e, face);
         if (what.empty()) continue;
         r.history.push_back({i + 1, iteration_of(e), std::move(what)});
-        // When it was made and deleted, and its polygon then.
+        // When it was made and deleted, and its polygon as the events that name it set it.
         auto made = [&](std::span<const int> faces, std::span<const int> vertices) {
             const long k = find(faces, face);
             if (k < 0) return;
             const long per = faces.empty() ? 3 : static_cast<long>(vertices.size() / faces.size());
-            last_polygon.assign(vertices.begin() + k * per, vertices.begin() + (k + 1) * per);
+            r.shapes.push_back({i + 1, std::vector<int>(vertices.begin() + k * per, vertices.begin() + (k + 1) * per)});
             r.created_step = i + 1;
         };
         std::visit(Overloaded{
@@ -203,36 +200,48 @@ FaceReport inspect_face(const Replay& replay, int face) {
                            if (find(x.deleted_faces, face) >= 0) r.deleted_step = i + 1;
                        },
                        [&](const MergeEvent& x) {
-                           if (x.face == face) last_polygon.assign(x.polygon.begin(), x.polygon.end());
-                           else r.deleted_step = i + 1;  // absorbed: the text above says so
+                           if (x.face != face) r.deleted_step = i + 1, r.absorbed_by = x.face;
+                           else r.shapes.push_back({i + 1, std::vector<int>(x.polygon.begin(), x.polygon.end())});
                        },
                        [](const auto&) {},
                    },
                    e);
     }
-    r.live = s.face_live(face);
+    update_face_report(replay, r);
+    return r;
+}
+
+void update_face_report(const Replay& replay, FaceReport& r) {
+    const Replay::State& s = replay.state();
+    r.live = s.face_live(r.face);
+    r.polygon.clear();
+    r.normal = {}, r.offset = 0, r.area = 0;
+    r.conflict.clear(), r.coplanar = 0;
     if (r.live) {
-        const ReplayFace f = s.face_by_id(face);
+        const ReplayFace f = s.face_by_id(r.face);
         r.polygon.assign(f.polygon.begin(), f.polygon.end());
-    } else {
-        r.polygon = last_polygon;
+    } else if (!r.shapes.empty()) {
+        // Deleted: as it was last (a merge elsewhere that dropped one of its vertices is not
+        // in its shapes); not made yet: as it will be made.
+        auto last = r.shapes.begin();
+        for (auto it = r.shapes.begin(); it != r.shapes.end() && it->first <= s.step(); ++it) last = it;
+        r.polygon = last->second;
     }
     const std::span<const Vec3> pts = replay.points();
     const bool in_range = std::all_of(r.polygon.begin(), r.polygon.end(),
                                       [&](int v) { return v >= 0 && static_cast<std::size_t>(v) < pts.size(); });
     if (in_range && r.polygon.size() == 2) edge_line(pts, r.polygon[0], r.polygon[1], s.normal(), r.normal, r.offset, r.area);
-    else if (in_range) polygon_plane(pts, r.polygon, r.normal, r.offset, r.area);
+    else if (in_range && !r.polygon.empty()) polygon_plane(pts, r.polygon, r.normal, r.offset, r.area);
     if (r.live) {
         std::vector<PointStatus> status(s.point_count());
         std::vector<int> faces(s.point_count());
         s.fill_points(status, faces);
         for (std::size_t p = 0; p < status.size(); ++p) {
-            if (faces[p] != face) continue;
+            if (faces[p] != r.face) continue;
             if (status[p] == PointStatus::Assigned) r.conflict.push_back(static_cast<int>(p));
             else if (status[p] == PointStatus::Coplanar) ++r.coplanar;
         }
     }
-    return r;
 }
 
 std::vector<std::string> decision_lines(const Replay& replay) {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hullscope/replay.hpp"
@@ -33,19 +34,29 @@ PointReport inspect_point(const Replay& replay, int point);
 // the whole run's, so a report kept across steps needs only this.
 void update_point_report(const Replay& replay, PointReport& report);
 
+// A face's whole life, from the step that made it to the one that deleted it, whichever the
+// current step; what it is now (live, its polygon, plane and conflict list) at the current step.
 struct FaceReport {
     int face = -1;
     bool live = false;                  // at the current step
-    std::vector<int> polygon;           // the polygon now (or when it was last live)
+    std::vector<int> polygon;           // now; else when it was last live, or as it will be made
     Vec3 normal{};                      // Newell's normal of that polygon, unit
     double offset = 0;                  // plane: normal . x = offset
     double area = 0;
     std::vector<int> conflict;          // points assigned to it now
     std::size_t coplanar = 0;           // points coplanar with it now
-    std::size_t created_step = 0, deleted_step = 0;  // 0: not yet / never
-    std::vector<HistoryEntry> history;  // made, saw EP, merges, repair, deleted
+    std::size_t created_step = 0, deleted_step = 0;  // in the whole run; 0: never
+    int absorbed_by = -1;               // the face whose merge deleted it, -1: none (it saw an EP)
+    std::vector<HistoryEntry> history;  // made, saw EP, merges, repair, deleted: the whole run
+    // The polygon from the step that made it and each merge it survived: for when it is not live.
+    std::vector<std::pair<std::size_t, std::vector<int>>> shapes;
+    bool made_by(std::size_t step) const { return created_step != 0 && created_step <= step; }
+    bool deleted_by(std::size_t step) const { return deleted_step != 0 && deleted_step <= step; }
 };
 FaceReport inspect_face(const Replay& replay, int face);
+// Brings a report's state now (live, polygon, plane, conflict list) to the replay's step; its
+// life, from the whole run, stays.
+void update_face_report(const Replay& replay, FaceReport& r);
 
 // What event `e` did to a point or a face, as their histories say it; "" when it did not concern
 // them. The breakpoints on points and faces stop where these are not empty. A reassignment also

@@ -849,13 +849,14 @@ void Viewer::inspector_tab() {
         selected_face_ = pick_face_input_, selected_point_ = -1, report_step_ = static_cast<std::size_t>(-1), frame_dirty_ = true;
     ImGui::TextDisabled("or click a point or a face in the view");
     if (report_step_ != s.step()) {
-        // A point's history is the whole run's: kept while the point stays selected (a load
-        // resets the report), and only its state now is brought up to the step.
+        // A point's or a face's history is the whole run's: kept while it stays selected (a
+        // load resets the reports), and only its state now is brought up to the step.
         if (selected_point_ < 0) point_report_.reset();
         else if (point_report_ && point_report_->point == selected_point_) update_point_report(replay, *point_report_);
         else point_report_ = inspect_point(replay, selected_point_);
-        face_report_.reset();
-        if (selected_face_ >= 0) face_report_ = inspect_face(replay, selected_face_);
+        if (selected_face_ < 0) face_report_.reset();
+        else if (face_report_ && face_report_->face == selected_face_) update_face_report(replay, *face_report_);
+        else face_report_ = inspect_face(replay, selected_face_);
         report_step_ = s.step();
     }
     auto history = [&](const std::vector<HistoryEntry>& h) {
@@ -875,7 +876,9 @@ void Viewer::inspector_tab() {
             ImGui::TableNextColumn();
             ImGui::Text("%d", e.iteration);
             ImGui::TableNextColumn();
+            if (e.step > s.step()) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
             ImGui::TextWrapped("%s", e.what.c_str());
+            if (e.step > s.step()) ImGui::PopStyleColor();
         }
         ImGui::EndTable();
     };
@@ -899,7 +902,12 @@ void Viewer::inspector_tab() {
     if (face_report_) {
         const FaceReport& r = *face_report_;
         ImGui::Separator();
-        ImGui::Text("face %d  (%s)", r.face, r.live ? "live" : r.created_step == 0 ? "not made yet" : "deleted");
+        const std::size_t now = s.step();
+        ImGui::Text("face %d  (%s)", r.face,
+                    r.live                 ? "live"
+                    : r.created_step == 0  ? "not in this run"
+                    : !r.made_by(now)      ? "not made yet; as it will be made:"
+                                           : "deleted; as it was last:");
         if (!r.polygon.empty()) {
             std::string v;
             for (int p : r.polygon) v += (v.empty() ? "" : " ") + std::to_string(p);
@@ -908,8 +916,15 @@ void Viewer::inspector_tab() {
             ImGui::Text("       offset %.9g", r.offset);
             ImGui::Text("%s %s", s.dimension() == 2 ? "length" : "area", number_text(r.area).c_str());
         }
-        ImGui::Text("made at step %zu", r.created_step);
-        if (r.deleted_step) ImGui::Text("deleted at step %zu", r.deleted_step);
+        // The whole life, ahead of the current step too (greyed there), for jumping to it.
+        auto when = [&](const char* what, std::size_t step) {
+            if (step == 0) return;
+            if (step > now) ImGui::TextDisabled("%s at step %zu (ahead)", what, step);
+            else ImGui::Text("%s at step %zu", what, step);
+        };
+        when("made", r.created_step);
+        const std::string ended = r.absorbed_by >= 0 ? "merged into face " + std::to_string(r.absorbed_by) : "deleted";
+        when(ended.c_str(), r.deleted_step);
         if (r.live) {
             ImGui::Text("conflict list: %zu points, %zu coplanar", r.conflict.size(), r.coplanar);
             if (!r.conflict.empty() && ImGui::TreeNode("conflict points")) {
