@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -176,6 +177,12 @@ private:
     std::optional<PointReport> point_report_;
     std::optional<FaceReport> face_report_;
     std::size_t report_step_ = static_cast<std::size_t>(-1);
+    // Selects a point or a face (-1: neither) for the inspector and the picture's highlight.
+    void select(int point, int face) {
+        selected_point_ = point, selected_face_ = face;
+        report_step_ = static_cast<std::size_t>(-1);
+        frame_dirty_ = true;
+    }
     int pick_point_input_ = 0, pick_face_input_ = 0;
 
     RunRequest settings_;  // the Run tab's edits
@@ -619,13 +626,8 @@ void Viewer::view_input() {
                 const std::vector<char> none;
                 const std::vector<char>& pickable = shown_frame_ ? shown_frame_->drawn_points : none;
                 const int p = pick_point(scenes_->positions(), camera_, px, size, 8.0f, pickable);
-                if (p >= 0) selected_point_ = p, selected_face_ = -1;
-                else {
-                    const int f = pick_face(run_->replay->state(), scenes_->positions(), camera_, px, size);
-                    selected_face_ = f, selected_point_ = -1;
-                }
-                report_step_ = static_cast<std::size_t>(-1);
-                frame_dirty_ = true;
+                if (p >= 0) select(p, -1);
+                else select(-1, pick_face(run_->replay->state(), scenes_->positions(), camera_, px, size));
             }
         }
         if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) dragging_ = false;
@@ -841,13 +843,38 @@ void Viewer::inspector_tab() {
     ImGui::SameLine();
     if (ImGui::Button("inspect##p") && pick_point_input_ >= 0 &&
         static_cast<std::size_t>(pick_point_input_) < replay.points().size())
-        selected_point_ = pick_point_input_, selected_face_ = -1, report_step_ = static_cast<std::size_t>(-1), frame_dirty_ = true;
+        select(pick_point_input_, -1);
     ImGui::SetNextItemWidth(110);
     ImGui::InputInt("face", &pick_face_input_, 1, 10);
     ImGui::SameLine();
     if (ImGui::Button("inspect##f") && pick_face_input_ >= 0)
-        selected_face_ = pick_face_input_, selected_point_ = -1, report_step_ = static_cast<std::size_t>(-1), frame_dirty_ = true;
-    ImGui::TextDisabled("or click a point or a face in the view");
+        select(-1, pick_face_input_);
+    ImGui::TextDisabled("or click a point or a face in the view, or pick one here:");
+    // The lists, clipped to the rows in view, so that a run of 10^6 points costs what it shows.
+    auto pick_list = [&](const char* label, std::size_t count, auto&& row) {
+        if (!ImGui::TreeNode(label)) return;
+        ImGui::BeginChild(label, ImVec2(0, std::min(200.0f, 20.0f * static_cast<float>(count) + 8.0f)), true);
+        ImGuiListClipper clipper;
+        clipper.Begin(static_cast<int>(count));
+        while (clipper.Step())
+            for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) row(static_cast<std::size_t>(i));
+        ImGui::EndChild();
+        ImGui::TreePop();
+    };
+    const std::span<const int> live = s.live_face_ids();
+    pick_list(("live faces (" + std::to_string(live.size()) + ")###live faces").c_str(), live.size(), [&](std::size_t i) {
+        const int id = live[i];
+        const ReplayFace f = s.face_by_id(id);
+        const std::string text = "face " + std::to_string(id) + ": " + std::to_string(f.polygon.size()) +
+                                 " vertices, made at step " + std::to_string(f.created_step);
+        if (ImGui::Selectable(text.c_str(), id == selected_face_)) select(-1, id);
+    });
+    pick_list(("points (" + std::to_string(s.point_count()) + ")###points").c_str(), s.point_count(), [&](std::size_t i) {
+        const ReplayPoint p = s.point(static_cast<int>(i));
+        std::string text = "point " + std::to_string(i) + ": " + std::string(point_status_name(p.status));
+        if (p.face >= 0) text += " (face " + std::to_string(p.face) + ")";
+        if (ImGui::Selectable(text.c_str(), static_cast<int>(i) == selected_point_)) select(static_cast<int>(i), -1);
+    });
     if (report_step_ != s.step()) {
         // A point's or a face's history is the whole run's: kept while it stays selected (a
         // load resets the reports), and only its state now is brought up to the step.
@@ -930,9 +957,7 @@ void Viewer::inspector_tab() {
             if (!r.conflict.empty() && ImGui::TreeNode("conflict points")) {
                 for (std::size_t i = 0; i < r.conflict.size() && i < 500; ++i) {
                     const std::string label = std::to_string(r.conflict[i]);
-                    if (ImGui::SmallButton(label.c_str()))
-                        selected_point_ = r.conflict[i], selected_face_ = -1, report_step_ = static_cast<std::size_t>(-1),
-                        frame_dirty_ = true;
+                    if (ImGui::SmallButton(label.c_str())) select(r.conflict[i], -1);
                     if ((i + 1) % 8) ImGui::SameLine();
                 }
                 ImGui::NewLine();
@@ -1311,8 +1336,11 @@ void Viewer::screenshot() {
     renderer_->draw(frame_.scene, camera, w, h);
     overlay_->draw(frame_.overlay, camera, w, h);
     const Image image = target.read();
+    // A name of its own: a second shot of the same step does not overwrite the first.
     char name[160];
     std::snprintf(name, sizeof name, "hullscope-step%05zu.png", run_->replay->step());
+    for (int k = 2; std::filesystem::exists(name) && k < 10000; ++k)
+        std::snprintf(name, sizeof name, "hullscope-step%05zu-%d.png", run_->replay->step(), k);
     std::string error;
     if (write_png(name, image, &error)) notify(std::string("wrote ") + name, false);
     else notify(error, true);
