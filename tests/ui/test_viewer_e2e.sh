@@ -45,13 +45,17 @@ VIEWER=$!
 cleanup() { kill $VIEWER 2>/dev/null; wait $VIEWER 2>/dev/null; }
 trap cleanup EXIT
 
-WID=
-for _ in $(seq 1 100); do
-    WID=$(xdotool search --name '^hullscope' 2>/dev/null | head -1)
-    [ -n "$WID" ] && break
-    sleep 0.1
-done
-[ -n "$WID" ] || { echo "FAIL: no viewer window appeared"; cat "$OUT/viewer.err"; exit 1; }
+# Sets WID to the viewer's window, waiting up to 10 s for it; fails if none appears.
+wait_window() {
+    WID=
+    for _ in $(seq 1 100); do
+        WID=$(xdotool search --name '^hullscope' 2>/dev/null | head -1)
+        [ -n "$WID" ] && return 0
+        sleep 0.1
+    done
+    return 1
+}
+wait_window || { echo "FAIL: no viewer window appeared"; cat "$OUT/viewer.err"; exit 1; }
 xdotool windowfocus --sync "$WID" 2>/dev/null || true
 
 title() { xdotool getwindowname "$WID"; }
@@ -171,13 +175,7 @@ trap - EXIT
 "$HS" view "$OUT/bad.txt" --quit-after 5 >"$OUT/viewer_bad.out" 2>"$OUT/viewer_bad.err" &
 VIEWER=$!
 trap cleanup EXIT
-WID=
-for _ in $(seq 1 100); do
-    WID=$(xdotool search --name '^hullscope' 2>/dev/null | head -1)
-    [ -n "$WID" ] && break
-    sleep 0.1
-done
-if [ -z "$WID" ]; then
+if ! wait_window; then
     fail "no window for a bad file on the command line"
 else
     wait_title '\[error\]' && pass "a bad file on the command line: the title says [error]" ||
