@@ -393,6 +393,28 @@ TEST(Inspect, DecisionLinesCarryTheNumbers) {
     }
 }
 
+// Play behind the background check stops at the first broken step even when the check is slow:
+// it enters an iteration only once the check has passed it.
+TEST(Breakpoints, PlayWaitsForTheCheck) {
+    Replay r = replay_of(gen::uniform_ball(300, 5));
+    const EventLog::Events ev = r.events();
+    std::size_t last_allowed = 0;
+    for (std::size_t i = 0; i < ev.size(); ++i) {
+        const int it = iteration_of(ev[i]);
+        if (std::holds_alternative<DoneEvent>(ev[i])) {
+            EXPECT_FALSE(checked_far_enough(ev[i], it)) << "done waits for the whole check";
+            continue;
+        }
+        EXPECT_TRUE(checked_far_enough(ev[i], it)) << "event " << i;
+        EXPECT_FALSE(checked_far_enough(ev[i], it - 1)) << "event " << i;
+        if (checked_far_enough(ev[i], 3)) last_allowed = i + 1;
+    }
+    // Checked up to iteration 3, play goes no further than the step that ends it: the step
+    // where a break in iteration 4 would be found.
+    EXPECT_EQ(last_allowed, step_after_iteration(r, 3));
+    EXPECT_FALSE(checked_far_enough(ev[0], -1)) << "nothing before the simplex is checked";
+}
+
 TEST(ViewControl, OrbitPanZoom) {
     Camera c;
     orbit(c, {0, 1000});

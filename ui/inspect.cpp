@@ -8,6 +8,13 @@
 
 namespace hullscope::ui {
 
+int iteration_of(const Event& e) {
+    return std::visit(Overloaded{[](const DimensionEvent&) { return 0; }, [](const InitialSimplexEvent&) { return 0; },
+                                 [](const DoneEvent& x) { return x.iterations; },
+                                 [](const auto& x) { return x.iteration; }},
+                      e);
+}
+
 namespace {
 
 
@@ -17,13 +24,6 @@ std::string id(const char* what, int i) { return std::string(what) + " " + std::
 long find(std::span<const int> ids, int x) {
     auto it = std::find(ids.begin(), ids.end(), x);
     return it == ids.end() ? -1 : static_cast<long>(it - ids.begin());
-}
-
-int iteration_of(const Event& e) {
-    return std::visit(Overloaded{[](const DimensionEvent&) { return 0; }, [](const InitialSimplexEvent&) { return 0; },
-                                 [](const DoneEvent& x) { return x.iterations; },
-                                 [](const auto& x) { return x.iteration; }},
-                      e);
 }
 
 // A 2-D run's edge: its outward normal in the run's plane (CCW seen from +normal), offset, length.

@@ -54,6 +54,9 @@ struct FaceReport {
     bool deleted_by(std::size_t step) const { return deleted_step != 0 && deleted_step <= step; }
 };
 FaceReport inspect_face(const Replay& replay, int face);
+
+// The iteration an event belongs to: 0 for the dimension and the simplex, the last for done.
+int iteration_of(const Event& e);
 // Brings a report's state now (live, polygon, plane, conflict list) to the replay's step; its
 // life, from the whole run, stays.
 void update_face_report(const Replay& replay, FaceReport& r);

@@ -191,6 +191,7 @@ void RunChecker::start(std::vector<Vec3> points, HullOptions options) {
     }
     busy_ = true;
     progress_ = 0;
+    checked_ = -1;
     thread_ = std::thread([this, pts = std::move(points), options] {
         QuickHull3D qh;
         int broken = -1;
@@ -210,10 +211,12 @@ void RunChecker::start(std::vector<Vec3> points, HullOptions options) {
             IncrementalValidator validator(qh);
             ValidationReport report = validator.check();
             if (!report.ok()) broken = 0, note(report);
+            else checked_ = 0;
             const double n = static_cast<double>(std::max<std::size_t>(1, pts.size()));
             while (broken < 0 && !cancel_ && qh.step()) {
                 report = validator.check();
                 if (!report.ok()) broken = qh.iteration(), note(report);
+                else checked_ = qh.iteration();
                 progress_ = std::min(0.99f, static_cast<float>(qh.iteration() / n));
             }
             if (broken < 0 && !cancel_ && qh.status() != HullStatus::Ok) {

@@ -74,6 +74,8 @@ public:
     void start(std::vector<Vec3> points, HullOptions options);  // cancels one under way
     bool busy() const { return busy_; }
     float progress() const { return progress_; }
+    // The last iteration checked and found whole so far (-1: none yet; 0: the simplex).
+    int checked() const { return checked_; }
     // When finished: -1 all invariants held; else the first iteration broken (0: the simplex),
     // and what broke in `detail`.
     std::optional<int> result(std::string* detail = nullptr) const;
@@ -83,6 +85,7 @@ private:
     std::thread thread_;
     std::atomic<bool> busy_{false}, cancel_{false};
     std::atomic<float> progress_{0};
+    std::atomic<int> checked_{-1};
     mutable std::mutex mutex_;
     std::optional<int> result_;
     std::string detail_;

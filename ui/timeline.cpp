@@ -97,4 +97,8 @@ std::string event_label(const Event& event) {
     return s;
 }
 
+bool checked_far_enough(const Event& next, int checked) {
+    return !std::holds_alternative<DoneEvent>(next) && iteration_of(next) <= checked;
+}
+
 }  // namespace hullscope::ui

@@ -42,6 +42,11 @@ struct Breakpoints {
     std::optional<std::size_t> next_hit(const Replay& replay, std::size_t from, std::size_t last) const;
 };
 
+// While the background check for `invalid` runs, play stays behind it: whether it may apply
+// `next`, the check having found iterations 0..checked whole (-1: none yet). An event of a
+// later iteration waits, and done waits for the whole check.
+bool checked_far_enough(const Event& next, int checked);
+
 // Play: a speed in steps a second, and the fraction of a step carried between frames.
 class Player {
 public:

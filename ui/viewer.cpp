@@ -168,6 +168,7 @@ private:
     Player player_;
     Breakpoints breaks_;
     std::string stop_reason_;
+    bool waiting_for_check_ = false;  // play held at the background check's last iteration
     EventFilter filter_;
     std::optional<EventFilter> applied_filter_;
     std::vector<std::uint32_t> filtered_;
@@ -532,6 +533,13 @@ void Viewer::play_frame(double seconds) {
             stop_reason_ = "the end of the run";
             return;
         }
+        // With a breakpoint on a broken invariant, play keeps behind the background check:
+        // into an iteration only once it is checked (done: once the whole check is).
+        if (breaks_.invalid && !checker_applied_ && !checked_far_enough(replay.events()[replay.step()], checker_.checked())) {
+            waiting_for_check_ = true;
+            return;
+        }
+        waiting_for_check_ = false;
         seek(replay.step() + 1);
         if (std::string why = breaks_.hit(replay, replay.step()); !why.empty()) {
             player_.pause();
@@ -739,6 +747,10 @@ void Viewer::timeline_panel() {
     float speed = static_cast<float>(player_.speed());
     if (ImGui::SliderFloat("steps/s", &speed, 0.25f, 2000.0f, "%.3g", ImGuiSliderFlags_Logarithmic))
         player_.set_speed(speed);
+    if (player_.playing() && waiting_for_check_) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("waiting for the validator (iteration %d checked)", checker_.checked());
+    }
     if (!stop_reason_.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("stopped: %s", stop_reason_.c_str());
