@@ -113,7 +113,9 @@ std::string face_event_text(const Event& e, int face) {
             },
             [&](const HorizonEvent& x) {
                 for (const HorizonEdge& h : x.edges)
-                    if (h.outside == face) return std::string("on the horizon: it does not see EP");
+                    if (h.outside == face)
+                        return std::string("on the horizon: it does not see EP") +
+                               (std::isnan(h.outside_distance) ? "" : ", " + number_text(h.outside_distance) + " above");
                 return std::string();
             },
             [&](const NewFacesEvent& x) {

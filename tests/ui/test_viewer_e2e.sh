@@ -2,7 +2,8 @@
 # The viewer as a person uses it: a real window under Xvfb, keys and mouse drags sent with
 # xdotool, screenshots taken with ImageMagick's import and compared with its compare. Checks that
 # stepping changes the view and the step shown (the window's title names the step), that play
-# stops at a breakpoint, that a drag turns the view, that a bad file shows its error on screen
+# stops at a breakpoint, that a drag turns the view, the wheel zooms it and a right drag pans it,
+# that a click in the view fills the inspector, that a bad file shows its error on screen
 # while the run shown stays, and that a bad file on the command line leaves its message in the
 # window and exits 3 when closed.
 #
@@ -106,6 +107,8 @@ wait_title 'step 6/36 extreme_point' && pass "Down jumps back to the previous it
     fail "after Down the title is '$(title)'"
 key Next
 wait_title 'step 7/36' && pass "PageDown steps on (a presenter's clicker)" || fail "after PageDown the title is '$(title)'"
+key Prior
+wait_title 'step 6/36' && pass "PageUp steps back" || fail "after PageUp the title is '$(title)'"
 key End
 wait_title 'step 36/36 done' && pass "End goes to the last step" || fail "after End the title is '$(title)'"
 key Home
@@ -130,6 +133,26 @@ shot orbit
 d=$(differ merge16 orbit)
 [ "${d:-0}" -gt 2000 ] && pass "a left drag orbits the view ($d pixels differ)" || fail "the drag changed $d pixels only"
 title | grep -q 'step 16/36' && pass "the drag leaves the step" || fail "the drag moved the step: '$(title)'"
+
+# The wheel zooms; a right drag pans.
+xdotool mousemove $cx $cy sleep 0.2 click 4 sleep 0.1 click 4 sleep 0.1 click 4
+shot zoom
+d=$(differ orbit zoom)
+[ "${d:-0}" -gt 2000 ] && pass "the wheel zooms the view ($d pixels differ)" || fail "the wheel changed $d pixels only"
+xdotool mousemove $cx $cy sleep 0.3 mousedown 3 sleep 0.3
+for i in 1 2 3 4 5 6; do xdotool mousemove $((cx - 15 * i)) $((cy + 10 * i)) sleep 0.15; done
+xdotool mouseup 3
+shot pan
+d=$(differ zoom pan)
+[ "${d:-0}" -gt 2000 ] && pass "a right drag pans the view ($d pixels differ)" || fail "the right drag changed $d pixels only"
+
+# A click in the view picks what is under it, and the inspector (the right panel) shows it.
+SIDE_REGION='370x500+1025+200'
+xdotool mousemove $cx $cy sleep 0.3 click 1
+shot picked
+d=$(compare -metric AE -fuzz 8% "$OUT/pan.png[$SIDE_REGION]" "$OUT/picked.png[$SIDE_REGION]" null: 2>&1 | cut -d' ' -f1)
+[ "${d:-0}" -gt 500 ] && pass "a click in the view fills the inspector ($d pixels of the panel differ)" ||
+    fail "a click in the view changed $d pixels of the inspector"
 
 # A bad file: its error is shown, the run stays.
 key ctrl+o
