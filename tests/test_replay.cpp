@@ -609,6 +609,7 @@ TEST(Trace, FormatOneStillReads) {
         if (const auto* h = std::get_if<HorizonEvent>(&now.events()[i])) {
             ++horizons;
             const auto& oh = std::get<HorizonEvent>(old.log.events()[i]);
+            ASSERT_EQ(oh.edges.size(), h->edges.size()) << "event " << i;
             for (std::size_t k = 0; k < h->edges.size(); ++k) {
                 EXPECT_TRUE(std::isnan(oh.edges[k].outside_distance));
                 EXPECT_TRUE(std::isfinite(h->edges[k].outside_distance));
@@ -663,6 +664,10 @@ TEST(Trace, ErrorsNameTheProblem) {
     std::string v = bytes;
     put_u32(v, 8, 99);
     EXPECT_NE(message_of(v).find("byte 8: unsupported trace format version 99"), std::string::npos) << message_of(v);
+    put_u32(v, 8, 0);
+    EXPECT_NE(message_of(v).find("byte 8: unsupported trace format version 0 (this hullscope reads versions 1 to 2)"),
+              std::string::npos)
+        << message_of(v);
     // A point count far beyond the file: refused before allocating.
     std::string big = bytes;
     const std::size_t count_at = 28 + hullscope_version().size();

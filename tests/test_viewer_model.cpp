@@ -233,6 +233,30 @@ TEST(Inspect, UpdatedPointReportMatchesAFreshOne) {
     }
 }
 
+// A deleted face's report shows its polygon as it was just before it went, whichever merges
+// changed it (its own, and those elsewhere that dropped one of its vertices).
+TEST(Inspect, ADeletedFaceShowsItsLastPolygon) {
+    // clusters(500, 4, 1e-13, 8) has a face that loses a vertex to a merge of two others and
+    // is deleted later (face 97).
+    for (const std::vector<Vec3>& pts : {gen::demo_points(), gen::cube_surface(400, 3), gen::clusters(500, 4, 1e-13, 8)}) {
+        Replay r = replay_of(pts);
+        r.seek(r.step_count() - 1);
+        int checked = 0;
+        for (int f = 0; f < 400; ++f) {
+            const FaceReport end = inspect_face(r, f);
+            if (end.deleted_step == 0) continue;
+            r.seek(end.deleted_step - 1);
+            ASSERT_TRUE(r.state().face_live(f)) << "face " << f;
+            const std::span<const int> at = r.state().face_by_id(f).polygon;
+            const std::vector<int> last(at.begin(), at.end());  // before the seek moves the state
+            r.seek(r.step_count() - 1);
+            EXPECT_EQ(inspect_face(r, f).polygon, last) << "face " << f;
+            ++checked;
+        }
+        EXPECT_GT(checked, 5);
+    }
+}
+
 TEST(Inspect, UpdatedFaceReportMatchesAFreshOne) {
     Replay r = replay_of(gen::demo_points());  // merges: faces whose polygons change
     for (int f : {0, 2, 9, 30}) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <unordered_set>
 
 namespace hullscope::ui {
 
@@ -184,6 +185,19 @@ FaceReport inspect_face(const Replay& replay, int face) {
     const EventLog::Events events = replay.events();
     for (std::size_t i = 0; i < events.size(); ++i) {
         const Event& e = events[i];
+        // A merge elsewhere drops its removed vertices from every polygon, this one's too,
+        // without naming this face.
+        if (const auto* m = std::get_if<MergeEvent>(&e);
+            m && m->face != face && m->absorbed != face && find(m->also_absorbed, face) < 0 && r.created_step != 0 &&
+            r.deleted_step == 0 && !r.shapes.empty()) {
+            const std::vector<int>& now = r.shapes.back().second;
+            if (std::any_of(now.begin(), now.end(), [&](int v) { return find(m->removed_vertices, v) >= 0; })) {
+                std::vector<int> fewer;
+                for (int v : now)
+                    if (find(m->removed_vertices, v) < 0) fewer.push_back(v);
+                r.shapes.push_back({i + 1, std::move(fewer)});
+            }
+        }
         std::string what = face_event_text(e, face);
         if (what.empty()) continue;
         r.history.push_back({i + 1, iteration_of(e), std::move(what)});
@@ -223,8 +237,7 @@ void update_face_report(const Replay& replay, FaceReport& r) {
         const ReplayFace f = s.face_by_id(r.face);
         r.polygon.assign(f.polygon.begin(), f.polygon.end());
     } else if (!r.shapes.empty()) {
-        // Deleted: as it was last (a merge elsewhere that dropped one of its vertices is not
-        // in its shapes); not made yet: as it will be made.
+        // Deleted: as it was last; not made yet: as it will be made.
         auto last = r.shapes.begin();
         for (auto it = r.shapes.begin(); it != r.shapes.end() && it->first <= s.step(); ++it) last = it;
         r.polygon = last->second;
@@ -253,7 +266,7 @@ std::vector<std::string> decision_lines(const Replay& replay) {
     const std::string tol = number_text(s.tolerance());
     // A face across the horizon: EP's distance above it, which failed the visibility test.
     auto outside_text = [&](double d) {
-        return std::isnan(d) ? std::string("distance not recorded (a trace of format 1)") : number_text(d) + " <= " + tol;
+        return std::isnan(d) ? std::string("distance not recorded (traces of format 1 lack it)") : number_text(d) + " <= " + tol;
     };
     std::vector<std::string> out;
     std::visit(
@@ -284,9 +297,9 @@ std::vector<std::string> decision_lines(const Replay& replay) {
                 const auto* hor = next < replay.events().size() ? std::get_if<HorizonEvent>(&replay.events()[next]) : nullptr;
                 if (!hor || hor->iteration != x.iteration) return;
                 std::vector<std::pair<int, double>> stopped;
+                std::unordered_set<int> seen;
                 for (const HorizonEdge& h : hor->edges)
-                    if (std::none_of(stopped.begin(), stopped.end(), [&](const auto& f) { return f.first == h.outside; }))
-                        stopped.push_back({h.outside, h.outside_distance});
+                    if (seen.insert(h.outside).second) stopped.push_back({h.outside, h.outside_distance});
                 out.push_back("not visible, EP not more than " + tol + " above (the walk stops there):");
                 for (std::size_t i = 0; i < stopped.size() && i < 64; ++i)
                     out.push_back("  face " + std::to_string(stopped[i].first) + ": " + outside_text(stopped[i].second));

@@ -107,6 +107,8 @@ private:
     void draw_view();
     void screenshot();
     void update_title();
+    void font_filter();
+    int font_filter_ = 0;  // the font texture's filter now (0: ImGui's own, linear)
     void fit_camera();
     void open_path(const std::string& path);
     void rerun();
@@ -323,13 +325,7 @@ int Viewer::run() {
         glfwSetCursorEnterCallback(window_, ImGui_ImplGlfw_CursorEnterCallback);
         set_imgui_gl_api(gl_);
         ImGui_ImplOpenGL3_Init("#version 330 core");
-        // The font's texels land on pixels one to one (no oversampling, glyphs snapped to
-        // pixels), so nearest sampling draws the same text as linear, for less of llvmpipe's time.
-        ImGui_ImplOpenGL3_CreateDeviceObjects();
-        gl_.BindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::intptr_t>(io.Fonts->TexID)));
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        gl_.BindTexture(GL_TEXTURE_2D, 0);
+        ImGui_ImplOpenGL3_CreateDeviceObjects();  // the font texture, for font_filter()
 
         breaks_ = options_.breaks;
         player_.set_speed(options_.speed);
@@ -361,6 +357,7 @@ int Viewer::run() {
 
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
+            font_filter();
             ImGui::NewFrame();
             keys();
             if (run_) play_frame(dt);
@@ -1351,12 +1348,27 @@ void Viewer::screenshot() {
     // A name of its own: a second shot of the same step does not overwrite the first.
     char name[160];
     std::snprintf(name, sizeof name, "hullscope-step%05zu.png", run_->replay->step());
-    for (int k = 2; std::filesystem::exists(name) && k < 10000; ++k)
+    std::error_code ec;  // an unreadable directory: the first name, and write_png says why
+    for (int k = 2; std::filesystem::exists(name, ec) && k < 10000; ++k)
         std::snprintf(name, sizeof name, "hullscope-step%05zu-%d.png", run_->replay->step(), k);
     std::string error;
     if (write_png(name, image, &error)) notify(std::string("wrote ") + name, false);
     else notify(error, true);
     view_dirty_ = true;
+}
+
+// At a framebuffer scale of 1 the font's texels land on pixels one to one (no oversampling,
+// glyphs snapped to pixels), so nearest sampling draws the same text as linear, for less of
+// llvmpipe's time; at another scale (a HiDPI window) the text is magnified, and linear it is.
+void Viewer::font_filter() {
+    const ImGuiIO& io = ImGui::GetIO();
+    const int want = io.DisplayFramebufferScale.x == 1.0f && io.DisplayFramebufferScale.y == 1.0f ? GL_NEAREST : GL_LINEAR;
+    if (want == font_filter_) return;
+    gl_.BindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::intptr_t>(io.Fonts->TexID)));
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, want);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, want);
+    gl_.BindTexture(GL_TEXTURE_2D, 0);
+    font_filter_ = want;
 }
 
 void Viewer::update_title() {

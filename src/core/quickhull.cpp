@@ -948,7 +948,8 @@ struct QuickHull3D::Impl {
         if (listener) {
             horizon_out.clear();
             for (int h : horizon)
-                // The walk's test again, the same arithmetic on the same plane: the same bits.
+                // The walk's test again, the same arithmetic on the same plane: the same bits
+                // (the core is built with -ffp-contract=off, so neither call is fused differently).
                 horizon_out.push_back({mesh.tail(h), mesh.head(h), id_of(mesh.edges[h].face),
                                        id_of(mesh.twin_face(h)), mesh.faces[mesh.twin_face(h)].plane.distance(p)});
             HorizonEvent ev;

@@ -422,7 +422,8 @@ void decode_event(In& in, Checker& check, EventLog& log, std::uint32_t format_ve
             const std::size_t at = in.pos();
             e.iteration = in.i32("iteration");
             check.iteration(e.iteration, at);
-            const std::size_t n = in.count(4, "edges");
+            // An edge takes at least 4 varint bytes, and 8 more for its distance in format 2.
+            const std::size_t n = in.count(format_version >= 2 ? 12 : 4, "edges");
             std::vector<HorizonEdge> edges(n);
             HorizonEdge prev{0, 0, 0, 0};
             for (HorizonEdge& h : edges) {

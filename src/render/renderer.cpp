@@ -282,12 +282,16 @@ OffscreenTarget::OffscreenTarget(const GlApi& gl, int width, int height, int sam
     const GLenum a = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     const GLenum b = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (a != GL_FRAMEBUFFER_COMPLETE || b != GL_FRAMEBUFFER_COMPLETE)
+    if (a != GL_FRAMEBUFFER_COMPLETE || b != GL_FRAMEBUFFER_COMPLETE) {
+        release();  // no destructor runs for a constructor that throws
         throw RenderError("cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
                           " framebuffer");
+    }
 }
 
-OffscreenTarget::~OffscreenTarget() {
+OffscreenTarget::~OffscreenTarget() { release(); }
+
+void OffscreenTarget::release() {
     const bool multisampled = draw_fbo_ != fbo_;
     const GLuint fb[] = {fbo_, draw_fbo_};
     gl_.DeleteFramebuffers(multisampled ? 2 : 1, fb);

@@ -28,9 +28,10 @@
 //                        f64 tolerance
 //     2 extreme_point    i32 iteration, i32 face, i32 point, f64 distance
 //     3 visible_faces    i32 iteration, array of ids faces, array of f64 distances
-//     4 horizon          i32 iteration, u32 count, count edges of 4 varints: tail, head, inside,
-//                        outside, each the difference from the same field of the edge before
-//                        (of 0, 0, 0, 0 for the first), then f64 outside_distance (version 2)
+//     4 horizon          i32 iteration, u32 count, count edges, each 4 varints: tail, head,
+//                        inside, outside, each the difference from the same field of the edge
+//                        before (of 0, 0, 0, 0 for the first), then (version 2) its own f64
+//                        outside_distance
 //     5 new_faces        i32 iteration, i32 apex, array of ids faces, array of ids
 //                        face_vertices, array of ids deleted_faces, array of ids
 //                        removed_vertices

@@ -81,6 +81,7 @@ private:
     // fbo_ holds the picture (color_); draw_fbo_ is drawn into: fbo_ itself when single-sampled,
     // else a multisampled one (msaa_color_) that resolve() copies into fbo_.
     unsigned fbo_ = 0, color_ = 0, depth_ = 0, draw_fbo_ = 0, msaa_color_ = 0;
+    void release();  // deletes the GL objects
 };
 
 // GL_RENDERER / GL_VERSION of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
