@@ -8,7 +8,7 @@ endif()
 # libraries in this build (the tests, the CLI) get the sanitizer runtimes through the
 # interface link options, so the whole fuzz build still links.
 set(HULLSCOPE_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-foreach(lib hullscope_core hullscope_io hullscope_gen)
+foreach(lib hullscope_core hullscope_io hullscope_gen hullscope_replay)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${HULLSCOPE_FUZZ_SANITIZERS})
   target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
 endforeach()
@@ -23,11 +23,13 @@ endfunction()
 
 hullscope_fuzz_target(fuzz_point_io fuzz_point_io.cpp)  # parse_points, every PointFormat
 hullscope_fuzz_target(fuzz_hull fuzz_hull.cpp)          # QuickHull3D::build, then validate
+hullscope_fuzz_target(fuzz_trace fuzz_trace.cpp)        # decode_trace, then replay every step
+target_link_libraries(fuzz_trace PRIVATE hullscope_replay)
 
 # The seed corpora: `fuzz_seeds tests/data OUT` (README.md), or the fuzz_corpus target, which
 # writes them to fuzz-corpus/ in the build folder.
 add_executable(fuzz_seeds fuzz_seeds.cpp)
-target_link_libraries(fuzz_seeds PRIVATE hullscope_gen)
+target_link_libraries(fuzz_seeds PRIVATE hullscope_gen hullscope_core hullscope_io)
 hullscope_warnings(fuzz_seeds)
 add_custom_target(fuzz_corpus
   COMMAND fuzz_seeds ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_BINARY_DIR}/fuzz-corpus

@@ -2,6 +2,8 @@
 //   OUT_DIR/point_io/  every file of DATA_DIR (tests/data), plus small generated sets in each
 //                      format the readers know (plain, qhull, OFF, OBJ, PLY ascii and binary)
 //   OUT_DIR/hull/      small generated sets in each of fuzz_hull's encodings (hull_input.hpp)
+//   OUT_DIR/trace/     the traces of DATA_DIR, and traces of small runs (3-D with merges and
+//                      repairs, 2-D, flat, collinear) written by encode_trace
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -13,7 +15,10 @@
 #include <vector>
 
 #include "hull_input.hpp"
+#include "hullscope/events.hpp"
 #include "hullscope/generators.hpp"
+#include "hullscope/quickhull.hpp"
+#include "hullscope/trace_io.hpp"
 
 namespace fs = std::filesystem;
 using hullscope::Vec3;
@@ -126,6 +131,7 @@ int main(int argc, char** argv) {
     fs::path data = argv[1], out = argv[2];
     fs::create_directories(out / "point_io");
     fs::create_directories(out / "hull");
+    fs::create_directories(out / "trace");
     namespace gen = hullscope::gen;
 
     for (const auto& entry : fs::directory_iterator(data))
@@ -163,6 +169,16 @@ int main(int argc, char** argv) {
         {"duplicates", {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {-1, 2, 3}}},
     };
     for (const Named& s : sets) write(out / "hull" / (std::string("raw_") + s.name), raw(s.points));
+    for (const auto& entry : fs::directory_iterator(data))
+        if (entry.is_regular_file() && entry.path().extension() == ".trace")
+            fs::copy_file(entry.path(), out / "trace" / entry.path().filename(), fs::copy_options::overwrite_existing);
+    for (const char* name : {"cube", "lattice3", "cube_surface", "clusters", "disc", "segment", "square", "duplicates"})
+        for (const Named& s : sets)
+            if (s.name == std::string(name)) {
+                hullscope::EventLog log;
+                hullscope::QuickHull3D().build(s.points, {}, &log);
+                write(out / "trace" / (std::string(name) + ".trace"), hullscope::encode_trace(s.points, 3, {}, log));
+            }
     write(out / "hull" / "lattice_corners", bytes8(corners, 1));
     write(out / "hull" / "lattice_octahedron", bytes8(octahedron, 1));
     write(out / "hull" / "lattice_square", bytes8(square, 1));
@@ -175,6 +191,6 @@ int main(int argc, char** argv) {
     write(out / "hull" / "perturbed_square", perturbed(square, 128, 50, 17));
     write(out / "hull" / "perturbed_lattice", perturbed(gen::lattice(3), 128, 45, 18));
     write(out / "hull" / "perturbed_tiny", perturbed(gen::lattice(2), 20, 30, 19));
-    std::printf("fuzz_seeds: wrote %s/point_io and %s/hull\n", out.c_str(), out.c_str());
+    std::printf("fuzz_seeds: wrote %s/point_io, %s/hull and %s/trace\n", out.c_str(), out.c_str(), out.c_str());
     return 0;
 }
