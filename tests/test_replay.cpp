@@ -125,6 +125,43 @@ TEST(Replay, EveryStepMatchesHullState) {
     }
 }
 
+// face_versions lists every polygon a face had, with the step that set it, as HullState's
+// forward application of the events makes them, whatever the replay's current step.
+TEST(Replay, FaceVersionsAreEveryPolygonAFaceHad) {
+    std::size_t changed = 0;  // faces with more than one polygon: merges and removed vertices
+    for (const Input& in : inputs()) {
+        SCOPED_TRACE(in.name);
+        Replay replay(in.points, record(in));
+        replay.seek(replay.step_count() / 2);  // the versions do not depend on the step
+        HullState reference(in.points.size());
+        std::vector<std::vector<std::pair<std::size_t, std::vector<int>>>> seen;  // by face id
+        for (std::size_t k = 1; k < replay.step_count(); ++k) {
+            reference.apply(replay.events()[k - 1]);
+            for (int f : reference.live_faces()) {
+                if (static_cast<std::size_t>(f) >= seen.size()) seen.resize(static_cast<std::size_t>(f) + 1);
+                auto& versions = seen[static_cast<std::size_t>(f)];
+                if (versions.empty() || versions.back().second != reference.polygon(f))
+                    versions.push_back({k, reference.polygon(f)});
+            }
+        }
+        // (The collinear and coincident runs make no faces: nothing to list.)
+        for (std::size_t f = 0; f < seen.size(); ++f) {
+            const std::vector<ReplayFace> got = replay.face_versions(static_cast<int>(f));
+            ASSERT_EQ(got.size(), seen[f].size()) << "face " << f;
+            changed += got.size() > 1;
+            for (std::size_t v = 0; v < got.size(); ++v) {
+                EXPECT_EQ(got[v].polygon_step, seen[f][v].first) << "face " << f << " version " << v;
+                EXPECT_EQ(std::vector<int>(got[v].polygon.begin(), got[v].polygon.end()), seen[f][v].second)
+                    << "face " << f << " version " << v;
+                EXPECT_EQ(got[v].created_step, seen[f][0].first) << "face " << f;
+            }
+        }
+        EXPECT_TRUE(replay.face_versions(-1).empty());
+        EXPECT_TRUE(replay.face_versions(static_cast<int>(seen.size()) + 1000).empty());
+    }
+    EXPECT_GT(changed, 10u);
+}
+
 // Faces full of coplanar points, absorbed by one new face after another: long hand-over
 // chains (the engine's aliases and their jump pointers) against HullState's point-by-point
 // hand-over, at every step.

@@ -268,6 +268,11 @@ TEST(Inspect, UpdatedFaceReportMatchesAFreshOne) {
             const FaceReport fresh = inspect_face(r, f);
             ASSERT_EQ(kept.live, fresh.live) << "face " << f << " step " << k;
             EXPECT_EQ(kept.polygon, fresh.polygon) << "face " << f << " step " << k;
+            ASSERT_EQ(kept.live, r.state().face_live(f));
+            if (kept.live) {  // and both are the replay's polygon now
+                const std::span<const int> now = r.state().face_by_id(f).polygon;
+                EXPECT_EQ(kept.polygon, std::vector<int>(now.begin(), now.end())) << "face " << f << " step " << k;
+            }
             EXPECT_EQ(kept.area, fresh.area);
             EXPECT_EQ(kept.conflict, fresh.conflict);
             EXPECT_EQ(kept.coplanar, fresh.coplanar);
@@ -648,7 +653,17 @@ TEST(RunLoader, DemoGeneratorFileTraceAndErrors) {
     loader.start(c);
     LoadedRun huge = wait_for(loader);
     EXPECT_FALSE(huge.replay);
-    EXPECT_NE(huge.error.find("more than the viewer's 10^7"), std::string::npos) << huge.error;
+    EXPECT_NE(huge.error.find("gen cylinder rings=5000 per_ring=5000: 25000000 points, more than the viewer's 10^7"),
+              std::string::npos)
+        << huge.error;
+    RunRequest big = g;
+    big.kind = "lattice";
+    big.params.k = 216;  // 216^3 > 10^7: the same limit for every kind
+    loader.start(big);
+    LoadedRun big_lattice = wait_for(loader);
+    EXPECT_FALSE(big_lattice.replay);
+    EXPECT_NE(big_lattice.error.find("10077696 points, more than the viewer's 10^7"), std::string::npos)
+        << big_lattice.error;
     RunRequest l = g;
     l.kind = "lattice";
     l.params.k = 4;

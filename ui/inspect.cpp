@@ -185,39 +185,20 @@ FaceReport inspect_face(const Replay& replay, int face) {
     const EventLog::Events events = replay.events();
     for (std::size_t i = 0; i < events.size(); ++i) {
         const Event& e = events[i];
-        // A merge elsewhere drops its removed vertices from every polygon, this one's too,
-        // without naming this face.
-        if (const auto* m = std::get_if<MergeEvent>(&e);
-            m && m->face != face && m->absorbed != face && find(m->also_absorbed, face) < 0 && r.created_step != 0 &&
-            r.deleted_step == 0 && !r.shapes.empty()) {
-            const std::vector<int>& now = r.shapes.back().second;
-            if (std::any_of(now.begin(), now.end(), [&](int v) { return find(m->removed_vertices, v) >= 0; })) {
-                std::vector<int> fewer;
-                for (int v : now)
-                    if (find(m->removed_vertices, v) < 0) fewer.push_back(v);
-                r.shapes.push_back({i + 1, std::move(fewer)});
-            }
-        }
         std::string what = face_event_text(e, face);
         if (what.empty()) continue;
         r.history.push_back({i + 1, iteration_of(e), std::move(what)});
-        // When it was made and deleted, and its polygon as the events that name it set it.
-        auto made = [&](std::span<const int> faces, std::span<const int> vertices) {
-            const long k = find(faces, face);
-            if (k < 0) return;
-            const long per = faces.empty() ? 3 : static_cast<long>(vertices.size() / faces.size());
-            r.shapes.push_back({i + 1, std::vector<int>(vertices.begin() + k * per, vertices.begin() + (k + 1) * per)});
-            r.created_step = i + 1;
-        };
+        // When it was made and deleted (its polygons are the replay's, face_versions).
         std::visit(Overloaded{
-                       [&](const InitialSimplexEvent& x) { made(x.faces, x.face_vertices); },
+                       [&](const InitialSimplexEvent& x) {
+                           if (find(x.faces, face) >= 0) r.created_step = i + 1;
+                       },
                        [&](const NewFacesEvent& x) {
-                           made(x.faces, x.face_vertices);
+                           if (find(x.faces, face) >= 0) r.created_step = i + 1;
                            if (find(x.deleted_faces, face) >= 0) r.deleted_step = i + 1;
                        },
                        [&](const MergeEvent& x) {
                            if (x.face != face) r.deleted_step = i + 1, r.absorbed_by = x.face;
-                           else r.shapes.push_back({i + 1, std::vector<int>(x.polygon.begin(), x.polygon.end())});
                        },
                        [](const auto&) {},
                    },
@@ -233,14 +214,12 @@ void update_face_report(const Replay& replay, FaceReport& r) {
     r.polygon.clear();
     r.normal = {}, r.offset = 0, r.area = 0;
     r.conflict.clear(), r.coplanar = 0;
-    if (r.live) {
-        const ReplayFace f = s.face_by_id(r.face);
-        r.polygon.assign(f.polygon.begin(), f.polygon.end());
-    } else if (!r.shapes.empty()) {
-        // Deleted: as it was last; not made yet: as it will be made.
-        auto last = r.shapes.begin();
-        for (auto it = r.shapes.begin(); it != r.shapes.end() && it->first <= s.step(); ++it) last = it;
-        r.polygon = last->second;
+    // Its polygon now, or, deleted, as it was last; not made yet, as it will be made.
+    const std::vector<ReplayFace> versions = replay.face_versions(r.face);
+    if (!versions.empty()) {
+        auto last = versions.begin();
+        for (auto it = versions.begin(); it != versions.end() && it->polygon_step <= s.step(); ++it) last = it;
+        r.polygon.assign(last->polygon.begin(), last->polygon.end());
     }
     const std::span<const Vec3> pts = replay.points();
     const bool in_range = std::all_of(r.polygon.begin(), r.polygon.end(),

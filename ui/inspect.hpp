@@ -4,7 +4,6 @@
 
 #include <cstddef>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "hullscope/replay.hpp"
@@ -48,9 +47,6 @@ struct FaceReport {
     std::size_t created_step = 0, deleted_step = 0;  // in the whole run; 0: never
     int absorbed_by = -1;               // the face whose merge deleted it, -1: none (it saw an EP)
     std::vector<HistoryEntry> history;  // made, saw EP, merges, repair, deleted: the whole run
-    // Its polygon from the step that made it, each merge it survived and each merge elsewhere
-    // that dropped one of its vertices: for when it is not live.
-    std::vector<std::pair<std::size_t, std::vector<int>>> shapes;
     bool made_by(std::size_t step) const { return created_step != 0 && created_step <= step; }
     bool deleted_by(std::size_t step) const { return deleted_step != 0 && deleted_step <= step; }
 };

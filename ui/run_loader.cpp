@@ -14,9 +14,6 @@ namespace hullscope::ui {
 
 namespace {
 
-// The most points the viewer generates (its Run tab caps the count at this too).
-constexpr long long kMaxGeneratedPoints = 10'000'000;
-
 
 // Points settled so far (discarded as interior, or taken as EP) over all points: how far the
 // build has come, near enough for a progress bar.
@@ -129,14 +126,13 @@ void RunLoader::work(RunRequest request) {
                 if (!kind) throw std::runtime_error("unknown generator '" + request.kind + "'");
                 gen::Params p = request.params;
                 if (request.kind == "lattice" && p.k <= 0) p.k = gen::lattice_side(p.n);
-                if (request.kind == "cylinder") {
-                    gen::cylinder_shape(p.n, p.rings, p.per_ring);
-                    const long long total = static_cast<long long>(p.rings) * p.per_ring;
-                    if (total > kMaxGeneratedPoints)
-                        throw std::runtime_error("cylinder: " + std::to_string(p.rings) + " rings x " +
-                                                 std::to_string(p.per_ring) + " points is " + std::to_string(total) +
-                                                 " points, more than the viewer's 10^7");
-                }
+                if (request.kind == "cylinder") gen::cylinder_shape(p.n, p.rings, p.per_ring);
+                const long long count = request.kind == "lattice"    ? static_cast<long long>(p.k) * p.k * p.k
+                                        : request.kind == "cylinder" ? static_cast<long long>(p.rings) * p.per_ring
+                                                                     : static_cast<long long>(p.n);
+                if (count > kMaxGeneratedPoints)
+                    throw std::runtime_error(request.name() + ": " + std::to_string(count) +
+                                             " points, more than the viewer's 10^7");
                 run = build(kind->make(p), kind->dimension, request.name());
             } else {
                 // A trace is shown as recorded, or its points built again (rebuild). Standard

@@ -18,6 +18,11 @@
 namespace hullscope::ui {
 
 // What to open.
+// The most points the viewer generates: its Run tab and `view --n` cap the count at it, and
+// the loader refuses a generator request beyond it (a lattice's k^3, a cylinder's rings x
+// points a ring).
+inline constexpr int kMaxGeneratedPoints = 10'000'000;
+
 struct RunRequest {
     enum class Source { Demo, File, Generator } source = Source::Demo;
     std::string path;          // File: a point file or trace; "-" standard input (read once, kept)

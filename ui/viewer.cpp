@@ -1052,21 +1052,19 @@ void Viewer::run_tab() {
         // Each kind shows the parameters it takes, with gen's limits. 0 for the lattice's side
         // or a cylinder's rings or points a ring: derived from the points wanted, as gen does.
         const bool lattice = settings_.kind == "lattice", cylinder = settings_.kind == "cylinder";
-        auto whole = [&](const char* label, int& value, int lo, int hi) {
-            if (ImGui::InputInt(label, &value)) value = std::clamp(value, lo, hi);
+        auto whole = [&]<class T>(const char* label, T& value, int lo, int hi, int step = 1, int step_fast = 100) {
+            int v = static_cast<int>(std::min<long long>(static_cast<long long>(value), hi));
+            if (ImGui::InputInt(label, &v, step, step_fast)) value = static_cast<T>(std::clamp(v, lo, hi));
             changed |= ImGui::IsItemDeactivatedAfterEdit();
         };
-        if (lattice) whole("k, a side", settings_.params.k, 0, 215);  // 215^3 < 10^7
+        constexpr int most = kMaxGeneratedPoints;
+        if (lattice) whole("k, a side", settings_.params.k, 0, 215);  // 215^3 <= most
         if (cylinder) {
-            whole("rings", settings_.params.rings, 0, 10'000'000);
-            whole("per ring", settings_.params.per_ring, 0, 10'000'000);
+            whole("rings", settings_.params.rings, 0, most);
+            whole("per ring", settings_.params.per_ring, 0, most);
         }
         if (lattice || cylinder) ImGui::TextDisabled("0: from the points wanted");
-        if (!lattice || settings_.params.k == 0) {
-            int n = static_cast<int>(std::min<std::size_t>(settings_.params.n, 10'000'000));
-            if (ImGui::InputInt("points", &n, 100, 10000)) settings_.params.n = static_cast<std::size_t>(std::clamp(n, 1, 10'000'000));
-            changed |= ImGui::IsItemDeactivatedAfterEdit();
-        }
+        if (!lattice || settings_.params.k == 0) whole("points", settings_.params.n, 1, most, 100, 10000);
         if (!lattice && !cylinder) {  // the other kinds are random
             ImGui::InputScalar("seed", ImGuiDataType_U64, &settings_.params.seed);
             changed |= ImGui::IsItemDeactivatedAfterEdit();
@@ -1079,9 +1077,7 @@ void Viewer::run_tab() {
             ImGui::InputDouble("spread", &settings_.params.spread, 0, 0, "%.3g");
             settings_.params.spread = std::clamp(settings_.params.spread, 0.0, 1.0);
             changed |= ImGui::IsItemDeactivatedAfterEdit();
-            int centres = static_cast<int>(std::min<std::size_t>(settings_.params.centres, 10'000'000));
-            if (ImGui::InputInt("centres", &centres)) settings_.params.centres = static_cast<std::size_t>(std::clamp(centres, 1, 10'000'000));
-            changed |= ImGui::IsItemDeactivatedAfterEdit();
+            whole("centres", settings_.params.centres, 1, most);
         } else if (settings_.kind == "far") {
             ImGui::InputDouble("offset", &settings_.params.offset, 0, 0, "%.6g");
             if (!std::isfinite(settings_.params.offset)) settings_.params.offset = 1e6;

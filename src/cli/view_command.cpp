@@ -86,7 +86,7 @@ ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     Options& o = *o_;
     sub_->add_option("FILE", o.input, "point file, trace file, or - for standard input (default: the demo)");
     sub_->add_option("--gen", o.gen, "open a generated point set of KIND instead")->option_text("KIND");
-    sub_->add_option("--n", o.n, "--gen: number of points (default 1000)")->check(CLI::Range(1, 10'000'000))->option_text("N");
+    sub_->add_option("--n", o.n, "--gen: number of points (default 1000)")->check(CLI::Range(1, ui::kMaxGeneratedPoints))->option_text("N");
     sub_->add_option("--seed", o.seed, "--gen: seed (default 1)")->option_text("S");
     sub_->add_option("--eps", o.eps, "tolerance (0: derived from the data)")
         ->check(CLI::Validator(check_eps, ""))

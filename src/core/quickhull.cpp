@@ -947,11 +947,13 @@ struct QuickHull3D::Impl {
             shallow_horizon = shallow_horizon || shallow(mesh.edges[h].face, mesh.twin_face(h));
         if (listener) {
             horizon_out.clear();
-            for (int h : horizon)
+            for (int h : horizon) {
                 // The walk's test again, the same arithmetic on the same plane: the same bits
                 // (the core is built with -ffp-contract=off, so neither call is fused differently).
-                horizon_out.push_back({mesh.tail(h), mesh.head(h), id_of(mesh.edges[h].face),
-                                       id_of(mesh.twin_face(h)), mesh.faces[mesh.twin_face(h)].plane.distance(p)});
+                const int across = mesh.twin_face(h);
+                horizon_out.push_back({mesh.tail(h), mesh.head(h), id_of(mesh.edges[h].face), id_of(across),
+                                       mesh.faces[across].plane.distance(p)});
+            }
             HorizonEvent ev;
             ev.iteration = iteration;
             ev.edges = horizon_out;

@@ -29,7 +29,7 @@ namespace {
 
 constexpr std::size_t kMaxVersionLength = 255;
 
-// CRC-32 (IEEE 802.3, reflected, as zlib's crc32), table-driven.
+// CRC-32 (IEEE 802.3, reflected, as zlib's crc32), table-driven: trace_crc32.
 std::uint32_t crc32(std::string_view bytes) {
     static const std::array<std::uint32_t, 256> table = [] {
         std::array<std::uint32_t, 256> t{};
@@ -581,6 +581,8 @@ void decode_event(In& in, Checker& check, EventLog& log, std::uint32_t format_ve
 std::string_view hullscope_version() { return HULLSCOPE_VERSION; }
 
 bool is_trace(std::string_view bytes) { return bytes.substr(0, kTraceMagic.size()) == kTraceMagic; }
+
+std::uint32_t trace_crc32(std::string_view bytes) { return crc32(bytes); }
 
 bool file_is_trace(const std::string& path) {
     char head[kTraceMagic.size()] = {};

@@ -608,6 +608,19 @@ bool Replay::back() {
 }
 
 const EventLog& Replay::log() const { return impl_->log; }
+
+std::vector<ReplayFace> Replay::face_versions(int id) const {
+    const Impl& m = *impl_;
+    std::vector<ReplayFace> out;
+    if (id < 0 || static_cast<std::size_t>(id) + 1 >= m.version_begin.size()) return out;
+    const auto f = static_cast<std::size_t>(id);
+    for (std::uint32_t v = m.version_begin[f]; v < m.version_begin[f + 1]; ++v) {
+        const Impl::Version& x = m.versions[v];
+        out.push_back({id, std::span<const int>(m.arena.data() + x.offset, x.size), m.face_created_iteration[f],
+                       m.face_created_step[f], x.step});
+    }
+    return out;
+}
 EventLog::Events Replay::events() const { return impl_->log.events(); }
 std::span<const Vec3> Replay::points() const { return impl_->points; }
 

@@ -2,8 +2,9 @@
 //   OUT_DIR/point_io/  every file of DATA_DIR (tests/data), plus small generated sets in each
 //                      format the readers know (plain, qhull, OFF, OBJ, PLY ascii and binary)
 //   OUT_DIR/hull/      small generated sets in each of fuzz_hull's encodings (hull_input.hpp)
-//   OUT_DIR/trace/     the traces of DATA_DIR, and traces of small runs (3-D with merges and
-//                      repairs, 2-D, flat, collinear) written by encode_trace
+//   OUT_DIR/trace/     the traces of DATA_DIR, and the trace of each finite set of hull/
+//                      (merges, flat, collinear, duplicates, tiny, huge) written by encode_trace
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -172,13 +173,15 @@ int main(int argc, char** argv) {
     for (const auto& entry : fs::directory_iterator(data))
         if (entry.is_regular_file() && entry.path().extension() == ".trace")
             fs::copy_file(entry.path(), out / "trace" / entry.path().filename(), fs::copy_options::overwrite_existing);
-    for (const char* name : {"cube", "lattice3", "cube_surface", "clusters", "disc", "segment", "square", "duplicates"})
-        for (const Named& s : sets)
-            if (s.name == std::string(name)) {
-                hullscope::EventLog log;
-                hullscope::QuickHull3D().build(s.points, {}, &log);
-                write(out / "trace" / (std::string(name) + ".trace"), hullscope::encode_trace(s.points, 3, {}, log));
-            }
+    for (const Named& s : sets) {  // a trace holds finite points only
+        const bool finite = std::all_of(s.points.begin(), s.points.end(), [](const Vec3& p) {
+            return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+        });
+        if (!finite) continue;
+        hullscope::EventLog log;
+        hullscope::QuickHull3D().build(s.points, {}, &log);
+        write(out / "trace" / (std::string(s.name) + ".trace"), hullscope::encode_trace(s.points, 3, {}, log));
+    }
     write(out / "hull" / "lattice_corners", bytes8(corners, 1));
     write(out / "hull" / "lattice_octahedron", bytes8(octahedron, 1));
     write(out / "hull" / "lattice_square", bytes8(square, 1));

@@ -23,15 +23,6 @@ namespace {
     std::abort();
 }
 
-std::uint32_t crc32(std::string_view bytes) {  // IEEE, as zlib's and the trace's
-    std::uint32_t c = 0xFFFFFFFFu;
-    for (unsigned char b : bytes) {
-        c ^= b;
-        for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    }
-    return c ^ 0xFFFFFFFFu;
-}
-
 void check(std::string_view data) {
     hullscope::Trace t;
     try {
@@ -63,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
     // random flip is caught by the CRC first, every time).
     if (size >= 12) {
         std::string sealed(data);
-        const std::uint32_t c = crc32(std::string_view(sealed).substr(0, size - 4));
+        const std::uint32_t c = hullscope::trace_crc32(std::string_view(sealed).substr(0, size - 4));
         for (int i = 0; i < 4; ++i) sealed[size - 4 + static_cast<std::size_t>(i)] = static_cast<char>((c >> (8 * i)) & 0xFF);
         check(sealed);
     }

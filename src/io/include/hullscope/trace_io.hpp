@@ -86,6 +86,8 @@ struct Trace {
 // True when `bytes` starts with the trace magic (so a file can be told from a point file by its
 // first 8 bytes).
 bool is_trace(std::string_view bytes);
+// The checksum a trace ends with, of the bytes before it: CRC-32 (IEEE, as zlib's crc32).
+std::uint32_t trace_crc32(std::string_view bytes);
 // Whether the file at `path` starts with the trace magic (false when it cannot be read: the
 // point reader then names the problem).
 bool file_is_trace(const std::string& path);

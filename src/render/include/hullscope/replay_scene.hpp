@@ -41,7 +41,7 @@ struct FrameOptions {
 
 // The point budget of the viewer's frame while the view moves (a drag, play, a step key). On
 // the 10^5-point ball's middle step it draws 5,549 points where 25,000 drew 8,402, and
-// llvmpipe's points layer takes 2.3 ms where it took 3.0 (bench_render).
+// llvmpipe's points layer takes 1.9-2.3 ms (two runs) where it took 3.0 (bench_render).
 constexpr std::size_t kMovingPointBudget = 10000;
 
 struct Frame {

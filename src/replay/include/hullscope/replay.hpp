@@ -200,6 +200,11 @@ public:
     const EventLog& log() const;
     EventLog::Events events() const;
     std::span<const Vec3> points() const;
+    // Every polygon face `id` had over the whole run, whatever the current step: in the order
+    // they were set, each with the step that set it (polygon_step: its creation, a merge into
+    // it, the removal of one of its vertices); empty for an id the run never made. The spans
+    // stay valid for the Replay's life.
+    std::vector<ReplayFace> face_versions(int id) const;
 
     // Bytes held by the engine's indexes (not counting the points and the EventLog).
     struct Memory {
