@@ -1,11 +1,13 @@
 // Point readers, hull writers and the event stream as JSON.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <limits>
 #include <map>
@@ -17,8 +19,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include "hullscope/event_json.hpp"
 #include "hullscope/hull_io.hpp"
+#include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"
 
@@ -876,6 +881,98 @@ TEST(WriteHull, FileByExtension) {
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "h.stl"));
     EXPECT_THROW(write_hull_file((dir / "no" / "such" / "h.off").string(), hull), std::runtime_error);
+    std::filesystem::remove_all(dir);
+}
+
+// ---- OutputFile: whole files or none ----------------------------------------------------------
+
+std::string write_error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const WriteError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+std::vector<std::string> names_in(const std::filesystem::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+TEST(OutputFile, NothingUnderTheNameUntilCommitted) {
+    auto dir = temp_dir();
+    const auto path = dir / "out.txt";
+    {
+        OutputFile file(path.string());
+        file.write("hello ");
+        file.out() << "world" << '\n';
+        EXPECT_FALSE(std::filesystem::exists(path));  // only the temporary, beside it
+        EXPECT_EQ(names_in(dir).size(), 1u);
+        file.commit();
+    }
+    EXPECT_EQ(slurp(path), "hello world\n");
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{"out.txt"});
+    std::filesystem::remove_all(dir);
+}
+
+TEST(OutputFile, AbandonedWriteLeavesTheEarlierFile) {
+    auto dir = temp_dir();
+    const auto path = dir / "out.txt";
+    std::ofstream(path) << "earlier";
+    {
+        OutputFile file(path.string());
+        file.write("half of a new");
+    }  // destroyed without commit: an exception or an early return
+    EXPECT_EQ(slurp(path), "earlier");
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{"out.txt"});
+    std::filesystem::remove_all(dir);
+}
+
+TEST(OutputFile, RefusedTargetsSayTheSystemsReason) {
+    auto dir = temp_dir();
+    std::filesystem::create_directory(dir / "folder.off");
+    std::ofstream(dir / "plain") << "x";
+    auto open = [](const std::filesystem::path& p) { return [p] { OutputFile f(p.string()); }; };
+    EXPECT_EQ(write_error_of(open(dir / "folder.off")), "cannot write '" + (dir / "folder.off").string() + "': Is a directory");
+    EXPECT_NE(write_error_of(open(dir / "plain" / "x.off")).find("Not a directory"), std::string::npos);
+    EXPECT_NE(write_error_of(open(dir / "missing" / "x.off")).find("No such file or directory"), std::string::npos);
+    EXPECT_EQ(write_error_of(open("")), "cannot write a file with an empty name");
+    EXPECT_EQ(names_in(dir), (std::vector<std::string>{"folder.off", "plain"}));
+    std::filesystem::remove_all(dir);
+}
+
+TEST(OutputFile, ADeviceIsWrittenInPlaceAndItsErrorsReported) {
+    if (access("/dev/full", W_OK) != 0) GTEST_SKIP() << "no writable /dev/full";
+    const std::string error = write_error_of([] {
+        OutputFile file("/dev/full");
+        file.write(std::string(1 << 16, 'x'));
+        file.commit();
+    });
+    EXPECT_EQ(error, "cannot write '/dev/full': No space left on device");
+}
+
+TEST(OutputFile, ALinkKeepsPointingAtTheFileItNames) {
+    auto dir = temp_dir();
+    std::ofstream(dir / "real.txt") << "old";
+    std::filesystem::create_symlink("real.txt", dir / "link.txt");
+    OutputFile file((dir / "link.txt").string());
+    file.write("new");
+    file.commit();
+    EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.txt"));
+    EXPECT_EQ(slurp(dir / "real.txt"), "new");
+    std::filesystem::remove_all(dir);
+}
+
+TEST(WriteHull, AFailedWriteLeavesNoPartialFile) {
+    if (access("/dev/full", W_OK) != 0) GTEST_SKIP() << "no writable /dev/full";
+    auto dir = temp_dir();
+    std::filesystem::create_symlink("/dev/full", dir / "full.off");
+    const std::string error = write_error_of([&] { write_hull_file((dir / "full.off").string(), cube_hull()); });
+    EXPECT_NE(error.find("No space left on device"), std::string::npos) << error;
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{"full.off"});
     std::filesystem::remove_all(dir);
 }
 

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <fstream>
 #include <ostream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "hullscope/output_file.hpp"
 
 namespace hullscope {
 
@@ -102,16 +103,15 @@ void write_hull_file(const std::string& path, const Hull& hull) {
         throw std::runtime_error("cannot write '" + path + "': unknown extension" +
                                  (ext.empty() ? std::string() : " '" + ext + "'") +
                                  " (use .off, .obj or .json)");
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot open '" + path + "' for writing");
+    OutputFile file(path);
+    std::ostream& out = file.out();
     if (ext == ".off")
         write_off(out, hull);
     else if (ext == ".obj")
         write_obj(out, hull);
     else
         out << hull_to_json(hull).dump(1) << '\n';
-    out.close();
-    if (!out) throw std::runtime_error("writing '" + path + "' failed");
+    file.commit();
 }
 
 }  // namespace hullscope

@@ -1,4 +1,5 @@
 #include "hullscope/point_io.hpp"
+#include "hullscope/numbers.hpp"
 
 #include <algorithm>
 #include <array>
@@ -93,23 +94,11 @@ int split(std::string_view line, std::string_view* tokens, int max) {
     }
 }
 
-// A number as the readers accept it: from_chars' syntax plus a leading '+'; underflow is fine,
-// overflow and non-finite values are returned as infinities or NaN for the caller to judge.
+// A number as every reader and option accepts it (numbers.hpp); the caller judges its value.
 double parse_number(std::string_view token, const std::string& source, int line) {
-    std::string_view digits = token;
-    // from_chars refuses a leading '+', which people do write.
-    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+')
-        digits.remove_prefix(1);
-    double value = 0;
-    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (end != digits.data() + digits.size() || (ec != std::errc{} && ec != std::errc::result_out_of_range))
-        fail(source, line, quoted(token) + " is not a number");
-    if (ec == std::errc::result_out_of_range) {
-        // Either overflow (an error) or underflow to a subnormal or zero (fine): strtod tells.
-        std::string copy(digits);
-        value = std::strtod(copy.c_str(), nullptr);
-    }
-    return value;
+    const std::optional<double> value = parse_real(token);
+    if (!value) fail(source, line, quoted(token) + " is not a number");
+    return *value;
 }
 
 double parse_coordinate(std::string_view token, int index, const std::string& source, int line) {
@@ -125,11 +114,7 @@ bool parse_integer(std::string_view token, long long& value) {
     return ec == std::errc{} && end == token.data() + token.size();
 }
 
-bool is_number(std::string_view token) {
-    double value = 0;
-    auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    return end == token.data() + token.size() && ec != std::errc::invalid_argument;
-}
+bool is_number(std::string_view token) { return parse_real(token).has_value(); }
 
 std::string plural(long long n, const char* word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");

@@ -2,6 +2,7 @@
 // and a reader that checks every count against the bytes left before it allocates, and every
 // index against what the trace has declared so far, so that no byte string can crash it.
 #include "hullscope/trace_io.hpp"
+#include "hullscope/output_file.hpp"
 
 #include <array>
 #include <bit>
@@ -620,15 +621,9 @@ void write_trace(const std::string& path, std::span<const Vec3> points, int inpu
 }
 
 void write_trace(const std::string& path, std::string_view bytes) {
-    std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (!file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-    bool ok = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
-    int err = ok ? 0 : errno;
-    if (std::fclose(file) != 0 && ok) {
-        ok = false;
-        err = errno;
-    }
-    if (!ok) throw std::runtime_error("cannot write " + path + ": " + (err ? std::strerror(err) : "write error"));
+    OutputFile file(path);
+    file.write(bytes);
+    file.commit();
 }
 
 Trace decode_trace(std::string_view bytes, const std::string& source) {
@@ -701,6 +696,21 @@ Trace read_trace(const std::string& path) {
     data.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
     if (file.bad()) throw ReadError(path + ": read error");
     return decode_trace(data, path);
+}
+
+RunInput parse_run_input(std::string_view bytes, const std::string& source) {
+    if (is_trace(bytes)) return decode_trace(bytes, source);
+    return parse_points(bytes, source);
+}
+
+RunInput read_run_input(const std::string& path) {
+    if (path == "-") {
+        const std::string data(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>{});
+        return parse_run_input(data, "<stdin>");
+    }
+    // read_points also names a missing or unreadable file.
+    if (file_is_trace(path)) return read_trace(path);
+    return read_points(path);
 }
 
 }  // namespace hullscope

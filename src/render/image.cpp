@@ -1,11 +1,15 @@
 #include "hullscope/image.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 
 #include <png.h>
+
+#include "hullscope/output_file.hpp"
 
 namespace hullscope {
 
@@ -41,8 +45,12 @@ bool fail(std::string* error, const std::string& message) {
 }  // namespace
 
 bool write_png(const std::string& path, const Image& image, std::string* error) {
-    File file{std::fopen(path.c_str(), "wb")};
-    if (!file.f) return fail(error, "cannot write '" + path + "': " + std::strerror(errno));
+    std::optional<OutputFile> file;
+    try {
+        file.emplace(path);
+    } catch (const WriteError& e) {
+        return fail(error, e.what());
+    }
     std::string message;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &message, on_png_error, on_png_warning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -52,10 +60,13 @@ bool write_png(const std::string& path, const Image& image, std::string* error) 
     }
     std::vector<png_byte> row(std::size_t(image.width) * 3);
     if (setjmp(png_jmpbuf(png))) {
+        // A failed fwrite is libpng's "Write Error"; the system says why.
+        const int system_error = std::ferror(file->stream()) ? errno : 0;
         png_destroy_write_struct(&png, &info);
-        return fail(error, "cannot write '" + path + "': " + message);
+        return fail(error, system_error ? write_error_message(path, system_error)
+                                        : "cannot write '" + path + "': " + message);
     }
-    png_init_io(png, file.f);
+    png_init_io(png, file->stream());
     png_set_compression_level(png, 6);
     png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -68,7 +79,11 @@ bool write_png(const std::string& path, const Image& image, std::string* error) 
     }
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
-    if (std::fflush(file.f) != 0) return fail(error, "cannot write '" + path + "': " + std::strerror(errno));
+    try {
+        file->commit();
+    } catch (const WriteError& e) {
+        return fail(error, e.what());
+    }
     return true;
 }
 

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <iterator>
 #include <utility>
+#include <variant>
 
 #include "hullscope/point_io.hpp"
 #include "hullscope/trace_io.hpp"
@@ -817,14 +818,10 @@ Run open_run(const std::string& path, const OpenOptions& options) {
         return run;
     };
     auto from_points = [&](PointSet set) { return build(std::move(set.points), set.dimension); };
-    if (path == "-") {
-        std::string read;
-        if (!options.stdin_data) read.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-        const std::string& data = options.stdin_data ? *options.stdin_data : read;
-        return is_trace(data) ? from_trace(decode_trace(data, "<stdin>")) : from_points(parse_points(data, "<stdin>"));
-    }
-    // read_points also names a missing or unreadable file.
-    return file_is_trace(path) ? from_trace(read_trace(path)) : from_points(read_points(path));
+    RunInput input = path == "-" && options.stdin_data ? parse_run_input(*options.stdin_data, "<stdin>")
+                                                       : read_run_input(path);
+    if (auto* trace = std::get_if<Trace>(&input)) return from_trace(std::move(*trace));
+    return from_points(std::move(std::get<PointSet>(input)));
 }
 
 }  // namespace hullscope

@@ -61,9 +61,11 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "hullscope/events.hpp"
+#include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"  // HullOptions
 #include "hullscope/vec3.hpp"
 
@@ -96,8 +98,8 @@ bool file_is_trace(const std::string& path);
 std::string encode_trace(std::span<const Vec3> points, int input_dimension, const HullOptions& options,
                          const EventLog& log);
 
-// Writes encode_trace(...) to `path`; throws std::runtime_error naming the file when it cannot
-// be written.
+// Writes encode_trace(...) to `path`, whole or not at all (OutputFile); throws WriteError
+// naming the file and the reason when it cannot be written.
 void write_trace(const std::string& path, std::span<const Vec3> points, int input_dimension,
                  const HullOptions& options, const EventLog& log);
 // Writes bytes already encoded (encode_trace), the same way.
@@ -108,5 +110,12 @@ Trace decode_trace(std::string_view bytes, const std::string& source);
 
 // Reads the file ("-" for standard input) and decodes it. Throws ReadError.
 Trace read_trace(const std::string& path);
+
+// What every command that takes a run reads: a point file or a trace, told apart by the trace's
+// magic, from `path` or "-" (standard input, read once). Throws ReadError.
+using RunInput = std::variant<PointSet, Trace>;
+RunInput read_run_input(const std::string& path);
+// The same for bytes already read; `source` names them in errors.
+RunInput parse_run_input(std::string_view bytes, const std::string& source);
 
 }  // namespace hullscope

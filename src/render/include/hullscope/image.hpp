@@ -22,7 +22,8 @@ struct Image {
 };
 
 // Writes an 8-bit RGB PNG (alpha dropped: frames are opaque). The bytes depend only on the
-// pixels: fixed compression settings, no time or text chunks. False with *error on failure.
+// pixels: fixed compression settings, no time or text chunks. Written whole or not at all
+// (OutputFile). False with *error on failure.
 bool write_png(const std::string& path, const Image& image, std::string* error = nullptr);
 // Reads any PNG as RGBA8. False with *error on failure.
 bool read_png(const std::string& path, Image& image, std::string* error = nullptr);
