@@ -531,8 +531,9 @@ struct QuickHull3D::Impl {
                               "point " + std::to_string(bad) + " has a coordinate that is not "
                               "finite (NaN or infinity)");
         }
-        const double mx = std::max(-lo_x, hi_x), my = std::max(-lo_y, hi_y);
-        const double mz = std::max(-lo_z, hi_z);
+        // hi first: at an all-zero axis std::max keeps it, +0, not -lo's -0 ("tolerance":-0.0).
+        const double mx = std::max(hi_x, -lo_x), my = std::max(hi_y, -lo_y);
+        const double mz = std::max(hi_z, -lo_z);
         // Plane normals are cross products whose squared lengths go as the fourth power of the
         // coordinates: beyond this range they overflow or vanish in double precision.
         const double scale = std::max({mx, my, mz});
