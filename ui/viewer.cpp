@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,6 +20,7 @@
 
 #include "hullscope/gl_api.hpp"
 #include "hullscope/imgui_gl.hpp"
+#include "hullscope/output_file.hpp"
 #include "hullscope/overlay.hpp"
 #include "hullscope/renderer.hpp"
 #include "hullscope/replay_scene.hpp"
@@ -77,7 +77,7 @@ struct Viewport {
 class Viewer {
 public:
     explicit Viewer(const ViewerOptions& options) : options_(options) {}
-    int run();
+    ViewerResult run();
 
 private:
     // --- the run ---
@@ -261,12 +261,12 @@ void drop_callback(GLFWwindow* window, int count, const char** paths) {
 std::string glfw_error;
 void glfw_error_callback(int, const char* description) { glfw_error = description ? description : ""; }
 
-int Viewer::run() {
+ViewerResult Viewer::run() {
     glfwSetErrorCallback(glfw_error_callback);
     auto no_display = [&] {
         std::cerr << "hullscope view: no display to open a window on (" << (glfw_error.empty() ? "GLFW failed" : glfw_error)
                   << "); use `hullscope render FILE --out shot.png` to draw steps without one\n";
-        return kViewerNoDisplay;
+        return ViewerResult::NoDisplay;
     };
     if (!glfwInit()) return no_display();
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -283,7 +283,7 @@ int Viewer::run() {
     glfwSwapInterval(1);
     glfwSetWindowUserPointer(window_, this);
     glfwSetDropCallback(window_, drop_callback);
-    int exit_code = kViewerDone;
+    ViewerResult result = ViewerResult::Closed;
     try {
         std::string missing;
         if (!load_gl_api(gl_, reinterpret_cast<GlGetProcAddress>(glfwGetProcAddress), &missing))
@@ -390,7 +390,7 @@ int Viewer::run() {
         ImGui::DestroyContext(context);
     } catch (const std::exception& e) {
         std::cerr << "hullscope view: " << e.what() << '\n';
-        exit_code = kViewerFailed;
+        result = ViewerResult::Failed;
     }
     if (!options_.stats_path.empty()) {
         nlohmann::ordered_json j = {{"run", run_ ? run_->request.name() : ""},
@@ -405,9 +405,14 @@ int Viewer::run() {
                                     {"still_redraws", summary(still_redraw_ms_)},
                                     {"scene_builds", summary(scene_ms_)},
                                     {"key_to_frame", summary(key_to_frame_ms_)}};
-        std::ofstream out(options_.stats_path);
-        out << j.dump(2) << '\n';
-        if (!out) std::cerr << "hullscope view: cannot write " << options_.stats_path << '\n';
+        try {
+            OutputFile out(options_.stats_path);
+            out.write(j.dump(2) + '\n');
+            out.commit();
+        } catch (const WriteError& e) {
+            std::cerr << "hullscope view: " << e.what() << '\n';
+            result = ViewerResult::Failed;
+        }
     }
     shown_target_ = nullptr;
     shown_frame_ = nullptr;
@@ -419,8 +424,8 @@ int Viewer::run() {
     renderer_.reset();
     glfwDestroyWindow(window_);
     glfwTerminate();
-    if (exit_code == kViewerDone && !run_ && !first_error_.empty()) exit_code = kViewerNoRun;
-    return exit_code;
+    if (result == ViewerResult::Closed && !run_ && !first_error_.empty()) result = ViewerResult::NoRun;
+    return result;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1383,7 +1388,7 @@ void Viewer::update_title() {
 
 }  // namespace
 
-int run_viewer(const ViewerOptions& options) {
+ViewerResult run_viewer(const ViewerOptions& options) {
     Viewer viewer(options);
     return viewer.run();
 }

@@ -25,12 +25,17 @@ struct ViewerOptions {
     int samples = -1;                        // of the still 3-D view; -1: 4, or 0 on a software rasteriser
 };
 
-// Exit codes of run_viewer. kViewerNoRun: closed without a run shown, the one asked for having
-// failed to open (its reader's message went to standard error and stayed in the window).
-enum ViewerExit : int { kViewerDone = 0, kViewerFailed = 1, kViewerUsage = 2, kViewerNoRun = 3, kViewerNoDisplay = 5 };
+// How a session of the viewer ended.
+enum class ViewerResult {
+    Closed,     // the window was closed
+    Failed,     // its OpenGL could not draw, or the --stats file could not be written
+    NoRun,      // closed without a run shown, the one asked for having failed to open (its
+                // reader's message went to standard error and stayed in the window)
+    NoDisplay,  // no window could be opened (one sentence naming `hullscope render` said so)
+};
 
-// Opens the window and runs until it is closed. Returns a ViewerExit code, having said why on
-// standard error when it is not 0 (no display: one sentence naming `hullscope render`).
-int run_viewer(const ViewerOptions& options);
+// Opens the window and runs until it is closed, having said why on standard error when the
+// result is not Closed.
+ViewerResult run_viewer(const ViewerOptions& options);
 
 }  // namespace hullscope::ui

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -18,12 +19,15 @@
 #include <CLI/CLI.hpp>
 
 #include "hullscope/catalogue.hpp"
+#include "hullscope/output_file.hpp"
+
+#include "cli_checks.hpp"
+#include "exit_codes.hpp"
 
 namespace hullscope::cli {
 
 namespace {
 
-enum Exit : int { kDone = 0, kWriteFailed = 1, kUsage = 2 };
 
 constexpr long long kMaxPoints = 100'000'000;  // 2.4 GB of points in memory, a few GB of text
 
@@ -39,25 +43,6 @@ std::string shortest(double v) {
     return std::string(buf, r.ptr);
 }
 
-// A whole number: digits, or a number like 1e6 whose value is a whole number.
-bool parse_whole(const std::string& text, long long& out) {
-    const char* end = text.data() + text.size();
-    auto r = std::from_chars(text.data(), end, out);
-    if (r.ec == std::errc() && r.ptr == end) return true;
-    double d = 0;
-    auto rd = std::from_chars(text.data(), end, d);
-    if (rd.ec != std::errc() || rd.ptr != end || !std::isfinite(d) || d != std::floor(d) ||
-        std::abs(d) > 9e18)
-        return false;
-    out = static_cast<long long>(d);
-    return true;
-}
-
-bool parse_real(const std::string& text, double& out) {
-    const char* end = text.data() + text.size();
-    auto r = std::from_chars(text.data(), end, out);
-    return r.ec == std::errc() && r.ptr == end;
-}
 
 // Buffered output: numbers formatted by std::to_chars into a block, written a block at a time.
 class Writer {
@@ -132,7 +117,7 @@ int usage(const std::string& message) {
 int cannot_write(const std::string& name, int err) {
     std::cerr << "hullscope gen: cannot write " << name << ": "
               << (err ? std::strerror(err) : "write error") << '\n';
-    return kWriteFailed;
+    return kFailed;
 }
 
 constexpr const char* kGenDetail = R"(Writes KIND's points in the qhull/rbox format that `hullscope hull` and qhull
@@ -141,14 +126,7 @@ does, e.g. "3 hullscope gen ball --n 1000 --seed 7"), the point count, then one
 point a line, each coordinate printed as %.17g so that it reads back exactly.
 The same arguments give the same file, byte for byte. `hullscope gen --list`
 names the kinds; --k, --rings, --per-ring, --width, --spread, --centres and
---offset belong to one kind each.
-
-Exit codes:
-  0  done
-  1  FILE could not be written (the message names it)
-  2  bad usage: unknown KIND or option, KIND missing, --n below 1 or above
-     10^8 (also as k^3 or rings x per-ring), an option KIND does not take,
-     --width outside [0, 2], --spread outside [0, 1] or --offset not finite)";
+--offset belong to one kind each.)";
 
 }  // namespace
 
@@ -162,7 +140,7 @@ struct GenCommand::Options {
 
 GenCommand::GenCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_ = app.add_subcommand("gen", "Write a reproducible point set (cube, ball, sphere, ...; see --list)");
-    sub_->footer(kGenDetail);
+    sub_->footer(std::string(kGenDetail) + "\n\n" + kExitCodesHelp);
     Options& o = *o_;
     sub_->add_option("KIND", o.kind, "what to make; --list names the kinds");
     sub_->add_flag("--list", o.list, "print each kind with a line saying what it makes");
@@ -224,25 +202,24 @@ int GenCommand::run() const {
     }
 
     Params p;
-    auto whole = [&](const std::string& text, const char* option, long long lo, long long hi,
-                     long long& out) -> std::string {
-        if (!parse_whole(text, out))
-            return std::string(option) + " must be a whole number, not '" + text + "'";
-        if (out < lo || out > hi)
-            return std::string(option) + " must be from " + std::to_string(lo) + " to " +
-                   std::to_string(hi) + ", not '" + text + "'";
-        return "";
+    // Checked here, not by CLI11: which options apply depends on KIND.
+    auto whole = [&](const std::string& text, const char* option, std::int64_t lo, std::int64_t hi,
+                     std::int64_t& out) -> std::string {
+        std::string e = check_whole(text, lo, hi, &out);
+        return e.empty() ? e : std::string(option) + " " + e;
     };
-    long long v = 0;
+    auto real = [&](const std::string& text, const char* option, double lo, double hi, double& out) -> std::string {
+        std::string e = check_real(text, lo, hi, &out);
+        return e.empty() ? e : std::string(option) + " " + e;
+    };
+    constexpr double kAny = std::numeric_limits<double>::infinity();
+    std::int64_t v = 0;
     if (o.n_opt->count() > 0) {
         if (auto e = whole(o.n, "--n", 1, kMaxPoints, v); !e.empty()) return usage(e);
         p.n = static_cast<std::size_t>(v);
     }
     if (o.seed_opt->count() > 0) {
-        const char* end = o.seed.data() + o.seed.size();
-        auto r = std::from_chars(o.seed.data(), end, p.seed);
-        if (r.ec != std::errc() || r.ptr != end)
-            return usage("--seed must be a whole number from 0 to 18446744073709551615, not '" + o.seed + "'");
+        if (std::string e = check_seed(o.seed, &p.seed); !e.empty()) return usage("--seed " + e);
     }
 
     std::string header = std::to_string(kind->dimension) + " hullscope gen " + name;
@@ -277,40 +254,43 @@ int GenCommand::run() const {
         header += " --n " + std::to_string(p.n) + " --seed " + std::to_string(p.seed);
     }
     if (name == "shell") {
-        if (o.width_opt->count() > 0 &&
-            (!parse_real(o.width, p.width) || !std::isfinite(p.width) || p.width < 0 || p.width > 2))
-            return usage("--width must be a finite number from 0 to 2, not '" + o.width + "'");
+        if (o.width_opt->count() > 0)
+            if (auto e = real(o.width, "--width", 0, 2, p.width); !e.empty()) return usage(e);
         header += " --width " + shortest(p.width);
     } else if (name == "clusters") {
-        if (o.spread_opt->count() > 0 &&
-            (!parse_real(o.spread, p.spread) || !std::isfinite(p.spread) || p.spread < 0 || p.spread > 1))
-            return usage("--spread must be a finite number from 0 to 1, not '" + o.spread + "'");
+        if (o.spread_opt->count() > 0)
+            if (auto e = real(o.spread, "--spread", 0, 1, p.spread); !e.empty()) return usage(e);
         if (o.centres_opt->count() > 0) {
             if (auto e = whole(o.centres, "--centres", 1, kMaxPoints, v); !e.empty()) return usage(e);
             p.centres = static_cast<std::size_t>(v);
         }
         header += " --spread " + shortest(p.spread) + " --centres " + std::to_string(p.centres);
     } else if (name == "far") {
-        if (o.offset_opt->count() > 0 && (!parse_real(o.offset, p.offset) || !std::isfinite(p.offset)))
-            return usage("--offset must be a finite number, not '" + o.offset + "'");
+        if (o.offset_opt->count() > 0)
+            if (auto e = real(o.offset, "--offset", -kAny, kAny, p.offset); !e.empty()) return usage(e);
         header += " --offset " + shortest(p.offset);
     }
 
     const std::vector<Vec3> points = kind->make(p);
 
-    const bool to_stdout = o.out.empty() || o.out == "-";
-    const std::string target = to_stdout ? std::string("standard output") : "'" + o.out + "'";
-    std::FILE* file = to_stdout ? stdout : std::fopen(o.out.c_str(), "wb");
-    if (!file) return cannot_write(target, errno);
-    Writer w(file);
-    write_points(w, header, points, kind->dimension);
-    bool ok = w.flush();
-    int err = w.error();
-    if (!to_stdout && std::fclose(file) != 0 && ok) {
-        ok = false;
-        err = errno;
+    if (o.out.empty() || o.out == "-") {
+        Writer w(stdout);
+        write_points(w, header, points, kind->dimension);
+        if (w.flush()) return kDone;
+        std::clearerr(stdout);  // said here, with the reason, not again by main
+        return cannot_write("standard output", w.error());
     }
-    return ok ? kDone : cannot_write(target, err);
+    try {
+        OutputFile file(o.out);
+        Writer w(file.stream());
+        write_points(w, header, points, kind->dimension);
+        if (!w.flush()) throw WriteError(write_error_message(o.out, w.error()));
+        file.commit();
+    } catch (const WriteError& e) {
+        std::cerr << "hullscope gen: " << e.what() << '\n';
+        return kFailed;
+    }
+    return kDone;
 }
 
 }  // namespace hullscope::cli

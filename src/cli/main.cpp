@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <iterator>
 #include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -18,12 +18,15 @@
 #include "hullscope/events.hpp"
 #include "hullscope/catalogue.hpp"
 #include "hullscope/hull_io.hpp"
+#include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"
 #include "hullscope/trace_io.hpp"
 #include "hullscope/validate.hpp"
 
+#include "build_input.hpp"
 #include "cli_checks.hpp"
+#include "exit_codes.hpp"
 #include "hull_summary.hpp"
 #include "gen_command.hpp"
 #include "render_command.hpp"
@@ -34,7 +37,7 @@ namespace {
 
 using namespace hullscope;
 
-enum Exit : int { kDone = 0, kCheckFailed = 1, kUsage = 2, kBadInput = 3, kNoHull = 4 };
+using cli::kDone, cli::kFailed, cli::kUsage, cli::kBadInput, cli::kNoHull;
 
 constexpr const char* kFooter = R"(Input: "-" reads standard input. The format is chosen by the extension (.off,
 .obj, .ply, any case), else by content:
@@ -50,17 +53,7 @@ constexpr const char* kFooter = R"(Input: "-" reads standard input. The format i
                commas; '#' starts a comment; 6 numbers a line (CGAL's .xyz,
                .pwn: "x y z nx ny nz") are points with normals, normals dropped
 2-D points are read with z = 0 (and so have no 3-D hull).
-
-Exit codes:
-  0  done
-  1  --check found a broken invariant, an output file could not be written, or
-     an internal error
-  2  bad usage: unknown subcommand or option, missing FILE, --eps negative or
-     not finite, --repeat below 1, --out with an unknown extension
-  3  the input cannot be read or is malformed (the message names the line)
-  4  no hull: fewer than 4 points, all points coincident, collinear or coplanar
-     within tolerance, non-finite coordinates, or the build failed; the
-     message says which)";
+)";
 
 struct Options {
     std::string input;
@@ -69,14 +62,6 @@ struct Options {
     bool check = false;
     int repeat = 1;
 };
-
-HullOptions hull_options(const Options& o, const PointSet& set) {
-    HullOptions h;
-    h.tolerance = o.eps;  // 0 keeps the tolerance derived from the data
-    h.input_dimension = set.dimension;
-    return h;
-}
-
 
 // Builds `repeat` times; the median wall time, not the mean, so one slow run does not count.
 Hull timed_build(std::span<const Vec3> points, const HullOptions& options, int repeat, double& ms) {
@@ -134,11 +119,10 @@ int no_hull(const Hull& hull) {
 }
 
 int run_hull(const Options& o) {
-    PointSet set = read_points(o.input);
-    HullOptions options = hull_options(o, set);
+    const cli::BuildInput in = cli::build_input(read_run_input(o.input), o.eps);
     double ms = 0;
-    Hull hull = timed_build(set.points, options, o.repeat, ms);
-    auto line = cli::hull_summary(hull, set.points.size(), set.dimension, ms);
+    Hull hull = timed_build(in.points, in.options, o.repeat, ms);
+    auto line = cli::hull_summary(hull, in.points.size(), in.dimension, ms);
     if (hull.status != HullStatus::Ok) {
         std::cout << line.dump() << std::endl;
         return no_hull(hull);
@@ -147,16 +131,16 @@ int run_hull(const Options& o) {
     if (hull.fallback != Fallback::None) std::cerr << "hullscope: " << hull.message << '\n';
     if (o.check && hull.dimension < 3) {
         // No mesh to check step by step: the hull as it came out, against every point.
-        ValidationReport report = validate(hull, set.points);
+        ValidationReport report = validate(hull, in.points);
         if (!report.ok()) {
             print_issues("on the " + std::to_string(hull.dimension) + "-D hull", report);
-            return kCheckFailed;
+            return kFailed;
         }
         line["check"] = "passed";
         line["checked_iterations"] = hull.iterations;
     } else if (o.check) {
-        std::optional<int> steps = checked_build(set.points, options);
-        if (!steps) return kCheckFailed;
+        std::optional<int> steps = checked_build(in.points, in.options);
+        if (!steps) return kFailed;
         line["check"] = "passed";
         line["checked_iterations"] = *steps;
     }
@@ -165,26 +149,29 @@ int run_hull(const Options& o) {
     return kDone;
 }
 
+// Events as JSON lines, stopping at the first that cannot be written (main says why).
+void print_events(const EventLog& log) {
+    for (const Event& event : log.events()) {
+        std::cout << event_to_json(event).dump() << '\n';
+        if (!std::cout) return;
+    }
+}
+
 // A trace's events as recorded; a point file's as its build makes them now.
 int run_events(const Options& o) {
-    std::string data;
-    if (o.input == "-") data.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    if (o.input == "-" ? is_trace(data) : file_is_trace(o.input)) {
+    RunInput input = read_run_input(o.input);
+    if (const auto* trace = std::get_if<Trace>(&input)) {
         if (o.eps != 0) {
             std::cerr << "hullscope events: --eps applies to point files; a trace's events are as recorded\n";
             return kUsage;
         }
-        const Trace trace = o.input == "-" ? decode_trace(data, "<stdin>") : read_trace(o.input);
-        for (const Event& event : trace.log.events()) std::cout << event_to_json(event).dump() << '\n';
-        std::cout.flush();
+        print_events(trace->log);
         return kDone;
     }
-    PointSet set = o.input == "-" ? parse_points(data, "<stdin>") : read_points(o.input);
+    const cli::BuildInput in = cli::build_input(std::move(input), o.eps);
     EventLog log;
-    QuickHull3D qh;
-    Hull hull = qh.build(set.points, hull_options(o, set), &log);
-    for (const Event& event : log.events()) std::cout << event_to_json(event).dump() << '\n';
-    std::cout.flush();
+    Hull hull = QuickHull3D().build(in.points, in.options, &log);
+    print_events(log);
     return hull.status == HullStatus::Ok ? kDone : no_hull(hull);
 }
 
@@ -247,10 +234,8 @@ then the JSON line of `hull`.
 
 void add_file_and_eps(CLI::App* sub, Options& o) {
     sub->add_option("FILE", o.input, "point file, or - for standard input")->required();
-    sub->add_option("--eps", o.eps, "distance below which a point counts as on a plane;\n"
-                                    "0 (the default) derives it from the coordinates")
-        ->check(CLI::Validator(cli::check_eps, ""))
-        ->option_text("E");
+    cli::add_eps_option(sub, o.eps, "distance below which a point counts as on a plane;\n"
+                                    "0 (the default) derives it from the coordinates");
 }
 
 int run(int argc, char** argv) {
@@ -268,12 +253,12 @@ int run(int argc, char** argv) {
     CLI::App app{"hullscope: a step-through debugger for the QuickHull convex hull algorithm.\n"
                  "Without a subcommand it opens the viewer on the built-in demo (`view`).",
                  "hullscope"};
-    app.footer(kFooter);
+    app.footer(std::string(kFooter) + "\n\n" + cli::kExitCodesHelp);
     app.require_subcommand(0, 1);
 
     Options o;
     CLI::App* hull = app.add_subcommand("hull", "Build the hull of FILE, print one JSON line of counts and time");
-    hull->footer(std::string(kHullDetail) + "\n" + kFooter);
+    hull->footer(std::string(kHullDetail) + "\n" + kFooter + "\n\n" + cli::kExitCodesHelp);
     add_file_and_eps(hull, o);
     hull->add_option("--out", o.out, "also write the hull to PATH: .off, .obj or .json")
         ->check(CLI::Validator(check_out, ""))
@@ -282,12 +267,11 @@ int run(int argc, char** argv) {
                    "build step by step, validate every invariant after each\n"
                    "iteration and the finished hull against all points;\n"
                    "exit 1 on the first failure");
-    hull->add_option("--repeat", o.repeat, "build N times, report the median time (default 1)")
-        ->check(CLI::Range(1, 1000000))
+    cli::add_whole_option(hull, "--repeat", o.repeat, "build N times, report the median time (default 1)", 1, 1000000)
         ->option_text("N");
 
     CLI::App* events = app.add_subcommand("events", "Print every event of the build (or of a trace), one JSON object a line");
-    events->footer(std::string(kEventsDetail) + "\n" + kFooter);
+    events->footer(std::string(kEventsDetail) + "\n" + kFooter + "\n\n" + cli::kExitCodesHelp);
     add_file_and_eps(events, o);
 
     cli::GenCommand gen_command(app);  // hullscope gen: src/cli/gen_command.cpp
@@ -296,7 +280,7 @@ int run(int argc, char** argv) {
     cli::ViewCommand view_command(app);  // hullscope view: src/cli/view_command.cpp, ui/
 
     CLI::App* demo = app.add_subcommand("demo", "Print the hull of the built-in demo point set");
-    demo->footer(std::string(kDemoDetail) + "\n" + kFooter);
+    demo->footer(std::string(kDemoDetail) + "\n" + kFooter + "\n\n" + cli::kExitCodesHelp);
 
     try {
         app.parse(argc, argv);
@@ -323,12 +307,19 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     // Nothing a user feeds in may crash the program: whatever escapes is reported, with a code.
+    capture_stdout();
+    int code = kFailed;
     try {
-        return run(argc, argv);
+        code = run(argc, argv);
     } catch (const std::bad_alloc&) {
         std::cerr << "hullscope: out of memory\n";
     } catch (const std::exception& e) {
         std::cerr << "hullscope: " << e.what() << '\n';
     }
-    return kCheckFailed;
+    // Whatever was printed must have arrived: a full disk is a failure, said, not a short file.
+    if (const std::string error = finish_stdout(); !error.empty()) {
+        std::cerr << "hullscope: " << error << '\n';
+        if (code == kDone) code = kFailed;
+    }
+    return code;
 }

@@ -25,12 +25,12 @@
 #include "hullscope/replay_scene.hpp"
 
 #include "cli_checks.hpp"
+#include "exit_codes.hpp"
 
 namespace hullscope::cli {
 
 namespace {
 
-enum Exit : int { kDone = 0, kFailed = 1, kUsage = 2, kBadInput = 3 };
 
 constexpr const char* kRenderDetail = R"(Draws the run of FILE (a point file, built now, or a trace from `hullscope
 trace`) at one step to a PNG: the faces coloured by the step that made them,
@@ -54,17 +54,13 @@ box, any of: {"yaw": -60, "pitch": 25, "distance": 4, "target": [0,0,0],
 "fov": 35, "orthographic": false, "ortho_height": 2, "shift": [0, 0]}
 (target is relative to the box's centre; shift moves the picture, in
 half-widths). The same arguments give the same pixels on the same GL renderer.
-Prints one JSON line a file written.
+Prints one JSON line a file written.)";
 
-Exit codes:
-  0  done
-  1  no off-screen OpenGL 3.3 context, or a file could not be written
-  2  bad usage: a step or event out of range, a bad --size or --camera
-  3  the input cannot be read or is malformed)";
-
-bool parse_count(std::string_view text, std::size_t& out) {
-    auto r = std::from_chars(text.data(), text.data() + text.size(), out);
-    return r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty();
+bool parse_count(const std::string& text, std::size_t& out) {
+    std::int64_t v = 0;
+    if (!check_whole(text, 0, std::numeric_limits<std::int64_t>::max(), &v).empty()) return false;
+    out = static_cast<std::size_t>(v);
+    return true;
 }
 
 // "shot.png" and step 12 of 340: "shot-012.png".
@@ -99,7 +95,7 @@ struct RenderCommand::Options {
 
 RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_ = app.add_subcommand("render", "Draw a step of FILE's run to a PNG, with no display");
-    sub_->footer(kRenderDetail);
+    sub_->footer(std::string(kRenderDetail) + "\n\n" + kExitCodesHelp);
     Options& o = *o_;
     sub_->add_option("FILE", o.input, "point file, trace file, or - for standard input")->required();
     auto* step = sub_->add_option("--step", o.step, "the step to draw, 0 .. N")->option_text("K");
@@ -112,17 +108,13 @@ RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     event->excludes(fin)->excludes(steps);
     fin->excludes(steps);
     sub_->add_flag("--sheet", o.sheet, "one contact sheet of many steps (see --tiles)");
-    sub_->add_option("--tiles", o.tiles, "frames on a contact sheet (default 16)")
-        ->check(CLI::Range(1, 256))
-        ->option_text("N");
+    add_whole_option(sub_, "--tiles", o.tiles, "frames on a contact sheet (default 16)", 1, 256)->option_text("N");
     sub_->add_option("--size", o.size, "image size in pixels (default 1280x720)")->option_text("WxH");
     sub_->add_option("--camera", o.camera, "JSON over the default camera (see below)")->option_text("JSON");
     sub_->add_option("--out", o.out, "the PNG to write (default shot.png)")->option_text("PNG");
     sub_->add_flag("--point-labels", o.point_labels, "label every point with its index");
     sub_->add_flag("--face-labels", o.face_labels, "label every face with its id");
-    sub_->add_option("--eps", o.eps, "tolerance for a point file (0: derived from the data)")
-        ->check(CLI::Validator(check_eps, ""))
-        ->option_text("E");
+    add_eps_option(sub_, o.eps, "tolerance for a point file (0: derived from the data)");
 }
 
 RenderCommand::~RenderCommand() = default;

@@ -1,12 +1,8 @@
 // `hullscope trace FILE --out run.trace`: the run recorded for the replay engine and viewer.
 #include "trace_command.hpp"
 
-#include "cli_checks.hpp"
-#include "hull_summary.hpp"
-
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -17,13 +13,17 @@
 #include "hullscope/events.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"
+#include "hullscope/output_file.hpp"
 #include "hullscope/trace_io.hpp"
+
+#include "build_input.hpp"
+#include "cli_checks.hpp"
+#include "exit_codes.hpp"
+#include "hull_summary.hpp"
 
 namespace hullscope::cli {
 
 namespace {
-
-enum Exit : int { kDone = 0, kWriteFailed = 1, kUsage = 2, kBadInput = 3, kNoHull = 4 };
 
 constexpr const char* kTraceDetail = R"(Builds the hull of FILE (any point format `hull` reads, or - for standard
 input; or a trace file, whose input and options are built again) with every
@@ -32,26 +32,7 @@ the input points, their dimension, the options and the whole event stream, in
 the versioned binary format of src/io/include/hullscope/trace_io.hpp. The
 replay engine, `render` and the viewer open a trace as they open a point file.
 Prints one JSON line: the counts of `hull`, then events (their number), bytes
-(the trace's size), ms (build time with the log, writing excluded) and out.
-
-Exit codes:
-  0  done
-  1  PATH could not be written (the message names it)
-  2  bad usage: FILE or --out missing, --eps negative or not finite
-  3  FILE cannot be read or is malformed (the message names the line, or for
-     a trace the byte offset)
-  4  no hull (no points, or the build failed; the message says which); the
-     trace is still written, so that the failed run can be replayed)";
-
-// The file's first bytes are the trace magic ("-", standard input, is read as points).
-bool starts_as_trace(const std::string& path) {
-    if (path == "-") return false;
-    char head[8] = {};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;  // read_points names the file and the problem
-    in.read(head, sizeof head);
-    return is_trace(std::string_view(head, static_cast<std::size_t>(in.gcount())));
-}
+(the trace's size), ms (build time with the log, writing excluded) and out.)";
 
 }  // namespace
 
@@ -63,13 +44,11 @@ struct TraceCommand::Options {
 
 TraceCommand::TraceCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_ = app.add_subcommand("trace", "Record FILE's run (input, options, events) as a trace file for replay");
-    sub_->footer(kTraceDetail);
+    sub_->footer(std::string(kTraceDetail) + "\n\n" + kExitCodesHelp);
     Options& o = *o_;
-    sub_->add_option("FILE", o.input, "point file or trace, or - for standard input (points)")->required();
-    sub_->add_option("--eps", o.eps, "distance below which a point counts as on a plane;\n"
-                                     "0 (the default) derives it from the coordinates")
-        ->check(CLI::Validator(cli::check_eps, ""))
-        ->option_text("E");
+    sub_->add_option("FILE", o.input, "point file or trace, or - for standard input")->required();
+    add_eps_option(sub_, o.eps, "distance below which a point counts as on a plane;\n"
+                                "0 (the default) derives it from the coordinates");
     sub_->add_option("--out", o.out, "the trace file to write")->required()->option_text("PATH");
 }
 
@@ -79,38 +58,27 @@ bool TraceCommand::parsed() const { return sub_->parsed(); }
 
 int TraceCommand::run() const {
     const Options& o = *o_;
-    PointSet set;
-    HullOptions options;
-    const bool from_trace = starts_as_trace(o.input);  // asked once: the file could change
+    BuildInput in;
     try {
-        if (from_trace) {
-            // A trace: its input and options, built again (re-recorded by this hullscope).
-            Trace t = read_trace(o.input);
-            set.points = std::move(t.points);
-            set.dimension = t.input_dimension;
-            options = t.options;
-        } else {
-            set = read_points(o.input);
-        }
+        // A trace: its input and options, built again (re-recorded by this hullscope).
+        in = build_input(read_run_input(o.input), o.eps);
     } catch (const ReadError& e) {
         std::cerr << "hullscope: " << e.what() << '\n';
         return kBadInput;
     }
-    if (o.eps > 0 || !from_trace) options.tolerance = o.eps;  // 0: derived from the data
-    options.input_dimension = set.dimension;
     EventLog log;
     const auto t0 = std::chrono::steady_clock::now();
-    Hull hull = QuickHull3D().build(set.points, options, &log);
+    Hull hull = QuickHull3D().build(in.points, in.options, &log);
     const auto t1 = std::chrono::steady_clock::now();
-    const std::string bytes = encode_trace(set.points, set.dimension, options, log);
+    const std::string bytes = encode_trace(in.points, in.dimension, in.options, log);
     try {
         write_trace(o.out, bytes);
-    } catch (const std::runtime_error& e) {
+    } catch (const WriteError& e) {
         std::cerr << "hullscope trace: " << e.what() << '\n';
-        return kWriteFailed;
+        return kFailed;
     }
     // The `hull` line, and what the trace holds.
-    nlohmann::ordered_json line = hull_summary(hull, set.points.size(), set.dimension,
+    nlohmann::ordered_json line = hull_summary(hull, in.points.size(), in.dimension,
                                                std::chrono::duration<double, std::milli>(t1 - t0).count());
     line["events"] = log.size();
     line["bytes"] = bytes.size();

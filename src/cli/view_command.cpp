@@ -2,7 +2,8 @@
 #include "view_command.hpp"
 
 #include <algorithm>
-#include <charconv>
+#include <cstdint>
+#include <limits>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "viewer.hpp"
 
 #include "cli_checks.hpp"
+#include "exit_codes.hpp"
 
 namespace hullscope::cli {
 
@@ -47,24 +49,12 @@ and key press to new frame) as JSON when the window closes; --quit-after S
 closes it after S seconds (for measurements and tests).
 
 Without a display it says so and exits with code 5: `hullscope render` draws
-any step to a PNG with none.
+any step to a PNG with none.)";
 
-Exit codes:
-  0  the window was closed
-  1  the window's OpenGL could not draw, or --stats could not be written
-  2  bad usage: an unknown --break, a bad --size or --camera, an unknown --gen
-  3  the input could not be opened (unreadable or malformed; the window says
-     why until another run opens) and no other run was opened before closing
-  5  no display to open a window on)";
-
-bool parse_int(const std::string& text, int& out) {
-    auto r = std::from_chars(text.data(), text.data() + text.size(), out);
-    return r.ec == std::errc() && r.ptr == text.data() + text.size() && !text.empty() && out >= 0;
-}
 
 int usage(const std::string& message) {
     std::cerr << "hullscope view: " << message << '\n';
-    return ui::kViewerUsage;
+    return kUsage;
 }
 
 }  // namespace
@@ -82,33 +72,30 @@ struct ViewCommand::Options {
 
 ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_ = app.add_subcommand("view", "Open the interactive viewer on FILE, a trace, - or the demo");
-    sub_->footer(kViewDetail);
+    sub_->footer(std::string(kViewDetail) + "\n\n" + kExitCodesHelp);
     Options& o = *o_;
     sub_->add_option("FILE", o.input, "point file, trace file, or - for standard input (default: the demo)");
     sub_->add_option("--gen", o.gen, "open a generated point set of KIND instead")->option_text("KIND");
-    sub_->add_option("--n", o.n, "--gen: number of points (default 1000)")->check(CLI::Range(1, ui::kMaxGeneratedPoints))->option_text("N");
-    sub_->add_option("--seed", o.seed, "--gen: seed (default 1)")->option_text("S");
-    sub_->add_option("--eps", o.eps, "tolerance (0: derived from the data)")
-        ->check(CLI::Validator(check_eps, ""))
-        ->option_text("E");
-    sub_->add_option("--step", o.step, "the step to open at (default: the first horizon)")
-        ->check(CLI::NonNegativeNumber)
+    add_whole_option(sub_, "--n", o.n, "--gen: number of points (default 1000)", 1,
+                     static_cast<std::int64_t>(ui::kMaxGeneratedPoints))
+        ->option_text("N");
+    add_seed_option(sub_, "--seed", o.seed, "--gen: seed (default 1)")->option_text("S");
+    add_eps_option(sub_, o.eps, "tolerance (0: derived from the data)");
+    add_whole_option(sub_, "--step", o.step, "the step to open at (default: the first horizon)", 0,
+                     std::numeric_limits<std::int64_t>::max())
         ->option_text("K");
     sub_->add_option("--break", o.breaks, "a breakpoint: TYPE, point:N, face:N, iteration:N or invalid")
         ->option_text("B");
     sub_->add_option("--camera", o.camera, "the camera, as JSON (see `hullscope render --help`)")->option_text("JSON");
     sub_->add_option("--size", o.size, "the window's size (default 1400x860)")->option_text("WxH");
     sub_->add_flag("--play", o.play, "start playing");
-    sub_->add_option("--speed", o.speed, "play speed in steps a second (default 20)")
-        ->check(CLI::Range(0.25, 10000.0))
+    add_real_option(sub_, "--speed", o.speed, "play speed in steps a second (default 20)", 0.25, 10000)
         ->option_text("S");
-    sub_->add_option("--samples", o.samples, "multisampling of the still view: 0, 2, 4 or 8 (default 4, 0 on a software rasteriser)")
-        ->check(CLI::IsMember({0, 2, 4, 8}))
+    add_whole_option(sub_, "--samples", o.samples,
+                     "multisampling of the still view: 0, 2, 4 or 8 (default 4, 0 on a software rasteriser)", 0, 8)
         ->option_text("N");
     sub_->add_option("--stats", o.stats, "write frame-time statistics as JSON on exit")->option_text("PATH");
-    sub_->add_option("--quit-after", o.quit_after, "close the window after S seconds")
-        ->check(CLI::NonNegativeNumber)
-        ->option_text("S");
+    add_real_option(sub_, "--quit-after", o.quit_after, "close the window after S seconds", 0)->option_text("S");
 }
 
 ViewCommand::~ViewCommand() = default;
@@ -136,15 +123,17 @@ int ViewCommand::run() const {
     if (o.step >= 0) v.step = static_cast<std::size_t>(o.step);
     for (const std::string& b : o.breaks) {
         const std::size_t colon = b.find(':');
-        int id = 0;
+        std::int64_t id = 0;
         if (b == "invalid") {
             v.breaks.invalid = true;
         } else if (colon != std::string::npos) {
             const std::string what = b.substr(0, colon);
-            if (!parse_int(b.substr(colon + 1), id)) return usage("--break " + b + ": N must be a whole number");
-            if (what == "point") v.breaks.points.push_back(id);
-            else if (what == "face") v.breaks.faces.push_back(id);
-            else if (what == "iteration") v.breaks.iterations.push_back(id);
+            if (std::string e = check_whole(b.substr(colon + 1), 0, std::numeric_limits<int>::max(), &id); !e.empty())
+                return usage("--break " + b + ": N " + e);
+            const int n = static_cast<int>(id);
+            if (what == "point") v.breaks.points.push_back(n);
+            else if (what == "face") v.breaks.faces.push_back(n);
+            else if (what == "iteration") v.breaks.iterations.push_back(n);
             else return usage("--break " + b + ": expected point:N, face:N or iteration:N");
         } else {
             const std::span<const std::string_view> names = event_type_names();
@@ -169,8 +158,16 @@ int ViewCommand::run() const {
     v.speed = o.speed;
     v.stats_path = o.stats;
     v.quit_after = o.quit_after;
+    if (o.samples != -1 && o.samples != 0 && o.samples != 2 && o.samples != 4 && o.samples != 8)
+        return usage("--samples must be 0, 2, 4 or 8, not " + std::to_string(o.samples));
     v.samples = o.samples;
-    return ui::run_viewer(v);
+    switch (ui::run_viewer(v)) {
+    case ui::ViewerResult::Closed: return kDone;
+    case ui::ViewerResult::Failed: return kFailed;
+    case ui::ViewerResult::NoRun: return kBadInput;
+    case ui::ViewerResult::NoDisplay: return kNoDisplay;
+    }
+    return kFailed;
 }
 
 }  // namespace hullscope::cli

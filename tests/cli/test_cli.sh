@@ -237,7 +237,7 @@ run "view --gen with FILE" 2 "$HS" view "$DATA/cube8.xyz" --gen ball
 run "view --gen unknown" 2 "$HS" view --gen nosuchkind
 run "view --camera bad" 2 "$HS" view --camera '{"zoom": 1}'
 run "view --samples 3" 2 "$HS" view --samples 3 &&
-    expect "view --samples: names the allowed counts" '"0,2,4,8" in err'
+    expect "view --samples: names the allowed counts" '"0, 2, 4 or 8" in err'
 run "--help" 0 "$HS" --help &&
     expect "--help names the subcommands and exit codes" \
         'all(w in out for w in ["hull", "events", "demo", "Exit codes"])'
@@ -432,6 +432,98 @@ if [[ -w /dev/full ]]; then
     run "gen --out /dev/full" 1 "$HS" gen cube --out /dev/full && expect "gen /dev/full: named" '"/dev/full" in err'
 fi
 
+# ---- one number syntax for every option and reader ----------------------------------------------
+
+FILE=origin.xyz points "0 0 0"
+run "hull of one point at the origin" 0 "$HS" hull "$TMP/origin.xyz" &&
+    expect "one point: tolerance +0, not -0" '"\"tolerance\":0.0," in out and "-0" not in err'
+run "--eps 1e-320 (a subnormal)" 0 "$HS" hull "$DATA/cube8.xyz" --eps 1e-320 && expect "--eps 1e-320 kept" 'last["tolerance"] == 1e-320'
+run "--eps +0.5" 0 "$HS" hull "$DATA/cube8.xyz" --eps +0.5 && expect "--eps +0.5" 'last["tolerance"] == 0.5'
+for bad in 0x10 "1 " 1e400 inf nan -1 "" 1,5; do
+    run "--eps '$bad' refused" 2 "$HS" hull "$DATA/cube8.xyz" --eps "$bad" && expect "--eps '$bad': named" '"--eps" in err'
+done
+run "--repeat 0x3 refused" 2 "$HS" hull "$DATA/cube8.xyz" --repeat 0x3
+run "--repeat 1e1 is ten" 0 "$HS" hull "$DATA/cube8.xyz" --repeat 1e1
+run "gen --seed 0x5 refused" 2 "$HS" gen ball --seed 0x5 && expect "gen --seed 0x5: named" '"--seed" in err'
+run "gen --seed 2^64-1" 0 "$HS" gen ball --n 4 --seed 18446744073709551615
+run "render --tiles 0x4 refused" 2 "$HS" render "$DATA/cube8.xyz" --sheet --tiles 0x4 --out "$TMP/x.png"
+run "view --n 0x10 refused" 2 "$HS" view --n 0x10 && expect "view --n: named" '"--n" in err'
+FILE=hexpoint.xyz points "0x10 0 0" "1 0 0" "0 1 0" "0 0 1"
+run "a hexadecimal coordinate refused" 3 "$HS" hull "$TMP/hexpoint.xyz" && expect "hex coordinate: line 1" '"hexpoint.xyz:1:" in err and "0x10" in err'
+
+# ---- output that can be trusted: whole files or none, every write error said ----------------------
+
+"$HS" gen sphere --n 5000 --seed 3 --out "$TMP/w.txt" >/dev/null 2>&1
+"$HS" trace "$TMP/w.txt" --out "$TMP/w.trace" >/dev/null 2>&1
+# write_cmd KIND OUT: the command that writes OUT, one per writer.
+write_cmd() {
+    case $1 in
+    off | obj | json) echo "$HS" hull "$TMP/w.txt" --out "$2" ;;
+    gen) echo "$HS" gen ball --n 20000 --out "$2" ;;
+    trace) echo "$HS" trace "$TMP/w.txt" --out "$2" ;;
+    png) echo "$HS" render "$TMP/w.trace" --size 900x900 --out "$2" ;;
+    sheet) echo "$HS" render "$TMP/w.trace" --sheet --tiles 4 --size 900x900 --out "$2" ;;
+    esac
+}
+ext_of() { case $1 in off | obj | json | trace | png) echo "$1" ;; gen) echo txt ;; sheet) echo png ;; esac; }
+# no_partial NAME DIR: nothing under DIR but what was there before (no target, no temporary).
+no_partial() {
+    local left
+    left=$(ls -A "$2")
+    [[ -z "$left" ]] && pass "$1: no file left" || fail "$1: no file left" "found: $left"
+}
+mkdir -p "$TMP/limit" "$TMP/keep"
+for kind in off obj json gen trace png sheet; do
+    ext=$(ext_of $kind)
+    # A file-size limit (the kernel refuses writes past 16 KiB) stands in for a full disk anywhere.
+    run "$kind: write past a 16 KiB limit" 1 bash -c 'trap "" XFSZ; ulimit -f 16; exec "$@"' _ $(write_cmd $kind "$TMP/limit/out.$ext") &&
+        expect "$kind: the limit's reason" '"File too large" in err and "out.'$ext'" in err'
+    no_partial "$kind over the limit" "$TMP/limit"
+    # An earlier file of that name survives a failed write, byte for byte.
+    printf 'earlier\n' >"$TMP/keep/out.$ext"
+    run "$kind: a failed write over an earlier file" 1 bash -c 'trap "" XFSZ; ulimit -f 16; exec "$@"' _ $(write_cmd $kind "$TMP/keep/out.$ext")
+    [[ "$(cat "$TMP/keep/out.$ext")" == earlier && $(ls -A "$TMP/keep" | wc -l) -eq 1 ]] &&
+        pass "$kind: the earlier file kept" || fail "$kind: the earlier file kept" "$(ls -A "$TMP/keep")"
+    rm -f "$TMP/keep/out.$ext"
+    if [[ -w /dev/full ]]; then
+        # Through a link with the writer's extension: a device is written in place, not replaced.
+        ln -sf /dev/full "$TMP/full.$ext"
+        run "$kind: --out /dev/full" 1 $(write_cmd $kind "$TMP/full.$ext") &&
+            expect "$kind /dev/full: the system's reason" '"No space left on device" in err and "full.'$ext'" in err'
+        [[ -L "$TMP/full.$ext" ]] && pass "$kind: the link to /dev/full kept" || fail "$kind: the link to /dev/full kept"
+        rm -f "$TMP/full.$ext"
+    fi
+    mkdir -p "$TMP/dir.$ext"
+    run "$kind: --out a folder named like a file" 1 $(write_cmd $kind "$TMP/dir.$ext") &&
+        expect "$kind: a folder, said" '"Is a directory" in err'
+    rmdir "$TMP/dir.$ext"
+    run "$kind: --out below a file" 1 $(write_cmd $kind "$TMP/w.txt/out.$ext") &&
+        expect "$kind: below a file, said" '"Not a directory" in err'
+    run "$kind: --out into a missing folder" 1 $(write_cmd $kind "$TMP/missing/out.$ext") &&
+        expect "$kind: a missing folder, said" '"No such file or directory" in err'
+done
+# A real full filesystem where one can be mounted (root, and a kernel that lets us).
+if mkdir -p "$TMP/full" && mount -t tmpfs -o size=64k tmpfs "$TMP/full" 2>/dev/null; then
+    for kind in obj gen trace png; do
+        ext=$(ext_of $kind)
+        run "$kind: a full 64 KiB tmpfs" 1 $(write_cmd $kind "$TMP/full/out.$ext") &&
+            expect "$kind on a full tmpfs: the reason" '"No space left on device" in err'
+        no_partial "$kind on a full tmpfs" "$TMP/full"
+    done
+    umount "$TMP/full"
+else
+    echo "skip a full tmpfs: cannot mount one here (the file-size limit above covers the same path)"
+fi
+# Standard output: flushed and checked at exit by every command.
+if [[ -w /dev/full ]]; then
+    for args in "hull $TMP/w.txt" "events $TMP/w.txt" "events $TMP/w.trace" "demo" "gen ball" \
+                "trace $TMP/w.txt --out $TMP/t.trace" "render $TMP/w.trace --size 64x64 --out $TMP/t.png" "hull --help"; do
+        # shellcheck disable=SC2086
+        run "$args >/dev/full" 1 bash -c 'exec "$@" >/dev/full' _ "$HS" $args && expect "$args >/dev/full: said once" \
+            'err.count("cannot write standard output: No space left on device") == 1'
+    done
+fi
+
 # ---- trace: a run recorded for replay (src/cli/trace_command.cpp) -----------------------------
 
 run "trace cube8.xyz --out" 0 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/cube8.trace" &&
@@ -455,10 +547,21 @@ cmp -s "$TMP/cube8.trace" "$TMP/stdin.trace" && pass "trace: the same from stand
 run "trace of a trace" 0 "$HS" trace "$TMP/cube8.trace" --out "$TMP/retraced.trace"
 cmp -s "$TMP/cube8.trace" "$TMP/retraced.trace" && pass "trace of a trace: built again, the same bytes" ||
     fail "trace of a trace: built again, the same bytes"
+run "trace - of a trace on standard input" 0 "$HS" trace - --out "$TMP/stdin-retraced.trace" <"$TMP/cube8.trace"
+cmp -s "$TMP/cube8.trace" "$TMP/stdin-retraced.trace" && pass "trace - of a trace: the same bytes" ||
+    fail "trace - of a trace: the same bytes"
+# Every command that takes a run takes a trace, from a file or standard input.
+run "hull of a trace" 0 "$HS" hull "$TMP/cube8.trace" &&
+    expect "hull of a trace: the cube" '(last["points"], last["vertices"], last["faces"]) == (12, 8, 6)'
+run "hull - of a trace" 0 "$HS" hull - <"$TMP/cube8.trace" && expect "hull - of a trace: the cube" 'last["vertices"] == 8'
+run "hull --check of a trace" 0 "$HS" hull "$TMP/cube8.trace" --check && expect "hull --check of a trace: passed" 'last["check"] == "passed"'
+run "events - of a trace" 0 "$HS" events - <"$TMP/cube8.trace" && expect "events - of a trace: ends with done" 'json.loads(lines[-1])["type"] == "done"'
 run "trace --eps 0.001" 0 "$HS" trace "$DATA/cube8.xyz" --eps 0.001 --out "$TMP/eps.trace" &&
     expect "trace --eps is the tolerance" 'last["tolerance"] == 0.001'
 run "trace of the --eps trace keeps its tolerance" 0 "$HS" trace "$TMP/eps.trace" --out "$TMP/eps2.trace" &&
     expect "re-traced: tolerance 0.001" 'last["tolerance"] == 0.001'
+run "hull of the --eps trace keeps its tolerance" 0 "$HS" hull "$TMP/eps.trace" && expect "hull: the trace's tolerance" 'last["tolerance"] == 0.001'
+run "hull --eps over a trace's tolerance" 0 "$HS" hull "$TMP/eps.trace" --eps 0.5 && expect "hull --eps: 0.5" 'last["tolerance"] == 0.5'
 run "trace --help" 0 "$HS" trace --help &&
     expect "trace --help: options and exit codes" 'all(w in out for w in ["--out", "--eps", "Exit codes", "trace"])'
 run "--help names trace" 0 "$HS" --help && expect "--help: trace" '"trace" in out'

@@ -1,0 +1,34 @@
+// The exit codes of every hullscope command, and the one text that documents them (the end of
+// every --help; the README's table says the same).
+#pragma once
+
+namespace hullscope::cli {
+
+enum Exit : int {
+    kDone = 0,       // done; also for inputs of lower dimension, which are answered
+    kFailed = 1,     // --check found a broken invariant, an output could not be written, no
+                     // OpenGL could draw, or an internal error
+    kUsage = 2,      // bad usage: the message names the option or argument
+    kBadInput = 3,   // the input cannot be read or is malformed (file:line or byte offset)
+    kNoHull = 4,     // the points have no hull: none at all, or beyond the supported range
+    kNoDisplay = 5,  // `view` found no display to open a window on
+};
+
+constexpr const char* kExitCodesHelp = R"(Exit codes (the same for every command):
+  0  done; also for coincident, collinear or coplanar input, whose lower-
+     dimensional hull is written (one sentence on standard error says which)
+  1  failed: --check found a broken invariant, an output file or standard
+     output could not be written (the message gives the system's reason), no
+     OpenGL 3.3 context could be made, or an internal error
+  2  bad usage: an unknown subcommand or option, a missing argument, a value
+     out of range (the message names the option)
+  3  the input cannot be read or is malformed: a missing or unreadable file,
+     a line that is not what its format says, a non-finite coordinate, a
+     count that does not match (the message names the file and the line, or
+     for a binary file the byte offset); `view` also when the run it was
+     asked for never opened
+  4  no hull: no points, coordinates beyond the supported magnitude (1e-70 to
+     1e+70), or a build that failed; `trace` still writes the trace
+  5  `view` found no display to open a window on (`render` needs none))";
+
+}  // namespace hullscope::cli
