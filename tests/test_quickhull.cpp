@@ -410,6 +410,86 @@ TEST(Validator, IncrementalAgreesWithFull) {
     }
 }
 
+namespace {
+
+bool names(const ValidationReport& report, const std::string& invariant) {
+    return std::any_of(report.issues.begin(), report.issues.end(),
+                       [&](const ValidationIssue& i) { return i.invariant == invariant; });
+}
+
+std::set<int> pending_points(const QuickHull3D& qh) {
+    std::set<int> pending;
+    for (std::size_t f = 0; f < qh.mesh().faces.size(); ++f)
+        if (qh.mesh().alive(static_cast<int>(f)))
+            for (int p : qh.conflict_points(static_cast<int>(f))) pending.insert(p);
+    return pending;
+}
+
+}  // namespace
+
+// A validator that always said "ok" would pass IncrementalAgreesWithFull on valid runs. Here a
+// fault goes into what each iteration made, before either validator looks: a twin pointer of a
+// new face, a new face's plane pushed outward (its vertices then lie below it), a point the
+// iteration processed moved outside the hull. Both must name each one; the fault is then undone
+// and the run goes on.
+TEST(Validator, BothNameAFaultInjectedAtEveryIteration) {
+    int point_faults = 0;
+    for (std::vector<Vec3> pts : {gen::on_sphere(150, 21), gen::cube_surface(400, 22), gen::gaussian(300, 23)}) {
+        QuickHull3D qh;
+        ASSERT_EQ(qh.start(pts), HullStatus::Ok);
+        // Writable through const_cast because the builder's own mesh is not const: the test
+        // corrupts it on purpose, then restores every byte it changed.
+        auto& mesh = const_cast<HalfEdgeMesh&>(qh.mesh());
+        IncrementalValidator incremental(qh);
+        ASSERT_TRUE(incremental.check().ok());
+        std::set<int> pending = pending_points(qh);
+        int faults = 0;
+        while (qh.step()) {
+            const int iteration = qh.iteration();
+            int made = kNone;
+            for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+                if (mesh.alive(static_cast<int>(f)) && mesh.faces[f].created == iteration) made = static_cast<int>(f);
+            const std::set<int> now = pending_points(qh);
+            int processed = kNone;  // left a conflict list this iteration, not a vertex
+            std::set<int> vertices;
+            for (const HalfEdge& e : mesh.edges)
+                if (e.face != kNone) vertices.insert(e.vert);
+            for (int p : pending)
+                if (!now.count(p) && !vertices.count(p)) processed = p;
+            pending = now;
+            ASSERT_NE(made, kNone) << "iteration " << iteration << " made no face";
+
+            enum class Fault { Twin, Plane, Point };
+            // The point first: the incremental check tests a point against every face only the first
+            // time it sees it processed.
+            for (Fault fault : {Fault::Point, Fault::Plane, Fault::Twin}) {
+                if (fault == Fault::Point && processed == kNone) continue;
+                const int e = mesh.faces[made].edge;
+                const int twin = mesh.edges[e].twin;
+                const Plane plane = mesh.faces[made].plane;
+                const Vec3 point = fault == Fault::Point ? pts[processed] : Vec3{};
+                const char* invariant = fault == Fault::Twin ? "twin" : fault == Fault::Plane ? "flat" : "outside";
+                if (fault == Fault::Twin) mesh.edges[e].twin = mesh.edges[e].next;
+                if (fault == Fault::Plane) mesh.faces[made].plane.offset += 100 * qh.tolerance();
+                if (fault == Fault::Point) pts[processed] = point * 3.0 + Vec3{1, 1, 1};  // well outside
+                const ValidationReport step = incremental.check();
+                const ValidationReport full = validate(qh);
+                EXPECT_TRUE(names(step, invariant)) << "incremental missed " << invariant << " at iteration " << iteration;
+                EXPECT_TRUE(names(full, invariant)) << "full missed " << invariant << " at iteration " << iteration;
+                mesh.edges[e].twin = twin;
+                mesh.faces[made].plane = plane;
+                if (fault == Fault::Point) pts[processed] = point, ++point_faults;
+                ++faults;
+            }
+            // Undone: the incremental validator sees the restored plane as a change and checks
+            // the face again; what it reports now must be what the full check reports.
+            EXPECT_EQ(incremental.check().ok(), validate(qh).ok()) << "iteration " << iteration;
+        }
+        EXPECT_GE(faults, 2 * qh.iteration());
+    }
+    EXPECT_GT(point_faults, 40);  // the sphere has no interior points; the others have some
+}
+
 TEST(Validator, IncrementalCatchesPointsOffThePlanes) {
     // A tolerance of 1e-2 on a sphere: points up to 1e-2 inside the hull's planes are taken as
     // coplanar and merged away. Checked against a limit a million times smaller, both

@@ -5,9 +5,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <thread>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "hullscope/camera.hpp"
 #include "hullscope/catalogue.hpp"
@@ -721,26 +726,60 @@ TEST(RunLoader, DemoGeneratorFileTraceAndErrors) {
     EXPECT_LT(rebuilt.replay->state().tolerance(), 1e-6);
 }
 
+// Each run reads a named pipe, so the test decides when it may go on: the loader's thread
+// cannot finish a run before the test writes that run's pipe. No sleeps decide the order.
 TEST(RunLoader, TheLatestRequestWins) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("hullscope-loader-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string first = (dir / "first.txt").string(), last = (dir / "last.txt").string();
+    ASSERT_EQ(::mkfifo(first.c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo(last.c_str(), 0600), 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    // Opens the pipe for writing once a reader has it open (the loader's thread, inside that
+    // run): false if none does before the deadline, so a broken loader fails, not hangs.
+    auto open_when_read = [&](const std::string& fifo, int& fd) {
+        while ((fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK)) < 0 && errno == ENXIO &&
+               std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        return fd >= 0;
+    };
+    auto write_points = [](int fd, std::size_t n, std::uint64_t seed) {
+        std::string text;
+        for (const Vec3& p : gen::uniform_ball(n, seed))
+            text += std::to_string(p.x) + ' ' + std::to_string(p.y) + ' ' + std::to_string(p.z) + '\n';
+        ASSERT_EQ(::write(fd, text.data(), text.size()), static_cast<ssize_t>(text.size()));
+        ::close(fd);
+    };
     RunLoader loader;
-    RunRequest big;
-    big.source = RunRequest::Source::Generator;
-    big.kind = "ball";
-    big.params.n = 200000;
-    loader.start(big);
-    RunRequest small = big;
-    small.params.n = 10;
-    loader.start(small);   // waits behind the first
-    small.params.n = 20;
-    loader.start(small);   // replaces the waiting one
-    LoadedRun last;
-    for (int i = 0; i < 3000; ++i) {
-        if (std::optional<LoadedRun> r = loader.take()) last = std::move(*r);
-        if (!loader.busy() && last.replay && last.replay->points().size() != 200000) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    ASSERT_TRUE(last.replay);
-    EXPECT_EQ(last.replay->points().size(), 20u);
+    RunRequest request;
+    request.source = RunRequest::Source::File;
+    request.path = first;
+    loader.start(request);  // its thread waits on the first pipe
+    RunRequest dropped;
+    dropped.source = RunRequest::Source::Generator;
+    dropped.kind = "ball";
+    dropped.params.n = 10;
+    loader.start(dropped);  // waits behind the first
+    request.path = last;
+    loader.start(request);  // replaces the waiting one
+    int fd = -1;
+    ASSERT_TRUE(open_when_read(first, fd)) << "the loader never read the first pipe";
+    write_points(fd, 30, 5);
+    // The thread has finished the first run once it reads the last pipe; a run of the dropped
+    // request would have been made in between and would now hold the finished slot.
+    ASSERT_TRUE(open_when_read(last, fd)) << "the loader never read the last request's pipe";
+    std::optional<LoadedRun> done = loader.take();
+    ASSERT_TRUE(done && done->replay) << (done ? done->error : "no run");
+    EXPECT_EQ(done->replay->points().size(), 30u) << "the waiting request was not replaced";
+    write_points(fd, 20, 6);
+    while (!(done = loader.take()) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ASSERT_TRUE(done && done->replay) << (done ? done->error : "the last run never came");
+    EXPECT_EQ(done->replay->points().size(), 20u);
+    EXPECT_FALSE(loader.busy());
+    EXPECT_FALSE(loader.take()) << "a run after the last request";
+    std::filesystem::remove_all(dir);
 }
 
 TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {

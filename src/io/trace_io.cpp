@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -707,6 +708,17 @@ RunInput read_run_input(const std::string& path) {
     if (path == "-") {
         const std::string data(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>{});
         return parse_run_input(data, "<stdin>");
+    }
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec) &&
+        !std::filesystem::is_directory(path, ec)) {
+        // A pipe (or <(...)) can be read only once: its bytes, then whichever reader they need.
+        std::ifstream file(path, std::ios::binary);
+        if (!file) throw ReadError(path + ": cannot open: " + std::strerror(errno));
+        const std::string data(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>{});
+        if (file.bad()) throw ReadError(path + ": read error");
+        if (is_trace(data)) return decode_trace(data, path);
+        return parse_points(data, path, format_for_path(path));
     }
     // read_points also names a missing or unreadable file.
     if (file_is_trace(path)) return read_trace(path);

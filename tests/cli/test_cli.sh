@@ -263,7 +263,7 @@ run "--out with an unknown extension" 2 "$HS" hull "$DATA/cube8.xyz" --out "$TMP
 
 run "missing file" 3 "$HS" hull "$TMP/no-such-file.xyz" &&
     expect "missing file: named" '"hullscope: " in err and "no-such-file.xyz" in err'
-run "a directory" 3 "$HS" hull "$TMP"
+run "a directory" 3 "$HS" hull "$TMP" && expect "a directory: named, with the reason" 'err == "hullscope: '"$TMP"': cannot read: Is a directory\n"'
 
 FILE=nan.xyz points "0 0 0" "1 0 0" "0 nan 1" "0 0 1"
 run "NaN coordinate" 3 "$HS" hull "$TMP/nan.xyz" &&
@@ -282,10 +282,11 @@ run "truncated: header count too large" 3 "$HS" hull "$TMP/trunc.txt" &&
     expect "truncated: says how many" '"header says 10 points but the file holds 4" in err'
 
 : >"$TMP/empty.xyz"
-run "empty file" 3 "$HS" hull "$TMP/empty.xyz"
+run "empty file" 3 "$HS" hull "$TMP/empty.xyz" && expect "empty file: says so" '"empty.xyz: the input is empty" in err'
 run "events on a malformed file" 3 "$HS" events "$TMP/bad.xyz"
 python3 -c 'import random, sys; r = random.Random(1); sys.stdout.buffer.write(bytes(r.randrange(256) for _ in range(2000)))' >"$TMP/random.bin"
-run "binary junk" 3 "$HS" hull "$TMP/random.bin"
+run "binary junk" 3 "$HS" hull "$TMP/random.bin" &&
+    expect "binary junk: file, line, the token shown printable" '"random.bin:1: " in err and "is not a number" in err and all(" " <= c <= "~" for c in err.strip())'
 
 # ---- lower dimensions: reported, exit 0 -----------------------------------------------------
 
@@ -609,6 +610,12 @@ run "render --steps 0:2" 0 "$HS" render "$DATA/cube8.xyz" --steps 0:2 --size 160
 run "render --sheet" 0 "$HS" render "$DATA/cube8.xyz" --sheet --tiles 4 --size 400x300 --out "$TMP/sheet.png"
 png_ok "$TMP/sheet.png" 400 300 && pass "render --sheet: one 400x300 PNG" || fail "render --sheet: one 400x300 PNG"
 run "render --camera" 0 "$HS" render "$DATA/cube8.xyz" --camera '{"yaw": 30, "pitch": 60}' --size 160x100 --out "$TMP/c.png"
+"$HS" render "$DATA/cube8.xyz" --size 160x100 --out "$TMP/c-default.png" >/dev/null 2>&1
+"$HS" render "$DATA/cube8.xyz" --camera '{}' --size 160x100 --out "$TMP/c-empty.png" >/dev/null 2>&1
+! cmp -s "$TMP/c.png" "$TMP/c-default.png" && pass "render --camera: another view than the default" ||
+    fail "render --camera: another view than the default"
+cmp -s "$TMP/c-empty.png" "$TMP/c-default.png" && pass "render --camera {}: the default view" ||
+    fail "render --camera {}: the default view"
 run "render --event past the run" 2 "$HS" render "$DATA/cube8.xyz" --event merge:999 --out "$TMP/x.png" &&
     expect "render --event past the run: says how many" '"the run has" in err'
 run "render --step past the run" 2 "$HS" render "$DATA/cube8.xyz" --step 99999 --out "$TMP/x.png"

@@ -72,9 +72,16 @@ shot() { sleep 0.4; import -window root "$OUT/$1.png"; }
 # Pixels of the 3-D view (the window's middle, between the panels) that differ by more than 8%
 # in colour between two screenshots; the panels' text (frame times) is left out.
 VIEW_REGION='660x700+345+30'
-differ() {
-    compare -metric AE -fuzz 8% "$OUT/$1.png[$VIEW_REGION]" "$OUT/$2.png[$VIEW_REGION]" null: 2>&1 | cut -d' ' -f1
+differ() { pixels_differ "$1" "$2" "$VIEW_REGION"; }
+# compare's count of differing pixels in REGION, as a whole number; anything else (a missing
+# screenshot, an error from compare) prints "none", which every -lt and -gt test below fails on.
+pixels_differ() {
+    local n
+    n=$(compare -metric AE -fuzz 8% "$OUT/$1.png[$3]" "$OUT/$2.png[$3]" null: 2>&1 | cut -d' ' -f1)
+    if [[ "$n" =~ ^[0-9]+(\.[0-9]+)?(e\+?[0-9]+)?$ ]]; then printf '%.0f\n' "$n"; else echo none; fi
 }
+# COUNT OP LIMIT: a numeric test that fails, rather than errs, when COUNT is not a number.
+count_is() { [[ "$1" =~ ^[0-9]+$ ]] && [ "$1" "$2" "$3" ]; }
 key() { xdotool key --clearmodifiers "$@"; }
 # Pixels of a screenshot's region in the viewer's error colour (ImGui text, rgb 255 107 107).
 red_pixels() {
@@ -91,13 +98,13 @@ key Right
 wait_title 'step 9/36 new_faces' && pass "Right steps on to step 9 (new_faces)" || fail "after Right the title is '$(title)'"
 shot step9
 d=$(differ step8 step9)
-[ "${d:-0}" -gt 500 ] && pass "stepping changes the view ($d pixels differ)" || fail "step 8 and 9 look the same ($d pixels differ)"
+count_is "$d" -gt 500 && pass "stepping changes the view ($d pixels differ)" || fail "step 8 and 9 look the same ($d pixels differ)"
 
 key Left
 wait_title 'step 8/36 horizon' && pass "Left steps back to step 8" || fail "after Left the title is '$(title)'"
 shot step8b
 d=$(differ step8 step8b)
-[ "${d:-1}" -lt 200 ] && pass "stepping back gives step 8's picture again ($d pixels differ)" ||
+count_is "$d" -lt 200 && pass "stepping back gives step 8's picture again ($d pixels differ)" ||
     fail "step 8 drawn again differs in $d pixels"
 
 key Up
@@ -131,27 +138,27 @@ for i in 1 2 3 4 5 6; do xdotool mousemove $((cx + 20 * i)) $((cy + 5 * i)) slee
 xdotool mouseup 1
 shot orbit
 d=$(differ merge16 orbit)
-[ "${d:-0}" -gt 2000 ] && pass "a left drag orbits the view ($d pixels differ)" || fail "the drag changed $d pixels only"
+count_is "$d" -gt 2000 && pass "a left drag orbits the view ($d pixels differ)" || fail "the drag changed $d pixels only"
 title | grep -q 'step 16/36' && pass "the drag leaves the step" || fail "the drag moved the step: '$(title)'"
 
 # The wheel zooms; a right drag pans.
 xdotool mousemove $cx $cy sleep 0.2 click 4 sleep 0.1 click 4 sleep 0.1 click 4
 shot zoom
 d=$(differ orbit zoom)
-[ "${d:-0}" -gt 2000 ] && pass "the wheel zooms the view ($d pixels differ)" || fail "the wheel changed $d pixels only"
+count_is "$d" -gt 2000 && pass "the wheel zooms the view ($d pixels differ)" || fail "the wheel changed $d pixels only"
 xdotool mousemove $cx $cy sleep 0.3 mousedown 3 sleep 0.3
 for i in 1 2 3 4 5 6; do xdotool mousemove $((cx - 15 * i)) $((cy + 10 * i)) sleep 0.15; done
 xdotool mouseup 3
 shot pan
 d=$(differ zoom pan)
-[ "${d:-0}" -gt 2000 ] && pass "a right drag pans the view ($d pixels differ)" || fail "the right drag changed $d pixels only"
+count_is "$d" -gt 2000 && pass "a right drag pans the view ($d pixels differ)" || fail "the right drag changed $d pixels only"
 
 # A click in the view picks what is under it, and the inspector (the right panel) shows it.
 SIDE_REGION='370x500+1025+200'
 xdotool mousemove $cx $cy sleep 0.3 click 1
 shot picked
-d=$(compare -metric AE -fuzz 8% "$OUT/pan.png[$SIDE_REGION]" "$OUT/picked.png[$SIDE_REGION]" null: 2>&1 | cut -d' ' -f1)
-[ "${d:-0}" -gt 500 ] && pass "a click in the view fills the inspector ($d pixels of the panel differ)" ||
+d=$(pixels_differ pan picked "$SIDE_REGION")
+count_is "$d" -gt 500 && pass "a click in the view fills the inspector ($d pixels of the panel differ)" ||
     fail "a click in the view changed $d pixels of the inspector"
 
 # A bad file: its error is shown, the run stays.
@@ -165,7 +172,7 @@ grep -q "could not open bad.txt: .*bad.txt" "$OUT/viewer.err" && pass "the reade
     fail "no reader's message on standard error"
 shot bad_file
 r0=$(red_pixels orbit "$STATUS_REGION"); r1=$(red_pixels bad_file "$STATUS_REGION")
-[ "${r1:-0}" -gt $(( ${r0:-0} + 200 )) ] && pass "the error is on screen, in red in the status bar ($r1 pixels, $r0 before)" ||
+count_is "$r0" -ge 0 && count_is "$r1" -gt $((r0 + 200)) && pass "the error is on screen, in red in the status bar ($r1 pixels, $r0 before)" ||
     fail "the status bar shows no error: $r1 red pixels, $r0 before"
 
 # A good file opens.
@@ -206,7 +213,7 @@ else
     shot bad_first
     # The timeline's place, under the view: the message, kept.
     r=$(red_pixels bad_first '680x90+340+742')
-    [ "${r:-0}" -gt 200 ] && pass "its message is shown where the timeline would be ($r red pixels)" ||
+    count_is "$r" -gt 200 && pass "its message is shown where the timeline would be ($r red pixels)" ||
         fail "no error message in the timeline's place ($r red pixels)"
 fi
 wait $VIEWER
