@@ -194,6 +194,17 @@ TEST(ReadPoints, PlainCommasCommentsBlankLinesCrlf) {
     EXPECT_EQ(s.points[2], (Vec3{7, 8, 9}));
 }
 
+TEST(ReadPoints, AnEmptyFieldIsAnErrorNotASeparator) {
+    // "0,,0,,0" read as three numbers would shift a CSV's columns without a word.
+    EXPECT_READ_ERROR("0,,0,,0\n1,0,0\n", "t.txt:1: ", "an empty field (a comma with no number before it)");
+    EXPECT_READ_ERROR("0,0,0\n1,0 , ,0\n", "t.txt:2: ", "an empty field (a comma with no number before it)");
+    EXPECT_READ_ERROR(",1,2,3\n", "t.txt:1: ", "an empty field (a comma with no number before it)");
+    EXPECT_READ_ERROR("1,2,3,\n", "t.txt:1: ", "an empty field (the line ends with a comma)");
+    EXPECT_READ_ERROR("3\n1\n1,,2,3\n", "t.txt:3: ", "an empty field");
+    // Spaces around commas are fine.
+    EXPECT_EQ(parse_points("1 , 2 ,3\n4,\t5, 6\n", "t").points.size(), 2u);
+}
+
 TEST(ReadPoints, NoFinalNewlineAndByteOrderMark) {
     PointSet s = parse_points("\xEF\xBB\xBF" "1 2 3\n4 5 6", "t");
     ASSERT_EQ(s.points.size(), 2u);
@@ -290,8 +301,8 @@ TEST(ReadPoints, SixColumnsArePointsWithNormals) {
                               "-0.708819 0.473145 0.631157 -0.339610 0.062178 0.938509 \n"
                               "0.1, -1e-300, 2.5E+10, 0, 0, 1\r\n"
                               "\n"
-                              "+7\t.5 -0. 1e-320 -1 nan   # a normal may be anything numeric\n"
-                              "1 2 3 0 0 1e999\n",
+                              "+7\t.5 -0. 1e-320 -1 0   # a normal may be any finite numbers\n"
+                              "1 2 3 0 0 1e300\n",
                               "pts.pwn");
     EXPECT_EQ(s.dimension, 3);
     EXPECT_EQ(s.source, "pts.pwn");
@@ -300,6 +311,10 @@ TEST(ReadPoints, SixColumnsArePointsWithNormals) {
     EXPECT_EQ(s.points[1], (Vec3{0.1, -1e-300, 2.5e10}));
     EXPECT_EQ(s.points[2], (Vec3{7, 0.5, 0}));
     EXPECT_EQ(s.points[3], (Vec3{1, 2, 3}));
+    // A normal that is not finite is a broken line, not one to skip over.
+    EXPECT_READ_ERROR("0 0 0 0 0 1\n1 0 0 nan 0 1\n", "t.txt:2: ", "normal component 1 is 'nan': not finite");
+    EXPECT_READ_ERROR("0 0 0 0 0 1\n1 0 0 0 0 1e999\n", "t.txt:2: ", "normal component 3 is '1e999': not finite");
+    EXPECT_READ_ERROR("0 0 0 0 inf 1\n", "t.txt:1: ", "normal component 2 is 'inf': not finite");
     // From a file named .xyz or .pwn (chosen by content), and a hull of it.
     auto dir = temp_dir();
     std::string text;
@@ -516,6 +531,11 @@ TEST(ReadOff, HugeHeaderCountDoesNotAllocate) {
     EXPECT_FORMAT_ERROR("OFF\n1000000000 0 0\n0 0 0\n", PointFormat::Detect, "t:2:",
                         "header says 1000000000 vertices but the body holds 1");
     EXPECT_FORMAT_ERROR("OFF\n999999999999999999 0 0\n0 0 0\n", PointFormat::Detect, "the body holds 1");
+    // Counts whose sum passes 2^63: no overflow (UBSan would stop here), and a message that
+    // does not print a negative number of lines.
+    EXPECT_FORMAT_ERROR("OFF\n4 9223372036854775807 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n", PointFormat::Detect, "t:2:",
+                        "header says 4 vertices and 9223372036854775807 faces (more than 9223372036854775806 lines) "
+                        "but the body holds 4");
 }
 
 TEST(ReadObj, VerticesOnlyEverythingElseIgnored) {
@@ -664,6 +684,11 @@ TEST(ReadPly, HugeHeaderCountDoesNotAllocate) {
     std::string ascii = "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
                         "property float z\nend_header\n1 2 3\n";
     EXPECT_FORMAT_ERROR(ascii, PointFormat::Detect, "t:3:", "header says 1000000000 vertices but the body holds 1");
+    std::string twice = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                        "property float z\nelement a 9000000000000000000\nproperty int q\n"
+                        "element b 9000000000000000000\nproperty int q\nend_header\n1 2 3\n";
+    EXPECT_FORMAT_ERROR(twice, PointFormat::Detect, "t:3:",
+                        "then 9000000000000000000 as and 9000000000000000000 bs (more than 9223372036854775806 lines)");
 }
 
 TEST(ReadPly, UnsupportedVariants) {

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <utility>
 
@@ -80,6 +81,23 @@ private:
     int number_;
 };
 
+[[noreturn, gnu::cold]] void empty_field(const std::string& source, int line, bool at_end) {
+    fail(source, line, at_end ? "an empty field (the line ends with a comma)"
+                              : "an empty field (a comma with no number before it)");
+}
+
+// Skips the separators before a line's next token. A comma must follow a token: one at the
+// start of the line, after another comma or at the end leaves a field empty ("0,,0,,0"), which
+// would shift every column after it, so it is an error rather than a separator like the rest.
+[[gnu::always_inline]] inline const char* skip_to_token(const char* p, const char* end, bool after_token,
+                                                         const std::string& source, int line) {
+    int commas = 0;
+    for (; p != end && is_separator(*p); ++p) commas += *p == ',';
+    if (commas != 0 && (commas > 1 || !after_token || p == end)) [[unlikely]]
+        empty_field(source, line, commas == 1 && after_token);
+    return p;
+}
+
 // Splits a line at separators, at most `max` tokens kept; returns the total count.
 int split(std::string_view line, std::string_view* tokens, int max) {
     int n = 0;
@@ -129,7 +147,7 @@ int read_line(std::string_view line, double* c, const std::string& source, int n
     const char* end = p + line.size();
     int n = 0;
     while (true) {
-        while (p != end && is_separator(*p)) ++p;
+        p = skip_to_token(p, end, n > 0, source, number);
         if (p == end) return n;
         if (n < 3) {
             auto [stop, ec] = std::from_chars(p, end, c[n]);
@@ -141,7 +159,7 @@ int read_line(std::string_view line, double* c, const std::string& source, int n
         } else if (n < numbers) {
             double ignored = 0;
             auto [stop, ec] = std::from_chars(p, end, ignored);
-            if (ec == std::errc{} && (stop == end || is_separator(*stop))) {
+            if (ec == std::errc{} && (stop == end || is_separator(*stop)) && std::isfinite(ignored)) {
                 p = stop;
                 ++n;
                 continue;
@@ -152,8 +170,8 @@ int read_line(std::string_view line, double* c, const std::string& source, int n
         std::string_view token{start, static_cast<std::size_t>(p - start)};
         if (n < 3)
             c[n] = parse_coordinate(token, n, source, number);
-        else if (n < numbers)
-            parse_number(token, source, number);
+        else if (n < numbers && !std::isfinite(parse_number(token, source, number)))
+            fail(source, number, "normal component " + std::to_string(n - 2) + " is " + quoted(token) + ": not finite");
         ++n;
     }
 }
@@ -336,6 +354,18 @@ private:
     const std::string& source_;
 };
 
+// Header counts added without overflow: a sum past 2^63 - 1 stays there, and is written as
+// "more than 9223372036854775806" (no file holds that many lines).
+long long add_counts(long long a, long long b) {
+    long long sum = 0;
+    return __builtin_add_overflow(a, b, &sum) ? std::numeric_limits<long long>::max() : sum;
+}
+
+std::string lines_text(long long n) {
+    if (n == std::numeric_limits<long long>::max()) return "more than " + std::to_string(n - 1) + " lines";
+    return std::to_string(n) + " lines";
+}
+
 // Counts the lines `lines` still holds.
 long long count_rest(Lines& lines) {
     long long held = 0;
@@ -389,11 +419,11 @@ PointSet parse_off(Lines& lines, std::string_view first, int first_line, std::si
     long long rest = count_rest(lines);
     if (nf == 0 && rest > 0)
         fail(source, count_line, "header says " + count_of(nv, "vertex") + " and no faces but the body holds " +
-                                     std::to_string(nv + rest) + " lines");
+                                     lines_text(add_counts(nv, rest)));
     if (rest < nf)
         fail(source, count_line, "header says " + count_of(nv, "vertex") + " and " + count_of(nf, "face") +
-                                     " (" + std::to_string(nv + nf) + " lines) but the body holds " +
-                                     std::to_string(nv + rest));
+                                     " (" + lines_text(add_counts(nv, nf)) + ") but the body holds " +
+                                     std::to_string(add_counts(nv, rest)));
     return set;
 }
 
@@ -716,17 +746,17 @@ private:
         long long want = 0;
         std::string what;
         for (std::size_t i = v + 1; i < elements_.size(); ++i) {
-            want += elements_[i].count;
+            want = add_counts(want, elements_[i].count);
             what += (what.empty() ? "" : " and ") + count_of(elements_[i].count, elements_[i].name);
         }
         long long rest = count_rest(lines);
         if (want == 0 && rest > 0)
             fail(source_, e.line, "header says " + count_of(e.count, e.name) + " but the body holds " +
-                                      std::to_string(e.count + rest) + " lines");
+                                      lines_text(add_counts(e.count, rest)));
         if (rest < want)
             fail(source_, e.line, "header says " + count_of(e.count, e.name) + " then " + what + " (" +
-                                      std::to_string(e.count + want) + " lines) but the body holds " +
-                                      std::to_string(e.count + rest));
+                                      lines_text(add_counts(e.count, want)) + ") but the body holds " +
+                                      std::to_string(add_counts(e.count, rest)));
     }
 
     // Reads the columns `coordinate` marks into c; returns the number of columns on the line.
@@ -735,7 +765,7 @@ private:
         const char* end = p + line.size();
         int n = 0;
         while (true) {
-            while (p != end && is_separator(*p)) ++p;
+            p = skip_to_token(p, end, n > 0, source_, number);
             if (p == end) return n;
             int k = n < columns ? coordinate[n] : -1;
             const char* start = p;

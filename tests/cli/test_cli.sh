@@ -452,6 +452,13 @@ run "view --n 0x10 refused" 2 "$HS" view --n 0x10 && expect "view --n: named" '"
 FILE=hexpoint.xyz points "0x10 0 0" "1 0 0" "0 1 0" "0 0 1"
 run "a hexadecimal coordinate refused" 3 "$HS" hull "$TMP/hexpoint.xyz" && expect "hex coordinate: line 1" '"hexpoint.xyz:1:" in err and "0x10" in err'
 
+FILE=emptyfield.csv points "0,,0,,0" "1,0,0" "0,1,0" "0,0,1"
+run "a CSV with an empty field" 3 "$HS" hull "$TMP/emptyfield.csv" && expect "empty field: line 1, said" '"emptyfield.csv:1: an empty field" in err'
+FILE=nannormal.xyz points "0 0 0 nan 0 1" "1 0 0 0 0 1" "0 1 0 0 0 1" "0 0 1 0 0 1"
+run "a nan normal" 3 "$HS" hull "$TMP/nannormal.xyz" && expect "nan normal: refused" '"nannormal.xyz:1: normal component 1 is '"'nan'"': not finite" in err'
+printf 'OFF\n4 9223372036854775807 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n' >"$TMP/huge.off"
+run "OFF counts past 2^63" 3 "$HS" hull "$TMP/huge.off" && expect "OFF counts: no negative line count" '"more than 9223372036854775806 lines" in err and "-9" not in err'
+
 # ---- output that can be trusted: whole files or none, every write error said ----------------------
 
 "$HS" gen sphere --n 5000 --seed 3 --out "$TMP/w.txt" >/dev/null 2>&1
