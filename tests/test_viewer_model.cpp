@@ -782,6 +782,23 @@ TEST(RunLoader, TheLatestRequestWins) {
     std::filesystem::remove_all(dir);
 }
 
+// Lower-dimensional runs end in start(), with no mesh: the validator's check of the mesh would
+// find V - E + F = 0 there, so such a run is checked as the polygon, segment or point it is.
+TEST(RunChecker, ALowerDimensionalRunIsCheckedAsWhatItIs) {
+    RunChecker checker;
+    std::vector<Vec3> flat;
+    for (const Vec3& p : gen::uniform_cube(300, 3)) flat.push_back({p.x, p.y, 0});
+    for (int dimension : {2, 3}) {  // a 2-D file, and the same points as a coplanar 3-D one
+        HullOptions options;
+        options.input_dimension = dimension;
+        checker.start(flat, options);
+        for (int i = 0; i < 3000 && checker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        std::string detail;
+        ASSERT_TRUE(checker.result(&detail));
+        EXPECT_EQ(*checker.result(), -1) << "input dimension " << dimension << ": " << detail;
+    }
+}
+
 TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {
     RunChecker checker;
     checker.start(gen::demo_points(), {});

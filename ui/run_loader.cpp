@@ -189,47 +189,16 @@ void RunChecker::start(std::vector<Vec3> points, HullOptions options) {
     progress_ = 0;
     checked_ = -1;
     thread_ = std::thread([this, pts = std::move(points), options] {
-        QuickHull3D qh;
-        int broken = -1;
+        const double n = static_cast<double>(std::max<std::size_t>(1, pts.size()));
+        const StepwiseCheck check = check_build(pts, options, [&](int iteration) {
+            checked_ = iteration;
+            progress_ = std::min(0.99f, static_cast<float>(iteration / n));
+            return !cancel_;
+        });
         std::string detail;
-        auto note = [&](const ValidationReport& report) {
-            for (const ValidationIssue& issue : report.issues) {
-                detail += issue.invariant + ": " + issue.detail;
-                break;
-            }
-        };
-        const HullStatus status = qh.start(pts, options);
-        if (status != HullStatus::Ok && status != HullStatus::TooFewPoints) {
-            broken = 0;
-            detail = std::string("the build failed to start: ") + hull_status_name(status);
-        }
-        if (status == HullStatus::Ok) {
-            IncrementalValidator validator(qh);
-            ValidationReport report = validator.check();
-            if (!report.ok()) broken = 0, note(report);
-            else checked_ = 0;
-            const double n = static_cast<double>(std::max<std::size_t>(1, pts.size()));
-            while (broken < 0 && !cancel_ && qh.step()) {
-                report = validator.check();
-                if (!report.ok()) broken = qh.iteration(), note(report);
-                else checked_ = qh.iteration();
-                progress_ = std::min(0.99f, static_cast<float>(qh.iteration() / n));
-            }
-            if (broken < 0 && !cancel_ && qh.status() != HullStatus::Ok) {
-                broken = qh.iteration();
-                detail = std::string("the build failed: ") + hull_status_name(qh.status());
-            }
-            if (broken < 0 && !cancel_) {
-                // Lower-dimensional runs end at start(); their hull is checked as it came out.
-                const Hull hull = qh.hull();
-                if (hull.dimension < 3) {
-                    report = validate(hull, pts);
-                    if (!report.ok()) broken = hull.iterations, note(report);
-                }
-            }
-        }
+        if (!check.issues.empty()) detail = check.issues.front().invariant + ": " + check.issues.front().detail;
         std::lock_guard lock(mutex_);
-        if (!cancel_) result_ = broken, detail_ = detail;
+        if (!check.cancelled && !cancel_) result_ = check.broken_iteration, detail_ = detail;
         progress_ = 1;
         busy_ = false;
     });

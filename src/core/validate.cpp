@@ -385,4 +385,48 @@ ValidationReport IncrementalValidator::check() {
     return report;
 }
 
+StepwiseCheck check_build(std::span<const Vec3> points, const HullOptions& options,
+                          const std::function<bool(int)>& on_step, const ValidationLimits& limits) {
+    StepwiseCheck out;
+    QuickHull3D qh;
+    auto status_issue = [&](const char* when) {
+        out.broken_iteration = std::max(0, qh.iteration());
+        out.issues.push_back({"status", std::string(when) + hull_status_name(qh.status()) +
+                                            (qh.hull().message.empty() ? "" : ": " + qh.hull().message)});
+    };
+    const HullStatus started = qh.start(points, options);
+    if (started == HullStatus::TooFewPoints) return out;
+    if (started != HullStatus::Ok) {
+        status_issue("the build failed to start: ");
+        return out;
+    }
+    // A lower-dimensional run is finished by start(), with no mesh to check step by step.
+    if (const Hull flat = qh.hull(); flat.dimension < 3) {
+        ValidationReport report = validate(flat, points, limits);
+        if (report.ok()) {
+            out.checked = flat.iterations;
+        } else {
+            out.broken_iteration = flat.iterations;
+            out.issues = std::move(report.issues);
+        }
+        return out;
+    }
+    IncrementalValidator validator(qh, limits);
+    auto passed = [&](ValidationReport report) {
+        if (report.ok()) {
+            out.checked = qh.iteration();
+            if (on_step && !on_step(qh.iteration())) out.cancelled = true;
+            return !out.cancelled;
+        }
+        out.broken_iteration = qh.iteration();
+        out.issues = std::move(report.issues);
+        return false;
+    };
+    if (!passed(validator.check())) return out;
+    while (qh.step())
+        if (!passed(validator.check())) return out;
+    if (qh.status() != HullStatus::Ok) status_issue("the build failed: ");
+    return out;
+}
+
 }  // namespace hullscope

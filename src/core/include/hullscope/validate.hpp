@@ -1,6 +1,7 @@
 // Invariant checks on the hull, callable between any two iterations of QuickHull3D.
 #pragma once
 
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -66,6 +67,25 @@ private:
 // their plane's slab and inside every edge's line within the limit), a segment or a point
 // (every point within the limit of it).
 ValidationReport validate(const Hull& hull, std::span<const Vec3> points,
+                          const ValidationLimits& limits = {});
+
+// A build checked step by step: the validator after the initial simplex and after every
+// iteration (incrementally, so it stays usable on large inputs; by induction the last check
+// covers every point against every face), and a lower-dimensional hull, which has no
+// iterations to check, against all points as it came out. What `hull --check` and the viewer's
+// `invalid` breakpoint use.
+struct StepwiseCheck {
+    int broken_iteration = -1;  // the first iteration found broken (0: the simplex); -1: none
+    int checked = -1;           // the last iteration checked and found whole (-1: none)
+    std::vector<ValidationIssue> issues;  // what broke (invariant "status": the build failed)
+    bool cancelled = false;     // on_step asked to stop
+    bool ok() const { return broken_iteration < 0 && !cancelled; }
+};
+
+// `on_step(iteration)` runs after each check that passed; returning false stops the check
+// (cancelled). No points at all is nothing to check, not a failure.
+StepwiseCheck check_build(std::span<const Vec3> points, const HullOptions& options,
+                          const std::function<bool(int iteration)>& on_step = {},
                           const ValidationLimits& limits = {});
 
 }  // namespace hullscope
