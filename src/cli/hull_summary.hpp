@@ -13,7 +13,7 @@
 namespace hullscope::cli {
 
 inline nlohmann::ordered_json hull_summary(const Hull& hull, std::size_t points, int dimension, double ms) {
-    return {{"points", points},
+    nlohmann::ordered_json line = {{"points", points},
             {"dimension", dimension},
             {"affine_dimension", hull.dimension},
             {"fallback", fallback_name(hull.fallback)},
@@ -27,6 +27,9 @@ inline nlohmann::ordered_json hull_summary(const Hull& hull, std::size_t points,
             {"tolerance", hull.tolerance},
             {"ms", ms},
             {"status", hull_status_name(hull.status)}};
+    // Only when it happened: the tolerance is then not the one the data gives.
+    if (hull.tolerance_raised_from > 0) line["tolerance_raised_from"] = hull.tolerance_raised_from;
+    return line;
 }
 
 // "hullscope: <why there is no hull>"

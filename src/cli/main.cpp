@@ -80,39 +80,6 @@ Hull timed_build(std::span<const Vec3> points, const HullOptions& options, int r
     return hull;
 }
 
-void print_issues(const std::string& where, const ValidationReport& report) {
-    for (const ValidationIssue& issue : report.issues)
-        std::cerr << "check failed " << where << ": " << issue.invariant << ": " << issue.detail << '\n';
-}
-
-// Step-wise build with the validator after every iteration. Returns the number of iterations
-// checked, or nothing after printing what failed.
-std::optional<int> checked_build(std::span<const Vec3> points, const HullOptions& options) {
-    QuickHull3D qh;
-    auto failed = [&](const char* what) {
-        std::cerr << "check failed at iteration " << qh.iteration() << ": status: " << what << ' '
-                  << hull_status_name(qh.status()) << ": " << qh.hull().message << '\n';
-        return std::nullopt;
-    };
-    if (qh.start(points, options) != HullStatus::Ok) return failed("start() gave");
-    // Incremental: each check costs what the iteration changed, so --check stays usable on
-    // large inputs; by induction the last check covers every point against every face.
-    IncrementalValidator validator(qh);
-    auto check = [&] {
-        ValidationReport report = validator.check();
-        if (!report.ok()) print_issues("at iteration " + std::to_string(qh.iteration()), report);
-        return report.ok();
-    };
-    if (!check()) return std::nullopt;  // the initial simplex
-    int steps = 0;
-    while (qh.step()) {
-        ++steps;
-        if (!check()) return std::nullopt;
-    }
-    if (qh.status() != HullStatus::Ok) return failed("step() ended with");
-    return steps;
-}
-
 int no_hull(const Hull& hull) {
     std::cerr << cli::no_hull_message(hull) << '\n';
     return kNoHull;
@@ -129,24 +96,28 @@ int run_hull(const Options& o) {
     }
     // A lower-dimensional input is reported, not refused: what was found, in one sentence.
     if (hull.fallback != Fallback::None) std::cerr << "hullscope: " << hull.message << '\n';
-    if (o.check && hull.dimension < 3) {
-        // No mesh to check step by step: the hull as it came out, against every point.
-        ValidationReport report = validate(hull, in.points);
-        if (!report.ok()) {
-            print_issues("on the " + std::to_string(hull.dimension) + "-D hull", report);
-            return kFailed;
+    bool checked_ok = true;
+    if (o.check) {
+        const StepwiseCheck check = check_build(in.points, in.options);
+        checked_ok = check.ok();
+        line["check"] = checked_ok ? "passed" : "failed";
+        if (checked_ok) {
+            line["checked_iterations"] = check.checked;
+        } else {
+            // The finding, in the line and on stderr; the hull is still written, to be looked at.
+            nlohmann::ordered_json findings = nlohmann::ordered_json::array();
+            for (const ValidationIssue& issue : check.issues) {
+                std::cerr << "check failed at iteration " << check.broken_iteration << ": " << issue.invariant
+                          << ": " << issue.detail << '\n';
+                findings.push_back({{"invariant", issue.invariant}, {"detail", issue.detail}});
+            }
+            line["check_iteration"] = check.broken_iteration;
+            line["check_findings"] = std::move(findings);
         }
-        line["check"] = "passed";
-        line["checked_iterations"] = hull.iterations;
-    } else if (o.check) {
-        std::optional<int> steps = checked_build(in.points, in.options);
-        if (!steps) return kFailed;
-        line["check"] = "passed";
-        line["checked_iterations"] = *steps;
     }
     if (!o.out.empty()) write_hull_file(o.out, hull);
     std::cout << line.dump() << std::endl;
-    return kDone;
+    return checked_ok ? kDone : kFailed;
 }
 
 // Events as JSON lines, stopping at the first that cannot be written (main says why).

@@ -744,7 +744,17 @@ struct QuickHull3D::Impl {
                          "the points are collinear within the tolerance (the farthest is " +
                              num(extents[1]) + " from the line, tolerance " + num(eps) +
                              "): their hull is the segment from point " + std::to_string(lo) +
-                             " to point " + std::to_string(hi));
+                             " to point " + std::to_string(hi) + raised_tolerance_note());
+    }
+
+    // What every message of a thin slab's hull adds: the tolerance it was built with is not
+    // the one derived from the data, and why.
+    std::string raised_tolerance_note() const {
+        if (thin_slab_tolerance <= 0) return "";
+        return "; the tolerance was raised from " + num(thin_slab_tolerance) + " (derived from the "
+               "coordinates) to " + num(eps) + ", the points' distance from a plane, since a slab less "
+               "than " + num(kThinSlab) + " tolerances thick has no reliable 3-D hull (give --eps to "
+               "insist on 3-D)";
     }
 
     // All points within the tolerance of the plane: their 2-D hull, computed on the coordinate
@@ -771,11 +781,9 @@ struct QuickHull3D::Impl {
         merges = poly.merges;
         finished = true;
         if (thin_slab_tolerance > 0)
-            message = "the points lie within " + num(extents[2]) + " of a plane, less than " +
-                      num(kThinSlab) + " times the tolerance " + num(thin_slab_tolerance) +
-                      ", too thin for a reliable 3-D hull: their hull is a flat polygon of " +
-                      std::to_string(flat.size()) + " vertices in that plane, with the "
-                      "tolerance raised to " + num(eps) + " (give --eps to insist on 3-D)";
+            message = "the points lie within " + num(extents[2]) + " of a plane: their hull is a flat "
+                      "polygon of " + std::to_string(flat.size()) + " vertices in that plane" +
+                      raised_tolerance_note();
         else if (fb == Fallback::Polygon)
             message = "the points are coplanar within the tolerance (the farthest is " +
                       num(extents[2]) + " from the plane, tolerance " + num(eps) +
@@ -1530,6 +1538,7 @@ struct QuickHull3D::Impl {
         h.message = message;
         h.dimension = dimension;
         h.tolerance = eps;
+        h.tolerance_raised_from = thin_slab_tolerance;
         h.iterations = iteration;
         h.merges = merges;
         h.inverted_repairs = repairs;

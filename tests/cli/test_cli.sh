@@ -433,6 +433,33 @@ if [[ -w /dev/full ]]; then
     run "gen --out /dev/full" 1 "$HS" gen cube --out /dev/full && expect "gen /dev/full: named" '"/dev/full" in err'
 fi
 
+# ---- a failed --check still says what it found and writes the hull --------------------------------
+
+"$HS" gen cube --n 300 --seed 1 --out "$TMP/cube300.txt" >/dev/null 2>&1
+# A tolerance below the rounding of the planes (derived: 2e-15): a merged face's vertex ends
+# 4.4e-16 off its plane at iteration 10, over the validator's limit of 4e-16.
+run "hull --check --eps 1e-16 fails" 1 "$HS" hull "$TMP/cube300.txt" --check --eps 1e-16 --out "$TMP/broken.off" &&
+    expect "failed --check: its JSON line with the finding" \
+        'last["check"] == "failed" and last["check_iteration"] == 10 and last["check_findings"][0]["invariant"] == "flat"
+         and "off the plane of face" in last["check_findings"][0]["detail"] and last["vertices"] > 0' &&
+    expect "failed --check: the same finding on stderr" '"check failed at iteration 10: flat: vertex of point" in err'
+[[ -s "$TMP/broken.off" ]] && head -1 "$TMP/broken.off" | grep -q '^OFF' && pass "failed --check: --out still written" ||
+    fail "failed --check: --out still written"
+
+# ---- every change of the tolerance said ------------------------------------------------------------
+
+python3 -c '
+import random
+r = random.Random(3)
+for i in range(200):
+    print(r.uniform(-1, 1), r.uniform(-1, 1) * 1.5e-15, r.uniform(-1, 1) * 1.5e-15)' >"$TMP/needle.xyz"
+run "a needle within a few tolerances of a line" 0 "$HS" hull "$TMP/needle.xyz" &&
+    expect "needle: the raised tolerance in the line and the sentence" \
+        'last["fallback"] == "segment" and last["tolerance_raised_from"] < last["tolerance"]
+         and "the tolerance was raised from" in err and "give --eps" in err'
+run "the needle with --eps: nothing raised" 0 "$HS" hull "$TMP/needle.xyz" --eps 1e-15 &&
+    expect "needle --eps: no tolerance_raised_from" '"tolerance_raised_from" not in last and "raised" not in err'
+
 # ---- one number syntax for every option and reader ----------------------------------------------
 
 FILE=origin.xyz points "0 0 0"

@@ -68,6 +68,9 @@ struct Hull {
     std::vector<HullFace> faces;
     std::vector<HullEdge> edges;
     double tolerance = 0;
+    // > 0: the tolerance derived from the data, which the build raised to `tolerance` (a slab
+    // too thin for a reliable 3-D hull; Hull::message says so).
+    double tolerance_raised_from = 0;
     int iterations = 0;
     int merges = 0;
     int inverted_repairs = 0;
