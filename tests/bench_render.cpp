@@ -129,16 +129,16 @@ void run_case(Gl& g, std::size_t n, int repeat) {
     Times build_moving, build_still;
     for (int r = 0; r < repeat; ++r) {
         Clock::time_point t0 = Clock::now();
-        const Frame a = scenes.build(moving);
+        const Frame a = scenes.build(moving, scenes.space(camera));
         build_moving.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         t0 = Clock::now();
-        const Frame b = scenes.build(FrameOptions{});
+        const Frame b = scenes.build(FrameOptions{}, scenes.space(camera));
         build_still.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
     std::printf("  frame build: moving %.2f ms least %.2f median, still %.2f ms least %.2f median\n",
                 build_moving.least(), build_moving.median(), build_still.least(), build_still.median());
-    bench_frame(g, "moving view", scenes.build(moving), camera, repeat);
-    bench_frame(g, "still view", scenes.build(FrameOptions{}), camera, repeat);
+    bench_frame(g, "moving view", scenes.build(moving, scenes.space(camera)), camera, repeat);
+    bench_frame(g, "still view", scenes.build(FrameOptions{}, scenes.space(camera)), camera, repeat);
 }
 
 }  // namespace

@@ -261,7 +261,7 @@ TEST(RenderCamera, JsonOverDefaults) {
     EXPECT_EQ(apply_camera_json(R"({"yaw": 10, "pitch": -5, "target": [1, 2, 3], "orthographic": true})", c), "");
     EXPECT_EQ(c.yaw, 10.0f);
     EXPECT_EQ(c.pitch, -5.0f);
-    EXPECT_EQ(c.target, glm::vec3(1, 2, 3));
+    EXPECT_EQ(c.target, glm::dvec3(1, 2, 3));
     EXPECT_TRUE(c.orthographic);
     EXPECT_NE(apply_camera_json("[1]", c), "");
     EXPECT_NE(apply_camera_json(R"({"zoom": 2})", c).find("unknown field 'zoom'"), std::string::npos);
@@ -271,13 +271,16 @@ TEST(RenderCamera, JsonOverDefaults) {
 
 TEST(RenderCamera, FramedSphereIsInView) {
     for (float aspect : {0.5f, 1.0f, 16.0f / 9.0f}) {
-        Camera c = frame_sphere(glm::vec3(5, 0, 0), 2.0f, aspect);
-        const glm::mat4 vp = c.view_projection(aspect);
+        const Sphere sphere{{5, 0, 0}, 2};
+        Camera c = frame_sphere(sphere, aspect);
+        const glm::mat4 vp = view_transform(c, aspect, frame_space(c, sphere)).view_projection;
         for (glm::vec3 d : {glm::vec3(2, 0, 0), glm::vec3(-2, 0, 0), glm::vec3(0, 2, 0), glm::vec3(0, 0, 2),
                             glm::vec3(0, 0, -2), glm::vec3(0, -2, 0)}) {
-            glm::vec4 p = vp * glm::vec4(glm::vec3(5, 0, 0) + d, 1.0f);
+            // The frame's coordinates are about the target, which is the sphere's centre.
+            glm::vec4 p = vp * glm::vec4(d / static_cast<float>(frame_space(c, sphere).unit), 1.0f);
             EXPECT_LE(std::abs(p.x / p.w), 1.0f);
             EXPECT_LE(std::abs(p.y / p.w), 1.0f);
+            EXPECT_LE(std::abs(p.z / p.w), 1.0f) << "within the depth range";
             EXPECT_GT(p.w, 0.0f);
         }
     }

@@ -445,54 +445,108 @@ TEST(Breakpoints, PlayWaitsForTheCheck) {
 }
 
 TEST(ViewControl, OrbitPanZoom) {
+    const Sphere scene{{0, 0, 0}, 1};
+    const glm::vec2 viewport(800, 600);
     Camera c;
     orbit(c, {0, 1000});
-    EXPECT_EQ(c.pitch, 89.0f) << "pitch is clamped short of the pole";
+    EXPECT_EQ(c.pitch, 89.0) << "pitch is clamped short of the pole";
     Camera d;
-    const glm::vec3 before = d.target, look = glm::normalize(d.target - d.eye());
-    pan(d, {30, -12}, 600);
-    const glm::vec3 moved = d.target - before;
+    const glm::dvec3 before = d.target, look = glm::normalize(d.target - d.eye());
+    pan(d, {30, -12}, 600, scene);
+    const glm::dvec3 moved = d.target - before;
     EXPECT_GT(glm::length(moved), 0);
-    EXPECT_NEAR(glm::dot(moved, look), 0, 1e-5) << "a pan moves across the view, not along it";
-    const float dist = d.distance;
-    zoom(d, 2);
+    EXPECT_NEAR(glm::dot(moved, look), 0, 1e-12) << "a pan moves across the view, not along it";
+    const double dist = d.distance;
+    const glm::dvec3 at = d.target;
+    zoom(d, 2, viewport * 0.5f, viewport, scene);  // at the centre: straight in
     EXPECT_LT(d.distance, dist);
-    zoom(d, -2);
-    EXPECT_NEAR(d.distance, dist, dist * 1e-5);
+    EXPECT_NEAR(glm::length(d.target - at), 0, 1e-12);
+    zoom(d, -2, viewport * 0.5f, viewport, scene);
+    EXPECT_NEAR(d.distance, dist, dist * 1e-12);
     apply_preset(d, Preset::Top);
-    EXPECT_GT(d.eye().z, d.target.z + 0.99f * d.distance);
+    EXPECT_GT(d.eye().z, d.target.z + 0.99 * d.distance);
+}
+
+// The wheel zooms toward the cursor: the point under it at the target's depth stays under it.
+TEST(ViewControl, ZoomKeepsThePointUnderTheCursor) {
+    const Sphere scene{{0, 0, 0}, 1};
+    const glm::vec2 viewport(800, 600), cursor(620, 150);
+    for (bool ortho : {false, true}) {
+        Camera c;
+        c.orthographic = ortho;
+        c.shift = {0.2, -0.1};
+        const Ray before = pick_ray(c, cursor, viewport);
+        // Where the cursor's ray crosses the plane through the target, across the view.
+        const glm::dvec3 out = c.axes().out;
+        const double t = glm::dot(c.target - before.origin, out) / glm::dot(before.direction, out);
+        const glm::dvec3 under = before.origin + t * before.direction;
+        for (float clicks : {3.0f, -5.0f, 40.0f}) {
+            zoom(c, clicks, cursor, viewport, scene);
+            const std::optional<ScreenPoint> s = screen_point(c, under, viewport);
+            ASSERT_TRUE(s) << "ortho " << ortho;
+            EXPECT_NEAR(s->px.x, cursor.x, 1e-6) << "ortho " << ortho << ", " << clicks << " clicks";
+            EXPECT_NEAR(s->px.y, cursor.y, 1e-6) << "ortho " << ortho << ", " << clicks << " clicks";
+        }
+    }
+}
+
+// Zoom stops where the view is a few hundred ulps of the coordinates tall, and where the
+// points are a dot; pan stops within the limits' reach of the points.
+TEST(ViewControl, ZoomAndPanStopAtTheLimits) {
+    const Sphere scene{{3e5, 0, -1}, 2};
+    const ViewLimits limits = view_limits(scene);
+    EXPECT_NEAR(limits.min_height, std::ldexp(3e5 + 2, -44), 1e-20);
+    Camera c;
+    c.target = scene.centre;
+    const glm::vec2 viewport(800, 600);
+    for (int i = 0; i < 100; ++i) zoom(c, 10, viewport * 0.5f, viewport, scene);
+    EXPECT_DOUBLE_EQ(c.view_height(), limits.min_height);
+    for (int i = 0; i < 100; ++i) zoom(c, -10, viewport * 0.5f, viewport, scene);
+    EXPECT_DOUBLE_EQ(c.view_height(), limits.max_height);
+    for (int i = 0; i < 100; ++i) pan(c, {1e4f, 0}, 600, scene);
+    EXPECT_NEAR(glm::length(c.target - scene.centre), limits.max_offset, limits.max_offset * 1e-12);
 }
 
 TEST(ViewControl, CameraJsonRoundTrips) {
     Camera c;
-    c.target = {0.25f, -1.5f, 3};
-    c.distance = 7.5f, c.yaw = 33.3f, c.pitch = -12.5f, c.fov = 40, c.orthographic = true, c.ortho_height = 3.25f;
-    c.shift = {0.1f, -0.2f};
+    c.target = {0.25, -1.5 + 1e-15, 3};
+    c.distance = 7.5e-9 / 3, c.yaw = 33.3, c.pitch = -12.5, c.fov = 40, c.orthographic = true, c.ortho_height = 3.25;
+    c.shift = {0.1, -0.2};
     Camera d;
     ASSERT_EQ(apply_camera_json(camera_json(c), d), "");
-    EXPECT_NEAR(d.target.x, c.target.x, 1e-6);
-    EXPECT_NEAR(d.target.y, c.target.y, 1e-6);
-    EXPECT_NEAR(d.distance, c.distance, 1e-5);
-    EXPECT_NEAR(d.yaw, c.yaw, 1e-4);
-    EXPECT_NEAR(d.pitch, c.pitch, 1e-4);
+    EXPECT_EQ(d.target, c.target) << "in full precision";
+    EXPECT_EQ(d.distance, c.distance);
+    EXPECT_EQ(d.yaw, c.yaw);
+    EXPECT_EQ(d.pitch, c.pitch);
+    EXPECT_EQ(d.fov, c.fov);
     EXPECT_EQ(d.orthographic, true);
-    EXPECT_NEAR(d.shift.y, c.shift.y, 1e-6);
+    EXPECT_EQ(d.ortho_height, c.ortho_height);
+    EXPECT_EQ(d.shift, c.shift);
+    // Relative to a scene's centre, the target comes back to within an ulp of it.
+    const Sphere scene{{1e15, -3, 7}, 1e3};
+    c.target = scene.centre + glm::dvec3(0.125, 1e-3, 0);
+    c.ortho_height = 100;  // the coordinates' ulps are an eighth: no view much finer
+    Camera e;
+    ASSERT_EQ(apply_camera_json(camera_json(c, scene), e, &scene), "");
+    EXPECT_EQ(e.target, c.target);
 }
 
 TEST(ViewControl, PickThePointUnderTheCursor) {
-    const std::vector<glm::vec3> pts = {{0, 0, 0}, {0.5f, 0, 0}, {0, 0.5f, 0.2f}};
+    const std::vector<Vec3> pts = {{0, 0, 0}, {0.5, 0, 0}, {0, 0.5, 0.2}};
     Camera c;
     const glm::vec2 viewport(800, 600);
-    const glm::mat4 vp = c.view_projection(viewport.x / viewport.y);
-    for (int i = 0; i < 3; ++i) {
-        const glm::vec4 clip = vp * glm::vec4(pts[static_cast<std::size_t>(i)], 1);
-        const glm::vec2 px((clip.x / clip.w + 1) * 0.5f * viewport.x, (1 - clip.y / clip.w) * 0.5f * viewport.y);
-        EXPECT_EQ(pick_point(pts, c, px + glm::vec2(2, -2), viewport), i);
-    }
+    // Where the renderer draws a point: its frame's view-projection, in the frame's coordinates.
+    const FrameSpace space = frame_space(c, Sphere{{0, 0, 0}, 1});
+    const glm::mat4 vp = view_transform(c, viewport.x / viewport.y, space).view_projection;
+    auto drawn_at = [&](const Vec3& p) {
+        const glm::vec4 clip = vp * glm::vec4(space.local({p.x, p.y, p.z}), 1);
+        return glm::vec2((clip.x / clip.w + 1) * 0.5f * viewport.x, (1 - clip.y / clip.w) * 0.5f * viewport.y);
+    };
+    for (int i = 0; i < 3; ++i)
+        EXPECT_EQ(pick_point(pts, c, drawn_at(pts[static_cast<std::size_t>(i)]) + glm::vec2(2, -2), viewport), i);
     EXPECT_EQ(pick_point(pts, c, {5, 5}, viewport), -1);
     // Hidden points cannot be picked; the nearest shown one within reach is.
-    const glm::vec4 clip = vp * glm::vec4(pts[1], 1);
-    const glm::vec2 px((clip.x / clip.w + 1) * 0.5f * viewport.x, (1 - clip.y / clip.w) * 0.5f * viewport.y);
+    const glm::vec2 px = drawn_at(pts[1]);
     const std::vector<char> only_0_and_2 = {1, 0, 1};
     EXPECT_EQ(pick_point(pts, c, px, viewport, 8.0f, only_0_and_2), -1);
     EXPECT_EQ(pick_point(pts, c, px, viewport, 8.0f, std::vector<char>{0, 1, 0}), 1);
@@ -503,7 +557,7 @@ TEST(ViewControl, OrthographicPickPrefersTheFrontPoint) {
     Camera c;
     c.orthographic = true;
     c.yaw = 0, c.pitch = 0;  // looking from +x
-    const std::vector<glm::vec3> pts = {{-0.5f, 0, 0}, {0.5f, 0, 0}};
+    const std::vector<Vec3> pts = {{-0.5, 0, 0}, {0.5, 0, 0}};
     const glm::vec2 viewport(400, 300);
     EXPECT_EQ(pick_point(pts, c, viewport * 0.5f, viewport), 1);
     c.yaw = 180;  // from -x
@@ -598,17 +652,17 @@ TEST(ViewControl, PickTheFrontFaceUnderTheCursor) {
     std::set<int> picked;
     for (float yaw : {-60.0f, 30.0f, 120.0f}) {
         c.yaw = yaw;
-        const int f = pick_face(r.state(), scene.positions(), c, viewport * 0.5f, viewport);
+        const int f = pick_face(r.state(), r.points(), c, viewport * 0.5f, viewport);
         ASSERT_GE(f, 0);
         picked.insert(f);
         // The picked face faces the eye, and the ray meets it nearer than any other face it meets.
         const FaceReport report = inspect_face(r, f);
-        const glm::vec3 n(report.normal.x, report.normal.y, report.normal.z);
+        const glm::dvec3 n(report.normal.x, report.normal.y, report.normal.z);
         const Ray ray = pick_ray(c, viewport * 0.5f, viewport);
         EXPECT_LT(glm::dot(n, ray.direction), 0) << "face " << f << " faces away from the eye";
     }
     EXPECT_GE(picked.size(), 2u) << "turning the cube shows other faces";
-    EXPECT_EQ(pick_face(r.state(), scene.positions(), c, {2, 2}, viewport), -1) << "the corner shows no face";
+    EXPECT_EQ(pick_face(r.state(), r.points(), c, {2, 2}, viewport), -1) << "the corner shows no face";
 }
 
 // Waits for a loader's result.

@@ -1,7 +1,9 @@
-// The 3-D view's mouse work, apart from the window: orbiting, panning and zooming the camera,
-// preset views, and picking the point or face under the cursor. Pure math on a Camera.
+// The 3-D view's mouse work, apart from the window: orbiting, panning, zooming and focusing the
+// camera, preset views, and picking the point or face under the cursor. Pure math on a Camera,
+// in double precision and the input's coordinates.
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include <glm/glm.hpp>
@@ -14,28 +16,38 @@ namespace hullscope::ui {
 // A drag of (dx, dy) pixels: yaw and pitch turn by 0.3 degrees a pixel (pitch kept in
 // [-89, 89] so the view never flips).
 void orbit(Camera& camera, glm::vec2 drag_px);
-// Moves the target with the picture under the cursor, in a viewport `height_px` tall.
-void pan(Camera& camera, glm::vec2 drag_px, float height_px);
-// Wheel clicks: each one 12% nearer (positive) or farther; orthographic views scale alike.
-void zoom(Camera& camera, float clicks);
-
+// Moves the target with the picture under the cursor, in a viewport `height_px` tall, no
+// farther than view_limits(scene) allow.
+void pan(Camera& camera, glm::vec2 drag_px, float height_px, const Sphere& scene);
+// Wheel clicks with the cursor at `cursor_px` of the viewport: each one 12% nearer (positive)
+// or farther, orthographic views alike, the point under the cursor at the target's depth
+// staying under it; zoom stops at view_limits(scene).
+void zoom(Camera& camera, float clicks, glm::vec2 cursor_px, glm::vec2 viewport, const Sphere& scene);
 enum class Preset { Front, Side, Top, Iso };
 void apply_preset(Camera& camera, Preset preset);  // keeps target and distance
 
 // Window pixel (x right, y down, relative to the viewport's top left) to a ray.
 struct Ray {
-    glm::vec3 origin, direction;  // direction unit
+    glm::dvec3 origin, direction;  // direction unit
 };
 Ray pick_ray(const Camera& camera, glm::vec2 pixel, glm::vec2 viewport);
 
 // The point nearest the cursor on screen within `radius_px`, the nearest to the eye on a tie;
 // -1 when none.
 // `pickable`, when not empty, says which points may be picked (those drawn).
-int pick_point(std::span<const glm::vec3> positions, const Camera& camera, glm::vec2 pixel, glm::vec2 viewport,
+int pick_point(std::span<const Vec3> points, const Camera& camera, glm::vec2 pixel, glm::vec2 viewport,
                float radius_px = 8.0f, std::span<const char> pickable = {});
 // The live face whose polygon the ray meets first (of a 2-D run: the edge nearest the cursor
 // within radius_px); -1 when none.
-int pick_face(const Replay::State& state, std::span<const glm::vec3> positions, const Camera& camera,
-              glm::vec2 pixel, glm::vec2 viewport, float radius_px = 8.0f);
+int pick_face(const Replay::State& state, std::span<const Vec3> points, const Camera& camera, glm::vec2 pixel,
+              glm::vec2 viewport, float radius_px = 8.0f);
+
+// A world point's window pixel in the viewport, and its depth (the distance in front of the
+// eye); nothing behind a perspective eye.
+struct ScreenPoint {
+    glm::dvec2 px;
+    double depth;
+};
+std::optional<ScreenPoint> screen_point(const Camera& camera, glm::dvec3 p, glm::vec2 viewport);
 
 }  // namespace hullscope::ui

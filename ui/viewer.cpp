@@ -608,8 +608,9 @@ void Viewer::view_input() {
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 mouse = io.MousePos;
     const bool over = view_.contains(mouse) && !io.WantCaptureMouse;
-    if (over && io.MouseWheel != 0) {
-        zoom(camera_, io.MouseWheel);
+    const glm::vec2 px(mouse.x - view_.x, mouse.y - view_.y), size(view_.w, view_.h);
+    if (over && io.MouseWheel != 0 && scenes_) {
+        zoom(camera_, io.MouseWheel, px, size, scenes_->bounds());
         view_dirty_ = true;
         last_motion_ = Clock::now();
     }
@@ -619,20 +620,20 @@ void Viewer::view_input() {
         const glm::vec2 d(io.MouseDelta.x, io.MouseDelta.y);
         if (d != glm::vec2(0)) {
             if (ImGui::IsMouseDown(0) && run_->replay->state().dimension() == 3) orbit(camera_, d), view_dirty_ = true;
-            else if (ImGui::IsMouseDown(1) || ImGui::IsMouseDown(2) || ImGui::IsMouseDown(0))
-                pan(camera_, d, view_.h), view_dirty_ = true;
+            else if ((ImGui::IsMouseDown(1) || ImGui::IsMouseDown(2) || ImGui::IsMouseDown(0)) && scenes_)
+                pan(camera_, d, view_.h, scenes_->bounds()), view_dirty_ = true;
         }
         if (ImGui::IsMouseReleased(0)) {
             // A click, not a drag (the farthest the mouse went while down): pick.
             if (io.MouseDragMaxDistanceSqr[0] < 16 && scenes_) {
-                const glm::vec2 px(mouse.x - view_.x, mouse.y - view_.y), size(view_.w, view_.h);
                 // Only the points the picture shows can be picked (not those hidden by a
                 // toggle or left out past the point budget).
                 const std::vector<char> none;
                 const std::vector<char>& pickable = shown_frame_ ? shown_frame_->drawn_points : none;
-                const int p = pick_point(scenes_->positions(), camera_, px, size, 8.0f, pickable);
+                const std::span<const Vec3> points = run_->replay->points();
+                const int p = pick_point(points, camera_, px, size, 8.0f, pickable);
                 if (p >= 0) select(p, -1);
-                else select(-1, pick_face(run_->replay->state(), scenes_->positions(), camera_, px, size));
+                else select(-1, pick_face(run_->replay->state(), points, camera_, px, size));
             }
         }
         if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) dragging_ = false;
@@ -703,7 +704,7 @@ void Viewer::menu_bar() {
             "Home / End the first / last step\n"
             "F          fit the view to the points\n"
             "Ctrl+O     open a file (or drop one on the window)\n\n"
-            "Left drag: orbit   right or middle drag: pan   wheel: zoom\n"
+            "Left drag: orbit   right or middle drag: pan   wheel: zoom at the cursor\n"
             "Click a point or a face to inspect it.");
         ImGui::EndMenu();
     }
@@ -1146,12 +1147,15 @@ void Viewer::camera_tab() {
     }
     ImGui::NewLine();
     section("orbit");
-    changed |= ImGui::SliderFloat("yaw", &camera_.yaw, -180.0f, 180.0f, "%.1f");
-    changed |= ImGui::SliderFloat("pitch", &camera_.pitch, -89.0f, 89.0f, "%.1f");
-    changed |= ImGui::SliderFloat("fov", &camera_.fov, 5.0f, 120.0f, "%.0f");
+    auto slider = [](const char* name, double& v, double lo, double hi, const char* format) {
+        return ImGui::SliderScalar(name, ImGuiDataType_Double, &v, &lo, &hi, format);
+    };
+    changed |= slider("yaw", camera_.yaw, -180, 180, "%.1f");
+    changed |= slider("pitch", camera_.pitch, -89, 89, "%.1f");
+    changed |= slider("fov", camera_.fov, 5, 120, "%.0f");
     section("as JSON (also for `hullscope render --camera`)");
     if (ImGui::Button("copy")) {
-        camera_text_ = camera_json(camera_);
+        camera_text_ = camera_json(camera_, scenes_ ? scenes_->bounds() : Sphere{});
         ImGui::SetClipboardText(camera_text_.c_str());
     }
     ImGui::SameLine();
@@ -1164,7 +1168,8 @@ void Viewer::camera_tab() {
     apply |= ImGui::Button("apply");
     if (apply) {
         Camera c = camera_;
-        if (std::string e = apply_camera_json(camera_text_, c); e.empty()) camera_ = c, changed = true;
+        const Sphere* scene = scenes_ ? &scenes_->bounds() : nullptr;
+        if (std::string e = apply_camera_json(camera_text_, c, scene); e.empty()) camera_ = c, changed = true;
         else notify(e, true);
     }
     ImGui::InputTextMultiline("##json", &camera_text_, ImVec2(-1, 90));
@@ -1225,7 +1230,10 @@ void Viewer::draw_view() {
     if (fit_pending_) {
         fit_camera();
         if (!camera_option_applied_ && !options_.camera_json.empty()) {
-            if (std::string e = apply_camera_json(options_.camera_json, camera_); !e.empty()) {
+            Camera c = camera_;
+            if (std::string e = apply_camera_json(options_.camera_json, c, &scenes_->bounds()); e.empty()) {
+                camera_ = c;
+            } else {
                 notify(e, true);
                 std::cerr << "hullscope view: " << e << '\n';
             }
@@ -1241,6 +1249,10 @@ void Viewer::draw_view() {
         view_dirty_ = true;
     }
     const bool moving = dragging_ || player_.playing() || ms_between(last_motion_, Clock::now()) < 250;
+    // A frame's float positions are about the target it was built for: a view moved or zoomed
+    // far from it needs the frame built again.
+    if (!frame_space_serves(frame_.scene.space, camera_)) full_stale_ = true;
+    if (!frame_space_serves(moving_frame_.scene.space, camera_)) moving_stale_ = true;
     if (view_dirty_ && moving) refine_pending_ = true;
     if (!moving && refine_pending_) view_dirty_ = true, refine_pending_ = false;
     if (moving ? moving_stale_ : full_stale_) {
@@ -1249,7 +1261,7 @@ void Viewer::draw_view() {
         o.selected_point = selected_point_;
         o.selected_face = selected_face_;
         if (moving) o.point_budget = kMovingPointBudget;
-        (moving ? moving_frame_ : frame_) = scenes_->build(o);
+        (moving ? moving_frame_ : frame_) = scenes_->build(o, scenes_->space(camera_));
         vertex_count_ = (moving ? moving_frame_ : frame_).vertex_count;
         (moving ? moving_stale_ : full_stale_) = false;
         frame_build_ms_ = ms_between(t0, Clock::now());
@@ -1329,10 +1341,10 @@ void Viewer::screenshot() {
     if (!run_) return;
     // The frame `hullscope render` draws: 1280x720, caption and legend, this camera.
     constexpr int w = 1280, h = 720;
-    if (full_stale_ || frame_dirty_) {
+    if (full_stale_ || frame_dirty_ || !frame_space_serves(frame_.scene.space, camera_)) {
         FrameOptions o = frame_options_;
         o.selected_point = selected_point_, o.selected_face = selected_face_;
-        frame_ = scenes_->build(o);
+        frame_ = scenes_->build(o, scenes_->space(camera_));
         full_stale_ = false;
     }
     OffscreenTarget target(gl_, w, h);

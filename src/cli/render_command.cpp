@@ -52,8 +52,12 @@ image of --size.
 --camera is a JSON object over the default framing of the points' bounding
 box, any of: {"yaw": -60, "pitch": 25, "distance": 4, "target": [0,0,0],
 "fov": 35, "orthographic": false, "ortho_height": 2, "shift": [0, 0]}
-(target is relative to the box's centre; shift moves the picture, in
-half-widths). The same arguments give the same pixels on the same GL renderer.
+(target is relative to the box's centre, in full double precision; shift
+moves the picture, in half-widths, each in [-2, 2]; yaw in [-360, 360]). The
+view may be from 2^-44 (6e-14) of the largest coordinate's magnitude to 2^20
+times the points' radius tall, its target within 1024 radii of the centre;
+the viewer's Camera tab copies its view as this JSON. The same arguments give
+the same pixels on the same GL renderer.
 Prints one JSON line a file written.
 
 Exit codes:
@@ -197,7 +201,7 @@ int RenderCommand::run() const {
     // The camera for a frame of w x h.
     auto camera_for = [&](int w, int h, Camera& camera) -> std::string {
         camera = scenes.camera(w, h, o.sheet);
-        return o.camera.empty() ? std::string() : apply_camera_json(o.camera, camera);
+        return o.camera.empty() ? std::string() : apply_camera_json(o.camera, camera, &scenes.bounds());
     };
     auto report = [&](const std::string& path, std::size_t step, int w, int h, double ms, double cpu_ms) {
         nlohmann::ordered_json line = {{"out", path}, {"width", w}, {"height", h}, {"step", step},
@@ -244,7 +248,7 @@ int RenderCommand::run() const {
         const double c0 = cpu_now();
         for (int i = 0; i < n; ++i) {
             replay.seek(chosen[static_cast<std::size_t>(i)]);
-            Frame frame = scenes.build(tile_options);
+            Frame frame = scenes.build(tile_options, scenes.space(camera));
             Image tile = renderer->render(frame.scene, frame.overlay, camera, tw - 2, th - 2);
             sheet.blit(tile, (i % cols) * tw + 1, (i / cols) * th + 1);
         }
@@ -261,7 +265,7 @@ int RenderCommand::run() const {
         replay.seek(k);
         const auto t0 = Clock::now();
         const double c0 = cpu_now();
-        Frame frame = scenes.build(frame_options);
+        Frame frame = scenes.build(frame_options, scenes.space(camera));
         Image image = renderer->render(frame.scene, frame.overlay, camera, size->w, size->h);
         const double ms = ms_since(t0), cpu = cpu_now() - c0;
         const std::string path = many ? numbered(o.out, k, last) : o.out;

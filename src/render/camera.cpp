@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -12,129 +11,247 @@ namespace hullscope {
 
 namespace {
 
-// The eye's direction from the target, and the screen's right and up.
-struct Frame {
-    glm::vec3 out, right, up;
-};
+double max_abs(glm::dvec3 v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
-Frame frame_of(float yaw_deg, float pitch_deg) {
-    const float yaw = glm::radians(yaw_deg), pitch = glm::radians(pitch_deg);
-    Frame f;
-    f.out = {std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch)};
-    // Right from the yaw alone, so looking straight down (pitch 90) is still well defined.
-    f.right = {-std::sin(yaw), std::cos(yaw), 0.0f};
-    f.up = glm::cross(f.out, f.right);
-    return f;
+// The scene's size for the limits: its radius, or for one point (or all coincident) its
+// distance from the origin.
+double scene_size(const Sphere& scene) {
+    if (scene.radius > 0) return scene.radius;
+    const double m = max_abs(scene.centre);
+    return m > 0 ? m : 1.0;
 }
+
+// The orthographic depth range is kept within this many view heights of the target: the
+// 24-bit depth buffer then resolves a few ten-thousandths of the view.
+constexpr double kOrthoDepthHeights = 1024;
 
 }  // namespace
 
-glm::vec3 Camera::eye() const { return target + distance * frame_of(yaw, pitch).out; }
+Camera::Axes Camera::axes() const {
+    const double y = glm::radians(yaw), p = glm::radians(pitch);
+    Axes a;
+    a.out = {std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p)};
+    // Right from the yaw alone, so looking straight down (pitch 90) is still well defined.
+    a.right = {-std::sin(y), std::cos(y), 0.0};
+    a.up = glm::cross(a.out, a.right);
+    return a;
+}
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye(), target, frame_of(yaw, pitch).up); }
+glm::dvec3 Camera::eye() const { return target + distance * axes().out; }
 
-glm::mat4 Camera::projection(float aspect) const {
-    // A framed scene lies within about a third of the distance of the target.
-    const float near_plane = distance * 0.05f, far_plane = distance * 4.0f;
-    glm::mat4 p = orthographic
-                      ? glm::ortho(-ortho_height / 2 * aspect, ortho_height / 2 * aspect, -ortho_height / 2,
-                                   ortho_height / 2, distance * 1e-3f, far_plane)
-                      : glm::perspective(glm::radians(fov), aspect, near_plane, far_plane);
-    return glm::translate(glm::mat4(1.0f), glm::vec3(shift, 0.0f)) * p;
+double Camera::view_height() const {
+    return orthographic ? ortho_height : 2 * distance * std::tan(glm::radians(fov) / 2);
+}
+
+ViewLimits view_limits(const Sphere& scene) {
+    const double size = scene_size(scene);
+    // The largest coordinate's magnitude: its ulp is the finest detail the input has.
+    const double magnitude = std::max(max_abs(scene.centre) + scene.radius, size);
+    ViewLimits l;
+    l.min_height = std::ldexp(magnitude, -44);  // about 250 ulps of it
+    l.max_height = std::ldexp(size, 20);
+    l.max_offset = std::ldexp(size, 10);
+    return l;
+}
+
+void clamp_view(Camera& camera, const Sphere& scene, const ViewLimits& limits) {
+    const double h = camera.view_height();
+    if (h > 0 && std::isfinite(h)) {
+        const double f = std::clamp(h, limits.min_height, limits.max_height) / h;
+        camera.distance *= f;
+        camera.ortho_height *= f;
+    }
+    const glm::dvec3 off = camera.target - scene.centre;
+    const double len = glm::length(off);
+    if (len > limits.max_offset) camera.target = scene.centre + off * (limits.max_offset / len);
+}
+
+FrameSpace frame_space(const Camera& camera, const Sphere& content) {
+    FrameSpace s;
+    s.origin = camera.target;
+    const double h = camera.view_height();
+    s.unit = h > 0 && std::isfinite(h) ? std::ldexp(1.0, std::ilogb(h)) : 1.0;
+    s.content = content;
+    return s;
+}
+
+bool frame_space_serves(const FrameSpace& space, const Camera& camera) {
+    // Float's 24 bits at 16 units from the origin, a view a quarter of a unit tall: a
+    // thousandth of a pixel of a 4000-pixel view.
+    const double unit = frame_space(camera, space.content).unit;
+    return unit >= space.unit / 4 && unit <= space.unit * 4 &&
+           glm::length(camera.target - space.origin) <= 16 * space.unit;
+}
+
+ViewTransform view_transform(const Camera& camera, double aspect, const FrameSpace& space) {
+    const Camera::Axes a = camera.axes();
+    const double u = space.unit;
+    const double d = camera.distance / u;
+    const glm::dvec3 eye = (camera.target - space.origin) / u + d * a.out;
+    glm::dmat4 view(1.0);
+    for (int i = 0; i < 3; ++i) view[i][0] = a.right[i], view[i][1] = a.up[i], view[i][2] = a.out[i];
+    view[3][0] = -glm::dot(a.right, eye), view[3][1] = -glm::dot(a.up, eye), view[3][2] = -glm::dot(a.out, eye);
+
+    // The depth range: what the frame holds, in front of the eye.
+    const double centre_depth = glm::dot(eye - (space.content.centre - space.origin) / u, a.out);
+    const double r = space.content.radius / u;
+    double near = centre_depth - r, far = centre_depth + r;
+    glm::dmat4 projection;
+    ViewTransform t;
+    if (camera.orthographic) {
+        const double h = camera.ortho_height / u;
+        near = std::max(near, d - kOrthoDepthHeights * h), far = std::min(far, d + kOrthoDepthHeights * h);
+        if (!(far > near)) near = d - h, far = d + h;
+        projection = glm::ortho(-h / 2 * aspect, h / 2 * aspect, -h / 2, h / 2, near, far);
+        t.depth_per_bias = static_cast<float>(h / 3 * 2 / (far - near));
+    } else {
+        // Nearer than a twentieth of the distance is left out: with the eye inside the hull,
+        // what passes by it would cover the view.
+        near = std::max(near, d * 0.05);
+        far = std::max(far, near * 2);
+        projection = glm::perspective(glm::radians(camera.fov), aspect, near, far);
+        t.depth_per_bias = static_cast<float>(2 * far * near / (far - near));
+    }
+    projection = glm::translate(glm::dmat4(1.0), glm::dvec3(camera.shift, 0.0)) * projection;
+    t.view_projection = glm::mat4(projection * view);
+    t.eye = glm::vec3(eye);
+    return t;
+}
+
+std::optional<Projected> project(const Camera& camera, double aspect, glm::dvec3 p) {
+    const Camera::Axes a = camera.axes();
+    // From the target first: the difference of near points keeps its precision.
+    const glm::dvec3 q = (p - camera.target) - camera.distance * a.out;
+    const double depth = -glm::dot(q, a.out);
+    const double half = camera.orthographic ? camera.ortho_height / 2
+                                            : depth * std::tan(glm::radians(camera.fov) / 2);
+    if (!camera.orthographic && !(depth > 0)) return std::nullopt;
+    Projected out;
+    out.ndc = {glm::dot(q, a.right) / (half * aspect) + camera.shift.x, glm::dot(q, a.up) / half + camera.shift.y};
+    out.depth = depth;
+    if (!std::isfinite(out.ndc.x) || !std::isfinite(out.ndc.y)) return std::nullopt;
+    return out;
 }
 
 namespace {
 
 // The lens shift that centres the picture in what the inset leaves, and that part's size.
-glm::vec2 inset_shift(Inset in) { return {in.left - in.right, in.bottom - in.top}; }
-glm::vec2 inset_fraction(Inset in) {
+glm::dvec2 inset_shift(Inset in) { return {in.left - in.right, in.bottom - in.top}; }
+glm::dvec2 inset_fraction(Inset in) {
     return {std::max(0.1f, 1.0f - in.left - in.right), std::max(0.1f, 1.0f - in.top - in.bottom)};
 }
 
 }  // namespace
 
-Camera frame_sphere(glm::vec3 centre, float radius, float aspect, const Camera& orientation, Inset inset) {
+Camera frame_sphere(const Sphere& sphere, double aspect, const Camera& orientation, Inset inset) {
     Camera c = orientation;
-    c.target = centre;
+    c.target = sphere.centre;
     c.shift = inset_shift(inset);
-    const glm::vec2 f = inset_fraction(inset);
-    if (!(radius > 0)) radius = 1.0f;  // one point, or all coincident
+    const glm::dvec2 f = inset_fraction(inset);
+    const double radius = sphere.radius > 0 ? sphere.radius : 1.0;  // one point, or all coincident
     // Fit the bounding sphere in the narrower of the two fields of view left by the inset.
-    const float tan_v = std::tan(glm::radians(c.fov) / 2);
-    const float half = std::atan(std::min(tan_v * f.y, tan_v * aspect * f.x));
-    c.distance = radius / std::sin(half) * 1.1f;
-    c.ortho_height = 2.0f * radius * 1.1f / std::min(f.y, aspect * f.x);
+    const double tan_v = std::tan(glm::radians(c.fov) / 2);
+    const double half = std::atan(std::min(tan_v * f.y, tan_v * aspect * f.x));
+    c.distance = radius / std::sin(half) * 1.1;
+    c.ortho_height = 2.0 * radius * 1.1 / std::min(f.y, aspect * f.x);
     return c;
 }
 
-Camera frame_plane(glm::vec3 lo, glm::vec3 hi, glm::vec3 normal, float aspect, Inset inset) {
+Camera frame_plane(glm::dvec3 lo, glm::dvec3 hi, glm::dvec3 normal, double aspect, Inset inset) {
     Camera c;
     c.shift = inset_shift(inset);
-    const glm::vec2 f = inset_fraction(inset);
+    const glm::dvec2 f = inset_fraction(inset);
     c.orthographic = true;
-    glm::vec3 n = glm::length(normal) > 0 ? glm::normalize(normal) : glm::vec3(0, 0, 1);
-    c.pitch = glm::degrees(std::asin(std::clamp(n.z, -1.0f, 1.0f)));
+    const glm::dvec3 n = glm::length(normal) > 0 ? glm::normalize(normal) : glm::dvec3(0, 0, 1);
+    c.pitch = glm::degrees(std::asin(std::clamp(n.z, -1.0, 1.0)));
     // Straight down on the xy-plane: yaw -90 puts +x to the right and +y up.
-    c.yaw = std::abs(n.z) > 0.9999f ? -90.0f : glm::degrees(std::atan2(n.y, n.x));
-    c.target = (lo + hi) * 0.5f;
+    c.yaw = std::abs(n.z) > 0.9999 ? -90.0 : glm::degrees(std::atan2(n.y, n.x));
+    c.target = lo * 0.5 + hi * 0.5;
     // The box's extent along the screen axes.
-    const glm::vec3 half = (hi - lo) * 0.5f;
-    Camera probe = c;
-    probe.distance = 1;
-    const glm::mat4 v = probe.view();
-    const glm::vec4 t = v * glm::vec4(c.target, 1.0f);
-    float w = 0, h = 0;
+    const glm::dvec3 half = hi * 0.5 - lo * 0.5;
+    const Camera::Axes a = c.axes();
+    double w = 0, h = 0;
     for (int i = 0; i < 8; ++i) {
-        glm::vec3 corner = c.target + glm::vec3((i & 1) ? half.x : -half.x, (i & 2) ? half.y : -half.y,
-                                                (i & 4) ? half.z : -half.z);
-        glm::vec4 p = v * glm::vec4(corner, 1.0f);
-        w = std::max(w, std::abs(p.x - t.x));
-        h = std::max(h, std::abs(p.y - t.y));
+        const glm::dvec3 corner((i & 1) ? half.x : -half.x, (i & 2) ? half.y : -half.y, (i & 4) ? half.z : -half.z);
+        w = std::max(w, std::abs(glm::dot(corner, a.right)));
+        h = std::max(h, std::abs(glm::dot(corner, a.up)));
     }
-    float radius = glm::length(hi - lo) * 0.5f;
-    if (!(radius > 0)) radius = 1.0f;
+    double radius = glm::length(half);
+    if (!(radius > 0)) radius = 1.0;
     if (!(w > 0)) w = radius;
     if (!(h > 0)) h = radius;
-    c.ortho_height = std::max(2 * h / f.y, 2 * w / (aspect * f.x)) * 1.15f;
-    c.distance = radius * 4.0f + 1.0f;
+    c.ortho_height = std::max(2 * h / f.y, 2 * w / (aspect * f.x)) * 1.15;
+    c.distance = radius * 4.0;
     return c;
 }
 
-std::string apply_camera_json(const std::string& text, Camera& camera) {
+namespace {
+
+std::string number_text(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+// The view against the scene's limits, naming the field that sets what is out of them.
+std::string check_against(const Camera& camera, const Sphere& scene) {
+    const ViewLimits l = view_limits(scene);
+    const double h = camera.view_height();
+    const double scale = camera.orthographic ? 1.0 : 2 * std::tan(glm::radians(camera.fov) / 2);
+    if (!(h >= l.min_height && h <= l.max_height)) {
+        const char* field = camera.orthographic ? "ortho_height" : "distance";
+        return std::string("--camera: '") + field + "' must be from " + number_text(l.min_height / scale) +
+               " to " + number_text(l.max_height / scale) + " for these points, not " +
+               number_text(camera.orthographic ? camera.ortho_height : camera.distance);
+    }
+    if (camera.orthographic && camera.distance > l.max_height)
+        return "--camera: 'distance' must be at most " + number_text(l.max_height) + " for these points";
+    if (const double off = glm::length(camera.target - scene.centre); !(off <= l.max_offset))
+        return "--camera: 'target' must lie within " + number_text(l.max_offset) +
+               " of the points' centre, not " + number_text(off);
+    return "";
+}
+
+}  // namespace
+
+std::string apply_camera_json(const std::string& text, Camera& camera, const Sphere* scene) {
     nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
     if (j.is_discarded() || !j.is_object()) return "--camera must be a JSON object, not '" + text + "'";
+    auto finite = [](const nlohmann::json& v) { return v.is_number() && std::isfinite(v.get<double>()); };
+    const glm::dvec3 centre = scene ? scene->centre : glm::dvec3(0.0);
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& key = it.key();
         const nlohmann::json& v = it.value();
-        auto number = [&](float& out) -> std::string {
-            if (!v.is_number() || !std::isfinite(v.get<double>()))
-                return "--camera: '" + key + "' must be a finite number";
-            out = v.get<float>();
-            return "";
+        // A finite number within [lo, hi] (open ends where asked).
+        auto number = [&](double& out, double lo, double hi, bool open_lo, bool open_hi, const char* range) {
+            if (!finite(v)) return "--camera: '" + key + "' must be a finite number";
+            const double x = v.get<double>();
+            if ((open_lo ? !(x > lo) : !(x >= lo)) || (open_hi ? !(x < hi) : !(x <= hi)))
+                return "--camera: '" + key + "' must be " + range;
+            out = x;
+            return std::string();
         };
+        constexpr double kHuge = 1.79e308;
         std::string e;
         if (key == "target") {
-            if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-                return "--camera: 'target' must be [x, y, z]";
-            camera.target = {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()};
+            if (!v.is_array() || v.size() != 3 || !finite(v[0]) || !finite(v[1]) || !finite(v[2]))
+                return "--camera: 'target' must be [x, y, z], finite numbers";
+            camera.target = centre + glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
         } else if (key == "distance") {
-            e = number(camera.distance);
-            if (e.empty() && !(camera.distance > 0)) e = "--camera: 'distance' must be positive";
+            e = number(camera.distance, 0, kHuge, true, false, "positive");
         } else if (key == "yaw") {
-            e = number(camera.yaw);
+            e = number(camera.yaw, -360, 360, false, false, "in [-360, 360]");
         } else if (key == "pitch") {
-            e = number(camera.pitch);
-            if (e.empty() && std::abs(camera.pitch) > 90) e = "--camera: 'pitch' must be in [-90, 90]";
+            e = number(camera.pitch, -90, 90, false, false, "in [-90, 90]");
         } else if (key == "fov") {
-            e = number(camera.fov);
-            if (e.empty() && !(camera.fov > 1 && camera.fov < 170)) e = "--camera: 'fov' must be in (1, 170)";
+            e = number(camera.fov, 1, 170, true, true, "in (1, 170)");
         } else if (key == "ortho_height") {
-            e = number(camera.ortho_height);
-            if (e.empty() && !(camera.ortho_height > 0)) e = "--camera: 'ortho_height' must be positive";
+            e = number(camera.ortho_height, 0, kHuge, true, false, "positive");
         } else if (key == "shift") {
-            if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-                return "--camera: 'shift' must be [x, y]";
-            camera.shift = {v[0].get<float>(), v[1].get<float>()};
+            if (!v.is_array() || v.size() != 2 || !finite(v[0]) || !finite(v[1]) ||
+                std::abs(v[0].get<double>()) > 2 || std::abs(v[1].get<double>()) > 2)
+                return "--camera: 'shift' must be [x, y], each in [-2, 2]";
+            camera.shift = {v[0].get<double>(), v[1].get<double>()};
         } else if (key == "orthographic") {
             if (!v.is_boolean()) return "--camera: 'orthographic' must be true or false";
             camera.orthographic = v.get<bool>();
@@ -144,24 +261,20 @@ std::string apply_camera_json(const std::string& text, Camera& camera) {
         }
         if (!e.empty()) return e;
     }
-    return "";
+    return scene ? check_against(camera, *scene) : "";
 }
 
-std::string camera_json(const Camera& camera) {
-    // Six significant digits: a float's worth, without the noise of widening it to double.
-    auto r = [](float v) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.6g", static_cast<double>(v));
-        return std::strtod(buf, nullptr);
-    };
-    nlohmann::ordered_json j = {{"target", {r(camera.target.x), r(camera.target.y), r(camera.target.z)}},
-                                {"distance", r(camera.distance)},
-                                {"yaw", r(camera.yaw)},
-                                {"pitch", r(camera.pitch)},
-                                {"fov", r(camera.fov)},
+std::string camera_json(const Camera& camera, const Sphere& scene) {
+    // Doubles as written by the JSON library read back to the same bits.
+    const glm::dvec3 t = camera.target - scene.centre;
+    nlohmann::ordered_json j = {{"target", {t.x, t.y, t.z}},
+                                {"distance", camera.distance},
+                                {"yaw", camera.yaw},
+                                {"pitch", camera.pitch},
+                                {"fov", camera.fov},
                                 {"orthographic", camera.orthographic},
-                                {"ortho_height", r(camera.ortho_height)},
-                                {"shift", {r(camera.shift.x), r(camera.shift.y)}}};
+                                {"ortho_height", camera.ortho_height},
+                                {"shift", {camera.shift.x, camera.shift.y}}};
     return j.dump();
 }
 

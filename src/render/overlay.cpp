@@ -98,10 +98,15 @@ void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int
     ImGui::NewFrame();
     ImDrawList& dl = *ImGui::GetForegroundDrawList();
 
-    const glm::mat4 vp = camera.view_projection(static_cast<float>(width) / static_cast<float>(height));
+    const glm::mat4 vp =
+        view_transform(camera, static_cast<double>(width) / static_cast<double>(height), c.space).view_projection;
+    // Only what the picture could show: in the depth range (nothing behind or at the eye) and
+    // within a view's width of the view.
     auto project = [&](glm::vec3 p, ImVec2& out) {
-        glm::vec4 clip = vp * glm::vec4(p, 1.0f);
-        if (clip.w <= 0) return false;
+        const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
+        if (!(clip.w > 0 && std::abs(clip.z) <= clip.w && std::abs(clip.x) <= 2 * clip.w &&
+              std::abs(clip.y) <= 2 * clip.w))
+            return false;
         out = ImVec2((clip.x / clip.w * 0.5f + 0.5f) * width, (0.5f - clip.y / clip.w * 0.5f) * height);
         return true;
     };

@@ -162,9 +162,10 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
                     std::span<const DrawCall> calls) {
     const GlApi& gl = gl_;
     Impl& m = *impl_;
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const glm::mat4 vp = camera.view_projection(aspect);
-    const glm::vec3 eye = camera.eye();
+    const ViewTransform view =
+        view_transform(camera, static_cast<double>(width) / static_cast<double>(height), scene.space);
+    const glm::mat4& vp = view.view_projection;
+    const glm::vec3 eye = view.eye;
 
     gl.Viewport(0, 0, width, height);
     gl.Enable(GL_BLEND);
@@ -183,7 +184,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     // every primitive once.
     auto draw_points = [&](const std::vector<PointSprite>& points, const DrawCall& c, float bias) {
         use(m.points);
-        gl.Uniform1f(m.points.depth_bias, bias);
+        gl.Uniform1f(m.points.depth_bias, bias * view.depth_per_bias);
         gl.Uniform1f(m.points.rim_px, 1.0f);
         gl.BindVertexArray(m.point_vao);
         gl.BindBuffer(GL_ARRAY_BUFFER, m.point_vbo);
@@ -193,7 +194,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
     };
     auto draw_segments = [&](const std::vector<Segment>& segments, const DrawCall& c, float bias) {
         use(m.segments);
-        gl.Uniform1f(m.segments.depth_bias, bias);
+        gl.Uniform1f(m.segments.depth_bias, bias * view.depth_per_bias);
         gl.BindVertexArray(m.segment_vao);
         gl.BindBuffer(GL_ARRAY_BUFFER, m.segment_vbo);
         gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(c.count * sizeof(Segment)),
@@ -229,8 +230,10 @@ void Renderer::draw(const Scene& scene, const Camera& camera, int width, int hei
                           scene.background.b / 255.0f, 1.0f);
             gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             break;
-        case Layer::Points: draw_points(scene.points, c, 3e-4f); break;
-        case Layer::Edges: draw_segments(scene.edges, c, 2e-4f); break;
+        // Biases: the share of the distance from the eye (of the view's height, orthographic)
+        // that points and edges are moved toward it.
+        case Layer::Points: draw_points(scene.points, c, 3e-3f); break;
+        case Layer::Edges: draw_segments(scene.edges, c, 2e-3f); break;
         case Layer::BackFaces:
         case Layer::FrontFaces:
             gl.Enable(GL_CULL_FACE);

@@ -98,45 +98,80 @@ ReplayScene::ReplayScene(const Replay& replay) : replay_(replay) {
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
-    const Vec3 c = (lo + hi) * 0.5;
-    positions_.reserve(points.size());
+    lo_ = {lo.x, lo.y, lo.z}, hi_ = {hi.x, hi.y, hi.z};
+    bounds_.centre = lo_ * 0.5 + hi_ * 0.5;  // halves first: no overflow
     for (const Vec3& p : points)
-        positions_.emplace_back(static_cast<float>(p.x - c.x), static_cast<float>(p.y - c.y),
-                                static_cast<float>(p.z - c.z));
-    hi_ = {static_cast<float>(hi.x - c.x), static_cast<float>(hi.y - c.y), static_cast<float>(hi.z - c.z)};
-    lo_ = -hi_;
-    for (const glm::vec3& p : positions_) radius_ = std::max(radius_, glm::length(p));
+        bounds_.radius = std::max(bounds_.radius, glm::length(glm::dvec3(p.x, p.y, p.z) - bounds_.centre));
 }
-
 
 Camera ReplayScene::camera(int width, int height, bool compact) const {
     const Replay::State& s = replay_.state();
-    const float w = static_cast<float>(width), h = static_cast<float>(height), aspect = w / h;
+    const double w = width, h = height, aspect = w / h;
     // The legend's column (about 250 px) and the caption's rows (about 90 px) at the top left;
     // a compact frame has only its title strip. Frames too small for both keep the whole.
     Inset inset;
     if (compact)
-        inset.top = std::min(0.3f, 24.0f / h);
+        inset.top = static_cast<float>(std::min(0.3, 24.0 / h));
     else if (w >= 500 && h >= 300)
-        inset.left = 255.0f / w, inset.top = 92.0f / h;
+        inset.left = static_cast<float>(255.0 / w), inset.top = static_cast<float>(92.0 / h);
+    Camera c;
     if (s.dimension() == 2) {
         const Vec3 n = s.normal();
-        glm::vec3 normal(static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z));
+        glm::dvec3 normal(n.x, n.y, n.z);
         if (glm::length(normal) == 0) normal = {0, 0, 1};
-        return frame_plane(lo_, hi_, normal, aspect, inset);
+        c = frame_plane(lo_, hi_, normal, aspect, inset);
+    } else {
+        c = frame_sphere(bounds_, aspect, Camera{}, inset);
     }
-    return frame_sphere(glm::vec3(0.0f), radius_, aspect, Camera{}, inset);
+    clamp_view(c, bounds_, view_limits(bounds_));  // one point (or all coincident) far from 1
+    return c;
 }
 
+namespace {
+
+// A polygon's unit normal (Newell's, CCW seen from outside), in double precision about its
+// first corner and scaled by a power of two to about 1 first, so that it neither overflows
+// nor vanishes at any scale of the input.
+glm::vec3 polygon_normal(std::span<const Vec3> points, std::span<const int> polygon) {
+    const Vec3 o = points[static_cast<std::size_t>(polygon[0])];
+    double m = 0;
+    for (int p : polygon) {
+        const Vec3 d = points[static_cast<std::size_t>(p)] - o;
+        m = std::max({m, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    }
+    if (!(m > 0)) return glm::vec3(0.0f);
+    const double s = std::ldexp(1.0, -std::ilogb(m));
+    glm::dvec3 n(0.0);
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const Vec3 a = (points[static_cast<std::size_t>(polygon[i])] - o) * s;
+        const Vec3 b = (points[static_cast<std::size_t>(polygon[(i + 1) % polygon.size()])] - o) * s;
+        n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    }
+    const double len = glm::length(n);
+    return len > 0 ? glm::vec3(n / len) : glm::vec3(0.0f);
+}
+
+}  // namespace
+
 Frame ReplayScene::build(const FrameOptions& options) const {
+    FrameSpace space;
+    space.origin = bounds_.centre;
+    space.unit = bounds_.radius > 0 ? std::ldexp(1.0, std::ilogb(bounds_.radius)) : 1.0;
+    space.content = bounds_;
+    return build(options, space);
+}
+
+Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) const {
     const Replay::State& s = replay_.state();
-    const std::size_t n = positions_.size();
+    const std::span<const Vec3> points = replay_.points();
+    const std::size_t n = points.size();
     const std::size_t step = s.step();
     const bool flat = s.dimension() == 2;
     Frame frame;
     Scene& scene = frame.scene;
     OverlayContent& overlay = frame.overlay;
     scene.lit = !flat;
+    scene.space = overlay.space = space;
     overlay.compact = options.compact;
 
     glm::vec3 normal(0, 0, 1);
@@ -145,16 +180,26 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         if (length(v) > 0) normal = glm::normalize(glm::vec3(static_cast<float>(v.x), static_cast<float>(v.y),
                                                              static_cast<float>(v.z)));
     }
-    auto at = [&](int p) { return positions_[static_cast<std::size_t>(p)]; };
+    // A point in the frame's float coordinates: in double about the space's origin, scaled by
+    // its unit (a power of two, exactly), converted only then. Far outside the view (past
+    // where clamp_view lets a camera go) positions are held at a bound float can square.
+    const double inv_unit = 1.0 / space.unit;
+    auto local = [&](const Vec3& p) {
+        auto f = [&](double v, double o) {
+            return static_cast<float>(std::clamp((v - o) * inv_unit, -1e18, 1e18));
+        };
+        return glm::vec3(f(p.x, space.origin.x), f(p.y, space.origin.y), f(p.z, space.origin.z));
+    };
+    auto at = [&](int p) { return local(points[static_cast<std::size_t>(p)]); };
     auto valid = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < n; };
     // The mean of a polygon's valid corners (conflict lines and face labels point there).
     auto mean_of = [&](std::span<const int> polygon) -> std::optional<glm::vec3> {
-        glm::vec3 c(0.0f);
+        Vec3 c{};
         int k = 0;
         for (int p : polygon)
-            if (valid(p)) c += at(p), ++k;
+            if (valid(p)) c += points[static_cast<std::size_t>(p)], ++k;
         if (k == 0) return std::nullopt;
-        return c / static_cast<float>(k);
+        return local(c * (1.0 / k));
     };
 
     // Faces: fans of their polygons, an edge a pair of points in 2-D.
@@ -170,11 +215,12 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     // The centre of the polygon in 2-D runs, for fans from it to every edge.
     glm::vec3 centre(0.0f);
     if (flat) {
+        Vec3 sum{};
         std::size_t k = 0;
         for (const ReplayFace& f : faces)
             for (int p : f.polygon)
-                if (valid(p)) centre += at(p), ++k;
-        if (k) centre /= static_cast<float>(k);
+                if (valid(p)) sum += points[static_cast<std::size_t>(p)], ++k;
+        if (k) centre = local(sum * (1.0 / static_cast<double>(k)));
     }
     const float scale = options.compact ? 0.6f : 1.0f;  // marks shrink on a contact sheet
     const float edge_px = n > 20000 ? 1.0f : 1.5f;
@@ -189,13 +235,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         if (polygon.size() < 3) return;
         for (int p : polygon)
             if (!valid(p)) return;
-        // Newell's normal, good for any planar polygon.
-        glm::vec3 nrm(0.0f);
-        for (std::size_t i = 0; i < polygon.size(); ++i) {
-            glm::vec3 a = at(polygon[i]), b = at(polygon[(i + 1) % polygon.size()]);
-            nrm += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-        }
-        if (glm::length(nrm) > 0) nrm = glm::normalize(nrm);
+        const glm::vec3 nrm = polygon_normal(points, polygon);
         for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
             out.push_back({at(polygon[0]), nrm, color});
             out.push_back({at(polygon[i]), nrm, color});
@@ -281,7 +321,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
             static_cast<int>(i) != options.selected_point)
             continue;
         frame.drawn_points[i] = 1;
-        PointSprite sp{positions_[i], base, kUnprocessed};
+        PointSprite sp{at(static_cast<int>(i)), base, kUnprocessed};
         switch (st) {
         case PointStatus::Unprocessed: break;
         case PointStatus::Assigned: {
@@ -290,7 +330,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
             sp.size_px = base + 1;
             if (options.conflict_lines && f >= 0 && static_cast<std::size_t>(f) < centre_of.size() &&
                 !std::isnan(centre_of[static_cast<std::size_t>(f)].x))
-                scene.edges.push_back({positions_[i], centre_of[static_cast<std::size_t>(f)], 1.0f,
+                scene.edges.push_back({sp.position, centre_of[static_cast<std::size_t>(f)], 1.0f,
                                        with_alpha(sp.color, 140)});
             break;
         }
@@ -388,7 +428,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     // Optional labels.
     if (options.point_labels)
         for (std::size_t i = 0; i < n; ++i)
-            overlay.labels.push_back({positions_[i], std::to_string(i), {210, 214, 222, 255}, false});
+            overlay.labels.push_back({at(static_cast<int>(i)), std::to_string(i), {210, 214, 222, 255}, false});
     if (options.face_labels)
         for (const ReplayFace& f : faces)
             if (const auto c = mean_of(f.polygon))

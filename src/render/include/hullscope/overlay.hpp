@@ -35,6 +35,7 @@ struct Arrow {                 // a chevron halfway along a -> b, pointing at b
 };
 
 struct OverlayContent {
+    FrameSpace space;                   // what the labels' and arrows' positions are relative to
     std::string title;                  // the first caption line, in the larger font
     std::vector<std::string> caption;   // further lines under it
     std::vector<LegendEntry> legend;

@@ -57,24 +57,27 @@ Rgba event_color(const Event& e);
 
 class ReplayScene {
 public:
-    // Keeps the points as floats relative to the centre of their bounding box (so that far
-    // from the origin they keep their precision) for every frame drawn of this replay.
     explicit ReplayScene(const Replay& replay);
 
-    Frame build(const FrameOptions& options = {}) const;  // of the replay's current step
+    // A frame of the replay's current step, its positions in `space` (see camera.hpp): build
+    // it about the camera that will draw it (space()) for a picture exact at any zoom; without
+    // one, about the centre of the points in units of their size.
+    Frame build(const FrameOptions& options, const FrameSpace& space) const;
+    Frame build(const FrameOptions& options = {}) const;
+    // The space a frame for `camera` is built in.
+    FrameSpace space(const Camera& camera) const { return frame_space(camera, bounds_); }
     // Frames the points (the sphere about their bounding box's centre) in a frame of width x
     // height pixels, clear of the caption and legend that build() puts on the left (or of the
     // title strip of a compact frame); a 2-D run is looked at down its plane's normal.
     Camera camera(int width, int height, bool compact = false) const;
-
-    // Every input point as drawn: a float, relative to the centre of the points' bounding box.
-    std::span<const glm::vec3> positions() const { return positions_; }
+    // The centre of the points' bounding box and the radius about it that holds them all, in
+    // the input's coordinates (a camera's target is relative to the centre in JSON).
+    const Sphere& bounds() const { return bounds_; }
 
 private:
     const Replay& replay_;
-    std::vector<glm::vec3> positions_;
-    glm::vec3 lo_{0.0f}, hi_{0.0f};
-    float radius_ = 0.0f;
+    glm::dvec3 lo_{0.0}, hi_{0.0};
+    Sphere bounds_;
 };
 
 // The face colour ramp, oldest to newest.

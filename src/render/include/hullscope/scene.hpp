@@ -1,10 +1,13 @@
 // What the renderer draws, as plain arrays: it knows nothing of hulls, replays or events.
+// Positions are floats in a FrameSpace: about the camera's target, in units of its view.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
+
+#include "hullscope/camera.hpp"
 
 namespace hullscope {
 
@@ -34,6 +37,7 @@ struct FaceVertex {          // 28 bytes; three a triangle
 // `top_` layers are drawn after, over everything, for what must never be hidden (the
 // horizon, the extreme point, the faces that see it).
 struct Scene {
+    FrameSpace space;                      // what the float positions are relative to
     Rgba background{24, 27, 33, 255};
     std::vector<PointSprite> points;       // depth-tested
     std::vector<Segment> edges;            // depth-tested, a little in front of their faces
