@@ -21,9 +21,11 @@ double scene_size(const Sphere& scene) {
     return m > 0 ? m : 1.0;
 }
 
-// The orthographic depth range is kept within this many view heights of the target: the
-// 24-bit depth buffer then resolves a few ten-thousandths of the view.
-constexpr double kOrthoDepthHeights = 1024;
+// The depth range is kept within this many view heights of the target (orthographic), or
+// this many times the eye's distance from it (perspective): so that the 24-bit depth buffer
+// resolves depths finer than the bias that lifts edges and points off their faces, however far
+// the view is zoomed in.
+constexpr double kOrthoDepthHeights = 1024, kPerspectiveDepthDistances = 256;
 
 }  // namespace
 
@@ -107,8 +109,8 @@ ViewTransform view_transform(const Camera& camera, double aspect, const FrameSpa
     } else {
         // Nearer than a twentieth of the distance is left out: with the eye inside the hull,
         // what passes by it would cover the view.
-        near = std::max(near, d * 0.05);
-        far = std::max(far, near * 2);
+        near = std::max(near, d * 0.05), far = std::min(far, d * kPerspectiveDepthDistances);
+        if (!(far > near)) near = d * 0.05, far = d * kPerspectiveDepthDistances;
         projection = glm::perspective(glm::radians(camera.fov), aspect, near, far);
         t.depth_per_bias = static_cast<float>(2 * far * near / (far - near));
     }

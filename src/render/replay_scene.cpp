@@ -183,23 +183,27 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
     // A point in the frame's float coordinates: in double about the space's origin, scaled by
     // its unit (a power of two, exactly), converted only then. Far outside the view (past
     // where clamp_view lets a camera go) positions are held at a bound float can square.
+    const Vec3 origin{space.origin.x, space.origin.y, space.origin.z};
     const double inv_unit = 1.0 / space.unit;
-    auto local = [&](const Vec3& p) {
-        auto f = [&](double v, double o) {
-            return static_cast<float>(std::clamp((v - o) * inv_unit, -1e18, 1e18));
-        };
-        return glm::vec3(f(p.x, space.origin.x), f(p.y, space.origin.y), f(p.z, space.origin.z));
+    auto from_origin = [&](Vec3 d) {
+        auto f = [&](double v) { return static_cast<float>(std::clamp(v * inv_unit, -1e18, 1e18)); };
+        return glm::vec3(f(d.x), f(d.y), f(d.z));
     };
-    auto at = [&](int p) { return local(points[static_cast<std::size_t>(p)]); };
+    auto at = [&](int p) { return from_origin(points[static_cast<std::size_t>(p)] - origin); };
     auto valid = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < n; };
+    // Means are of the corners less the origin: far from it, sums of the coordinates themselves
+    // would lose what the mean is looked at for.
+    auto mean = [&](Vec3 sum_from_origin, std::size_t k) {
+        return from_origin(sum_from_origin * (1.0 / static_cast<double>(k)));
+    };
     // The mean of a polygon's valid corners (conflict lines and face labels point there).
     auto mean_of = [&](std::span<const int> polygon) -> std::optional<glm::vec3> {
         Vec3 c{};
-        int k = 0;
+        std::size_t k = 0;
         for (int p : polygon)
-            if (valid(p)) c += points[static_cast<std::size_t>(p)], ++k;
+            if (valid(p)) c += points[static_cast<std::size_t>(p)] - origin, ++k;
         if (k == 0) return std::nullopt;
-        return local(c * (1.0 / k));
+        return mean(c, k);
     };
 
     // Faces: fans of their polygons, an edge a pair of points in 2-D.
@@ -219,8 +223,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         std::size_t k = 0;
         for (const ReplayFace& f : faces)
             for (int p : f.polygon)
-                if (valid(p)) sum += points[static_cast<std::size_t>(p)], ++k;
-        if (k) centre = local(sum * (1.0 / static_cast<double>(k)));
+                if (valid(p)) sum += points[static_cast<std::size_t>(p)] - origin, ++k;
+        if (k) centre = mean(sum, k);
     }
     const float scale = options.compact ? 0.6f : 1.0f;  // marks shrink on a contact sheet
     const float edge_px = n > 20000 ? 1.0f : 1.5f;
