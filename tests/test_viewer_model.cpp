@@ -564,6 +564,80 @@ TEST(ViewControl, OrthographicPickPrefersTheFrontPoint) {
     EXPECT_EQ(pick_point(pts, c, viewport * 0.5f, viewport), 0);
 }
 
+// Ten near-duplicates 2e-13 wide (1e-13 of the input's extent) on a cube's top face: focused
+// on one and zoomed at it, the wheel goes on until they fill the view, each its own sprite,
+// each picked where it is drawn.
+TEST(ViewControl, FocusAndZoomSeparateNearDuplicates) {
+    Replay r(open_run(HULLSCOPE_TEST_DATA "/../golden/inputs/face_cluster.txt"));
+    r.seek(r.step_count() - 1);
+    ReplayScene scene(r);
+    const glm::vec2 viewport(900, 700);
+    constexpr std::size_t kFirst = 158, kCount = 10;
+    ASSERT_EQ(r.points().size(), kFirst + kCount);
+    struct Sprite {
+        std::size_t point;
+        glm::vec2 px;
+    };
+    // The cluster's sprites where the renderer puts them: the frame built for the camera, its
+    // positions through the view-projection the renderer uses.
+    auto sprites = [&](const Camera& c, std::vector<char>& drawn) {
+        const Frame f = scene.build({}, scene.space(c));
+        const glm::mat4 vp = view_transform(c, viewport.x / viewport.y, f.scene.space).view_projection;
+        std::vector<Sprite> out;
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < f.drawn_points.size(); ++i) {
+            if (!f.drawn_points[i]) continue;
+            const glm::vec4 clip = vp * glm::vec4(f.scene.points[k++].position, 1);
+            if (i >= kFirst)
+                out.push_back({i, {(clip.x / clip.w + 1) * 0.5f * viewport.x, (1 - clip.y / clip.w) * 0.5f * viewport.y}});
+        }
+        drawn = f.drawn_points;
+        return out;
+    };
+    // Sprites a sprite's width (6 px) or more from every other count apart.
+    auto distinct = [](const std::vector<Sprite>& s) {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            bool alone = true;
+            for (std::size_t j = 0; j < i; ++j) alone &= glm::length(s[i].px - s[j].px) >= 6;
+            n += alone;
+        }
+        return n;
+    };
+    std::vector<char> drawn;
+    Camera c = scene.camera(900, 700);
+    c.shift = {0, 0};  // no caption beside the view: the target at its centre
+    std::vector<Sprite> fitted = sprites(c, drawn);
+    ASSERT_EQ(fitted.size(), kCount) << "every point of the cluster is drawn";
+    EXPECT_EQ(distinct(fitted), 1u) << "fitted to the cube, the cluster is one sprite";
+
+    // The point nearest the cluster's middle, selected and focused on.
+    auto world = [&](std::size_t i) { return glm::dvec3(r.points()[i].x, r.points()[i].y, r.points()[i].z); };
+    glm::dvec3 mean(0.0);
+    for (std::size_t i = kFirst; i < kFirst + kCount; ++i) mean += world(i) / static_cast<double>(kCount);
+    std::size_t middle = kFirst;
+    for (std::size_t i = kFirst; i < kFirst + kCount; ++i)
+        if (glm::length(world(i) - mean) < glm::length(world(middle) - mean)) middle = i;
+    focus(c, *selection_position(r.state(), r.points(), static_cast<int>(middle), -1), scene.bounds());
+    EXPECT_EQ(c.target, world(middle));
+    // The wheel turned with the cursor kept on the focused point, as a person keeps it there.
+    const glm::dvec3 focused = c.target;
+    int clicks = 0;
+    for (; c.view_height() > 4e-13 && clicks < 1000; ++clicks)
+        zoom(c, 1, glm::vec2(screen_point(c, focused, viewport)->px), viewport, scene.bounds());
+    EXPECT_LE(c.view_height(), 4e-13) << "after " << clicks << " clicks";
+    const std::vector<Sprite> zoomed = sprites(c, drawn);
+    ASSERT_EQ(zoomed.size(), kCount);
+    EXPECT_EQ(distinct(zoomed), kCount) << "zoomed in, every point of the cluster is a sprite of its own";
+    glm::vec2 lo(1e9f), hi(-1e9f);
+    for (const Sprite& s : zoomed) {
+        EXPECT_TRUE(s.px.x >= 0 && s.px.y >= 0 && s.px.x < viewport.x && s.px.y < viewport.y) << s.point << " at " << s.px.x << ", " << s.px.y;
+        lo = glm::min(lo, s.px), hi = glm::max(hi, s.px);
+        EXPECT_EQ(pick_point(r.points(), c, s.px, viewport, 3.0f, drawn), static_cast<int>(s.point));
+    }
+    EXPECT_GT(std::max(hi.x - lo.x, hi.y - lo.y), viewport.y / 3) << "the cluster fills the view";
+}
+
 // The horizon toggle takes the horizon's segments, arrows and legend entry out of a frame, and
 // nothing else of the iteration.
 TEST(SceneFrame, HorizonToggleLeavesOutOnlyTheHorizon) {

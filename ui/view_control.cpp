@@ -62,6 +62,24 @@ void zoom(Camera& camera, float clicks, glm::vec2 cursor_px, glm::vec2 viewport,
     clamp_view(camera, scene, limits);
 }
 
+void focus(Camera& camera, glm::dvec3 point, const Sphere& scene) {
+    camera.target = point;
+    clamp_view(camera, scene, view_limits(scene));
+}
+
+std::optional<glm::dvec3> selection_position(const Replay::State& state, std::span<const Vec3> points, int point,
+                                             int face) {
+    auto valid = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < points.size(); };
+    if (valid(point)) return world(points[static_cast<std::size_t>(point)]);
+    if (face < 0 || !state.face_live(face)) return std::nullopt;
+    glm::dvec3 sum(0.0);
+    int k = 0;
+    for (int p : state.face_by_id(face).polygon)
+        if (valid(p)) sum += world(points[static_cast<std::size_t>(p)]), ++k;
+    if (k == 0) return std::nullopt;
+    return sum / static_cast<double>(k);
+}
+
 void apply_preset(Camera& camera, Preset preset) {
     switch (preset) {
         case Preset::Front: camera.yaw = -90, camera.pitch = 0; break;  // from -y

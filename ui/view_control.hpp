@@ -23,6 +23,13 @@ void pan(Camera& camera, glm::vec2 drag_px, float height_px, const Sphere& scene
 // or farther, orthographic views alike, the point under the cursor at the target's depth
 // staying under it; zoom stops at view_limits(scene).
 void zoom(Camera& camera, float clicks, glm::vec2 cursor_px, glm::vec2 viewport, const Sphere& scene);
+// Moves the target to `point`, keeping the view's direction and size, so that zooming closes
+// in on it.
+void focus(Camera& camera, glm::dvec3 point, const Sphere& scene);
+// Where focus goes for a selection: the point, or the centroid of a live face's corners.
+std::optional<glm::dvec3> selection_position(const Replay::State& state, std::span<const Vec3> points, int point,
+                                             int face);
+
 enum class Preset { Front, Side, Top, Iso };
 void apply_preset(Camera& camera, Preset preset);  // keeps target and distance
 

@@ -110,6 +110,10 @@ private:
     void font_filter();
     int font_filter_ = 0;  // the font texture's filter now (0: ImGui's own, linear)
     void fit_camera();
+    // Moves the view's target to the selected point or face (F, a double click), in double
+    // precision, so that the wheel closes in on it; false when nothing is selected or the
+    // target is there already (F then fits the view instead).
+    bool focus_selection();
     void open_path(const std::string& path);
     void rerun();
 
@@ -165,6 +169,7 @@ private:
     Camera camera_;
     Viewport view_;
     bool dragging_ = false;
+    bool double_clicked_ = false;  // the press of the left button now down was a double click's second
     bool fit_pending_ = false, camera_option_applied_ = false;
 
     Player player_;
@@ -569,6 +574,17 @@ void Viewer::fit_camera() {
     view_dirty_ = true;
 }
 
+bool Viewer::focus_selection() {
+    if (!run_ || !scenes_) return false;
+    const std::optional<glm::dvec3> at =
+        selection_position(run_->replay->state(), run_->replay->points(), selected_point_, selected_face_);
+    if (!at || *at == camera_.target) return false;
+    focus(camera_, *at, scenes_->bounds());
+    view_dirty_ = true;
+    last_motion_ = Clock::now();
+    return true;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Input
 
@@ -596,7 +612,9 @@ void Viewer::keys() {
             case GLFW_KEY_DOWN: player_.pause(), seek(previous_iteration_step(replay, replay.step())); break;
             case GLFW_KEY_HOME: player_.pause(), seek(0); break;
             case GLFW_KEY_END: player_.pause(), seek(replay.step_count() - 1); break;
-            case GLFW_KEY_F: fit_camera(); break;
+            case GLFW_KEY_F:
+                if (!focus_selection()) fit_camera();
+                break;
             default: break;
         }
         if (replay.step() != before) key_at_ = last_motion_ = Clock::now();
@@ -616,6 +634,7 @@ void Viewer::view_input() {
     }
     for (int b = 0; b < 3; ++b)
         if (over && ImGui::IsMouseClicked(b)) dragging_ = true;
+    if (over && ImGui::IsMouseClicked(0)) double_clicked_ = ImGui::IsMouseDoubleClicked(0);
     if (dragging_) {
         const glm::vec2 d(io.MouseDelta.x, io.MouseDelta.y);
         if (d != glm::vec2(0)) {
@@ -634,6 +653,8 @@ void Viewer::view_input() {
                 const int p = pick_point(points, camera_, px, size, 8.0f, pickable);
                 if (p >= 0) select(p, -1);
                 else select(-1, pick_face(run_->replay->state(), points, camera_, px, size));
+                // The second click of a double click: look at what it picked.
+                if (double_clicked_) focus_selection();
             }
         }
         if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) dragging_ = false;
@@ -689,7 +710,9 @@ void Viewer::menu_bar() {
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-        if (ImGui::MenuItem("Fit to the points", "F")) fit_camera();
+        if (ImGui::MenuItem("Fit to the points")) fit_camera();
+        if (ImGui::MenuItem("Focus on the selection", "F", false, selected_point_ >= 0 || selected_face_ >= 0))
+            focus_selection();
         if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
             camera_.orthographic = !camera_.orthographic, view_dirty_ = true;
         if (ImGui::MenuItem("Caption and legend", nullptr, show_overlay_)) show_overlay_ = !show_overlay_, view_dirty_ = true;
@@ -702,10 +725,10 @@ void Viewer::menu_bar() {
             "Left, PageUp      one step back\n"
             "Up / Down  next / previous iteration\n"
             "Home / End the first / last step\n"
-            "F          fit the view to the points\n"
+            "F          focus on the selection (again, or none: fit the view)\n"
             "Ctrl+O     open a file (or drop one on the window)\n\n"
             "Left drag: orbit   right or middle drag: pan   wheel: zoom at the cursor\n"
-            "Click a point or a face to inspect it.");
+            "Click a point or a face to inspect it; double-click to focus on it.");
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
