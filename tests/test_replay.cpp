@@ -581,6 +581,35 @@ std::string small_trace() {
     return encode_trace(pts, 3, {}, log);
 }
 
+// A trace of points beyond the range a build accepts cannot hold a build's events (a build
+// refuses them and records none): with events, such a trace is refused, checksum and all; any
+// scale within the range reads, and so do such points without events.
+TEST(Trace, PointsBeyondTheBuildRangeWithEventsAreRefused) {
+    std::vector<Vec3> pts;
+    for (Vec3 p : gen::lattice(3)) pts.push_back(p);  // coordinates 0, 1, 2
+    EventLog log;
+    QuickHull3D().build(pts, {}, &log);
+    ASSERT_GT(log.size(), 0u);
+    auto scaled = [&](double s) {
+        std::vector<Vec3> q = pts;
+        for (Vec3& p : q) p = p * s;
+        return q;
+    };
+    for (double s : {1e20, 1e-60, 1e69}) {
+        const Trace t = decode_trace(encode_trace(scaled(s), 3, {}, log), "in.trace");
+        EXPECT_EQ(t.points, scaled(s)) << s;
+    }
+    for (double s : {1e71, 1e-71, 1e300}) {
+        try {
+            decode_trace(encode_trace(scaled(s), 3, {}, log), "out.trace");
+            ADD_FAILURE() << "a trace of points scaled by " << s << " with events read";
+        } catch (const ReadError& e) {
+            EXPECT_NE(std::string(e.what()).find("outside the range"), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(decode_trace(encode_trace(scaled(s), 3, {}, EventLog{}), "none.trace").points, scaled(s));
+    }
+}
+
 TEST(Trace, EveryTruncationIsAReadError) {
     const std::string bytes = small_trace();
     ASSERT_GT(bytes.size(), 200u);

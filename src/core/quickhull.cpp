@@ -193,8 +193,7 @@ double derived_tolerance(std::span<const Vec3> points) {
     return tolerance_for_scale(mx, my, mz);
 }
 
-// The magnitude of the largest coordinate must lie in this range (see start()).
-constexpr double kMaxCoordinate = 1e70, kMinCoordinate = 1e-70;
+constexpr double kMaxCoordinate = kMaxCoordinateMagnitude, kMinCoordinate = kMinCoordinateMagnitude;
 
 struct QuickHull3D::Impl {
     std::span<const Vec3> pts;

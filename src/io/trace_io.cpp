@@ -3,6 +3,7 @@
 // index against what the trace has declared so far, so that no byte string can crash it.
 #include "hullscope/trace_io.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cerrno>
@@ -17,6 +18,7 @@
 #include <type_traits>
 
 #include "hullscope/point_io.hpp"
+#include "hullscope/quickhull.hpp"
 
 #ifndef HULLSCOPE_VERSION
 #define HULLSCOPE_VERSION "unknown"
@@ -671,6 +673,7 @@ Trace decode_trace(std::string_view bytes, const std::string& source) {
             in.fail(at, "point " + std::to_string(&p - t.points.data()) + " is not finite");
     }
 
+    const std::size_t points_at = at;
     at = in.pos();
     const std::uint64_t m = in.u64("event count");
     if (m > in.left())  // every event takes at least one byte
@@ -687,6 +690,18 @@ Trace decode_trace(std::string_view bytes, const std::string& source) {
     const std::uint32_t stored = in.u32("checksum");
     if (stored != expected) in.fail(at, "checksum mismatch: the trace is corrupted");
     if (in.left() != 0) in.fail(in.pos(), std::to_string(in.left()) + " trailing bytes after the checksum");
+    // A build refuses points beyond the supported range and records no events; a trace of such
+    // points that holds events was not written by one.
+    double magnitude = 0;
+    for (const Vec3& p : t.points) magnitude = std::max({magnitude, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    if (m > 0 && (magnitude > kMaxCoordinateMagnitude || (magnitude > 0 && magnitude < kMinCoordinateMagnitude))) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "the largest coordinate magnitude is %.3g, outside the range %.0e to %.0e a build "
+                      "accepts, yet the trace holds events",
+                      magnitude, kMinCoordinateMagnitude, kMaxCoordinateMagnitude);
+        in.fail(points_at, buf);
+    }
     return t;
 }
 

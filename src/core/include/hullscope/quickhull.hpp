@@ -25,6 +25,12 @@
 
 namespace hullscope {
 
+// The largest coordinate magnitude of an input must lie in this range (or be 0) for a build:
+// beyond it plane normals, whose squared lengths go as the fourth power of the coordinates,
+// overflow or vanish in double precision. QuickHull3D::start() refuses other inputs, and the
+// trace reader traces that claim a build of them.
+constexpr double kMaxCoordinateMagnitude = 1e70, kMinCoordinateMagnitude = 1e-70;
+
 struct HullOptions {
     // Distance below which a point counts as on a plane. <= 0: derived from the data,
     // 3 * (max|x| + max|y| + max|z|) * DBL_EPSILON.
