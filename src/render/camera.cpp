@@ -49,19 +49,25 @@ ViewLimits view_limits(const Sphere& scene) {
     const double size = scene_size(scene);
     // The largest coordinate's magnitude: its ulp is the finest detail the input has.
     const double magnitude = std::max(max_abs(scene.centre) + scene.radius, size);
+    // Inputs near the ends of double's range (beyond what a build accepts, drawn as points)
+    // get views that keep the eye's distance and its reciprocal finite.
+    constexpr double kLeast = 0x1p-1000, kMost = 0x1p1020;
     ViewLimits l;
-    l.min_height = std::ldexp(magnitude, -44);  // about 250 ulps of it
-    l.max_height = std::ldexp(size, 20);
-    l.max_offset = std::ldexp(size, 10);
+    l.min_height = std::clamp(std::ldexp(magnitude, -44), kLeast, kMost);  // about 250 ulps of it
+    l.max_height = std::clamp(std::ldexp(size, 20), l.min_height, kMost);
+    l.max_offset = std::min(std::ldexp(size, 10), kMost);
     return l;
 }
 
 void clamp_view(Camera& camera, const Sphere& scene, const ViewLimits& limits) {
     const double h = camera.view_height();
-    if (h > 0 && std::isfinite(h)) {
+    if (h > 0 && std::isfinite(camera.distance) && std::isfinite(camera.ortho_height)) {
         const double f = std::clamp(h, limits.min_height, limits.max_height) / h;
         camera.distance *= f;
         camera.ortho_height *= f;
+    } else {  // a framing that overflowed: as far out as the limits go
+        camera.ortho_height = limits.max_height;
+        camera.distance = limits.max_height / (2 * std::tan(glm::radians(camera.fov) / 2));
     }
     const glm::dvec3 off = camera.target - scene.centre;
     const double len = glm::length(off);
@@ -96,7 +102,8 @@ ViewTransform view_transform(const Camera& camera, double aspect, const FrameSpa
 
     // The depth range: what the frame holds, in front of the eye.
     const double centre_depth = glm::dot(eye - (space.content.centre - space.origin) / u, a.out);
-    const double r = space.content.radius / u;
+    // At least a sliver of the view deep: a float projection of a range much thinner cancels away.
+    const double r = std::max(space.content.radius, camera.view_height() / 64) / u;
     double near = centre_depth - r, far = centre_depth + r;
     glm::dmat4 projection;
     ViewTransform t;

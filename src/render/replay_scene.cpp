@@ -100,8 +100,14 @@ ReplayScene::ReplayScene(const Replay& replay) : replay_(replay) {
     }
     lo_ = {lo.x, lo.y, lo.z}, hi_ = {hi.x, hi.y, hi.z};
     bounds_.centre = lo_ * 0.5 + hi_ * 0.5;  // halves first: no overflow
-    for (const Vec3& p : points)
-        bounds_.radius = std::max(bounds_.radius, glm::length(glm::dvec3(p.x, p.y, p.z) - bounds_.centre));
+    // The radius scaled by a power of two about 1 first: squares of coordinates near double's
+    // ends would overflow or vanish.
+    const glm::dvec3 half = hi_ * 0.5 - lo_ * 0.5;
+    const double largest = std::max({half.x, half.y, half.z});
+    const double s = largest > 0 ? std::ldexp(1.0, -std::ilogb(largest)) : 1.0;
+    double r = 0;
+    for (const Vec3& p : points) r = std::max(r, glm::length((glm::dvec3(p.x, p.y, p.z) - bounds_.centre) * s));
+    bounds_.radius = r / s;
 }
 
 Camera ReplayScene::camera(int width, int height, bool compact) const {
