@@ -25,7 +25,7 @@ double scene_size(const Sphere& scene) {
 // this many times the eye's distance from it (perspective): so that the 24-bit depth buffer
 // resolves depths finer than the bias that lifts edges and points off their faces, however far
 // the view is zoomed in.
-constexpr double kOrthoDepthHeights = 1024, kPerspectiveDepthDistances = 256;
+constexpr double kOrthoDepthHeights = 1024, kPerspectiveDepthDistances = 64;
 
 }  // namespace
 
@@ -105,19 +105,27 @@ ViewTransform view_transform(const Camera& camera, double aspect, const FrameSpa
     // At least a sliver of the view deep: a float projection of a range much thinner cancels away.
     const double r = std::max(space.content.radius, camera.view_height() / 64) / u;
     double near = centre_depth - r, far = centre_depth + r;
+    // The frustum's widest part across, per unit of depth, lens shift included.
+    const glm::dvec2 spread = (1.0 + glm::abs(camera.shift)) * glm::dvec2(aspect, 1.0);
     glm::dmat4 projection;
     ViewTransform t;
     if (camera.orthographic) {
         const double h = camera.ortho_height / u;
-        near = std::max(near, d - kOrthoDepthHeights * h), far = std::min(far, d + kOrthoDepthHeights * h);
+        // Depths from the eye that stay within the frame's reach.
+        const double room = FrameSpace::kReach - glm::length(eye - d * a.out) - glm::length(spread) * h / 2;
+        const double deep = std::min(kOrthoDepthHeights * h, room);
+        near = std::max(near, d - deep), far = std::min(far, d + deep);
         if (!(far > near)) near = d - h, far = d + h;
         projection = glm::ortho(-h / 2 * aspect, h / 2 * aspect, -h / 2, h / 2, near, far);
         t.depth_per_bias = static_cast<float>(h / 3 * 2 / (far - near));
     } else {
         // Nearer than a twentieth of the distance is left out: with the eye inside the hull,
         // what passes by it would cover the view.
-        near = std::max(near, d * 0.05), far = std::min(far, d * kPerspectiveDepthDistances);
-        if (!(far > near)) near = d * 0.05, far = d * kPerspectiveDepthDistances;
+        const double tan_half = std::tan(glm::radians(camera.fov) / 2);
+        const double room = (FrameSpace::kReach - glm::length(eye)) /
+                            std::sqrt(1 + tan_half * tan_half * glm::dot(spread, spread));
+        near = std::max(near, d * 0.05), far = std::min({far, d * kPerspectiveDepthDistances, room});
+        if (!(far > near)) near = d * 0.05, far = std::max(d * 0.1, std::min(d * kPerspectiveDepthDistances, room));
         projection = glm::perspective(glm::radians(camera.fov), aspect, near, far);
         t.depth_per_bias = static_cast<float>(2 * far * near / (far - near));
     }

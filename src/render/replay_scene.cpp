@@ -157,6 +157,95 @@ glm::vec3 polygon_normal(std::span<const Vec3> points, std::span<const int> poly
     return len > 0 ? glm::vec3(n / len) : glm::vec3(0.0f);
 }
 
+// A frame's float coordinates (FrameSpace): a point in double about the space's origin, scaled
+// by its unit (a power of two, exactly), converted only then; faces and segments cut in double
+// at the space's reach first, so that no vertex GL clips is beyond float's precision.
+class Local {
+public:
+    Local(std::span<const Vec3> points, const FrameSpace& space)
+        : points_(points), origin_{space.origin.x, space.origin.y, space.origin.z}, inv_unit_(1.0 / space.unit) {}
+
+    bool valid(int p) const { return p >= 0 && static_cast<std::size_t>(p) < points_.size(); }
+    // In units from the origin, in double.
+    glm::dvec3 of(int p) const { return offset(points_[static_cast<std::size_t>(p)] - origin_); }
+    glm::dvec3 offset(Vec3 from_origin) const { return glm::dvec3(from_origin.x, from_origin.y, from_origin.z) * inv_unit_; }
+    // As float; a point far outside any view it may be drawn in is held where float can still
+    // square it (GL leaves it out all the same).
+    static glm::vec3 narrow(glm::dvec3 v) { return glm::vec3(glm::clamp(v, glm::dvec3(-1e18), glm::dvec3(1e18))); }
+    glm::vec3 point(int p) const { return narrow(of(p)); }
+    // The mean of the valid corners, taken of the corners less the origin: far from it, sums
+    // of the coordinates themselves would lose what the mean is looked at for.
+    std::optional<glm::dvec3> mean_of(std::span<const int> polygon) const {
+        Vec3 c{};
+        std::size_t k = 0;
+        for (int p : polygon)
+            if (valid(p)) c += points_[static_cast<std::size_t>(p)] - origin_, ++k;
+        if (k == 0) return std::nullopt;
+        return offset(c * (1.0 / static_cast<double>(k)));
+    }
+
+    // A convex polygon (corners in units) as a fan of triangles, cut at the reach.
+    void fan(std::vector<FaceVertex>& out, std::vector<glm::dvec3> corners, glm::vec3 normal, Rgba color) const {
+        if (!inside(corners)) corners = cut(std::move(corners));
+        for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+            out.push_back({glm::vec3(corners[0]), normal, color});
+            out.push_back({glm::vec3(corners[i]), normal, color});
+            out.push_back({glm::vec3(corners[i + 1]), normal, color});
+        }
+    }
+    // The part of a -> b within the reach; false when none is.
+    static bool segment(glm::dvec3& a, glm::dvec3& b) {
+        constexpr double r = FrameSpace::kReach;
+        double t0 = 0, t1 = 1;
+        const glm::dvec3 d = b - a;
+        for (int k = 0; k < 3; ++k) {
+            for (double side : {-1.0, 1.0}) {  // side * (a + t d) <= r
+                const double p = side * d[k], q = r - side * a[k];
+                if (p == 0) {
+                    if (q < 0) return false;
+                } else if (p > 0) {
+                    t1 = std::min(t1, q / p);
+                } else {
+                    t0 = std::max(t0, q / p);
+                }
+            }
+        }
+        if (!(t0 <= t1)) return false;
+        const glm::dvec3 a0 = a;
+        a = a0 + t0 * d, b = a0 + t1 * d;
+        return true;
+    }
+
+private:
+    static bool inside(const std::vector<glm::dvec3>& corners) {
+        for (const glm::dvec3& c : corners)
+            if (std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)}) > FrameSpace::kReach) return false;
+        return true;
+    }
+    // Sutherland-Hodgman against the six faces of the reach's cube.
+    static std::vector<glm::dvec3> cut(std::vector<glm::dvec3> poly) {
+        constexpr double r = FrameSpace::kReach;
+        std::vector<glm::dvec3> next;
+        for (int k = 0; k < 3; ++k) {
+            for (double side : {-1.0, 1.0}) {
+                next.clear();
+                for (std::size_t i = 0; i < poly.size(); ++i) {
+                    const glm::dvec3 a = poly[i], b = poly[(i + 1) % poly.size()];
+                    const double da = r - side * a[k], db = r - side * b[k];  // >= 0 inside
+                    if (da >= 0) next.push_back(a);
+                    if ((da >= 0) != (db >= 0)) next.push_back(a + (b - a) * (da / (da - db)));
+                }
+                poly.swap(next);
+            }
+        }
+        return poly;
+    }
+
+    std::span<const Vec3> points_;
+    Vec3 origin_;
+    double inv_unit_;
+};
+
 }  // namespace
 
 Frame ReplayScene::build(const FrameOptions& options) const {
@@ -186,30 +275,12 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         if (length(v) > 0) normal = glm::normalize(glm::vec3(static_cast<float>(v.x), static_cast<float>(v.y),
                                                              static_cast<float>(v.z)));
     }
-    // A point in the frame's float coordinates: in double about the space's origin, scaled by
-    // its unit (a power of two, exactly), converted only then. Far outside the view (past
-    // where clamp_view lets a camera go) positions are held at a bound float can square.
-    const Vec3 origin{space.origin.x, space.origin.y, space.origin.z};
-    const double inv_unit = 1.0 / space.unit;
-    auto from_origin = [&](Vec3 d) {
-        auto f = [&](double v) { return static_cast<float>(std::clamp(v * inv_unit, -1e18, 1e18)); };
-        return glm::vec3(f(d.x), f(d.y), f(d.z));
-    };
-    auto at = [&](int p) { return from_origin(points[static_cast<std::size_t>(p)] - origin); };
-    auto valid = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < n; };
-    // Means are of the corners less the origin: far from it, sums of the coordinates themselves
-    // would lose what the mean is looked at for.
-    auto mean = [&](Vec3 sum_from_origin, std::size_t k) {
-        return from_origin(sum_from_origin * (1.0 / static_cast<double>(k)));
-    };
-    // The mean of a polygon's valid corners (conflict lines and face labels point there).
-    auto mean_of = [&](std::span<const int> polygon) -> std::optional<glm::vec3> {
-        Vec3 c{};
-        std::size_t k = 0;
-        for (int p : polygon)
-            if (valid(p)) c += points[static_cast<std::size_t>(p)] - origin, ++k;
-        if (k == 0) return std::nullopt;
-        return mean(c, k);
+    const Local local(points, space);
+    auto at = [&](int p) { return local.point(p); };
+    auto valid = [&](int p) { return local.valid(p); };
+    // A segment between two points (in units), cut at the frame's reach.
+    auto segment = [&](std::vector<Segment>& out, glm::dvec3 a, glm::dvec3 b, float width, Rgba color) {
+        if (Local::segment(a, b)) out.push_back({glm::vec3(a), glm::vec3(b), width, color});
     };
 
     // Faces: fans of their polygons, an edge a pair of points in 2-D.
@@ -223,41 +294,35 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         color_of[static_cast<std::size_t>(id)] = c;
     };
     // The centre of the polygon in 2-D runs, for fans from it to every edge.
-    glm::vec3 centre(0.0f);
+    glm::dvec3 centre(0.0);
     if (flat) {
-        Vec3 sum{};
-        std::size_t k = 0;
-        for (const ReplayFace& f : faces)
-            for (int p : f.polygon)
-                if (valid(p)) sum += points[static_cast<std::size_t>(p)] - origin, ++k;
-        if (k) centre = mean(sum, k);
+        std::vector<int> corners;
+        for (const ReplayFace& f : faces) corners.insert(corners.end(), f.polygon.begin(), f.polygon.end());
+        centre = local.mean_of(corners).value_or(glm::dvec3(0.0));
     }
     const float scale = options.compact ? 0.6f : 1.0f;  // marks shrink on a contact sheet
     const float edge_px = n > 20000 ? 1.0f : 1.5f;
+    std::vector<glm::dvec3> corners;
     auto fill = [&](std::vector<FaceVertex>& out, std::span<const int> polygon, Rgba color) {
         if (flat) {
             if (polygon.size() != 2 || !valid(polygon[0]) || !valid(polygon[1])) return;
-            out.push_back({centre, normal, color});
-            out.push_back({at(polygon[0]), normal, color});
-            out.push_back({at(polygon[1]), normal, color});
+            local.fan(out, {centre, local.of(polygon[0]), local.of(polygon[1])}, normal, color);
             return;
         }
         if (polygon.size() < 3) return;
-        for (int p : polygon)
+        corners.clear();
+        for (int p : polygon) {
             if (!valid(p)) return;
-        const glm::vec3 nrm = polygon_normal(points, polygon);
-        for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
-            out.push_back({at(polygon[0]), nrm, color});
-            out.push_back({at(polygon[i]), nrm, color});
-            out.push_back({at(polygon[i + 1]), nrm, color});
+            corners.push_back(local.of(p));
         }
+        local.fan(out, corners, polygon_normal(points, polygon), color);
     };
     auto outline = [&](std::vector<Segment>& out, std::span<const int> polygon, Rgba color, float width) {
         const std::size_t k = polygon.size();
         if (k < 2) return;
         for (std::size_t i = 0; i < (k == 2 ? 1 : k); ++i) {
             int a = polygon[i], b = polygon[(i + 1) % k];
-            if (valid(a) && valid(b)) out.push_back({at(a), at(b), width, color});
+            if (valid(a) && valid(b)) segment(out, local.of(a), local.of(b), width, color);
         }
     };
     const float opacity = std::clamp(options.face_opacity, 0.0f, 1.0f);
@@ -278,7 +343,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             const std::size_t k = f.polygon.size();
             for (std::size_t i = 0; i < k; ++i) {
                 int a = f.polygon[i], b = f.polygon[(i + 1) % k];
-                if (a < b && valid(a) && valid(b)) scene.edges.push_back({at(a), at(b), edge_px, kEdge});
+                if (a < b && valid(a) && valid(b)) segment(scene.edges, local.of(a), local.of(b), edge_px, kEdge);
             }
         }
     }
@@ -318,11 +383,11 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
     std::array<std::size_t, 5> seen{};
     scene.points.reserve(n);
     // Lines from outside points to their faces' centres, for the conflict lists.
-    std::vector<glm::vec3> centre_of;
+    std::vector<glm::dvec3> centre_of;
     if (options.conflict_lines) {
-        centre_of.assign(color_of.size(), glm::vec3(std::numeric_limits<float>::quiet_NaN()));
+        centre_of.assign(color_of.size(), glm::dvec3(std::numeric_limits<double>::quiet_NaN()));
         for (const ReplayFace& f : faces)
-            if (const auto c = mean_of(f.polygon); c && f.id >= 0) centre_of[static_cast<std::size_t>(f.id)] = *c;
+            if (const auto c = local.mean_of(f.polygon); c && f.id >= 0) centre_of[static_cast<std::size_t>(f.id)] = *c;
     }
     for (std::size_t i = 0; i < n; ++i) {
         const PointStatus st = status[i];
@@ -340,8 +405,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             sp.size_px = base + 1;
             if (options.conflict_lines && f >= 0 && static_cast<std::size_t>(f) < centre_of.size() &&
                 !std::isnan(centre_of[static_cast<std::size_t>(f)].x))
-                scene.edges.push_back({sp.position, centre_of[static_cast<std::size_t>(f)], 1.0f,
-                                       with_alpha(sp.color, 140)});
+                segment(scene.edges, local.of(static_cast<int>(i)), centre_of[static_cast<std::size_t>(f)], 1.0f,
+                        with_alpha(sp.color, 140));
             break;
         }
         case PointStatus::Coplanar: sp.color = kCoplanar; break;
@@ -392,8 +457,10 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
                 if (e.tail == e.head) {  // 2-D: the horizon is its two end vertices
                     scene.top_points.push_back({at(e.tail), 16.0f * scale, kHorizon});
                 } else {
-                    scene.top_segments.push_back({at(e.tail), at(e.head), 5.0f * scale, kHorizon});
-                    overlay.arrows.push_back({at(e.tail), at(e.head), kHorizon});
+                    glm::dvec3 a = local.of(e.tail), b = local.of(e.head);
+                    if (!Local::segment(a, b)) continue;
+                    scene.top_segments.push_back({glm::vec3(a), glm::vec3(b), 5.0f * scale, kHorizon});
+                    overlay.arrows.push_back({glm::vec3(a), glm::vec3(b), kHorizon});
                 }
             }
             marks.push_back({flat ? LegendEntry::Mark::Ring : LegendEntry::Mark::Line, kHorizon,
@@ -441,8 +508,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             overlay.labels.push_back({at(static_cast<int>(i)), std::to_string(i), {210, 214, 222, 255}, false});
     if (options.face_labels)
         for (const ReplayFace& f : faces)
-            if (const auto c = mean_of(f.polygon))
-                overlay.labels.push_back({*c, "f" + std::to_string(f.id), {255, 236, 180, 255}, false});
+            if (const auto c = local.mean_of(f.polygon))
+                overlay.labels.push_back({Local::narrow(*c), "f" + std::to_string(f.id), {255, 236, 180, 255}, false});
 
     // Caption and legend.
     overlay.title = title_of(s, replay_.step_count());

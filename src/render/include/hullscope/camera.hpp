@@ -51,6 +51,10 @@ void clamp_view(Camera& camera, const Sphere& scene, const ViewLimits& limits);
 // sphere (world coordinates) that holds everything the frame draws, which the depth range is
 // fitted to.
 struct FrameSpace {
+    // Faces and segments are cut (in double) this many units from the origin, and the depth
+    // range kept within it: float then holds every vertex GL clips to 2^-14 of a unit, a few
+    // hundredths of a pixel, where a face's far corners 10^12 units away would lose the face.
+    static constexpr double kReach = 1024;
     glm::dvec3 origin{0.0};
     double unit = 1;   // a power of two: dividing by it is exact
     Sphere content;
