@@ -478,8 +478,8 @@ TEST(ViewControl, ZoomKeepsThePointUnderTheCursor) {
         const Ray before = pick_ray(c, cursor, viewport);
         // Where the cursor's ray crosses the plane through the target, across the view.
         const glm::dvec3 out = c.axes().out;
-        const double t = glm::dot(c.target - before.origin, out) / glm::dot(before.direction, out);
-        const glm::dvec3 under = before.origin + t * before.direction;
+        const double t = glm::dot(c.target - before.origin(), out) / glm::dot(before.direction, out);
+        const glm::dvec3 under = before.origin() + t * before.direction;
         for (float clicks : {3.0f, -5.0f, 40.0f}) {
             zoom(c, clicks, cursor, viewport, scene);
             const std::optional<ScreenPoint> s = screen_point(c, under, viewport);
@@ -495,7 +495,7 @@ TEST(ViewControl, ZoomKeepsThePointUnderTheCursor) {
 TEST(ViewControl, ZoomAndPanStopAtTheLimits) {
     const Sphere scene{{3e5, 0, -1}, 2};
     const ViewLimits limits = view_limits(scene);
-    EXPECT_NEAR(limits.min_height, std::ldexp(3e5 + 2, -44), 1e-20);
+    EXPECT_NEAR(limits.min_height, std::ldexp(3e5 + 2, -50), 1e-24);
     Camera c;
     c.target = scene.centre;
     const glm::vec2 viewport(800, 600);

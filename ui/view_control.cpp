@@ -93,12 +93,13 @@ Ray pick_ray(const Camera& camera, glm::vec2 pixel, glm::vec2 viewport) {
     const glm::dvec2 ndc = view_ndc(camera, pixel, viewport);
     const Camera::Axes a = camera.axes();
     const double aspect = aspect_of(viewport);
+    const glm::dvec3 to_eye = camera.distance * a.out;
     if (camera.orthographic) {
         const double half = camera.ortho_height / 2;
-        return {camera.eye() + a.right * (ndc.x * half * aspect) + a.up * (ndc.y * half), -a.out};
+        return {camera.target, to_eye + a.right * (ndc.x * half * aspect) + a.up * (ndc.y * half), -a.out};
     }
     const double t = std::tan(glm::radians(camera.fov) / 2);
-    return {camera.eye(), glm::normalize(-a.out + a.right * (ndc.x * t * aspect) + a.up * (ndc.y * t))};
+    return {camera.target, to_eye, glm::normalize(-a.out + a.right * (ndc.x * t * aspect) + a.up * (ndc.y * t))};
 }
 
 int pick_point(std::span<const Vec3> points, const Camera& camera, glm::vec2 pixel, glm::vec2 viewport,
@@ -154,7 +155,7 @@ int pick_face(const Replay::State& state, std::span<const Vec3> points, const Ca
         if (f.polygon.size() < 3) continue;
         const std::optional<glm::dvec3> p0 = at(f.polygon[0]);
         if (!p0) continue;
-        const glm::dvec3 s = ray.origin - *p0;
+        const glm::dvec3 s = (ray.base - *p0) + ray.from_base;
         for (std::size_t k = 1; k + 1 < f.polygon.size(); ++k) {  // the fan, as drawn
             const std::optional<glm::dvec3> p1 = at(f.polygon[k]), p2 = at(f.polygon[k + 1]);
             if (!p1 || !p2) continue;

@@ -33,9 +33,12 @@ std::optional<glm::dvec3> selection_position(const Replay::State& state, std::sp
 enum class Preset { Front, Side, Top, Iso };
 void apply_preset(Camera& camera, Preset preset);  // keeps target and distance
 
-// Window pixel (x right, y down, relative to the viewport's top left) to a ray.
+// Window pixel (x right, y down, relative to the viewport's top left) to a ray. Its origin is
+// held as the camera's target and the way from there, so that zoomed to a few ulps of the
+// coordinates it still lies where the eye is.
 struct Ray {
-    glm::dvec3 origin, direction;  // direction unit
+    glm::dvec3 base, from_base, direction;  // direction unit
+    glm::dvec3 origin() const { return base + from_base; }
 };
 Ray pick_ray(const Camera& camera, glm::vec2 pixel, glm::vec2 viewport);
 

@@ -54,7 +54,7 @@ box, any of: {"yaw": -60, "pitch": 25, "distance": 4, "target": [0,0,0],
 "fov": 35, "orthographic": false, "ortho_height": 2, "shift": [0, 0]}
 (target is relative to the box's centre, in full double precision; shift
 moves the picture, in half-widths, each in [-2, 2]; yaw in [-360, 360]). The
-view may be from 2^-44 (6e-14) of the largest coordinate's magnitude to 2^20
+view may be from 2^-50 (9e-16) of the largest coordinate's magnitude to 2^20
 times the points' radius tall, its target within 1024 radii of the centre;
 the viewer's Camera tab copies its view as this JSON. The same arguments give
 the same pixels on the same GL renderer.

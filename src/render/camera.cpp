@@ -53,7 +53,7 @@ ViewLimits view_limits(const Sphere& scene) {
     // get views that keep the eye's distance and its reciprocal finite.
     constexpr double kLeast = 0x1p-1000, kMost = 0x1p1020;
     ViewLimits l;
-    l.min_height = std::clamp(std::ldexp(magnitude, -44), kLeast, kMost);  // about 250 ulps of it
+    l.min_height = std::clamp(std::ldexp(magnitude, -50), kLeast, kMost);  // 4 to 8 ulps of it
     l.max_height = std::clamp(std::ldexp(size, 20), l.min_height, kMost);
     l.max_offset = std::min(std::ldexp(size, 10), kMost);
     return l;

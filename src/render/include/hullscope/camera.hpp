@@ -37,8 +37,9 @@ struct Camera {
 };
 
 // How far a view of a scene (the points' bounding sphere) may zoom and pan: down to a view a
-// few hundred ulps of the largest coordinate tall, where doubles run out, and out or away to
-// where the points are a dot. Within these every frame's float coordinates stay finite.
+// few ulps of the largest coordinate tall, where doubles run out (points a double apart are
+// then a hundred pixels apart), and out or away to where the points are a dot. Within these
+// every frame's float coordinates stay finite.
 struct ViewLimits {
     double min_height = 0, max_height = 0;  // of Camera::view_height()
     double max_offset = 0;                  // of the target from the scene's centre
