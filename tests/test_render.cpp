@@ -1,5 +1,6 @@
-// The renderer: screenshots of telling steps compared with golden images in tests/golden/, and
-// the pieces that need no GL (PNG files, the camera).
+// The renderer: screenshots of telling steps compared with golden images in tests/golden/; the
+// same pictures of inputs scaled by 1e-39 to 1e30 and moved 1e15 extents away; a zoom of 10^13
+// onto near-duplicates; and the pieces that need no GL (PNG files, the camera).
 //
 // Goldens: tests/golden/NAME.png, with NAME.renderer.txt holding the GL_RENDERER and GL_VERSION
 // that drew it. A frame matches when at most kMaxDifferingShare of its pixels differ from the
@@ -10,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -62,13 +65,23 @@ struct Shot {
     int dimension = 3;
 };
 
-Shot shoot(const std::string& input, const std::string& type, int nth, FrameOptions options = {}) {
-    Replay replay(open_run((kGoldens / "inputs" / input).string()));
+// The input's points mapped to p * scale + offset, with the run's own events: what a trace of
+// the transformed input holds.
+struct Transform {
+    double scale = 1;
+    Vec3 offset{};
+};
+
+Shot shoot(const std::string& input, const std::string& type, int nth, FrameOptions options = {},
+           Transform t = {}) {
+    Run run = open_run((kGoldens / "inputs" / input).string());
+    for (Vec3& p : run.points) p = p * t.scale + t.offset;
+    Replay replay(std::move(run));
     replay.seek(step_of(replay, type, nth));
     ReplayScene scenes(replay);
     options.source = input;
-    Frame frame = scenes.build(options);
     Camera camera = scenes.camera(kWidth, kHeight);
+    Frame frame = scenes.build(options, scenes.space(camera));
     Shot shot;
     shot.image = renderer().render(frame.scene, frame.overlay, camera, kWidth, kHeight);
     shot.event = std::string(replay.state().event_type());
@@ -96,6 +109,45 @@ void expect_a_picture(const Image& image) {
     EXPECT_GT(share, 0.2) << "the frame has almost no background: clipped or zoomed in";
 }
 
+// Pixels of `actual` that differ from `expected` by more than the tolerance in some channel,
+// and a picture of them (red over the dimmed expected image).
+struct Difference {
+    std::size_t pixels = 0;
+    int worst = 0;
+    double share = 0;
+    Image picture;
+};
+Difference difference(const Image& expected, const Image& actual) {
+    Difference r;
+    r.picture = Image(actual.width, actual.height);
+    for (std::size_t i = 0; i < actual.rgba.size(); i += 4) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(actual.rgba[i + c] - expected.rgba[i + c]));
+        r.worst = std::max(r.worst, d);
+        const bool differs = d > kChannelTolerance;
+        r.pixels += differs;
+        for (int c = 0; c < 3; ++c) r.picture.rgba[i + c] = static_cast<std::uint8_t>(expected.rgba[i + c] / 3);
+        if (differs) r.picture.rgba[i] = 255, r.picture.rgba[i + 1] = 0, r.picture.rgba[i + 2] = 0;
+        r.picture.rgba[i + 3] = 255;
+    }
+    r.share = static_cast<double>(r.pixels) / (actual.rgba.size() / 4);
+    return r;
+}
+
+// The same picture within the goldens' tolerance; on a mismatch both go to render-out/.
+void expect_same_picture(const Image& expected, const Image& actual, const std::string& name) {
+    ASSERT_EQ(expected.width, actual.width);
+    ASSERT_EQ(expected.height, actual.height);
+    const Difference d = difference(expected, actual);
+    if (d.share <= kMaxDifferingShare) return;
+    fs::create_directories(kOut);
+    write_png((kOut / (name + ".expected.png")).string(), expected);
+    write_png((kOut / (name + ".actual.png")).string(), actual);
+    write_png((kOut / (name + ".diff.png")).string(), d.picture);
+    ADD_FAILURE() << name << ": " << d.pixels << " pixels (" << d.share * 100 << "%) differ by more than "
+                  << kChannelTolerance << " (worst " << d.worst << "); images in " << kOut;
+}
+
 void compare_with_golden(const std::string& name, const Image& actual) {
     const fs::path golden = kGoldens / (name + ".png");
     const fs::path renderer_file = kGoldens / (name + ".renderer.txt");
@@ -113,28 +165,15 @@ void compare_with_golden(const std::string& name, const Image& actual) {
     const std::string drawn_by = read_text(renderer_file);
     ASSERT_EQ(expected.width, actual.width);
     ASSERT_EQ(expected.height, actual.height);
-    Image diff(actual.width, actual.height);
-    std::size_t differing = 0;
-    int worst = 0;
-    for (std::size_t i = 0; i < actual.rgba.size(); i += 4) {
-        int d = 0;
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(actual.rgba[i + c] - expected.rgba[i + c]));
-        worst = std::max(worst, d);
-        const bool differs = d > kChannelTolerance;
-        differing += differs;
-        for (int c = 0; c < 3; ++c) diff.rgba[i + c] = static_cast<std::uint8_t>(expected.rgba[i + c] / 3);
-        if (differs) diff.rgba[i] = 255, diff.rgba[i + 1] = 0, diff.rgba[i + 2] = 0;
-        diff.rgba[i + 3] = 255;
-    }
-    const double share = static_cast<double>(differing) / (actual.rgba.size() / 4);
-    if (share <= kMaxDifferingShare) return;
+    const Difference d = difference(expected, actual);
+    if (d.share <= kMaxDifferingShare) return;
     fs::create_directories(kOut);
     const fs::path actual_path = kOut / (name + ".actual.png"), diff_path = kOut / (name + ".diff.png");
     write_png(actual_path.string(), actual);
-    write_png(diff_path.string(), diff);
-    ADD_FAILURE() << name << ": " << differing << " pixels (" << share * 100 << "%, allowed "
+    write_png(diff_path.string(), d.picture);
+    ADD_FAILURE() << name << ": " << d.pixels << " pixels (" << d.share * 100 << "%, allowed "
                   << kMaxDifferingShare * 100 << "%) differ by more than " << kChannelTolerance
-                  << " (worst " << worst << ")\n  golden drawn by: " << drawn_by
+                  << " (worst " << d.worst << ")\n  golden drawn by: " << drawn_by
                   << "  this run:        " << renderer_text() << "  actual: " << actual_path
                   << "\n  diff:   " << diff_path
                   << "\n  (HULLSCOPE_UPDATE_GOLDENS=1 rewrites the goldens if the change is meant)";
@@ -226,6 +265,180 @@ TEST(Render, CoreProfileContext) {
 
 TEST(Render, OffscreenContextIsSoftware) {  // OSMesa rasterises on the CPU, whichever driver
     EXPECT_TRUE(is_software_renderer(renderer().gl_renderer())) << renderer().gl_renderer();
+}
+
+// ---- scale, offset and zoom ---------------------------------------------------------------------
+
+// An input scaled by 2^k is the same picture, to the pixel: frames are drawn about the camera's
+// target in units of its view, which scale alike and exactly. 2^-130 is 7e-40, 2^100 1.3e30.
+TEST(RenderScale, ScaledByPowersOfTwoIsTheSamePicture) {
+    const Shot one = shoot("ball200.txt", "horizon", 1);
+    expect_a_picture(one.image);
+    for (int k : {-130, -100, -60, -20, 20, 60, 100}) {
+        const Shot s = shoot("ball200.txt", "horizon", 1, {}, {std::ldexp(1.0, k), {}});
+        expect_same_picture(one.image, s.image, "ball200_x2^" + std::to_string(k));
+        EXPECT_TRUE(s.image.rgba == one.image.rgba) << "2^" << k << ": not the same pixels";
+    }
+}
+
+// Scaled by powers of ten the coordinates round, by an ulp: the same picture within tolerance.
+TEST(RenderScale, ScaledByPowersOfTenIsTheSamePicture) {
+    FrameOptions labels;
+    labels.face_labels = true;
+    const Shot one = shoot("clusters100.txt", "inverted_face", 1, labels);
+    for (double s : {1e-30, 1e-12, 1e10, 1e17, 1e19, 1e30})
+        expect_same_picture(one.image, shoot("clusters100.txt", "inverted_face", 1, labels, {s, {}}).image,
+                            "clusters100_x" + std::to_string(std::lround(std::log10(s))));
+}
+
+// Moved 10^15 extents from the origin (and scaled), an input whose coordinates stay exact there
+// (the lattice's integers) is the same picture to the pixel; one whose coordinates round there
+// by less than a pixel (ball200, 10^6 extents away) within tolerance.
+TEST(RenderScale, MovedFarFromTheOriginIsTheSamePicture) {
+    FrameOptions labels;
+    labels.face_labels = true;
+    const Shot one = shoot("lattice3.txt", "merge", 1, labels);
+    const Vec3 far{2e15, -2e15, 2e15};  // the lattice is 2 wide: 10^15 extents on each axis
+    for (Transform t : {Transform{1, far}, Transform{1, Vec3{-2e15, 6e14, 0}},
+                        Transform{0x1p-80, far * 0x1p-80}, Transform{0x1p70, far * 0x1p70}}) {
+        const Shot s = shoot("lattice3.txt", "merge", 1, labels, t);
+        const std::string name = "lattice3_moved_x" + std::to_string(std::ilogb(t.scale));
+        expect_same_picture(one.image, s.image, name);
+        EXPECT_TRUE(s.image.rgba == one.image.rgba) << name << ": not the same pixels";
+    }
+    const Shot ball = shoot("ball200.txt", "final", 0);
+    for (double k : {-1.0, 1.0})
+        expect_same_picture(ball.image, shoot("ball200.txt", "final", 0, {}, {1, Vec3{2e6, 2e6 * k, -2e6}}).image,
+                            "ball200_moved");
+}
+
+// The ten near-duplicates 2e-13 wide on a cube's face (face_cluster.txt), focused on and zoomed
+// to a view 4e-13 tall: ten sprites apart on the face, no z-fighting with it.
+struct ClusterView {
+    Replay replay;
+    Camera camera;
+};
+ClusterView zoomed_on_cluster() {
+    ClusterView v{Replay(open_run((kGoldens / "inputs" / "face_cluster.txt").string())), {}};
+    v.replay.seek(v.replay.step_count() - 1);
+    ReplayScene scenes(v.replay);
+    v.camera = scenes.camera(kWidth, kHeight);
+    const Vec3 p = v.replay.points()[167];  // of points 158-167, the one nearest their middle
+    v.camera.target = {p.x, p.y, p.z};
+    v.camera.distance = 4e-13 / (2 * std::tan(glm::radians(v.camera.fov) / 2));
+    return v;
+}
+
+// Connected regions (4-neighbours) of pixels unlike the background, of at least `least` pixels,
+// below row `top` (clear of a compact frame's title strip).
+std::size_t blobs(const Image& image, std::size_t least, int top) {
+    const std::uint8_t* bg = image.pixel(image.width - 1, image.height - 1);
+    std::vector<char> seen(static_cast<std::size_t>(image.width) * image.height, 0);
+    std::size_t count = 0;
+    for (int y0 = top; y0 < image.height; ++y0)
+        for (int x0 = 0; x0 < image.width; ++x0) {
+            const std::size_t i0 = static_cast<std::size_t>(y0) * image.width + x0;
+            if (seen[i0] || std::equal(bg, bg + 3, image.pixel(x0, y0))) continue;
+            std::vector<std::pair<int, int>> todo{{x0, y0}};
+            seen[i0] = 1;
+            std::size_t size = 0;
+            while (!todo.empty()) {
+                auto [x, y] = todo.back();
+                todo.pop_back();
+                ++size;
+                for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < top || nx >= image.width || ny >= image.height) continue;
+                    const std::size_t j = static_cast<std::size_t>(ny) * image.width + nx;
+                    if (seen[j] || std::equal(bg, bg + 3, image.pixel(nx, ny))) continue;
+                    seen[j] = 1;
+                    todo.push_back({nx, ny});
+                }
+            }
+            count += size >= least;
+        }
+    return count;
+}
+
+TEST(RenderGolden, NearDuplicatesZoomedApart) {
+    ClusterView v = zoomed_on_cluster();
+    ReplayScene scenes(v.replay);
+    FrameOptions options;
+    options.source = "face_cluster.txt";
+    const Frame frame = scenes.build(options, scenes.space(v.camera));
+    const Image image = renderer().render(frame.scene, frame.overlay, v.camera, kWidth, kHeight);
+    compare_with_golden("near_duplicates_zoomed", image);
+    // Without the faces and edges, the points alone: ten sprites apart.
+    const Image points_only = [&] {
+        FrameOptions o;
+        o.faces = o.edges = o.iteration = false;
+        const Frame f = scenes.build(o, scenes.space(v.camera));
+        return renderer().render(f.scene, OverlayContent{}, v.camera, kWidth, kHeight);
+    }();
+    EXPECT_EQ(blobs(points_only, 12, 40), 10u) << "ten sprites apart";
+}
+
+// Camera values that used to overflow float (or NaN through it) are refused, naming the
+// field; those within range draw, also with a label at the target and the eye right by it.
+TEST(RenderCamera, ValuesBeyondTheViewLimitsAreRefused) {
+    Replay replay(open_run((kGoldens / "inputs" / "ball200.txt").string()));
+    replay.seek(step_of(replay, "horizon", 1));
+    ReplayScene scenes(replay);
+    const std::pair<const char*, const char*> refused[] = {
+        {R"({"yaw": 1e39})", "'yaw'"},
+        {R"({"distance": 1e39})", "'distance'"},
+        {R"({"distance": 1e-40})", "'distance'"},
+        {R"({"target": [1e39, 0, 0]})", "'target'"},
+        {R"({"shift": [1e39, 0]})", "'shift'"},
+        {R"({"orthographic": true, "ortho_height": 1e-40})", "'ortho_height'"},
+        {R"({"orthographic": true, "ortho_height": 1e39})", "'ortho_height'"},
+        {R"({"orthographic": true, "distance": 1e39})", "'distance'"},
+        {R"({"pitch": 1e39})", "'pitch'"},
+        {R"({"fov": 1e39})", "'fov'"},
+    };
+    for (const auto& [json, field] : refused) {
+        Camera c = scenes.camera(kWidth, kHeight);
+        const std::string e = apply_camera_json(json, c, &scenes.bounds());
+        EXPECT_NE(e.find(field), std::string::npos) << json << ": " << e;
+    }
+    // The extreme point's label at the target, the eye 1e-9 from it: drawn, where it is.
+    const Vec3 ep = replay.points()[static_cast<std::size_t>(replay.state().extreme_point()->point)];
+    Camera c = scenes.camera(kWidth, kHeight);
+    char json[200];
+    const glm::dvec3 t = glm::dvec3(ep.x, ep.y, ep.z) - scenes.bounds().centre;
+    std::snprintf(json, sizeof json, R"({"target": [%.17g, %.17g, %.17g], "distance": 1e-9})", t.x, t.y, t.z);
+    ASSERT_EQ(apply_camera_json(json, c, &scenes.bounds()), "");
+    EXPECT_EQ(c.target, glm::dvec3(ep.x, ep.y, ep.z));
+    const Frame frame = scenes.build({}, scenes.space(c));
+    const Image image = renderer().render(frame.scene, frame.overlay, c, kWidth, kHeight);
+    ASSERT_EQ(frame.overlay.labels.size(), 1u);
+    // The EP's marker at the view's centre (shifted clear of the caption), its label beside it.
+    const int cx = static_cast<int>((c.shift.x + 1) / 2 * kWidth), cy = static_cast<int>((1 - c.shift.y) / 2 * kHeight);
+    const std::uint8_t* centre = image.pixel(cx, cy);
+    EXPECT_GT(centre[0], 200) << "the extreme point's red marker";
+    EXPECT_LT(centre[1], 120);
+}
+
+// Labels behind the eye, at it, or before the near plane are not drawn; in front of it they are.
+TEST(RenderCamera, LabelsOnlyWhereThePictureShowsThem) {
+    Camera c;
+    const Sphere scene{{0, 0, 0}, 1};
+    const FrameSpace space = frame_space(c, scene);
+    const glm::dvec3 eye = c.eye(), toward = -c.axes().out;
+    Scene empty;
+    empty.space = space;
+    auto with_label = [&](glm::dvec3 at) {
+        OverlayContent o;
+        o.compact = true;
+        o.space = space;
+        o.labels.push_back({space.local(at), "LABEL", {255, 255, 255, 255}, true});
+        return renderer().render(empty, o, c, 320, 200);
+    };
+    const Image none = with_label(eye - 3.0 * toward);  // behind the eye
+    expect_same_picture(none, with_label(eye), "label_at_the_eye");
+    EXPECT_TRUE(with_label(eye).rgba == none.rgba) << "at the eye";
+    EXPECT_TRUE(with_label(eye + 1e-3 * c.distance * toward).rgba == none.rgba) << "before the near plane";
+    EXPECT_FALSE(with_label(c.target).rgba == none.rgba) << "at the target: drawn";
 }
 
 // ---- no GL ---------------------------------------------------------------------------------------
