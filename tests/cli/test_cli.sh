@@ -518,5 +518,37 @@ run "render of a missing file" 3 "$HS" render "$TMP/no-such-file.xyz" --out "$TM
 run "render --out into a missing folder" 1 "$HS" render "$DATA/cube8.xyz" --size 64x64 --out "$TMP/no-such-dir/x.png" &&
     expect "render --out: the file named" '"no-such-dir/x.png" in err'
 
+# ---- render at extreme scales and cameras (issue 14): never a crash, bad cameras refused -------
+
+"$HS" gen cube --n 300 --seed 3 --out "$TMP/c300.txt" >/dev/null 2>&1
+scaled() {  # scaled FACTOR OUT: the cube's points times FACTOR
+    python3 -c 'import sys; f = float(sys.argv[1]); l = open(sys.argv[2]).read().split("\n")
+print(l[0]); print(l[1]); [print(" ".join(repr(float(v) * f) for v in x.split())) for x in l[2:] if x.strip()]' "$1" "$TMP/c300.txt" >"$2"
+}
+for f in 5e18 1e19 1e-39 1e60; do
+    scaled "$f" "$TMP/s$f.txt"
+    run "render of a cube scaled by $f" 0 "$HS" render "$TMP/s$f.txt" --event horizon:1 --size 200x120 --out "$TMP/x.png"
+    run "render --sheet of a cube scaled by $f" 0 "$HS" render "$TMP/s$f.txt" --sheet --tiles 4 --size 200x120 --out "$TMP/x.png"
+done
+scaled 1e20 "$TMP/s1e20.txt"
+"$HS" trace "$TMP/s1e20.txt" --out "$TMP/s1e20.trace" >/dev/null 2>&1
+run "render of a trace of points at 1e20" 0 "$HS" render "$TMP/s1e20.trace" --event horizon:1 --size 200x120 --out "$TMP/x.png"
+for cam in '{"yaw": 1e39}:yaw' '{"distance": 1e39}:distance' '{"distance": 1e-40}:distance' \
+           '{"target": [1e39, 0, 0]}:target' '{"shift": [1e39, 0]}:shift' \
+           '{"orthographic": true, "ortho_height": 1e-40}:ortho_height'; do
+    run "render --camera ${cam%:*}" 2 "$HS" render "$TMP/c300.txt" --event horizon:1 --camera "${cam%:*}" --size 200x120 --out "$TMP/x.png" &&
+        expect "render --camera ${cam%:*}: names '${cam##*:}'" "\"'${cam##*:}'\" in err"
+    run "render --final --camera ${cam%:*}" 2 "$HS" render "$TMP/c300.txt" --camera "${cam%:*}" --size 200x120 --out "$TMP/x.png"
+done
+run "view --camera with a yaw of 1e39" 2 "$HS" view "$TMP/c300.txt" --camera '{"yaw": 1e39}' &&
+    expect "view --camera: names 'yaw'" "\"'yaw'\" in err"
+run "render --camera at the extreme point, 1e-9 from it" 0 "$HS" render "$TMP/c300.txt" --event horizon:1 --size 200x120 --out "$TMP/x.png" \
+    --camera "$(python3 -c 'import json, subprocess, sys
+ev = [json.loads(l) for l in subprocess.run([sys.argv[1], "events", sys.argv[2]], capture_output=True, text=True).stdout.splitlines()]
+p = next(e["point"] for e in ev if e.get("type") == "extreme_point")
+pts = [list(map(float, l.split())) for l in open(sys.argv[2]).read().split("\n")[2:] if l.strip()]
+lo = [min(q[i] for q in pts) for i in range(3)]; hi = [max(q[i] for q in pts) for i in range(3)]
+print(json.dumps({"target": [pts[p][i] - (lo[i] / 2 + hi[i] / 2) for i in range(3)], "distance": 1e-9}))' "$HS" "$TMP/c300.txt")"
+
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
