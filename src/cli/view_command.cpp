@@ -29,14 +29,17 @@ opens a generated point set instead (see `hullscope gen --list`).
 
 Keys: Space play/pause (stops at breakpoints), Right/PageDown one step on,
 Left/PageUp one step back, Up/Down next/previous iteration, Home/End the first
-and last step, F fit, Ctrl+O open a file (files also open when dropped on the
-window), Esc quit. Mouse: left drag orbits, right or middle drag pans, the
-wheel zooms, a click inspects the point or face under it.
+and last step, F focus on the selection (again, or with none: fit), Ctrl+O
+open a file (files also open when dropped on the window), Esc quit. Mouse:
+left drag orbits, right or middle drag pans, the wheel zooms toward the
+cursor, a click inspects the point or face under it, a double click focuses
+on it.
 
 --break may be given many times: an event type (merge, inverted_face,
 horizon, ...), point:N, face:N, iteration:N, or invalid (the first step at
 which the validator finds a broken invariant). --camera takes the JSON of
-`hullscope render --camera` (the Camera tab copies the view's).
+`hullscope render --camera` (the Camera tab copies the view's); a view the
+points do not allow is reported in the window once the run opens.
 
 --samples N sets the multisampling of the still 3-D view (the picture while it
 moves is single-sampled): 4 by default, 0 on a software rasteriser such as
