@@ -525,7 +525,7 @@ TEST(ViewControl, CameraJsonRoundTrips) {
     // Relative to a scene's centre, the target comes back to within an ulp of it.
     const Sphere scene{{1e15, -3, 7}, 1e3};
     c.target = scene.centre + glm::dvec3(0.125, 1e-3, 0);
-    c.ortho_height = 100;  // the coordinates' ulps are an eighth: no view much finer
+    c.ortho_height = c.distance = 100;  // the coordinates' ulps are an eighth: no view much finer
     Camera e;
     ASSERT_EQ(apply_camera_json(camera_json(c, scene), e, &scene), "");
     EXPECT_EQ(e.target, c.target);

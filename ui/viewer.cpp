@@ -713,8 +713,10 @@ void Viewer::menu_bar() {
         if (ImGui::MenuItem("Fit to the points")) fit_camera();
         if (ImGui::MenuItem("Focus on the selection", "F", false, selected_point_ >= 0 || selected_face_ >= 0))
             focus_selection();
-        if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
+        if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic)) {
             camera_.orthographic = !camera_.orthographic, view_dirty_ = true;
+            if (scenes_) clamp_view(camera_, scenes_->bounds(), view_limits(scenes_->bounds()));
+        }
         if (ImGui::MenuItem("Caption and legend", nullptr, show_overlay_)) show_overlay_ = !show_overlay_, view_dirty_ = true;
         ImGui::EndMenu();
     }
@@ -1196,6 +1198,7 @@ void Viewer::camera_tab() {
         else notify(e, true);
     }
     ImGui::InputTextMultiline("##json", &camera_text_, ImVec2(-1, 90));
+    if (changed && scenes_) clamp_view(camera_, scenes_->bounds(), view_limits(scenes_->bounds()));  // a wide fov
     if (changed) view_dirty_ = true;
 }
 

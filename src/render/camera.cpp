@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
+
+#include "hullscope/text.hpp"
 
 namespace hullscope {
 
@@ -204,25 +205,20 @@ Camera frame_plane(glm::dvec3 lo, glm::dvec3 hi, glm::dvec3 normal, double aspec
 
 namespace {
 
-std::string number_text(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
-
-// The view against the scene's limits, naming the field that sets what is out of them.
+// The view against the scene's limits, naming the field that sets what is out of them. Both
+// the perspective and the orthographic view are checked: a viewer may switch between them.
 std::string check_against(const Camera& camera, const Sphere& scene) {
     const ViewLimits l = view_limits(scene);
-    const double h = camera.view_height();
-    const double scale = camera.orthographic ? 1.0 : 2 * std::tan(glm::radians(camera.fov) / 2);
-    if (!(h >= l.min_height && h <= l.max_height)) {
-        const char* field = camera.orthographic ? "ortho_height" : "distance";
-        return std::string("--camera: '") + field + "' must be from " + number_text(l.min_height / scale) +
-               " to " + number_text(l.max_height / scale) + " for these points, not " +
-               number_text(camera.orthographic ? camera.ortho_height : camera.distance);
-    }
-    if (camera.orthographic && camera.distance > l.max_height)
-        return "--camera: 'distance' must be at most " + number_text(l.max_height) + " for these points";
+    auto out_of = [&](const char* field, double value, double per_height) {
+        return std::string("--camera: '") + field + "' must be from " + number_text(l.min_height * per_height) +
+               " to " + number_text(l.max_height * per_height) + " for these points, not " + number_text(value);
+    };
+    Camera c = camera;
+    c.orthographic = false;
+    if (const double h = c.view_height(); !(h >= l.min_height && h <= l.max_height))
+        return out_of("distance", camera.distance, 1 / (2 * std::tan(glm::radians(c.fov) / 2)));
+    if (!(camera.ortho_height >= l.min_height && camera.ortho_height <= l.max_height))
+        return out_of("ortho_height", camera.ortho_height, 1.0);
     if (const double off = glm::length(camera.target - scene.centre); !(off <= l.max_offset))
         return "--camera: 'target' must lie within " + number_text(l.max_offset) +
                " of the points' centre, not " + number_text(off);
