@@ -3,7 +3,8 @@
 # xdotool, screenshots taken with ImageMagick's import and compared with its compare. Checks that
 # stepping changes the view and the step shown (the window's title names the step), that play
 # stops at a breakpoint, that a drag turns the view, the wheel zooms it and a right drag pans it,
-# that a click in the view fills the inspector, that a bad file shows its error on screen
+# that a click in the view fills the inspector and F focuses on it, that a cube scaled by 2^63 is
+# the cube's picture, that a bad file shows its error on screen
 # while the run shown stays, and that a bad file on the command line leaves its message in the
 # window and exits 3 when closed.
 #
@@ -153,6 +154,11 @@ shot picked
 d=$(compare -metric AE -fuzz 8% "$OUT/pan.png[$SIDE_REGION]" "$OUT/picked.png[$SIDE_REGION]" null: 2>&1 | cut -d' ' -f1)
 [ "${d:-0}" -gt 500 ] && pass "a click in the view fills the inspector ($d pixels of the panel differ)" ||
     fail "a click in the view changed $d pixels of the inspector"
+# F moves the view's target to what was picked: the picture moves.
+key f
+shot focused
+d=$(differ picked focused)
+[ "${d:-0}" -gt 500 ] && pass "F focuses on the selection ($d pixels differ)" || fail "F changed $d pixels only"
 
 # A bad file: its error is shown, the run stays.
 key ctrl+o
@@ -215,6 +221,32 @@ rc=$?
 grep -q "could not open bad.txt" "$OUT/viewer_bad.err" && pass "and said why on standard error" ||
     fail "no message on standard error: $(cat "$OUT/viewer_bad.err")"
 trap - EXIT
+
+# A cube scaled by 2^63 (9.2e18; 5e18 and more crashed the viewer) is the picture of the cube
+# itself, but for the tolerance in the caption.
+"$HS" gen cube --n 300 --seed 3 --out "$OUT/c300.txt" >/dev/null 2>&1
+python3 -c 'import sys; l = open(sys.argv[1]).read().split("\n")
+print(l[0]); print(l[1]); [print(" ".join(repr(float(v) * 2.0 ** 63) for v in x.split())) for x in l[2:] if x.strip()]' \
+    "$OUT/c300.txt" >"$OUT/c300_2e63.txt"
+for f in c300 c300_2e63; do
+    "$HS" view "$OUT/$f.txt" --quit-after 6 >"$OUT/viewer_$f.out" 2>"$OUT/viewer_$f.err" &
+    VIEWER=$!
+    trap cleanup EXIT
+    if wait_window && wait_title "$f.txt - step"; then
+        sleep 2.5
+        shot "view_$f"
+    else
+        fail "no window for $f.txt"
+    fi
+    wait $VIEWER
+    rc=$?
+    [ $rc -eq 0 ] && pass "view $f.txt: exit 0" || fail "view $f.txt exited with $rc: $(head -c 300 "$OUT/viewer_$f.err")"
+    trap - EXIT
+done
+BELOW_CAPTION='660x620+345+110'  # the view less the caption's lines (the name, the tolerance)
+d=$(compare -metric AE -fuzz 8% "$OUT/view_c300.png[$BELOW_CAPTION]" "$OUT/view_c300_2e63.png[$BELOW_CAPTION]" null: 2>&1 | cut -d' ' -f1)
+[ -n "$d" ] && [ "$d" -lt 100 ] && pass "the cube scaled by 2^63 is the cube's picture ($d pixels differ)" ||
+    fail "the cube scaled by 2^63 differs from the cube in ${d:-?} pixels"
 
 if [ $failures -gt 0 ]; then
     echo "$failures check(s) failed; screenshots and the viewer's log are in $OUT"
