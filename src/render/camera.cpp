@@ -120,12 +120,13 @@ ViewTransform view_transform(const Camera& camera, double aspect, const FrameSpa
         projection = glm::ortho(-h / 2 * aspect, h / 2 * aspect, -h / 2, h / 2, near, far);
         t.depth_per_bias = static_cast<float>(h / 3 * 2 / (far - near));
     } else {
-        // Nearer than a twentieth of the distance is left out: with the eye inside the hull,
-        // what passes by it would cover the view.
+        // The near plane at a twentieth of the distance, wherever the points are: with the eye
+        // inside the hull, what passes by it would cover the view; and llvmpipe draws points a
+        // third slower with it at the nearest point (bench_render).
         const double tan_half = std::tan(glm::radians(camera.fov) / 2);
         const double room = (FrameSpace::kReach - glm::length(eye)) /
                             std::sqrt(1 + tan_half * tan_half * glm::dot(spread, spread));
-        near = std::max(near, d * 0.05), far = std::min({far, d * kPerspectiveDepthDistances, room});
+        near = d * 0.05, far = std::min({far, d * kPerspectiveDepthDistances, room});
         if (!(far > near)) near = d * 0.05, far = std::max(d * 0.1, std::min(d * kPerspectiveDepthDistances, room));
         projection = glm::perspective(glm::radians(camera.fov), aspect, near, far);
         t.depth_per_bias = static_cast<float>(2 * far * near / (far - near));
