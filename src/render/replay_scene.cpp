@@ -184,8 +184,8 @@ public:
         return offset(c * (1.0 / static_cast<double>(k)));
     }
 
-    // A convex polygon (corners in units) as a fan of triangles, cut at the reach.
-    void fan(std::vector<FaceVertex>& out, std::vector<glm::dvec3> corners, glm::vec3 normal, Rgba color) const {
+    // A convex polygon (corners in units) as a fan of triangles, cut at the reach (in place).
+    static void fan(std::vector<FaceVertex>& out, std::vector<glm::dvec3>& corners, glm::vec3 normal, Rgba color) {
         if (!inside(corners)) corners = cut(std::move(corners));
         for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
             out.push_back({glm::vec3(corners[0]), normal, color});
@@ -306,7 +306,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
     auto fill = [&](std::vector<FaceVertex>& out, std::span<const int> polygon, Rgba color) {
         if (flat) {
             if (polygon.size() != 2 || !valid(polygon[0]) || !valid(polygon[1])) return;
-            local.fan(out, {centre, local.of(polygon[0]), local.of(polygon[1])}, normal, color);
+            corners.assign({centre, local.of(polygon[0]), local.of(polygon[1])});
+            Local::fan(out, corners, normal, color);
             return;
         }
         if (polygon.size() < 3) return;
@@ -315,7 +316,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             if (!valid(p)) return;
             corners.push_back(local.of(p));
         }
-        local.fan(out, corners, polygon_normal(points, polygon), color);
+        Local::fan(out, corners, polygon_normal(points, polygon), color);
     };
     auto outline = [&](std::vector<Segment>& out, std::span<const int> polygon, Rgba color, float width) {
         const std::size_t k = polygon.size();
