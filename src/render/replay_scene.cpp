@@ -98,45 +98,175 @@ ReplayScene::ReplayScene(const Replay& replay) : replay_(replay) {
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
-    const Vec3 c = (lo + hi) * 0.5;
-    positions_.reserve(points.size());
-    for (const Vec3& p : points)
-        positions_.emplace_back(static_cast<float>(p.x - c.x), static_cast<float>(p.y - c.y),
-                                static_cast<float>(p.z - c.z));
-    hi_ = {static_cast<float>(hi.x - c.x), static_cast<float>(hi.y - c.y), static_cast<float>(hi.z - c.z)};
-    lo_ = -hi_;
-    for (const glm::vec3& p : positions_) radius_ = std::max(radius_, glm::length(p));
+    lo_ = {lo.x, lo.y, lo.z}, hi_ = {hi.x, hi.y, hi.z};
+    bounds_.centre = lo_ * 0.5 + hi_ * 0.5;  // halves first: no overflow
+    // The radius scaled by a power of two about 1 first: squares of coordinates near double's
+    // ends would overflow or vanish.
+    const glm::dvec3 half = hi_ * 0.5 - lo_ * 0.5;
+    const double largest = std::max({half.x, half.y, half.z});
+    const double s = largest > 0 ? std::ldexp(1.0, -std::ilogb(largest)) : 1.0;
+    double r = 0;
+    for (const Vec3& p : points) r = std::max(r, glm::length((glm::dvec3(p.x, p.y, p.z) - bounds_.centre) * s));
+    bounds_.radius = r / s;
 }
-
 
 Camera ReplayScene::camera(int width, int height, bool compact) const {
     const Replay::State& s = replay_.state();
-    const float w = static_cast<float>(width), h = static_cast<float>(height), aspect = w / h;
+    const double w = width, h = height, aspect = w / h;
     // The legend's column (about 250 px) and the caption's rows (about 90 px) at the top left;
     // a compact frame has only its title strip. Frames too small for both keep the whole.
     Inset inset;
     if (compact)
-        inset.top = std::min(0.3f, 24.0f / h);
+        inset.top = static_cast<float>(std::min(0.3, 24.0 / h));
     else if (w >= 500 && h >= 300)
-        inset.left = 255.0f / w, inset.top = 92.0f / h;
+        inset.left = static_cast<float>(255.0 / w), inset.top = static_cast<float>(92.0 / h);
+    Camera c;
     if (s.dimension() == 2) {
         const Vec3 n = s.normal();
-        glm::vec3 normal(static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z));
+        glm::dvec3 normal(n.x, n.y, n.z);
         if (glm::length(normal) == 0) normal = {0, 0, 1};
-        return frame_plane(lo_, hi_, normal, aspect, inset);
+        c = frame_plane(lo_, hi_, normal, aspect, inset);
+    } else {
+        c = frame_sphere(bounds_, aspect, Camera{}, inset);
     }
-    return frame_sphere(glm::vec3(0.0f), radius_, aspect, Camera{}, inset);
+    clamp_view(c, bounds_, view_limits(bounds_));  // one point (or all coincident) far from 1
+    return c;
 }
 
+namespace {
+
+// A polygon's unit normal (Newell's, CCW seen from outside), in double precision about its
+// first corner and scaled by a power of two to about 1 first, so that it neither overflows
+// nor vanishes at any scale of the input.
+glm::vec3 polygon_normal(std::span<const Vec3> points, std::span<const int> polygon) {
+    const Vec3 o = points[static_cast<std::size_t>(polygon[0])];
+    double m = 0;
+    for (int p : polygon) {
+        const Vec3 d = points[static_cast<std::size_t>(p)] - o;
+        m = std::max({m, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    }
+    if (!(m > 0)) return glm::vec3(0.0f);
+    const double s = std::ldexp(1.0, -std::ilogb(m));
+    glm::dvec3 n(0.0);
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const Vec3 a = (points[static_cast<std::size_t>(polygon[i])] - o) * s;
+        const Vec3 b = (points[static_cast<std::size_t>(polygon[(i + 1) % polygon.size()])] - o) * s;
+        n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    }
+    const double len = glm::length(n);
+    return len > 0 ? glm::vec3(n / len) : glm::vec3(0.0f);
+}
+
+// A frame's float coordinates (FrameSpace): a point in double about the space's origin, scaled
+// by its unit (a power of two, exactly), converted only then; faces and segments cut in double
+// at the space's reach first, so that no vertex GL clips is beyond float's precision.
+class Local {
+public:
+    Local(std::span<const Vec3> points, const FrameSpace& space)
+        : points_(points), origin_{space.origin.x, space.origin.y, space.origin.z}, inv_unit_(1.0 / space.unit) {}
+
+    bool valid(int p) const { return p >= 0 && static_cast<std::size_t>(p) < points_.size(); }
+    // In units from the origin, in double.
+    glm::dvec3 of(int p) const { return offset(points_[static_cast<std::size_t>(p)] - origin_); }
+    glm::dvec3 offset(Vec3 from_origin) const { return glm::dvec3(from_origin.x, from_origin.y, from_origin.z) * inv_unit_; }
+    // As float; a point far outside any view it may be drawn in is held where float can still
+    // square it (GL leaves it out all the same).
+    static glm::vec3 narrow(glm::dvec3 v) { return glm::vec3(glm::clamp(v, glm::dvec3(-1e18), glm::dvec3(1e18))); }
+    glm::vec3 point(int p) const { return narrow(of(p)); }
+    // The mean of the valid corners, taken of the corners less the origin: far from it, sums
+    // of the coordinates themselves would lose what the mean is looked at for.
+    std::optional<glm::dvec3> mean_of(std::span<const int> polygon) const {
+        Vec3 c{};
+        std::size_t k = 0;
+        for (int p : polygon)
+            if (valid(p)) c += points_[static_cast<std::size_t>(p)] - origin_, ++k;
+        if (k == 0) return std::nullopt;
+        return offset(c * (1.0 / static_cast<double>(k)));
+    }
+
+    // A convex polygon (corners in units) as a fan of triangles, cut at the reach (in place).
+    static void fan(std::vector<FaceVertex>& out, std::vector<glm::dvec3>& corners, glm::vec3 normal, Rgba color) {
+        if (!inside(corners)) corners = cut(std::move(corners));
+        for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+            out.push_back({glm::vec3(corners[0]), normal, color});
+            out.push_back({glm::vec3(corners[i]), normal, color});
+            out.push_back({glm::vec3(corners[i + 1]), normal, color});
+        }
+    }
+    // The part of a -> b within the reach; false when none is.
+    static bool segment(glm::dvec3& a, glm::dvec3& b) {
+        constexpr double r = FrameSpace::kReach;
+        double t0 = 0, t1 = 1;
+        const glm::dvec3 d = b - a;
+        for (int k = 0; k < 3; ++k) {
+            for (double side : {-1.0, 1.0}) {  // side * (a + t d) <= r
+                const double p = side * d[k], q = r - side * a[k];
+                if (p == 0) {
+                    if (q < 0) return false;
+                } else if (p > 0) {
+                    t1 = std::min(t1, q / p);
+                } else {
+                    t0 = std::max(t0, q / p);
+                }
+            }
+        }
+        if (!(t0 <= t1)) return false;
+        const glm::dvec3 a0 = a;
+        a = a0 + t0 * d, b = a0 + t1 * d;
+        return true;
+    }
+
+private:
+    static bool inside(const std::vector<glm::dvec3>& corners) {
+        for (const glm::dvec3& c : corners)
+            if (std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)}) > FrameSpace::kReach) return false;
+        return true;
+    }
+    // Sutherland-Hodgman against the six faces of the reach's cube.
+    static std::vector<glm::dvec3> cut(std::vector<glm::dvec3> poly) {
+        constexpr double r = FrameSpace::kReach;
+        std::vector<glm::dvec3> next;
+        for (int k = 0; k < 3; ++k) {
+            for (double side : {-1.0, 1.0}) {
+                next.clear();
+                for (std::size_t i = 0; i < poly.size(); ++i) {
+                    const glm::dvec3 a = poly[i], b = poly[(i + 1) % poly.size()];
+                    const double da = r - side * a[k], db = r - side * b[k];  // >= 0 inside
+                    if (da >= 0) next.push_back(a);
+                    if ((da >= 0) != (db >= 0)) next.push_back(a + (b - a) * (da / (da - db)));
+                }
+                poly.swap(next);
+            }
+        }
+        return poly;
+    }
+
+    std::span<const Vec3> points_;
+    Vec3 origin_;
+    double inv_unit_;
+};
+
+}  // namespace
+
 Frame ReplayScene::build(const FrameOptions& options) const {
+    FrameSpace space;
+    space.origin = bounds_.centre;
+    space.unit = bounds_.radius > 0 ? std::ldexp(1.0, std::ilogb(bounds_.radius)) : 1.0;
+    space.content = bounds_;
+    return build(options, space);
+}
+
+Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) const {
     const Replay::State& s = replay_.state();
-    const std::size_t n = positions_.size();
+    const std::span<const Vec3> points = replay_.points();
+    const std::size_t n = points.size();
     const std::size_t step = s.step();
     const bool flat = s.dimension() == 2;
     Frame frame;
     Scene& scene = frame.scene;
     OverlayContent& overlay = frame.overlay;
     scene.lit = !flat;
+    scene.space = overlay.space = space;
     overlay.compact = options.compact;
 
     glm::vec3 normal(0, 0, 1);
@@ -145,16 +275,12 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         if (length(v) > 0) normal = glm::normalize(glm::vec3(static_cast<float>(v.x), static_cast<float>(v.y),
                                                              static_cast<float>(v.z)));
     }
-    auto at = [&](int p) { return positions_[static_cast<std::size_t>(p)]; };
-    auto valid = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < n; };
-    // The mean of a polygon's valid corners (conflict lines and face labels point there).
-    auto mean_of = [&](std::span<const int> polygon) -> std::optional<glm::vec3> {
-        glm::vec3 c(0.0f);
-        int k = 0;
-        for (int p : polygon)
-            if (valid(p)) c += at(p), ++k;
-        if (k == 0) return std::nullopt;
-        return c / static_cast<float>(k);
+    const Local local(points, space);
+    auto at = [&](int p) { return local.point(p); };
+    auto valid = [&](int p) { return local.valid(p); };
+    // A segment between two points (in units), cut at the frame's reach.
+    auto segment = [&](std::vector<Segment>& out, glm::dvec3 a, glm::dvec3 b, float width, Rgba color) {
+        if (Local::segment(a, b)) out.push_back({glm::vec3(a), glm::vec3(b), width, color});
     };
 
     // Faces: fans of their polygons, an edge a pair of points in 2-D.
@@ -168,46 +294,36 @@ Frame ReplayScene::build(const FrameOptions& options) const {
         color_of[static_cast<std::size_t>(id)] = c;
     };
     // The centre of the polygon in 2-D runs, for fans from it to every edge.
-    glm::vec3 centre(0.0f);
+    glm::dvec3 centre(0.0);
     if (flat) {
-        std::size_t k = 0;
-        for (const ReplayFace& f : faces)
-            for (int p : f.polygon)
-                if (valid(p)) centre += at(p), ++k;
-        if (k) centre /= static_cast<float>(k);
+        std::vector<int> corners;
+        for (const ReplayFace& f : faces) corners.insert(corners.end(), f.polygon.begin(), f.polygon.end());
+        centre = local.mean_of(corners).value_or(glm::dvec3(0.0));
     }
     const float scale = options.compact ? 0.6f : 1.0f;  // marks shrink on a contact sheet
     const float edge_px = n > 20000 ? 1.0f : 1.5f;
+    std::vector<glm::dvec3> corners;
     auto fill = [&](std::vector<FaceVertex>& out, std::span<const int> polygon, Rgba color) {
         if (flat) {
             if (polygon.size() != 2 || !valid(polygon[0]) || !valid(polygon[1])) return;
-            out.push_back({centre, normal, color});
-            out.push_back({at(polygon[0]), normal, color});
-            out.push_back({at(polygon[1]), normal, color});
+            corners.assign({centre, local.of(polygon[0]), local.of(polygon[1])});
+            Local::fan(out, corners, normal, color);
             return;
         }
         if (polygon.size() < 3) return;
-        for (int p : polygon)
+        corners.clear();
+        for (int p : polygon) {
             if (!valid(p)) return;
-        // Newell's normal, good for any planar polygon.
-        glm::vec3 nrm(0.0f);
-        for (std::size_t i = 0; i < polygon.size(); ++i) {
-            glm::vec3 a = at(polygon[i]), b = at(polygon[(i + 1) % polygon.size()]);
-            nrm += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+            corners.push_back(local.of(p));
         }
-        if (glm::length(nrm) > 0) nrm = glm::normalize(nrm);
-        for (std::size_t i = 1; i + 1 < polygon.size(); ++i) {
-            out.push_back({at(polygon[0]), nrm, color});
-            out.push_back({at(polygon[i]), nrm, color});
-            out.push_back({at(polygon[i + 1]), nrm, color});
-        }
+        Local::fan(out, corners, polygon_normal(points, polygon), color);
     };
     auto outline = [&](std::vector<Segment>& out, std::span<const int> polygon, Rgba color, float width) {
         const std::size_t k = polygon.size();
         if (k < 2) return;
         for (std::size_t i = 0; i < (k == 2 ? 1 : k); ++i) {
             int a = polygon[i], b = polygon[(i + 1) % k];
-            if (valid(a) && valid(b)) out.push_back({at(a), at(b), width, color});
+            if (valid(a) && valid(b)) segment(out, local.of(a), local.of(b), width, color);
         }
     };
     const float opacity = std::clamp(options.face_opacity, 0.0f, 1.0f);
@@ -228,7 +344,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
             const std::size_t k = f.polygon.size();
             for (std::size_t i = 0; i < k; ++i) {
                 int a = f.polygon[i], b = f.polygon[(i + 1) % k];
-                if (a < b && valid(a) && valid(b)) scene.edges.push_back({at(a), at(b), edge_px, kEdge});
+                if (a < b && valid(a) && valid(b)) segment(scene.edges, local.of(a), local.of(b), edge_px, kEdge);
             }
         }
     }
@@ -268,11 +384,11 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     std::array<std::size_t, 5> seen{};
     scene.points.reserve(n);
     // Lines from outside points to their faces' centres, for the conflict lists.
-    std::vector<glm::vec3> centre_of;
+    std::vector<glm::dvec3> centre_of;
     if (options.conflict_lines) {
-        centre_of.assign(color_of.size(), glm::vec3(std::numeric_limits<float>::quiet_NaN()));
+        centre_of.assign(color_of.size(), glm::dvec3(std::numeric_limits<double>::quiet_NaN()));
         for (const ReplayFace& f : faces)
-            if (const auto c = mean_of(f.polygon); c && f.id >= 0) centre_of[static_cast<std::size_t>(f.id)] = *c;
+            if (const auto c = local.mean_of(f.polygon); c && f.id >= 0) centre_of[static_cast<std::size_t>(f.id)] = *c;
     }
     for (std::size_t i = 0; i < n; ++i) {
         const PointStatus st = status[i];
@@ -281,7 +397,7 @@ Frame ReplayScene::build(const FrameOptions& options) const {
             static_cast<int>(i) != options.selected_point)
             continue;
         frame.drawn_points[i] = 1;
-        PointSprite sp{positions_[i], base, kUnprocessed};
+        PointSprite sp{at(static_cast<int>(i)), base, kUnprocessed};
         switch (st) {
         case PointStatus::Unprocessed: break;
         case PointStatus::Assigned: {
@@ -290,8 +406,8 @@ Frame ReplayScene::build(const FrameOptions& options) const {
             sp.size_px = base + 1;
             if (options.conflict_lines && f >= 0 && static_cast<std::size_t>(f) < centre_of.size() &&
                 !std::isnan(centre_of[static_cast<std::size_t>(f)].x))
-                scene.edges.push_back({positions_[i], centre_of[static_cast<std::size_t>(f)], 1.0f,
-                                       with_alpha(sp.color, 140)});
+                segment(scene.edges, local.of(static_cast<int>(i)), centre_of[static_cast<std::size_t>(f)], 1.0f,
+                        with_alpha(sp.color, 140));
             break;
         }
         case PointStatus::Coplanar: sp.color = kCoplanar; break;
@@ -342,8 +458,10 @@ Frame ReplayScene::build(const FrameOptions& options) const {
                 if (e.tail == e.head) {  // 2-D: the horizon is its two end vertices
                     scene.top_points.push_back({at(e.tail), 16.0f * scale, kHorizon});
                 } else {
-                    scene.top_segments.push_back({at(e.tail), at(e.head), 5.0f * scale, kHorizon});
-                    overlay.arrows.push_back({at(e.tail), at(e.head), kHorizon});
+                    glm::dvec3 a = local.of(e.tail), b = local.of(e.head);
+                    if (!Local::segment(a, b)) continue;
+                    scene.top_segments.push_back({glm::vec3(a), glm::vec3(b), 5.0f * scale, kHorizon});
+                    overlay.arrows.push_back({glm::vec3(a), glm::vec3(b), kHorizon});
                 }
             }
             marks.push_back({flat ? LegendEntry::Mark::Ring : LegendEntry::Mark::Line, kHorizon,
@@ -388,11 +506,11 @@ Frame ReplayScene::build(const FrameOptions& options) const {
     // Optional labels.
     if (options.point_labels)
         for (std::size_t i = 0; i < n; ++i)
-            overlay.labels.push_back({positions_[i], std::to_string(i), {210, 214, 222, 255}, false});
+            overlay.labels.push_back({at(static_cast<int>(i)), std::to_string(i), {210, 214, 222, 255}, false});
     if (options.face_labels)
         for (const ReplayFace& f : faces)
-            if (const auto c = mean_of(f.polygon))
-                overlay.labels.push_back({*c, "f" + std::to_string(f.id), {255, 236, 180, 255}, false});
+            if (const auto c = local.mean_of(f.polygon))
+                overlay.labels.push_back({Local::narrow(*c), "f" + std::to_string(f.id), {255, 236, 180, 255}, false});
 
     // Caption and legend.
     overlay.title = title_of(s, replay_.step_count());
