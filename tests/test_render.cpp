@@ -3,11 +3,10 @@
 // onto near-duplicates; and the pieces that need no GL (PNG files, the camera).
 //
 // Goldens: tests/golden/NAME.png, with NAME.renderer.txt holding the GL_RENDERER and GL_VERSION
-// that drew it. A frame matches when at most kMaxDifferingShare of its pixels differ from the
-// golden by more than kChannelTolerance in some channel; the same renderer gives identical
-// pixels, the tolerance absorbs small rasterisation differences between Mesa versions. On a
-// mismatch the actual image and a diff (differing pixels red over a dimmed golden) are written
-// to render-out/ in the build folder. HULLSCOPE_UPDATE_GOLDENS=1 rewrites the goldens instead.
+// that drew it. A frame matches by compare_images' rule (image.hpp: at most 0.2% of its pixels
+// differ from the golden by more than 16 of 255 in some channel), the one `render --compare`
+// applies. On a mismatch the actual image and a diff (differing pixels red over a dimmed
+// golden) are written to render-out/ in the build folder. HULLSCOPE_UPDATE_GOLDENS=1 rewrites the goldens instead.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,8 +31,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kChannelTolerance = 16;          // out of 255
-constexpr double kMaxDifferingShare = 0.002;   // 0.2% of the pixels
+// The same rule as `hullscope render --compare` (image.hpp).
+constexpr ImageMatchRule kRule;
 constexpr int kWidth = 800, kHeight = 450;
 
 const fs::path kGoldens = HULLSCOPE_GOLDEN_DIR;
@@ -109,43 +108,18 @@ void expect_a_picture(const Image& image) {
     EXPECT_GT(share, 0.2) << "the frame has almost no background: clipped or zoomed in";
 }
 
-// Pixels of `actual` that differ from `expected` by more than the tolerance in some channel,
-// and a picture of them (red over the dimmed expected image).
-struct Difference {
-    std::size_t pixels = 0;
-    int worst = 0;
-    double share = 0;
-    Image picture;
-};
-Difference difference(const Image& expected, const Image& actual) {
-    Difference r;
-    r.picture = Image(actual.width, actual.height);
-    for (std::size_t i = 0; i < actual.rgba.size(); i += 4) {
-        int d = 0;
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(actual.rgba[i + c] - expected.rgba[i + c]));
-        r.worst = std::max(r.worst, d);
-        const bool differs = d > kChannelTolerance;
-        r.pixels += differs;
-        for (int c = 0; c < 3; ++c) r.picture.rgba[i + c] = static_cast<std::uint8_t>(expected.rgba[i + c] / 3);
-        if (differs) r.picture.rgba[i] = 255, r.picture.rgba[i + 1] = 0, r.picture.rgba[i + 2] = 0;
-        r.picture.rgba[i + 3] = 255;
-    }
-    r.share = static_cast<double>(r.pixels) / (actual.rgba.size() / 4);
-    return r;
-}
-
 // The same picture within the goldens' tolerance; on a mismatch both go to render-out/.
 void expect_same_picture(const Image& expected, const Image& actual, const std::string& name) {
     ASSERT_EQ(expected.width, actual.width);
     ASSERT_EQ(expected.height, actual.height);
-    const Difference d = difference(expected, actual);
-    if (d.share <= kMaxDifferingShare) return;
+    const ImageDifference d = compare_images(expected, actual, kRule);
+    if (d.matches(kRule)) return;
     fs::create_directories(kOut);
     write_png((kOut / (name + ".expected.png")).string(), expected);
     write_png((kOut / (name + ".actual.png")).string(), actual);
     write_png((kOut / (name + ".diff.png")).string(), d.picture);
     ADD_FAILURE() << name << ": " << d.pixels << " pixels (" << d.share * 100 << "%) differ by more than "
-                  << kChannelTolerance << " (worst " << d.worst << "); images in " << kOut;
+                  << kRule.channel_tolerance << " (worst " << d.worst << "); images in " << kOut;
 }
 
 void compare_with_golden(const std::string& name, const Image& actual) {
@@ -165,14 +139,14 @@ void compare_with_golden(const std::string& name, const Image& actual) {
     const std::string drawn_by = read_text(renderer_file);
     ASSERT_EQ(expected.width, actual.width);
     ASSERT_EQ(expected.height, actual.height);
-    const Difference d = difference(expected, actual);
-    if (d.share <= kMaxDifferingShare) return;
+    const ImageDifference d = compare_images(expected, actual, kRule);
+    if (d.matches(kRule)) return;
     fs::create_directories(kOut);
     const fs::path actual_path = kOut / (name + ".actual.png"), diff_path = kOut / (name + ".diff.png");
     write_png(actual_path.string(), actual);
     write_png(diff_path.string(), d.picture);
     ADD_FAILURE() << name << ": " << d.pixels << " pixels (" << d.share * 100 << "%, allowed "
-                  << kMaxDifferingShare * 100 << "%) differ by more than " << kChannelTolerance
+                  << kRule.max_share * 100 << "%) differ by more than " << kRule.channel_tolerance
                   << " (worst " << d.worst << ")\n  golden drawn by: " << drawn_by
                   << "  this run:        " << renderer_text() << "  actual: " << actual_path
                   << "\n  diff:   " << diff_path

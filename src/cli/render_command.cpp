@@ -3,6 +3,7 @@
 #include "render_command.hpp"
 
 #include <algorithm>
+#include <span>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -19,6 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "hullscope/headless.hpp"
+#include "hullscope/image.hpp"
+#include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/renderer.hpp"
 #include "hullscope/replay.hpp"
@@ -88,11 +91,56 @@ int usage(const std::string& message) {
     return kUsage;
 }
 
+// --threshold: "0.2%", or a fraction ("0.002"), from 0 to 100%.
+std::string check_threshold(const std::string& text, double* share = nullptr) {
+    const bool percent = !text.empty() && text.back() == '%';
+    double v = 0;
+    const std::string e = check_real(percent ? text.substr(0, text.size() - 1) : text, 0, percent ? 100 : 1, &v);
+    if (!e.empty()) return "must be a share of the pixels, as 0.2% or 0.002 (0 to 100%), not '" + text + "'";
+    if (share) *share = percent ? v / 100 : v;
+    return "";
+}
+
+std::string percent_text(double share) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g%%", share * 100);
+    return buf;
+}
+
+// --compare: the picture against the golden one by the rule of the project's own golden tests
+// (compare_images). Adds "compare" to the JSON line; false when they differ, said on stderr.
+bool matches_golden(const Image& image, const std::string& golden_path, const std::string& threshold,
+                    const std::string& diff, nlohmann::ordered_json& line) {
+    Image golden;
+    std::string error;
+    if (!read_png(golden_path, golden, &error)) throw ReadError(error);
+    ImageMatchRule rule;
+    check_threshold(threshold, &rule.max_share);
+    const ImageDifference d = compare_images(golden, image, rule);
+    line["compare"] = {{"golden", golden_path}, {"matches", d.matches(rule)}, {"differing_pixels", d.pixels},
+                       {"share", d.share}, {"threshold", rule.max_share}, {"worst", d.worst}};
+    if (!diff.empty() && d.same_size) {
+        if (!write_png(diff, d.picture, &error)) throw WriteError(error);
+        line["compare"]["diff"] = diff;
+    }
+    if (d.matches(rule)) return true;
+    if (!d.same_size)
+        std::cerr << "hullscope render: the picture is " << image.width << "x" << image.height << ", the golden "
+                  << golden_path << " " << golden.width << "x" << golden.height << '\n';
+    else
+        std::cerr << "hullscope render: " << d.pixels << " pixels (" << percent_text(d.share) << ", allowed "
+                  << percent_text(rule.max_share) << ") differ from " << golden_path << " by more than "
+                  << rule.channel_tolerance << " of 255" << (diff.empty() ? "" : "; differences in " + diff)
+                  << '\n';
+    return false;
+}
+
 }  // namespace
 
 struct RenderCommand::Options {
     std::string input, step, event, steps, size = "1280x720", camera, out = "shot.png";
-    bool final_step = false, sheet = false, point_labels = false, face_labels = false;
+    std::string compare, threshold = "0.2%", diff, caption_name;
+    bool final_step = false, sheet = false, point_labels = false, face_labels = false, no_caption = false;
     std::size_t tiles = 16;
     double eps = 0;
 };
@@ -119,6 +167,15 @@ RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->add_flag("--point-labels", o.point_labels, "label every point with its index");
     sub_->add_flag("--face-labels", o.face_labels, "label every face with its id");
     add_eps_option(sub_, o.eps, "tolerance for a point file (0: derived from the data)");
+    sub_->add_flag("--no-caption", o.no_caption, "no caption panel (the legend stays)");
+    sub_->add_option("--caption-name", o.caption_name, "the input's name in the caption (default: the file's)")
+        ->option_text("NAME");
+    sub_->add_option("--compare", o.compare, "compare the picture with GOLDEN: exit 1 when it differs")
+        ->option_text("GOLDEN.png");
+    sub_->add_option("--threshold", o.threshold, "--compare: the share of pixels allowed to differ (default 0.2%)")
+        ->check(CLI::Validator([](const std::string& s) { return check_threshold(s); }, ""))
+        ->option_text("P");
+    sub_->add_option("--diff", o.diff, "--compare: write the differing pixels, red, to PNG")->option_text("PNG");
 }
 
 RenderCommand::~RenderCommand() = default;
@@ -131,6 +188,19 @@ int RenderCommand::run() const {
     if (!size) return usage("--size must be WxH, each from 16 to 8192, not '" + o.size + "'");
     if (o.sheet && !o.step.empty()) return usage("--sheet takes --steps A:B or the whole run, not --step");
     if (o.sheet && !o.event.empty()) return usage("--sheet takes --steps A:B or the whole run, not --event");
+    if (!o.compare.empty() && !o.sheet && !o.steps.empty())
+        return usage("--compare takes one picture: --step, --event, --final or --sheet, not --steps");
+    if (o.compare.empty() && (!o.diff.empty() || sub_->count("--threshold") > 0))
+        return usage("--diff and --threshold go with --compare GOLDEN.png");
+    if (!o.event.empty()) {
+        const std::string type = o.event.substr(0, o.event.rfind(':'));
+        const std::span<const std::string_view> names = event_type_names();
+        if (std::find(names.begin(), names.end(), type) == names.end()) {
+            std::string all;
+            for (std::string_view t : names) all += (all.empty() ? "" : ", ") + std::string(t);
+            return usage("--event " + o.event + ": '" + type + "' is not an event type (" + all + ")");
+        }
+    }
 
     HullOptions options;
     options.tolerance = o.eps;
@@ -188,21 +258,25 @@ int RenderCommand::run() const {
     FrameOptions frame_options;
     frame_options.point_labels = o.point_labels;
     frame_options.face_labels = o.face_labels;
-    frame_options.source = base_name(o.input);
+    frame_options.source = o.caption_name.empty() ? base_name(o.input) : o.caption_name;
+    frame_options.caption = !o.no_caption;
 
     // The camera for a frame of w x h.
     auto camera_for = [&](int w, int h, Camera& camera) -> std::string {
         camera = scenes.camera(w, h, o.sheet);
         return o.camera.empty() ? std::string() : apply_camera_json(o.camera, camera, &scenes.bounds());
     };
-    auto report = [&](const std::string& path, std::size_t step, int w, int h, double ms, double cpu_ms) {
-        nlohmann::ordered_json line = {{"out", path}, {"width", w}, {"height", h}, {"step", step},
-                                       {"steps", last + 1}};
+    // The JSON line of a picture written; false when --compare found it different.
+    auto report = [&](const std::string& path, const Image& image, std::size_t step, double ms, double cpu_ms) {
+        nlohmann::ordered_json line = {{"out", path}, {"width", image.width}, {"height", image.height},
+                                       {"step", step}, {"steps", last + 1}};
         if (step > 0) line["event"] = event_type_name(replay.events()[step - 1]);
         line["render_ms"] = std::round(ms * 100) / 100;
         line["cpu_ms"] = std::round(cpu_ms * 100) / 100;
         line["renderer"] = renderer->gl_renderer();
+        const bool same = o.compare.empty() || matches_golden(image, o.compare, o.threshold, o.diff, line);
         std::cout << line.dump() << std::endl;
+        return same;
     };
     auto write = [&](const std::string& path, const Image& image) {
         std::string error;
@@ -246,8 +320,7 @@ int RenderCommand::run() const {
         }
         const double ms = ms_since(t0), cpu = cpu_now() - c0;
         if (!write(o.out, sheet)) return kFailed;
-        report(o.out, chosen.back(), size->w, size->h, ms, cpu);
-        return kDone;
+        return report(o.out, sheet, chosen.back(), ms, cpu) ? kDone : kFailed;
     }
 
     Camera camera;
@@ -262,7 +335,7 @@ int RenderCommand::run() const {
         const double ms = ms_since(t0), cpu = cpu_now() - c0;
         const std::string path = many ? numbered(o.out, k, last) : o.out;
         if (!write(path, image)) return kFailed;
-        report(path, k, size->w, size->h, ms, cpu);
+        if (!report(path, image, k, ms, cpu)) return kFailed;
     }
     return kDone;
 }

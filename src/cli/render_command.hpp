@@ -18,8 +18,8 @@ public:
 
     bool parsed() const;  // `render` was given on the command line
     // After app.parse(): opens the run, renders, writes the PNGs, prints one JSON line a file;
-    // returns the exit code (0 done, 1 no GL context or a file not written, 2 bad usage,
-    // 3 unreadable input), having said why on standard error.
+    // returns the exit code (exit_codes.hpp; 1 also when --compare finds the picture differs
+    // from its golden), having said why on standard error.
     int run() const;
 
 private:

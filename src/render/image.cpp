@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -122,6 +123,29 @@ bool read_png(const std::string& path, Image& image, std::string* error) {
     png_destroy_read_struct(&png, &info, nullptr);
     image = std::move(out);
     return true;
+}
+
+ImageDifference compare_images(const Image& expected, const Image& actual, const ImageMatchRule& rule) {
+    ImageDifference r;
+    if (expected.width != actual.width || expected.height != actual.height) {
+        r.same_size = false;
+        r.share = 1;
+        return r;
+    }
+    r.picture = Image(actual.width, actual.height);
+    for (std::size_t i = 0; i < actual.rgba.size(); i += 4) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(actual.rgba[i + c] - expected.rgba[i + c]));
+        r.worst = std::max(r.worst, d);
+        const bool differs = d > rule.channel_tolerance;
+        r.pixels += differs;
+        for (int c = 0; c < 3; ++c) r.picture.rgba[i + c] = static_cast<std::uint8_t>(expected.rgba[i + c] / 3);
+        if (differs) r.picture.rgba[i] = 255, r.picture.rgba[i + 1] = 0, r.picture.rgba[i + 2] = 0;
+        r.picture.rgba[i + 3] = 255;
+    }
+    const std::size_t all = actual.rgba.size() / 4;
+    r.share = all ? static_cast<double>(r.pixels) / static_cast<double>(all) : 0;
+    return r;
 }
 
 }  // namespace hullscope

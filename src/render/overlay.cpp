@@ -148,27 +148,29 @@ void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int
     // The caption: a panel at the top left.
     const float pad = c.compact ? 5.0f : 10.0f;
     float x = pad, y = pad;
-    if (c.compact) {
+    if (c.compact && !c.title.empty()) {
         const ImVec2 size = m.small->CalcTextSizeA(m.small->FontSize, 1e9f, 0, c.title.c_str());
         dl.AddRectFilled(ImVec2(0, 0), ImVec2(size.x + 2 * pad, size.y + 2 * pad), kPanel, 0.0f);
         dl.AddText(m.small, m.small->FontSize, ImVec2(pad, pad), kText, c.title.c_str());
-    } else {
-        // Measure, then draw the panel behind the lines.
-        const ImVec2 t = m.title->CalcTextSizeA(m.title->FontSize, 1e9f, 0, c.title.c_str());
-        float w = t.x, h = t.y + 4;
-        for (const std::string& line : c.caption) {
-            const ImVec2 s = m.body->CalcTextSizeA(m.body->FontSize, 1e9f, 0, line.c_str());
-            w = std::max(w, s.x);
-            h += s.y + 2;
+    } else if (!c.compact) {
+        // Measure, then draw the panel behind the lines (none without a caption).
+        if (!c.title.empty() || !c.caption.empty()) {
+            const ImVec2 t = m.title->CalcTextSizeA(m.title->FontSize, 1e9f, 0, c.title.c_str());
+            float w = t.x, h = t.y + 4;
+            for (const std::string& line : c.caption) {
+                const ImVec2 s = m.body->CalcTextSizeA(m.body->FontSize, 1e9f, 0, line.c_str());
+                w = std::max(w, s.x);
+                h += s.y + 2;
+            }
+            dl.AddRectFilled(ImVec2(x - 6, y - 5), ImVec2(x + w + 8, y + h + 4), kPanel, 5.0f);
+            dl.AddText(m.title, m.title->FontSize, ImVec2(x, y), kText, c.title.c_str());
+            y += t.y + 4;
+            for (const std::string& line : c.caption) {
+                dl.AddText(m.body, m.body->FontSize, ImVec2(x, y), kDimText, line.c_str());
+                y += m.body->FontSize + 2;
+            }
+            y += 14;
         }
-        dl.AddRectFilled(ImVec2(x - 6, y - 5), ImVec2(x + w + 8, y + h + 4), kPanel, 5.0f);
-        dl.AddText(m.title, m.title->FontSize, ImVec2(x, y), kText, c.title.c_str());
-        y += t.y + 4;
-        for (const std::string& line : c.caption) {
-            dl.AddText(m.body, m.body->FontSize, ImVec2(x, y), kDimText, line.c_str());
-            y += m.body->FontSize + 2;
-        }
-        y += 14;
 
         // The legend: a mark and a label a line.
         if (!c.legend.empty() || !c.ramp.empty()) {

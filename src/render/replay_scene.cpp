@@ -54,10 +54,12 @@ Rgba scaled(Rgba c, float s, std::uint8_t alpha) {
 
 Rgba with_alpha(Rgba c, std::uint8_t alpha) { return {c.r, c.g, c.b, alpha}; }
 
-// A face's colour: its age on the ramp, a little lighter or darker by id so that faces made
-// in the same step (a cone) can be told apart.
-Rgba face_color(int id, std::uint32_t created, std::size_t step) {
-    const float t = step > 1 ? static_cast<float>(created) / static_cast<float>(step) : 1.0f;
+// A face's colour: the step that made it on the ramp from the run's first step to its last, a
+// little lighter or darker by id so that faces made in the same step (a cone) can be told
+// apart. Never the current step: one more event must not recolour every face (the frames of
+// two neighbouring steps differ only where the step changed something).
+Rgba face_color(int id, std::uint32_t created, std::size_t last_step) {
+    const float t = last_step > 1 ? static_cast<float>(created) / static_cast<float>(last_step) : 1.0f;
     std::uint32_t h = static_cast<std::uint32_t>(id) * 2654435761u;
     const float jitter = 0.86f + 0.22f * static_cast<float>((h >> 24) & 0xff) / 255.0f;
     return scaled(ramp(t), jitter, 255);
@@ -260,7 +262,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
     const Replay::State& s = replay_.state();
     const std::span<const Vec3> points = replay_.points();
     const std::size_t n = points.size();
-    const std::size_t step = s.step();
+    const std::size_t last_step = replay_.step_count() - 1;
     const bool flat = s.dimension() == 2;
     Frame frame;
     Scene& scene = frame.scene;
@@ -331,7 +333,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         return with_alpha(c, static_cast<int>(std::lround(static_cast<float>(alpha) * opacity)));
     };
     for (const ReplayFace& f : faces) {
-        const Rgba c = face_color(f.id, f.created_step, step);
+        const Rgba c = face_color(f.id, f.created_step, last_step);
         remember(f.id, c);
         if (flat) {
             // One neutral fill for the polygon; the age is in the edges' colours.
@@ -513,7 +515,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
                 overlay.labels.push_back({Local::narrow(*c), "f" + std::to_string(f.id), {255, 236, 180, 255}, false});
 
     // Caption and legend.
-    overlay.title = title_of(s, replay_.step_count());
+    if (options.caption) overlay.title = title_of(s, replay_.step_count());
     if (!options.compact) {
         std::string line = "iteration " + std::to_string(s.iteration()) + "  ·  " +
                            plural(faces.size(), flat ? "edge" : "face", flat ? "edges" : "faces") + "  ·  " +
@@ -524,6 +526,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         about += plural(n, "point", "points") + "  ·  " + std::to_string(s.dimension()) + "-D run";
         if (s.tolerance() > 0) about += "  ·  tolerance " + number_text(s.tolerance());
         overlay.caption.push_back(about);
+        if (!options.caption) overlay.caption.clear();
 
         struct Kind {
             PointStatus status;
@@ -549,9 +552,9 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         overlay.legend.insert(overlay.legend.end(), marks.begin(), marks.end());
         if (!faces.empty()) {
             overlay.ramp = face_age_ramp();
-            overlay.ramp_title = flat ? "edge colour: step made" : "face colour: step made";
+            overlay.ramp_title = flat ? "edge colour: the step that made it" : "face colour: the step that made it";
             overlay.ramp_low = "0";
-            overlay.ramp_high = std::to_string(step);
+            overlay.ramp_high = std::to_string(last_step);
         }
     }
     return frame;

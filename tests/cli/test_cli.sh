@@ -694,5 +694,41 @@ pts = [list(map(float, l.split())) for l in open(sys.argv[2]).read().split("\n")
 lo = [min(q[i] for q in pts) for i in range(3)]; hi = [max(q[i] for q in pts) for i in range(3)]
 print(json.dumps({"target": [pts[p][i] - (lo[i] / 2 + hi[i] / 2) for i in range(3)], "distance": 1e-9}))' "$HS" "$TMP/c300.txt")"
 
+# ---- render for CI: stable colours, captions to order, --compare against a golden ---------------
+
+BALL="$DATA/../golden/inputs/ball200.txt"
+# Step 32 only sorts points (points_reassigned): the faces keep their colours, so the view right
+# of the caption and legend changes in a few points' pixels, not in every face's.
+"$HS" render "$BALL" --step 31 --out "$TMP/st31.png" >/dev/null 2>&1
+"$HS" render "$BALL" --step 32 --out "$TMP/st32.png" >/dev/null 2>&1
+n=$(compare -metric AE -fuzz 2% "$TMP/st31.png[860x720+420+0]" "$TMP/st32.png[860x720+420+0]" null: 2>&1 | cut -d' ' -f1)
+[[ "$n" =~ ^[0-9]+$ && $n -lt 1000 ]] && pass "render: one more step recolours no face ($n pixels differ)" ||
+    fail "render: one more step recolours no face" "differing pixels: $n"
+run "render --event with a misspelt type" 2 "$HS" render "$BALL" --event horizn:1 --out "$TMP/x.png" &&
+    expect "misspelt --event: the valid types named" '"horizn" in err and "not an event type" in err and "horizon, new_faces" in err'
+"$HS" trace "$BALL" --out "$TMP/ball.trace" >/dev/null 2>&1
+"$HS" render "$BALL" --event horizon:3 --caption-name ball --out "$TMP/golden.png" >/dev/null 2>&1
+run "render --compare: the same step from the trace, the same name" 0 "$HS" render - --event horizon:3 --caption-name ball \
+    --out "$TMP/from-trace.png" --compare "$TMP/golden.png" <"$TMP/ball.trace" &&
+    expect "--compare: matches, nothing differs" 'last["compare"]["matches"] is True and last["compare"]["differing_pixels"] == 0'
+run "render --compare: another caption differs" 1 "$HS" render "$BALL" --event horizon:3 --caption-name a-much-longer-name-than-ball.txt \
+    --out "$TMP/other.png" --compare "$TMP/golden.png" --diff "$TMP/diff.png" &&
+    expect "--compare mismatch: the share said, the diff written" \
+        'last["compare"]["matches"] is False and 0 < last["compare"]["share"] < 0.01 and "allowed 0.2%" in err
+         and "differences in" in err and __import__("os").path.getsize(last["compare"]["diff"]) > 0'
+run "render --compare --threshold 5%: within it" 0 "$HS" render "$BALL" --event horizon:3 --caption-name a-much-longer-name-than-ball.txt \
+    --out "$TMP/other.png" --compare "$TMP/golden.png" --threshold 5%
+run "render --threshold 120%" 2 "$HS" render "$BALL" --compare "$TMP/golden.png" --threshold 120% --out "$TMP/x.png"
+run "render --diff without --compare" 2 "$HS" render "$BALL" --diff "$TMP/d.png" --out "$TMP/x.png"
+run "render --compare with a missing golden" 3 "$HS" render "$BALL" --compare "$TMP/none.png" --out "$TMP/x.png" &&
+    expect "missing golden: named" '"none.png" in err'
+run "render --compare of another size" 1 "$HS" render "$BALL" --event horizon:3 --size 640x360 --compare "$TMP/golden.png" --out "$TMP/small.png" &&
+    expect "another size: said" '"640x360" in err and "1280x720" in err'
+"$HS" render "$BALL" --no-caption --out "$TMP/nocap.png" >/dev/null 2>&1
+"$HS" render "$BALL" --out "$TMP/cap.png" >/dev/null 2>&1
+n=$(compare -metric AE "$TMP/nocap.png[400x90+0+0]" "$TMP/cap.png[400x90+0+0]" null: 2>&1 | cut -d' ' -f1)
+[[ "$n" =~ ^[0-9]+$ && $n -gt 2000 ]] && pass "render --no-caption: the caption's corner is empty ($n pixels)" ||
+    fail "render --no-caption: the caption's corner is empty" "differing pixels: $n"
+
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

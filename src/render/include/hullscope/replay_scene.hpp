@@ -22,6 +22,7 @@ struct FrameOptions {
     bool face_labels = false;    // every live face's id at its centroid
     bool compact = false;        // a small tile: the title only, no legend
     std::string source;          // the input's name for the caption ("" leaves it out)
+    bool caption = true;         // the caption panel (title and lines); the legend stays
 
     // What to draw: the viewer's toggles. The defaults draw everything, as `render` does.
     std::array<bool, 5> point_status{true, true, true, true, true};  // by PointStatus
