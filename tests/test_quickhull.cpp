@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -360,6 +361,34 @@ TEST(Validator, CatchesAPointOutside) {
     ASSERT_FALSE(report.ok());
     EXPECT_EQ(report.issues[0].invariant, "outside");
     EXPECT_NE(report.issues[0].detail.find("point 300"), std::string::npos);
+}
+
+// A point a hair beyond the limit: the message must show a distance that reads larger than
+// the limit it names (at three digits both read 0.5).
+TEST(Validator, MessageTellsTheDistanceFromTheLimit) {
+    std::vector<Vec3> pts;
+    for (double x : {-1.0, 1.0})
+        for (double y : {-1.0, 1.0})
+            for (double z : {-1.0, 1.0}) pts.push_back({x, y, z});
+    const Hull hull = QuickHull3D().build(pts);
+    ASSERT_EQ(hull.faces.size(), 6u);
+    pts.push_back({0, 0, 1.5});  // 0.5 above the top face, exactly
+    ValidationLimits limits;
+    limits.factor = 0.5 / hull.tolerance * (1 - 1e-12);
+    const double limit = hull.tolerance * limits.factor;
+    ASSERT_LT(limit, 0.5);
+    const ValidationReport report = validate(hull, pts, limits);
+    ASSERT_FALSE(report.ok());
+    const std::string& detail = report.issues[0].detail;
+    EXPECT_EQ(report.issues[0].invariant, "outside");
+    const std::size_t is = detail.find(" is "), limit_at = detail.find("(limit ");
+    ASSERT_NE(is, std::string::npos) << detail;
+    ASSERT_NE(limit_at, std::string::npos) << detail;
+    const double shown = std::stod(detail.substr(is + 4));
+    const double shown_limit = std::stod(detail.substr(limit_at + 7));
+    EXPECT_EQ(shown, 0.5) << detail;
+    EXPECT_LT(shown_limit, shown) << detail;
+    EXPECT_NEAR(shown_limit, limit, 1e-15) << detail;
 }
 
 TEST(Validator, CatchesBrokenTopology) {

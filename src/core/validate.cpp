@@ -20,10 +20,24 @@ struct Reporter {
     }
 };
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
+// A distance and the bound it was judged against, each with the fewest significant digits
+// (three at least) that tell them apart: at a fixed three, a vertex just beyond its limit
+// printed the same number as the limit.
+struct Compared {
+    std::string value, bound;
+};
+Compared compared(double value, double bound) {
+    auto text = [](double v, int digits) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        return std::string(buf);
+    };
+    Compared c;
+    for (int digits = 3; digits <= 17; ++digits) {
+        c = {text(value, digits), text(bound, digits)};
+        if (c.value != c.bound) break;
+    }
+    return c;
 }
 
 // Topology of the compact output mesh, Euler's formula, convexity, flatness, and that every
@@ -71,10 +85,12 @@ void check_hull(const Hull& hull, std::span<const Vec3> points, std::span<const 
         for (int vi : face.vertices) {
             double d = std::fabs(face.plane.distance(hull.positions[vi]));
             r.report.max_unflatness = std::max(r.report.max_unflatness, d);
-            if (d > limit)
+            if (d > limit) {
+                const Compared c = compared(d, limit);
                 r.add("flat", "vertex of point " + std::to_string(hull.vertices[vi]) + " is " +
-                                  num(d) + " off the plane of face " + std::to_string(fi) +
-                                  " (limit " + num(limit) + ")");
+                                  c.value + " off the plane of face " + std::to_string(fi) +
+                                  " (limit " + c.bound + ")");
+            }
         }
     }
     // Convexity: every vertex of a neighbour lies on or behind the face's plane.
@@ -85,10 +101,11 @@ void check_hull(const Hull& hull, std::span<const Vec3> points, std::span<const 
             double d = face.plane.distance(hull.positions[vi]);
             r.report.max_concavity = std::max(r.report.max_concavity, d);
             if (d > limit) {
+                const Compared c = compared(d, limit);
                 r.add("convex", "the edge between faces " + std::to_string(E[e].face) + " and " +
                                     std::to_string(E[E[e].twin].face) + " is concave: point " +
-                                    std::to_string(hull.vertices[vi]) + " is " + num(d) +
-                                    " above (limit " + num(limit) + ")");
+                                    std::to_string(hull.vertices[vi]) + " is " + c.value +
+                                    " above (limit " + c.bound + ")");
                 break;
             }
         }
@@ -99,8 +116,9 @@ void check_hull(const Hull& hull, std::span<const Vec3> points, std::span<const 
             double d = hull.faces[fi].plane.distance(points[i]);
             if (d > r.report.max_outside) r.report.max_outside = d;
             if (d > limit) {
-                r.add("outside", "point " + std::to_string(i) + " is " + num(d) +
-                                     " above face " + std::to_string(fi) + " (limit " + num(limit) + ")");
+                const Compared c = compared(d, limit);
+                r.add("outside", "point " + std::to_string(i) + " is " + c.value +
+                                     " above face " + std::to_string(fi) + " (limit " + c.bound + ")");
                 break;
             }
         }
@@ -126,7 +144,8 @@ void check_lower(const Hull& hull, std::span<const Vec3> points, Reporter& r) {
     auto outside = [&](std::size_t i, double d, auto&& what) {
         if (d > r.report.max_outside) r.report.max_outside = d;
         if (d <= limit) return false;
-        r.add("outside", "point " + std::to_string(i) + " is " + num(d) + " " + what() + " (limit " + num(limit) + ")");
+        const Compared c = compared(d, limit);
+        r.add("outside", "point " + std::to_string(i) + " is " + c.value + " " + what() + " (limit " + c.bound + ")");
         return true;
     };
     if (hull.dimension == 0) {
@@ -258,10 +277,12 @@ std::vector<char> pending_points(const QuickHull3D& builder, Reporter& r) {
         for (int p : builder.conflict_points(static_cast<int>(f))) {
             pending[p] = 1;
             double d = m.faces[f].plane.distance(builder.points()[p]);
-            if (!(d > builder.tolerance()))
+            if (!(d > builder.tolerance())) {
+                const Compared c = compared(d, builder.tolerance());
                 r.add("conflict", "point " + std::to_string(p) + " is in the conflict list of face " +
-                                      std::to_string(m.faces[f].id) + " but " + num(d) +
-                                      " above it (tolerance " + num(builder.tolerance()) + ")");
+                                      std::to_string(m.faces[f].id) + " but " + c.value +
+                                      " above it (tolerance " + c.bound + ")");
+            }
         }
     }
     return pending;
@@ -340,10 +361,12 @@ ValidationReport IncrementalValidator::check() {
         each_vertex(f, [&](int v) {
             double d = std::fabs(face.plane.distance(pts[v]));
             report.max_unflatness = std::max(report.max_unflatness, d);
-            if (d > limit)
-                r.add("flat", "vertex of point " + std::to_string(v) + " is " + num(d) +
+            if (d > limit) {
+                const Compared c = compared(d, limit);
+                r.add("flat", "vertex of point " + std::to_string(v) + " is " + c.value +
                                   " off the plane of face " + std::to_string(face.id) +
-                                  " (limit " + num(limit) + ")");
+                                  " (limit " + c.bound + ")");
+            }
         });
         // Both sides of each edge: the neighbour may be unchanged but border a new face.
         int e0 = face.edge, e = e0;
@@ -357,10 +380,11 @@ ValidationReport IncrementalValidator::check() {
                     report.max_concavity = std::max(report.max_concavity, d);
                     if (d > limit && !bad) {
                         bad = true;
+                        const Compared c = compared(d, limit);
                         r.add("convex", "the edge between faces " + std::to_string(m.faces[a].id) +
                                             " and " + std::to_string(m.faces[b].id) +
                                             " is concave: point " + std::to_string(v) + " is " +
-                                            num(d) + " above (limit " + num(limit) + ")");
+                                            c.value + " above (limit " + c.bound + ")");
                     }
                 });
             }
@@ -375,8 +399,9 @@ ValidationReport IncrementalValidator::check() {
             double d = m.faces[f].plane.distance(pts[p]);
             report.max_outside = std::max(report.max_outside, d);
             if (d > limit) {
-                r.add("outside", "point " + std::to_string(p) + " is " + num(d) + " above face " +
-                                     std::to_string(m.faces[f].id) + " (limit " + num(limit) + ")");
+                const Compared c = compared(d, limit);
+                r.add("outside", "point " + std::to_string(p) + " is " + c.value + " above face " +
+                                     std::to_string(m.faces[f].id) + " (limit " + c.bound + ")");
                 break;
             }
         }
