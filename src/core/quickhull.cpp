@@ -160,6 +160,25 @@ Vec3 triangle_area_vector(const Vec3& a, const Vec3& b, const Vec3& c) {
     return accurate_cross(edge[kNext[longest]], edge[kAfter[longest]]);
 }
 
+// sum += v, with what that rounded off (exactly, by Knuth's two-sum) added to rounded_off:
+// sum + rounded_off is then correct to about an ulp however many terms went in (compensated
+// summation). A plain running sum rounds away up to half an ulp of the partial sum at every
+// term, which over a face of hundreds of vertices moves its plane by several tolerances.
+inline void add_compensated(Vec3& sum, Vec3& rounded_off, const Vec3& v) {
+    auto add = [](double& s, double& e, double x) {
+        const double t = s + x, x_part = t - s;
+        e += (s - (t - x_part)) + (x - x_part);
+        s = t;
+    };
+    add(sum.x, rounded_off.x, v.x), add(sum.y, rounded_off.y, v.y), add(sum.z, rounded_off.z, v.z);
+}
+
+struct AccurateSum {
+    Vec3 sum, rounded_off;
+    void add(const Vec3& v) { add_compensated(sum, rounded_off, v); }
+    Vec3 value() const { return sum + rounded_off; }
+};
+
 // A triangle's plane, area and centroid.
 void triangle_plane(const Vec3& a, const Vec3& b, const Vec3& c, Face& face) {
     const Vec3 n = triangle_area_vector(a, b, c);
@@ -226,6 +245,8 @@ struct QuickHull3D::Impl {
     std::vector<std::pair<int, int>> small;         // (slot, id), a stack
     int visit_stamp = 0;
     int merges = 0, repairs = 0;
+    // Per face slot: what the running sum in Face::area_vector has rounded off.
+    std::vector<Vec3> area_rounded_off;
 
     // Per-iteration scratch, kept to reuse its capacity.
     std::vector<int> visible, stack, new_faces, horizon;  // horizon: half-edges of visible faces
@@ -444,6 +465,8 @@ struct QuickHull3D::Impl {
     // A face from a closed loop of points; twins are left unset.
     int add_face(std::span<const int> loop) {
         int f = mesh.new_face();
+        if (area_rounded_off.size() < mesh.faces.size()) area_rounded_off.resize(mesh.faces.size());
+        area_rounded_off[f] = {};
         mesh.faces[f].id = next_face_id++;
         int first = kNone, prev = kNone;
         for (int v : loop) {
@@ -469,21 +492,30 @@ struct QuickHull3D::Impl {
         if (mesh.edges[e2].next == e0) {
             triangle_plane(pts[mesh.edges[e0].vert], pts[mesh.edges[e1].vert],
                            pts[mesh.edges[e2].vert], face);
+            area_rounded_off[f] = {};
             return;
         }
         // A polygon made by merging: its area vector is the sum of its parts' (kept by merge()),
         // which is Newell's vector of the polygon, but summed from triangles whose normals were
         // computed accurately. Newell's sum over the polygon itself loses all precision on a
-        // sliver between two pairs of near-duplicate points.
-        Vec3 c;
+        // sliver between two pairs of near-duplicate points. That sum and the vertices' (for
+        // the centroid) are compensated.
+        AccurateSum sum;
         int n = 0, e = e0;
-        do { c += pts[mesh.edges[e].vert]; ++n; e = mesh.edges[e].next; } while (e != e0);
-        c = c * (1.0 / n);
-        double len = length(face.area_vector);
+        do { sum.add(pts[mesh.edges[e].vert]); ++n; e = mesh.edges[e].next; } while (e != e0);
+        const Vec3 c = sum.value() * (1.0 / n);
+        const Vec3 area_vector = face.area_vector + area_rounded_off[f];
+        const double len = length(area_vector);
         face.area = 0.5 * len;
         face.centroid = c;
-        face.plane.normal = len > 0 ? face.area_vector * (1.0 / len) : Vec3{};
+        face.plane.normal = len > 0 ? area_vector * (1.0 / len) : Vec3{};
         face.plane.offset = dot(face.plane.normal, c);
+    }
+
+    // Adds a part's area vector (a face being absorbed, or a triangle cut off) to f's.
+    void add_area(int f, const Vec3& part, const Vec3& part_rounded_off) {
+        add_compensated(mesh.faces[f].area_vector, area_rounded_off[f], part);
+        area_rounded_off[f] += part_rounded_off;
     }
 
     void fail(const std::string& why) {
@@ -1225,7 +1257,7 @@ struct QuickHull3D::Impl {
         // tolerances outside (README, Known limits; tests/data/fuzz). Concave and inverted
         // merges refit, since neither plane describes the union there.
         const Plane kept_plane = first_is_larger(f, g) ? mesh.faces[f].plane : gf.plane;
-        mesh.faces[f].area_vector += gf.area_vector;
+        add_area(f, gf.area_vector, area_rounded_off[g]);
         gf.state = FaceState::Merged;
         gf.edge = kNone;
         absorb_lists(f, gf);
@@ -1314,7 +1346,7 @@ struct QuickHull3D::Impl {
             E[c].next = after; E[after].prev = c;
             mesh.faces[f].edge = c;
             for (int x : {a, b, ta, tb}) mesh.free_edge(x);
-            mesh.faces[f].area_vector += hf.area_vector;
+            add_area(f, hf.area_vector, area_rounded_off[h]);
             hf.state = FaceState::Merged;
             hf.edge = kNone;
             absorb_lists(f, hf);
@@ -1325,10 +1357,9 @@ struct QuickHull3D::Impl {
         // Drop the vertex: b starts where a did, tb skips ta. The triangle (u, v, w) cut off
         // at the vertex moves from f's area to h's (it bulged into f; now h covers it).
         {
-            const Vec3 u = pts[E[a].vert], v = pts[E[b].vert], w = pts[mesh.head(b)];
-            const Vec3 cut = cross(v - u, w - u);
-            mesh.faces[f].area_vector = mesh.faces[f].area_vector - cut;
-            hf.area_vector += cut;
+            const Vec3 cut = triangle_area_vector(pts[E[a].vert], pts[E[b].vert], pts[mesh.head(b)]);
+            add_area(f, cut * -1.0, {});
+            add_area(h, cut, {});
         }
         int before = E[a].prev;
         E[b].vert = E[a].vert;
@@ -1596,12 +1627,14 @@ void QuickHull3D::Impl::flat_hull(Hull& h) const {
         front[i] = static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), flat[i]) - sorted.begin());
     // The polygon's area vector, summed over a fan of triangles from the first vertex, each
     // normal computed without cancellation: a needle-shaped polygon, or one far from the origin,
-    // would otherwise get a plane its own vertices are far from.
-    Vec3 area{}, centroid{};
-    for (int i = 0; i < n; ++i) centroid += pts[flat[i]];
-    centroid = centroid * (1.0 / n);
+    // would otherwise get a plane its own vertices are far from. Both sums are compensated, as
+    // for a merged face.
+    AccurateSum area_sum, vertex_sum;
+    for (int i = 0; i < n; ++i) vertex_sum.add(pts[flat[i]]);
+    const Vec3 centroid = vertex_sum.value() * (1.0 / n);
     for (int i = 1; i + 1 < n; ++i)
-        area += accurate_cross(pts[flat[i]] - pts[flat[0]], pts[flat[i + 1]] - pts[flat[0]]);
+        area_sum.add(accurate_cross(pts[flat[i]] - pts[flat[0]], pts[flat[i + 1]] - pts[flat[0]]));
+    const Vec3 area = area_sum.value();
     const double len = length(area);
     const Vec3 normal = len > 0 ? area * (1.0 / len) : flat_normal;
     HullFace f0, f1;

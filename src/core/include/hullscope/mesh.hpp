@@ -39,7 +39,8 @@ struct alignas(64) Face {
     FaceState state = FaceState::Live;
     bool flagged = false; // seen non-convex during the first merge pass
     Vec3 centroid;        // of the polygon's vertices
-    Vec3 area_vector;     // twice the area along the normal (Newell's vector)
+    Vec3 area_vector;     // twice the area along the normal (Newell's vector); of a merged
+                          // face, the rounded sum of its parts' (the builder keeps the rest)
     double area = 0;
     double farthest_distance = 0;
 };
