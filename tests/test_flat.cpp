@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string>
 #include <vector>
@@ -160,6 +161,30 @@ TEST(Flat, TiltedPlaneGivesItsPolygon) {
         EXPECT_EQ(dim.fallback, Fallback::Polygon);
         EXPECT_EQ(dim.dimension, 2);
         EXPECT_EQ(dim.dropped_axis, hull.dropped_axis);
+    }
+}
+
+// A regular polygon of a thousand or more points, all at one z that is not a short binary
+// fraction: the polygon's plane comes from the mean of its vertices, which a plain sum of the
+// same z a thousand times put 13 tolerances above them.
+TEST(Flat, LargeRegularPolygonKeepsItsPlane) {
+    for (int n : {1000, 3000}) {
+        SCOPED_TRACE(std::to_string(n) + " points");
+        std::vector<Vec3> pts;
+        for (int k = 0; k < n; ++k) {
+            const double t = 2 * std::numbers::pi * k / n;
+            pts.push_back({0.3 * std::cos(t), 0.3 * std::sin(t), 0.3716470731235831});
+        }
+        const Hull hull = QuickHull3D().build(pts);
+        expect_valid(hull, pts);
+        EXPECT_EQ(hull.dimension, 2);
+        EXPECT_EQ(hull.fallback, Fallback::Polygon);
+        EXPECT_EQ(hull.vertices.size(), std::size_t(n));
+        ASSERT_EQ(hull.faces.size(), 2u);
+        for (const HullFace& f : hull.faces)
+            for (int v : f.vertices)
+                EXPECT_LE(std::fabs(f.plane.distance(hull.positions[v])), hull.tolerance);
+        expect_same_as_qhull_2d(hull, pts);
     }
 }
 

@@ -1,10 +1,14 @@
-// Shapes whose hull is known exactly (lattices, cubes, prisms), and the same shapes made hard:
-// duplicated, far from the origin, tiny. Each hull is checked by hullscope::validate and again
-// by the independent checks of hull_checks.hpp.
+// Shapes whose hull is known exactly (lattices, cubes, prisms, cones and pyramids with caps of
+// thousands of vertices), and the same shapes made hard: duplicated, far from the origin, tiny.
+// Each hull is checked by hullscope::validate and again by the independent checks of
+// hull_checks.hpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <functional>
+#include <numbers>
 #include <set>
 #include <iostream>
 #include <string>
@@ -13,6 +17,7 @@
 
 #include "hull_checks.hpp"
 #include "hullscope/generators.hpp"
+#include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"
 #include "hullscope/validate.hpp"
 #include "qhull_reference.hpp"
@@ -291,6 +296,141 @@ TEST(Cylinder, FineRingsExactPrism) {
     EXPECT_EQ(hull.faces.size(), std::size_t(m) + 2);
     EXPECT_EQ(hull.edge_count(), 3u * m);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Large flat faces: caps of hundreds or thousands of points that lie exactly, or within the
+// rounding of a rotation, in one plane. A merged face's plane comes from sums over its vertices
+// and its parts; plain sums lose about an ulp a term, and the cap of rbox's 1000-point cone
+// ended 7 tolerances from its own plane.
+
+// rbox's cone ('rbox n r s Z1 G<gap> D3'), made as rbox makes it: the apex (0, 0, -1/2), then
+// at each of n angles (a running sum of 2 pi / n) two points, (cos t, sin t, 1) and
+// ((1 - gap) cos t, (1 - gap) sin t, 1), each scaled to length 1/2. Each ring lies in a plane
+// z = const up to the rounding of its scale (an ulp); the inner ring is the cap.
+std::vector<Vec3> rbox_cone(int n, double gap) {
+    std::vector<Vec3> pts{{0, 0, -0.5}};
+    double t = 0;
+    for (int k = 0; k < n; ++k) {
+        t += 2 * std::numbers::pi / n;
+        for (double r : {1.0, 1 - gap}) {
+            const Vec3 p{r * std::cos(t), r * std::sin(t), 1};
+            pts.push_back(p * (0.5 / length(p)));
+        }
+    }
+    return pts;
+}
+
+// A regular n-gon of radius `radius` at height z.
+std::vector<Vec3> regular_polygon(int n, double radius, double z) {
+    std::vector<Vec3> pts;
+    for (int k = 0; k < n; ++k) {
+        const double t = 2 * std::numbers::pi * k / n;
+        pts.push_back({radius * std::cos(t), radius * std::sin(t), z});
+    }
+    return pts;
+}
+
+// Turned by 0.7 radians about (1, 2, 3): no face is along an axis any more, and rounding
+// leaves each point within an ulp or so of its exact plane.
+std::vector<Vec3> rotated(std::vector<Vec3> pts) {
+    const double l = std::sqrt(14.0), ux = 1 / l, uy = 2 / l, uz = 3 / l;
+    const double c = std::cos(0.7), s = std::sin(0.7), C = 1 - c;
+    const Vec3 row[3] = {{c + ux * ux * C, ux * uy * C - uz * s, ux * uz * C + uy * s},
+                         {uy * ux * C + uz * s, c + uy * uy * C, uy * uz * C - ux * s},
+                         {uz * ux * C - uy * s, uz * uy * C + ux * s, c + uz * uz * C}};
+    for (Vec3& p : pts) p = {dot(row[0], p), dot(row[1], p), dot(row[2], p)};
+    return pts;
+}
+
+// A prism over a regular n-gon: two caps of n vertices, n rectangles.
+std::vector<Vec3> prism(int n) {
+    std::vector<Vec3> pts = regular_polygon(n, 0.5, -0.5);
+    for (const Vec3& p : regular_polygon(n, 0.5, 0.5)) pts.push_back(p);
+    return pts;
+}
+
+// A pyramid over a regular n-gon: its base of n vertices, n triangles.
+std::vector<Vec3> pyramid(int n) {
+    std::vector<Vec3> pts = regular_polygon(n, 1, 0);
+    pts.push_back({0, 0, -0.3});
+    return pts;
+}
+
+struct FlatFaceCase {
+    std::string name;
+    std::function<std::vector<Vec3>()> points;
+    std::size_t faces;     // of the exact hull, every point a vertex
+    std::size_t cap;       // vertices of its largest face
+    bool every_iteration;  // also checked by the incremental validator after every iteration
+};
+
+void PrintTo(const FlatFaceCase& c, std::ostream* os) { *os << c.name; }
+
+std::vector<Vec3> rbox_file(const std::string& name) {
+    const auto path = std::filesystem::path(HULLSCOPE_TEST_DATA_DIR) / "rbox" / name;
+    return read_points(path.string()).points;
+}
+
+// A cone of n points a ring: the cap, n quadrilaterals and n triangles.
+FlatFaceCase cone_case(const std::string& name, std::function<std::vector<Vec3>()> points,
+                       int n, bool every_iteration) {
+    return {name, std::move(points), std::size_t(2 * n + 1), std::size_t(n), every_iteration};
+}
+
+// The stepwise check costs the square of the cap's size a step (every edge of a changed face
+// against every vertex of the face across it), so the 3000-gons are checked when finished.
+std::vector<FlatFaceCase> flat_face_cases() {
+    std::vector<FlatFaceCase> all;
+    all.push_back(cone_case("RboxCone1000", [] { return rbox_file("cone_1000.txt"); }, 1000, true));
+    all.push_back(cone_case("RboxCone1000Gap05", [] { return rbox_file("cone_1000_G0.5.txt"); },
+                            1000, true));
+    for (int n : {100, 700, 3000})
+        all.push_back(cone_case("Cone" + std::to_string(n), [n] { return rbox_cone(n, 0.1); }, n,
+                                n <= 1000));
+    all.push_back(cone_case("Cone3000Gap05", [] { return rbox_cone(3000, 0.5); }, 3000, false));
+    for (int n : {300, 1000, 3000}) {
+        const std::size_t m = static_cast<std::size_t>(n);
+        all.push_back({"RotatedPrism" + std::to_string(n), [n] { return rotated(prism(n)); },
+                       m + 2, m, n <= 1000});
+        all.push_back({"RotatedPyramid" + std::to_string(n), [n] { return rotated(pyramid(n)); },
+                       m + 1, m, n <= 1000});
+    }
+    return all;
+}
+
+class FlatFaceTest : public testing::TestWithParam<FlatFaceCase> {};
+
+// Every vertex of every face within the validator's limit of its plane (after every iteration
+// where asked), the caps one face each, every point a vertex, as Qhull has it.
+TEST_P(FlatFaceTest, CapsStayFlat) {
+    const FlatFaceCase& c = GetParam();
+    const std::vector<Vec3> pts = c.points();
+    if (c.every_iteration) {
+        QuickHull3D stepped;
+        ASSERT_EQ(stepped.start(pts), HullStatus::Ok);
+        IncrementalValidator validator(stepped);
+        do {
+            const ValidationReport now = validator.check();
+            ASSERT_TRUE(now.ok()) << "iteration " << stepped.iteration() << ":\n" << issues_text(now);
+        } while (stepped.step());
+    }
+    const Hull hull = build(pts);
+    expect_valid(hull, pts);
+    const ValidationReport report = validate(hull, pts);
+    EXPECT_LE(report.max_unflatness, hull.tolerance) << "a vertex is that far off its face's plane";
+    EXPECT_EQ(hull.vertices.size(), pts.size());
+    EXPECT_EQ(hull.faces.size(), c.faces);
+    std::size_t largest = 0;
+    for (const HullFace& f : hull.faces) largest = std::max(largest, f.vertices.size());
+    EXPECT_EQ(largest, c.cap) << "a cap split into several faces";
+    const auto qh = test::qhull_hull(pts, test::kQhullOptions, false);
+    ASSERT_TRUE(qh.ok) << qh.message;
+    EXPECT_EQ(hull.vertices, qh.vertices);
+    EXPECT_EQ(static_cast<std::size_t>(qh.facet_count), c.faces);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, FlatFaceTest, testing::ValuesIn(flat_face_cases()),
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // ---------------------------------------------------------------------------------------------
 // Far from the origin and tiny: the tolerance grows (shrinks) with the coordinates.
