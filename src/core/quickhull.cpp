@@ -245,7 +245,8 @@ struct QuickHull3D::Impl {
     std::vector<std::pair<int, int>> small;         // (slot, id), a stack
     int visit_stamp = 0;
     int merges = 0, repairs = 0;
-    // Per face slot: what the running sum in Face::area_vector has rounded off.
+    // Per face slot: what the running sum in Face::area_vector has rounded off. Kept for
+    // polygons only (see rounded_off_of), so that making a face costs nothing more.
     std::vector<Vec3> area_rounded_off;
 
     // Per-iteration scratch, kept to reuse its capacity.
@@ -465,8 +466,6 @@ struct QuickHull3D::Impl {
     // A face from a closed loop of points; twins are left unset.
     int add_face(std::span<const int> loop) {
         int f = mesh.new_face();
-        if (area_rounded_off.size() < mesh.faces.size()) area_rounded_off.resize(mesh.faces.size());
-        area_rounded_off[f] = {};
         mesh.faces[f].id = next_face_id++;
         int first = kNone, prev = kNone;
         for (int v : loop) {
@@ -492,7 +491,6 @@ struct QuickHull3D::Impl {
         if (mesh.edges[e2].next == e0) {
             triangle_plane(pts[mesh.edges[e0].vert], pts[mesh.edges[e1].vert],
                            pts[mesh.edges[e2].vert], face);
-            area_rounded_off[f] = {};
             return;
         }
         // A polygon made by merging: its area vector is the sum of its parts' (kept by merge()),
@@ -510,6 +508,14 @@ struct QuickHull3D::Impl {
         face.centroid = c;
         face.plane.normal = len > 0 ? area_vector * (1.0 / len) : Vec3{};
         face.plane.offset = dot(face.plane.normal, c);
+    }
+
+    // What face f's area sum has rounded off. Every face is made a triangle, whose area vector
+    // is one cross product with nothing kept, and only merge() gives a face more corners.
+    Vec3 rounded_off_of(int f) const {
+        const int e = mesh.faces[f].edge;
+        const bool triangle = mesh.edges[mesh.edges[mesh.edges[e].next].next].next == e;
+        return triangle ? Vec3{} : area_rounded_off[f];
     }
 
     // Adds a part's area vector (a face being absorbed, or a triangle cut off) to f's.
@@ -1229,6 +1235,9 @@ struct QuickHull3D::Impl {
         for (int x = E[last].next; x != first; x = E[x].next)
             if (mesh.twin_face(x) == g) return false;
 
+        if (area_rounded_off.size() < mesh.faces.size()) area_rounded_off.resize(mesh.faces.size());
+        area_rounded_off[f] = rounded_off_of(f);  // before the loops are joined
+        const Vec3 g_rounded_off = rounded_off_of(g);
         ev_removed.clear();
         ev_also.clear();
         // Vertices strictly inside the chain belong only to f and g: they leave the hull.
@@ -1257,7 +1266,7 @@ struct QuickHull3D::Impl {
         // tolerances outside (README, Known limits; tests/data/fuzz). Concave and inverted
         // merges refit, since neither plane describes the union there.
         const Plane kept_plane = first_is_larger(f, g) ? mesh.faces[f].plane : gf.plane;
-        add_area(f, gf.area_vector, area_rounded_off[g]);
+        add_area(f, gf.area_vector, g_rounded_off);
         gf.state = FaceState::Merged;
         gf.edge = kNone;
         absorb_lists(f, gf);
@@ -1346,7 +1355,7 @@ struct QuickHull3D::Impl {
             E[c].next = after; E[after].prev = c;
             mesh.faces[f].edge = c;
             for (int x : {a, b, ta, tb}) mesh.free_edge(x);
-            add_area(f, hf.area_vector, area_rounded_off[h]);
+            add_area(f, hf.area_vector, {});  // h is a triangle
             hf.state = FaceState::Merged;
             hf.edge = kNone;
             absorb_lists(f, hf);
