@@ -29,9 +29,12 @@ include(GNUInstallDirs)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Qhull REQUIRED)
 
 # The core geometry: QuickHull, its event stream and the validator. No GL, no UI.
 add_subdirectory(src/core)
+# Qhull (libqhull_r) as the reference hull: the tests compare with it, `reduce` can too.
+add_subdirectory(src/qhull)
 # Point-set generators shared by the CLI, the tests and the benchmarks.
 add_subdirectory(src/gen)
 # File formats: point readers, hull writers, event stream as JSON lines.

@@ -1,15 +1,13 @@
 find_package(GTest REQUIRED)
-find_package(Qhull REQUIRED)
 include(GoogleTest)
 
 # The corpus beside the checkout (../shared/corpus); tests skip with a message when it is absent.
 set(HULLSCOPE_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Shared test corpus")
 
-# Qhull, as the reference every hull is compared against.
-add_library(hullscope_test_support STATIC support/qhull_reference.cpp)
-target_include_directories(hullscope_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(hullscope_test_support PUBLIC hullscope_core Qhull::qhull_r)
-hullscope_warnings(hullscope_test_support)
+# The independent hull checks (support/) and Qhull, the reference every hull is compared against.
+add_library(hullscope_test_support INTERFACE)
+target_include_directories(hullscope_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(hullscope_test_support INTERFACE hullscope_core hullscope_qhull)
 
 function(hullscope_test name)
   add_executable(${name} ${ARGN})

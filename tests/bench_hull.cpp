@@ -23,7 +23,7 @@
 #include "hullscope/events.hpp"
 #include "hullscope/generators.hpp"
 #include "hullscope/quickhull.hpp"
-#include "qhull_reference.hpp"
+#include "hullscope/qhull_reference.hpp"
 
 using namespace hullscope;
 
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
         Hull hull;
         std::vector<double> plain, logged, qhull, vs_qhull, vs_plain;
         std::size_t events = 0;
-        test::QhullTiming ref;
+        QhullTiming ref;
         for (int r = 0; r < repeat; ++r) {  // one of each a round (see the top of the file)
             plain.push_back(time_ms([&] { hull = qh.build(pts); }));
             {
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
                 logged.push_back(time_ms([&] { qh.build(pts, {}, &log); }));
                 events = log.size();
             }
-            ref = test::time_qhull(pts, 1);
+            ref = time_qhull(pts, 1);
             qhull.push_back(ref.median_ms);
             vs_qhull.push_back(plain.back() / qhull.back());
             vs_plain.push_back(logged.back() / plain.back());

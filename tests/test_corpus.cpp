@@ -20,7 +20,7 @@
 #include "hull_checks.hpp"
 #include "hullscope/quickhull.hpp"
 #include "hullscope/validate.hpp"
-#include "qhull_reference.hpp"
+#include "hullscope/qhull_reference.hpp"
 
 namespace fs = std::filesystem;
 
@@ -183,7 +183,7 @@ Hull check_input(std::span<const Vec3> pts, const std::string& name, Tally& tall
     Hull hull = qh.build(pts);
     if (hull.status == HullStatus::Ok && hull.dimension < 3) {
         ++tally.lower;
-        const auto ref = test::qhull_hull(pts, test::kQhullOptions, false);
+        const auto ref = qhull_hull(pts, kQhullOptions, false);
         if (ref.ok) ++tally.lower_qhull_3d;
         Tally::note(tally.lower_names,
                     name + " (" + std::string(fallback_name(hull.fallback)) +
@@ -216,8 +216,8 @@ Hull check_input(std::span<const Vec3> pts, const std::string& name, Tally& tall
     // a tolerance of the boundary. Positions are compared, not indices: of duplicated points
     // each program may keep a different copy.
     if (hull.dimension < 2) return hull;  // nothing for Qhull to compare with
-    const auto ref = hull.dimension == 2 ? test::qhull_hull_2d(dropped(pts, hull.dropped_axis))
-                                         : test::qhull_hull(pts, test::kQhullOptions, false);
+    const auto ref = hull.dimension == 2 ? qhull_hull_2d(dropped(pts, hull.dropped_axis))
+                                         : qhull_hull(pts, kQhullOptions, false);
     if (!ref.ok)
         ++tally.qhull_failed;
     else if (positions(pts, ref.vertices) != positions(pts, hull.vertices)) {

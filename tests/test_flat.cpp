@@ -19,7 +19,7 @@
 #include "hullscope/hull_state.hpp"
 #include "hullscope/quickhull.hpp"
 #include "hullscope/validate.hpp"
-#include "qhull_reference.hpp"
+#include "hullscope/qhull_reference.hpp"
 
 namespace hullscope {
 namespace {
@@ -49,7 +49,7 @@ void expect_valid(const Hull& hull, std::span<const Vec3> pts) {
 }
 
 void expect_same_as_qhull_2d(const Hull& hull, std::span<const Vec3> pts) {
-    const auto ref = test::qhull_hull_2d(pts);
+    const auto ref = qhull_hull_2d(pts);
     ASSERT_TRUE(ref.ok) << ref.message;
     EXPECT_EQ(positions(pts, hull.vertices), positions(pts, ref.vertices))
         << hull.vertices.size() << " vertices here, " << ref.vertices.size() << " for Qhull";
@@ -147,7 +147,7 @@ TEST(Flat, TiltedPlaneGivesItsPolygon) {
         EXPECT_LE(hull.extents[2], hull.tolerance);
         EXPECT_NE(hull.message.find("coplanar"), std::string::npos) << hull.message;
         // The same vertices as Qhull's 2-D hull of the disc coordinates.
-        const auto ref = test::qhull_hull_2d(disc);
+        const auto ref = qhull_hull_2d(disc);
         ASSERT_TRUE(ref.ok);
         EXPECT_EQ(hull.vertices, ref.vertices);
         // The front face's normal is the plane's, either way round.
@@ -380,7 +380,7 @@ TEST(Flat, SmallIntegerSetsAgainstQhull) {
         ASSERT_TRUE(report.ok()) << "set " << it << ": " << report.issues[0].invariant << ": "
                                  << report.issues[0].detail;
         if (mode != 0 || hull.dimension != 2) continue;
-        const auto ref = test::qhull_hull_2d(pts);
+        const auto ref = qhull_hull_2d(pts);
         if (!ref.ok) continue;
         ++compared;
         ASSERT_EQ(positions(pts, hull.vertices), positions(pts, ref.vertices)) << "set " << it;

@@ -14,7 +14,7 @@
 #include "hull_checks.hpp"
 #include "hullscope/generators.hpp"
 #include "hullscope/quickhull.hpp"
-#include "qhull_reference.hpp"
+#include "hullscope/qhull_reference.hpp"
 
 namespace hullscope {
 namespace {
@@ -78,7 +78,7 @@ TEST_P(QhullCompare, SameVertices) {
     EXPECT_TRUE(std::is_sorted(hull.vertices.begin(), hull.vertices.end()))
         << "Hull::vertices must be ascending";
 
-    const auto ref = test::qhull_hull(pts);
+    const auto ref = qhull_hull(pts);
     ASSERT_TRUE(ref.ok) << "Qhull failed (exit " << ref.exit_code << "): " << ref.message;
 
     std::vector<int> ours = hull.vertices;
@@ -101,7 +101,7 @@ TEST_P(QhullCompare, SameVertices) {
     for (std::size_t i = 0; i < only_ours.size() && i < shown; ++i) {
         const Vec3 p = pts[static_cast<std::size_t>(only_ours[i])];
         msg << "  only hullscope: point " << only_ours[i] << " (" << p.x << ", " << p.y << ", "
-            << p.z << "), distance to Qhull's hull " << test::max_plane_distance(ref.planes, p)
+            << p.z << "), distance to Qhull's hull " << max_plane_distance(ref.planes, p)
             << "\n";
     }
     for (std::size_t i = 0; i < only_qhull.size() && i < shown; ++i) {

@@ -15,7 +15,7 @@
 #include "hullscope/generators.hpp"
 #include "hullscope/quickhull.hpp"
 #include "hullscope/validate.hpp"
-#include "qhull_reference.hpp"
+#include "hullscope/qhull_reference.hpp"
 
 namespace hullscope {
 namespace {
@@ -226,7 +226,7 @@ TEST_P(NearCopyTest, ValidAndSameCorners) {
         std::set<int> from_base;
         for (int v : hull.vertices) from_base.insert(v % static_cast<int>(n));
         EXPECT_EQ(std::vector<int>(from_base.begin(), from_base.end()), ref.vertices);
-        const auto qh = test::qhull_hull(pts, test::kQhullOptions, false);
+        const auto qh = qhull_hull(pts, kQhullOptions, false);
         std::cout << "[ info ] near-copies " << rel << " seed " << seed << ": "
                   << ref.vertices.size() << " original vertices, " << hull.vertices.size()
                   << " with copies (Qhull: " << qh.vertices.size() << ")\n";
@@ -275,7 +275,7 @@ TEST(Cylinder, FineRingsValid) {
         EXPECT_TRUE(vs.count(j)) << "bottom ring point " << j << " is not a vertex";
         EXPECT_TRUE(vs.count((rings - 1) * m + j)) << "top ring point " << j << " is not a vertex";
     }
-    const auto qh = test::qhull_hull(pts, test::kQhullOptions, false);
+    const auto qh = qhull_hull(pts, kQhullOptions, false);
     ASSERT_TRUE(qh.ok) << qh.message;
     EXPECT_EQ(hull.vertices, qh.vertices);
 }

@@ -1,4 +1,4 @@
-#include "qhull_reference.hpp"
+#include "hullscope/qhull_reference.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 
 #include <libqhull_r/qhull_ra.h>  // declares its functions extern "C" itself
 
-namespace hullscope::test {
+namespace hullscope {
 
 namespace {
 
@@ -139,4 +139,4 @@ double max_plane_distance(std::span<const Plane> planes, Vec3 p) {
     return best;
 }
 
-}  // namespace hullscope::test
+}  // namespace hullscope

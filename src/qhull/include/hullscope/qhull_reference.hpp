@@ -1,4 +1,5 @@
-// Qhull (reentrant libqhull_r) as the reference hull for the tests and the benchmark.
+// Qhull (reentrant libqhull_r) as the reference hull: for the tests, the benchmark and
+// `hullscope reduce --vertices-differ-from-qhull`. The one place that calls libqhull_r.
 #pragma once
 
 #include <span>
@@ -7,7 +8,7 @@
 
 #include "hullscope/vec3.hpp"
 
-namespace hullscope::test {
+namespace hullscope {
 
 // Plain "qhull": in 3-D Qhull then pre-merges with a zero centrum radius ('C-0'), merging
 // facets that are coplanar or concave within its computed roundoff, so a flat face of the input
@@ -52,4 +53,4 @@ QhullTiming time_qhull(std::span<const Vec3> points, int repeats,
 // bound of the distance to it), <= 0 inside (then minus the distance to the nearest plane).
 double max_plane_distance(std::span<const Plane> planes, Vec3 p);
 
-}  // namespace hullscope::test
+}  // namespace hullscope
