@@ -20,6 +20,7 @@
 
 #include "hullscope/catalogue.hpp"
 #include "hullscope/output_file.hpp"
+#include "hullscope/point_writer.hpp"
 
 #include "cli_checks.hpp"
 #include "exit_codes.hpp"
@@ -35,13 +36,6 @@ using gen::Kind;
 using gen::Params;
 using gen::find_kind;
 using gen::kinds;
-
-// Shortest text that reads back as the same double ("0.001", "1e-13", "1e+06").
-std::string shortest(double v) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
 
 
 // Buffered output: numbers formatted by std::to_chars into a block, written a block at a time.
@@ -256,7 +250,7 @@ int GenCommand::run() const {
     if (name == "shell") {
         if (o.width_opt->count() > 0)
             if (auto e = real(o.width, "--width", 0, 2, p.width); !e.empty()) return usage(e);
-        header += " --width " + shortest(p.width);
+        header += " --width " + shortest_decimal(p.width);
     } else if (name == "clusters") {
         if (o.spread_opt->count() > 0)
             if (auto e = real(o.spread, "--spread", 0, 1, p.spread); !e.empty()) return usage(e);
@@ -264,11 +258,11 @@ int GenCommand::run() const {
             if (auto e = whole(o.centres, "--centres", 1, kMaxPoints, v); !e.empty()) return usage(e);
             p.centres = static_cast<std::size_t>(v);
         }
-        header += " --spread " + shortest(p.spread) + " --centres " + std::to_string(p.centres);
+        header += " --spread " + shortest_decimal(p.spread) + " --centres " + std::to_string(p.centres);
     } else if (name == "far") {
         if (o.offset_opt->count() > 0)
             if (auto e = real(o.offset, "--offset", -kAny, kAny, p.offset); !e.empty()) return usage(e);
-        header += " --offset " + shortest(p.offset);
+        header += " --offset " + shortest_decimal(p.offset);
     }
 
     const std::vector<Vec3> points = kind->make(p);
