@@ -50,6 +50,9 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_subdirectory(src/render)
 # The interactive viewer: GLFW + Dear ImGui around the renderer.
 add_subdirectory(ui)
+# Delta debugging: a failing point set shrunk to a small one that still fails, and the
+# predicates that say what failing means.
+add_subdirectory(src/reduce)
 # The hullscope command.
 add_subdirectory(src/cli)
 

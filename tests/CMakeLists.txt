@@ -29,6 +29,8 @@ hullscope_test(test_event_goldens test_event_goldens.cpp)  # event streams, exac
 hullscope_test(test_corpus test_corpus.cpp)            # ../shared/corpus cases and Jolt clouds
 hullscope_test(test_io test_io.cpp)                    # readers, writers, event JSON
 hullscope_test(test_point_writer test_point_writer.cpp)  # point files as `reduce` writes them
+hullscope_test(test_reduce test_reduce.cpp)            # ddmin and the point-set reduction
+target_link_libraries(test_reduce PRIVATE hullscope_reduce)
 hullscope_test(test_gen test_gen.cpp)                  # the generators behind `hullscope gen`
 hullscope_test(test_farthest_plane test_farthest_plane.cpp)  # the core's SSE2 plane test
 target_include_directories(test_farthest_plane PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
