@@ -31,6 +31,8 @@ hullscope_test(test_io test_io.cpp)                    # readers, writers, event
 hullscope_test(test_point_writer test_point_writer.cpp)  # point files as `reduce` writes them
 hullscope_test(test_reduce test_reduce.cpp)            # ddmin and the point-set reduction
 target_link_libraries(test_reduce PRIVATE hullscope_reduce)
+hullscope_test(test_reduce_predicates test_reduce_predicates.cpp)  # what "still fails" means to reduce
+target_link_libraries(test_reduce_predicates PRIVATE hullscope_reduce_predicates)
 hullscope_test(test_gen test_gen.cpp)                  # the generators behind `hullscope gen`
 hullscope_test(test_farthest_plane test_farthest_plane.cpp)  # the core's SSE2 plane test
 target_include_directories(test_farthest_plane PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

@@ -1,9 +1,11 @@
 // Invariant checks on the hull, callable between any two iterations of QuickHull3D.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hullscope/quickhull.hpp"
@@ -11,10 +13,15 @@
 namespace hullscope {
 
 struct ValidationIssue {
-    std::string invariant;  // short name: "twin", "next", "face_loop", "euler", "convex",
-                            // "flat", "outside", "conflict"
+    std::string invariant;  // short name, one of kInvariantNames (or "more": issues not listed)
     std::string detail;     // one sentence with the ids and numbers
 };
+
+// Every invariant an issue can name: the mesh's topology (twin, next, face_loop, euler), its
+// geometry (convex, flat, outside: a point above a face, conflict: a conflict-list point not
+// above its face), a lower-dimensional hull's make-up (shape) and a build that stopped (status).
+inline constexpr std::array<std::string_view, 10> kInvariantNames = {
+    "twin", "next", "face_loop", "euler", "convex", "flat", "outside", "conflict", "shape", "status"};
 
 struct ValidationReport {
     std::vector<ValidationIssue> issues;
