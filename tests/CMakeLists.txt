@@ -40,6 +40,9 @@ target_include_directories(test_farthest_plane PRIVATE ${PROJECT_SOURCE_DIR}/src
 # The command line, run as a user would (exit codes, messages, output files).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:hullscope>
                           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# `hullscope reduce`: the open needle case and planted failures reduced and checked.
+add_test(NAME cli_reduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reduce.sh $<TARGET_FILE:hullscope>
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # Speed against Qhull: built here, run by hand (README "Benchmarks"); a quick pass in ctest
 # only proves it still runs.

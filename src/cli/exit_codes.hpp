@@ -7,8 +7,9 @@ namespace hullscope::cli {
 enum Exit : int {
     kDone = 0,       // done; also for inputs of lower dimension, which are answered
     kFailed = 1,     // --check found a broken invariant, an output could not be written, no
-                     // OpenGL could draw, or an internal error
-    kUsage = 2,      // bad usage: the message names the option or argument
+                     // OpenGL could draw, `reduce` was interrupted, or an internal error
+    kUsage = 2,      // bad usage: the message names the option or argument; also `reduce`
+                     // given an input that does not fail
     kBadInput = 3,   // the input cannot be read or is malformed (file:line or byte offset)
     kNoHull = 4,     // the points have no hull: none at all, or beyond the supported range
     kNoDisplay = 5,  // `view` found no display to open a window on
@@ -19,9 +20,12 @@ constexpr const char* kExitCodesHelp = R"(Exit codes (the same for every command
      dimensional hull is written (one sentence on standard error says which)
   1  failed: --check found a broken invariant, an output file or standard
      output could not be written (the message gives the system's reason), no
-     OpenGL 3.3 context could be made, or an internal error
+     OpenGL 3.3 context could be made, `reduce` was interrupted (the smallest
+     failing set so far is written) or its result passed when checked again,
+     or an internal error
   2  bad usage: an unknown subcommand or option, a missing argument, a value
-     out of range (the message names the option)
+     out of range (the message names the option); `reduce` given an input
+     that does not fail
   3  the input cannot be read or is malformed: a missing or unreadable file,
      a line that is not what its format says, a non-finite coordinate, a
      count that does not match (the message names the file and the line, or

@@ -29,6 +29,7 @@
 #include "exit_codes.hpp"
 #include "hull_summary.hpp"
 #include "gen_command.hpp"
+#include "reduce_command.hpp"
 #include "render_command.hpp"
 #include "trace_command.hpp"
 #include "view_command.hpp"
@@ -214,9 +215,9 @@ int run(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-') {
         std::string sub = argv[1];
         if (sub != "hull" && sub != "events" && sub != "gen" && sub != "trace" && sub != "render" &&
-            sub != "view" && sub != "demo") {
+            sub != "view" && sub != "reduce" && sub != "demo") {
             std::cerr << "hullscope: unknown subcommand '" << sub
-                      << "' (expected view, hull, events, gen, trace, render or demo; see hullscope --help)\n";
+                      << "' (expected view, hull, events, gen, trace, render, reduce or demo; see hullscope --help)\n";
             return kUsage;
         }
     }
@@ -249,6 +250,7 @@ int run(int argc, char** argv) {
     cli::TraceCommand trace_command(app);  // hullscope trace: src/cli/trace_command.cpp
     cli::RenderCommand render_command(app);  // hullscope render: src/cli/render_command.cpp
     cli::ViewCommand view_command(app);  // hullscope view: src/cli/view_command.cpp, ui/
+    cli::ReduceCommand reduce_command(app);  // hullscope reduce: src/cli/reduce_command.cpp, src/reduce/
 
     CLI::App* demo = app.add_subcommand("demo", "Print the hull of the built-in demo point set");
     demo->footer(std::string(kDemoDetail) + "\n" + kFooter + "\n\n" + cli::kExitCodesHelp);
@@ -266,6 +268,7 @@ int run(int argc, char** argv) {
         if (gen_command.parsed()) return gen_command.run();
         if (trace_command.parsed()) return trace_command.run();
         if (render_command.parsed()) return render_command.run();
+        if (reduce_command.parsed()) return reduce_command.run();
         if (demo->parsed()) return run_demo();
         return view_command.run();  // `view`, or no subcommand: the demo in the viewer
     } catch (const ReadError& e) {
