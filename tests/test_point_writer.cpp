@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -78,6 +80,20 @@ TEST(PointWriter, FormatsByNameAndExtension) {
     EXPECT_FALSE(point_write_format_for_path("-"));
     EXPECT_EQ(point_write_format_named("qhull"), PointWriteFormat::Qhull);
     EXPECT_FALSE(point_write_format_named("xyz"));
+}
+
+TEST(PointWriter, ScratchFilesAreWrittenWholeToo) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hullscope-test-point-writer";
+    std::filesystem::create_directories(dir);
+    const std::string path = (dir / "candidate.txt").string();
+    const std::vector<Vec3> pts = awkward_points();
+    for (Durability d : {Durability::Synced, Durability::Scratch}) {
+        write_points(path, pts, 3, PointWriteFormat::Qhull, {}, d);
+        expect_same(read_points(path).points, pts);
+        EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1)
+            << "a temporary was left beside the file";
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST(PointWriter, ShortestDecimalRoundTrips) {

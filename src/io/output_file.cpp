@@ -79,7 +79,7 @@ std::string write_error_message(const std::string& path, int error) {
     return "cannot write '" + path + "': " + (error ? std::strerror(error) : "write error");
 }
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+OutputFile::OutputFile(std::string path, Durability durability) : path_(std::move(path)), durability_(durability) {
     if (path_.empty()) throw WriteError("cannot write a file with an empty name");
     struct stat st {};
     // stat follows a symbolic link: the file it names is the one replaced, the link stays.
@@ -137,7 +137,9 @@ void OutputFile::commit() {
     if (stream_) stream_->out.flush();
     // ferror: some earlier write failed (its errno may since have changed; flush tries again).
     if (std::fflush(file_) != 0 || std::ferror(file_)) fail(errno);
-    if (!temporary_.empty() && ::fsync(::fileno(file_)) != 0 && errno != EINVAL) fail(errno);
+    if (!temporary_.empty() && durability_ == Durability::Synced && ::fsync(::fileno(file_)) != 0 &&
+        errno != EINVAL)
+        fail(errno);
     std::FILE* f = file_;
     file_ = nullptr;
     if (std::fclose(f) != 0) {

@@ -2,7 +2,6 @@
 
 #include <charconv>
 
-#include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
 
 namespace hullscope {
@@ -73,8 +72,8 @@ std::string encode_points(std::span<const Vec3> points, int dimension, PointWrit
 }
 
 void write_points(const std::string& path, std::span<const Vec3> points, int dimension,
-                  PointWriteFormat format, std::span<const std::size_t> ids) {
-    OutputFile file(path);
+                  PointWriteFormat format, std::span<const std::size_t> ids, Durability durability) {
+    OutputFile file(path, durability);
     file.write(encode_points(points, dimension, format, ids));
     file.commit();
 }

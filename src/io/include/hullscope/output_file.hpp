@@ -24,11 +24,17 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Synced: commit() syncs the file to disk before the rename, so a crash leaves the old file or
+// the new one. Scratch: a file another process reads at once and nobody keeps (the candidates
+// `reduce` hands to a command) is renamed into place whole but not synced, which costs more
+// than the rest of such a run.
+enum class Durability { Synced, Scratch };
+
 class OutputFile {
 public:
     // Checks the target (a directory, a read-only file, a missing folder: refused now, with the
     // reason) and opens the temporary. Throws WriteError.
-    explicit OutputFile(std::string path);
+    explicit OutputFile(std::string path, Durability durability = Durability::Synced);
     ~OutputFile();
     OutputFile(const OutputFile&) = delete;
     OutputFile& operator=(const OutputFile&) = delete;
@@ -49,6 +55,7 @@ private:
     [[noreturn]] void fail(int error);
 
     std::string path_;       // the name asked for
+    Durability durability_;
     std::string target_;     // path_, or the file it links to
     std::string temporary_;  // empty when writing straight to path_
     std::FILE* file_ = nullptr;

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "hullscope/output_file.hpp"
 #include "hullscope/vec3.hpp"
 
 namespace hullscope {
@@ -42,6 +43,7 @@ std::string encode_points(std::span<const Vec3> points, int dimension, PointWrit
 
 // Writes encode_points(...) to `path`, whole or not at all (OutputFile). Throws WriteError.
 void write_points(const std::string& path, std::span<const Vec3> points, int dimension,
-                  PointWriteFormat format, std::span<const std::size_t> ids = {});
+                  PointWriteFormat format, std::span<const std::size_t> ids = {},
+                  Durability durability = Durability::Synced);
 
 }  // namespace hullscope
