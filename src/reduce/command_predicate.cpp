@@ -1,7 +1,9 @@
 #include "hullscope/reduce/command_predicate.hpp"
 
 #include <cerrno>
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -13,7 +15,9 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -64,6 +68,36 @@ bool has_ended(pid_t pid) {
     if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) != 0) return errno != EINTR;
     return info.si_pid == pid;
 }
+
+// How often a run looks at the interrupt flag.
+constexpr std::chrono::microseconds kInterruptPoll{50000};
+
+// Waits for a process to end, woken the moment it does through a pidfd (Linux 5.3), else by
+// polling at growing intervals.
+class ProcessWatch {
+public:
+    explicit ProcessWatch(pid_t pid) : fd_(static_cast<int>(syscall(SYS_pidfd_open, pid, 0))) {}
+    ~ProcessWatch() {
+        if (fd_ >= 0) close(fd_);
+    }
+    ProcessWatch(const ProcessWatch&) = delete;
+    ProcessWatch& operator=(const ProcessWatch&) = delete;
+
+    // Returns when the process has ended or after at most `limit`.
+    void wait(std::chrono::microseconds limit) {
+        if (fd_ >= 0) {
+            pollfd p{fd_, POLLIN, 0};
+            poll(&p, 1, static_cast<int>(std::max<std::int64_t>(1, (limit.count() + 999) / 1000)));
+            return;
+        }
+        std::this_thread::sleep_for(std::min(pause_, limit));
+        pause_ = std::min(pause_ * 2, std::chrono::microseconds(10000));
+    }
+
+private:
+    int fd_;
+    std::chrono::microseconds pause_{50};
+};
 
 int reap(pid_t pid) {
     int status = 0;
@@ -118,7 +152,7 @@ CommandFails::~CommandFails() {
 
 bool CommandFails::fails(std::span<const Vec3> points) {
     if (options_.interrupted && options_.interrupted()) throw Interrupted{};
-    write_points(candidate_, points, options_.dimension, options_.format);
+    write_points(candidate_, points, options_.dimension, options_.format, {}, Durability::Scratch);
     last_ = run();
     if (last_.timed_out) ++timeouts_;
     return last_.fails();
@@ -156,18 +190,18 @@ CommandRun CommandFails::run() {
 
     CommandRun result;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.timeout_s);
-    auto pause = std::chrono::microseconds(50);
+    ProcessWatch watch(pid);
     while (!has_ended(pid)) {
         const bool stop = options_.interrupted && options_.interrupted();
-        if (stop || std::chrono::steady_clock::now() >= deadline) {
+        const auto now = std::chrono::steady_clock::now();
+        if (stop || now >= deadline) {
             kill(-pid, SIGKILL);
             reap(pid);
             if (stop) throw Interrupted{};
             result.timed_out = true;
             return result;
         }
-        std::this_thread::sleep_for(pause);
-        pause = std::min(pause * 2, std::chrono::microseconds(10000));
+        watch.wait(std::min(std::chrono::duration_cast<std::chrono::microseconds>(deadline - now), kInterruptPoll));
     }
     kill(-pid, SIGKILL);  // what it left running in its group; the group id is still its own
     const int status = reap(pid);
