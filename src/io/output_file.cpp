@@ -206,9 +206,10 @@ StdoutBuf* stdout_buf = nullptr;
 void capture_stdout() {
     if (stdout_buf) return;
     std::fflush(stdout);
-    static StdoutBuf buf;
-    stdout_buf = &buf;
-    std::cout.rdbuf(&buf);
+    // Never destroyed: std::cout is flushed once more after every static object is gone (by
+    // the last std::ios_base::Init), and a destroyed buffer would take that flush.
+    stdout_buf = new StdoutBuf;
+    std::cout.rdbuf(stdout_buf);
 }
 
 std::string finish_stdout() {
