@@ -309,13 +309,7 @@ int ReduceCommand::run() const {
     Plan p;
     if (const std::string problem = make_plan(o, p); !problem.empty()) return usage(problem);
 
-    BuildInput in;
-    try {
-        in = build_input(read_run_input(o.input), o.eps);
-    } catch (const ReadError& e) {
-        std::cerr << "hullscope: " << e.what() << '\n';
-        return kBadInput;
-    }
+    const BuildInput in = build_input(read_run_input(o.input), o.eps);  // a ReadError: main says it, exit 3
     if (!point_write_format_holds(*p.format, in.dimension))
         return usage(std::string("a 2-D input is written in the qhull/rbox format, not ") +
                      point_write_format_name(*p.format) + " (which holds 3-D points)");

@@ -1,5 +1,15 @@
-# The helpers of the command-line tests (sourced by test_cli.sh and test_reduce.sh), which set
-# $TMP, a scratch folder, first. Each script ends with: echo "$passed passed, $failed failed".
+# What the command-line tests share (sourced by test_cli.sh and test_reduce.sh, with their
+# arguments): HS and DATA from the command line, TMP a scratch folder removed at exit, and the
+# helpers below. Each script ends with: echo "$passed passed, $failed failed".
+if [[ $# -ne 2 ]]; then
+    echo "usage: $0 HULLSCOPE DATA_DIR" >&2
+    exit 2
+fi
+HS=$1
+DATA=$2
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/hullscope_$(basename "$0" .sh).XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+
 passed=0
 failed=0
 pass() { passed=$((passed + 1)); echo "ok   $1"; }

@@ -3,16 +3,7 @@
 # Usage: test_cli.sh PATH/TO/hullscope TESTS/DATA/DIR
 set -u
 
-if [[ $# -ne 2 ]]; then
-    echo "usage: $0 HULLSCOPE DATA_DIR" >&2
-    exit 2
-fi
-HS=$1
-DATA=$2
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/hullscope_cli.XXXXXX")
-trap 'rm -rf "$TMP"' EXIT
-
-# pass, fail, run NAME EXPECTED_EXIT CMD..., expect NAME PYTHON_CONDITION
+# HS, DATA, TMP; pass, fail, run NAME EXPECTED_EXIT CMD..., expect NAME PYTHON_CONDITION
 source "$(dirname "$0")/cli_helpers.sh"
 
 points() { printf '%s\n' "$@" >"$TMP/$FILE"; }

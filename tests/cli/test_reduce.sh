@@ -5,19 +5,11 @@
 # Usage: test_reduce.sh PATH/TO/hullscope TESTS/DATA/DIR
 set -u
 
-if [[ $# -ne 2 ]]; then
-    echo "usage: $0 HULLSCOPE DATA_DIR" >&2
-    exit 2
-fi
-HS=$1
-DATA=$2
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/hullscope_reduce.XXXXXX")
-trap 'rm -rf "$TMP"' EXIT
+# HS, DATA, TMP; pass, fail, run NAME EXPECTED_EXIT CMD..., expect NAME PYTHON_CONDITION
+source "$(dirname "$0")/cli_helpers.sh"
 # The candidates' folders go here, so that the test can see that none is left behind.
 export TMPDIR=$TMP/tmpdir
 mkdir -p "$TMPDIR"
-
-source "$(dirname "$0")/cli_helpers.sh"
 
 NEEDLE=$DATA/open/needle_duplicates_1e17.txt
 
