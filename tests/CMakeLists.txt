@@ -1,15 +1,13 @@
 find_package(GTest REQUIRED)
-find_package(Qhull REQUIRED)
 include(GoogleTest)
 
 # The corpus beside the checkout (../shared/corpus); tests skip with a message when it is absent.
 set(HULLSCOPE_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Shared test corpus")
 
-# Qhull, as the reference every hull is compared against.
-add_library(hullscope_test_support STATIC support/qhull_reference.cpp)
-target_include_directories(hullscope_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(hullscope_test_support PUBLIC hullscope_core Qhull::qhull_r)
-hullscope_warnings(hullscope_test_support)
+# The independent hull checks (support/) and Qhull, the reference every hull is compared against.
+add_library(hullscope_test_support INTERFACE)
+target_include_directories(hullscope_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(hullscope_test_support INTERFACE hullscope_core hullscope_qhull)
 
 function(hullscope_test name)
   add_executable(${name} ${ARGN})
@@ -30,6 +28,11 @@ hullscope_test(test_fuzz_cases test_fuzz_cases.cpp)    # what the hull fuzzer fo
 hullscope_test(test_event_goldens test_event_goldens.cpp)  # event streams, exactly as committed
 hullscope_test(test_corpus test_corpus.cpp)            # ../shared/corpus cases and Jolt clouds
 hullscope_test(test_io test_io.cpp)                    # readers, writers, event JSON
+hullscope_test(test_point_writer test_point_writer.cpp)  # point files as `reduce` writes them
+hullscope_test(test_reduce test_reduce.cpp)            # ddmin and the point-set reduction
+target_link_libraries(test_reduce PRIVATE hullscope_reduce)
+hullscope_test(test_reduce_predicates test_reduce_predicates.cpp)  # what "still fails" means to reduce
+target_link_libraries(test_reduce_predicates PRIVATE hullscope_reduce_predicates)
 hullscope_test(test_gen test_gen.cpp)                  # the generators behind `hullscope gen`
 hullscope_test(test_farthest_plane test_farthest_plane.cpp)  # the core's SSE2 plane test
 target_include_directories(test_farthest_plane PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
@@ -37,6 +40,9 @@ target_include_directories(test_farthest_plane PRIVATE ${PROJECT_SOURCE_DIR}/src
 # The command line, run as a user would (exit codes, messages, output files).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:hullscope>
                           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# `hullscope reduce`: the open needle case and planted failures reduced and checked.
+add_test(NAME cli_reduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reduce.sh $<TARGET_FILE:hullscope>
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # Speed against Qhull: built here, run by hand (README "Benchmarks"); a quick pass in ctest
 # only proves it still runs.
