@@ -927,6 +927,34 @@ TEST(RunChecker, ALowerDimensionalRunIsCheckedAsWhatItIs) {
     }
 }
 
+// The open needle case (tests/data/open): the invalid breakpoint names what `hull --check`
+// names, with the numbers the viewer shows and selects.
+TEST(RunChecker, NamesTheInvariantPointFaceAndDistanceOfTheNeedle) {
+    const std::string path = std::string(HULLSCOPE_TEST_DATA) + "/open/needle_duplicates_1e17.txt";
+    const PointSet set = read_points(path);
+    RunChecker checker;
+    checker.start(set.points, {});
+    for (int i = 0; i < 3000 && checker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::string detail;
+    ASSERT_TRUE(checker.result(&detail));
+    if (*checker.result() < 0) GTEST_SKIP() << "the open case passes now: move it out of tests/data/open";
+    EXPECT_EQ(*checker.result(), 3);
+    EXPECT_EQ(detail, "outside: point 27 is 2.86e+03 above face 12 (limit 1.14e+03)");
+    const std::optional<ValidationIssue> f = checker.finding();
+    ASSERT_TRUE(f);
+    EXPECT_EQ(f->invariant, "outside");
+    EXPECT_EQ(f->point, 27);
+    EXPECT_EQ(f->face, 12);
+    EXPECT_EQ(f->distance, 2864.0);
+    EXPECT_GT(f->distance, f->limit);
+    EXPECT_NEAR(f->limit, 4 * 285.75, 1e-9);  // 4 tolerances
+    // The step the viewer stops at holds face 12, so the selection outlines it.
+    Replay r = replay_of(set.points, {});
+    const std::size_t step = step_after_iteration(r, 3);
+    r.seek(step);
+    EXPECT_TRUE(r.state().face_live(12));
+}
+
 TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {
     RunChecker checker;
     checker.start(gen::demo_points(), {});

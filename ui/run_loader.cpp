@@ -184,6 +184,7 @@ void RunChecker::start(std::vector<Vec3> points, HullOptions options) {
         std::lock_guard lock(mutex_);
         result_.reset();
         detail_.clear();
+        finding_.reset();
     }
     busy_ = true;
     progress_ = 0;
@@ -198,7 +199,10 @@ void RunChecker::start(std::vector<Vec3> points, HullOptions options) {
         std::string detail;
         if (!check.issues.empty()) detail = check.issues.front().invariant + ": " + check.issues.front().detail;
         std::lock_guard lock(mutex_);
-        if (!check.cancelled && !cancel_) result_ = check.broken_iteration, detail_ = detail;
+        if (!check.cancelled && !cancel_) {
+            result_ = check.broken_iteration, detail_ = detail;
+            if (!check.issues.empty()) finding_ = check.issues.front();
+        }
         progress_ = 1;
         busy_ = false;
     });
@@ -208,6 +212,11 @@ std::optional<int> RunChecker::result(std::string* detail) const {
     std::lock_guard lock(mutex_);
     if (detail) *detail = detail_;
     return result_;
+}
+
+std::optional<ValidationIssue> RunChecker::finding() const {
+    std::lock_guard lock(mutex_);
+    return busy_ ? std::nullopt : finding_;
 }
 
 std::size_t step_after_iteration(const Replay& replay, int iteration) {

@@ -14,6 +14,7 @@
 #include "hullscope/catalogue.hpp"
 #include "hullscope/quickhull.hpp"
 #include "hullscope/replay.hpp"
+#include "hullscope/validate.hpp"
 
 namespace hullscope::ui {
 
@@ -82,8 +83,11 @@ public:
     // The last iteration checked and found whole so far (-1: none yet; 0: the simplex).
     int checked() const { return checked_; }
     // When finished: -1 all invariants held; else the first iteration broken (0: the simplex),
-    // and what broke in `detail`.
+    // and what broke in `detail` ("outside: point 27 is ... above face 12 (limit ...)").
     std::optional<int> result(std::string* detail = nullptr) const;
+    // The first issue found, with the face, point, distance and limit it names; nothing while
+    // busy or when all held.
+    std::optional<ValidationIssue> finding() const;
 
 private:
     void stop();
@@ -94,6 +98,7 @@ private:
     mutable std::mutex mutex_;
     std::optional<int> result_;
     std::string detail_;
+    std::optional<ValidationIssue> finding_;
 };
 
 // The step at the end of iteration `iteration` (where a check after it would stand).

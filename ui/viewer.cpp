@@ -174,6 +174,16 @@ private:
 
     Player player_;
     Breakpoints breaks_;
+    // What the background check found broken, at the step it stands for: shown in the
+    // Breakpoints tab and, at that step, the inspector; its face and point are selected.
+    struct Finding {
+        ValidationIssue issue;
+        int iteration = 0;
+        std::size_t step = 0;
+    };
+    std::optional<Finding> finding_;
+    void show_finding();        // to its step, its point and face selected, the inspector open
+    bool open_inspector_ = false;  // select the Inspect tab at the next frame
     std::string stop_reason_;
     bool waiting_for_check_ = false;  // play held at the background check's last iteration
     EventFilter filter_;
@@ -478,6 +488,7 @@ void Viewer::install(LoadedRun loaded) {
     replay.seek(std::min(step, replay.step_count() - 1));
     if (!same_source) fit_pending_ = true;  // once the view's size is known
     breaks_.invalid_step.reset();
+    finding_.reset();
     checker_applied_ = true;  // refresh_checker() starts a check of this run when one is wanted
     frame_dirty_ = view_dirty_ = true;
     scroll_to_current_ = true;
@@ -497,6 +508,8 @@ void Viewer::refresh_checker() {
     if (std::optional<int> broken = checker_.result(&detail)) {
         if (*broken >= 0) {
             breaks_.invalid_step = step_after_iteration(*run_->replay, *broken);
+            if (std::optional<ValidationIssue> issue = checker_.finding())
+                finding_ = Finding{std::move(*issue), *broken, *breaks_.invalid_step};
             notify("the validator found a broken invariant after iteration " + std::to_string(*broken) + " (step " +
                        std::to_string(*breaks_.invalid_step) + "): " + detail,
                    true);
@@ -552,6 +565,7 @@ void Viewer::play_frame(double seconds) {
             player_.pause();
             stop_reason_ = "breakpoint: " + why;
             notify("stopped at step " + std::to_string(replay.step()) + ", " + stop_reason_, false);
+            if (finding_ && finding_->step == replay.step()) show_finding();
             return;
         }
     }
@@ -859,9 +873,19 @@ void Viewer::events_panel() {
     ImGui::EndChild();
 }
 
+void Viewer::show_finding() {
+    if (!finding_) return;
+    player_.pause();
+    seek(finding_->step);
+    select(finding_->issue.point, finding_->issue.face);
+    open_inspector_ = true;
+}
+
 void Viewer::side_panel() {
     if (!ImGui::BeginTabBar("tabs")) return;
-    if (ImGui::BeginTabItem("Inspect")) inspector_tab(), ImGui::EndTabItem();
+    const ImGuiTabItemFlags inspect_flags = open_inspector_ ? ImGuiTabItemFlags_SetSelected : 0;
+    open_inspector_ = false;
+    if (ImGui::BeginTabItem("Inspect", nullptr, inspect_flags)) inspector_tab(), ImGui::EndTabItem();
     if (ImGui::BeginTabItem("Breakpoints")) breakpoints_tab(), ImGui::EndTabItem();
     if (ImGui::BeginTabItem("Run")) run_tab(), ImGui::EndTabItem();
     if (ImGui::BeginTabItem("Display")) display_tab(), ImGui::EndTabItem();
@@ -873,6 +897,19 @@ void Viewer::inspector_tab() {
     if (!run_) return;
     const Replay& replay = *run_->replay;
     const Replay::State& s = replay.state();
+    if (finding_ && finding_->step == s.step()) {
+        // The broken invariant, in the validator's own numbers (its face's plane as the builder
+        // had it), the point and face selected in the view.
+        const ValidationIssue& f = finding_->issue;
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.42f, 1.0f));
+        ImGui::TextWrapped("broken after iteration %d: %s", finding_->iteration, f.invariant.c_str());
+        ImGui::PopStyleColor();
+        ImGui::TextWrapped("%s", f.detail.c_str());
+        if (!std::isnan(f.distance) && s.tolerance() > 0)
+            ImGui::TextWrapped("%.17g = %.3g tolerances, where %.3g tolerances (%.17g) are allowed", f.distance,
+                               f.distance / s.tolerance(), f.limit / s.tolerance(), f.limit);
+        ImGui::Separator();
+    }
     if (ImGui::CollapsingHeader("The current event", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (const Event* e = s.event()) ImGui::TextWrapped("step %zu: %s", s.step(), event_label(*e).c_str());
         for (const std::string& line : decision_lines(replay)) ImGui::TextWrapped("%s", line.c_str());
@@ -927,9 +964,8 @@ void Viewer::inspector_tab() {
         report_step_ = s.step();
     }
     auto history = [&](const std::vector<HistoryEntry>& h) {
-        if (!ImGui::BeginTable("history", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersInnerV,
-                               ImVec2(0, std::min(260.0f, 24.0f + 20.0f * static_cast<float>(h.size())))))
-            return;
+        // As tall as its rows: the panel scrolls, so a long life is read whole, not in a slot.
+        if (!ImGui::BeginTable("history", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
         ImGui::TableSetupColumn("step", ImGuiTableColumnFlags_WidthFixed, 52);
         ImGui::TableSetupColumn("it.", ImGuiTableColumnFlags_WidthFixed, 34);
         ImGui::TableSetupColumn("what");
@@ -1042,7 +1078,11 @@ void Viewer::breakpoints_tab() {
     if (ImGui::Checkbox("the first step with a broken invariant", &breaks_.invalid) && breaks_.invalid) checked_run_ = 0;
     if (breaks_.invalid) {
         if (checker_.busy()) ImGui::ProgressBar(checker_.progress(), ImVec2(-1, 0), "checking every iteration...");
-        else if (breaks_.invalid_step) ImGui::Text("broken at step %zu", *breaks_.invalid_step);
+        else if (finding_) {
+            ImGui::TextWrapped("broken at step %zu (after iteration %d): %s: %s", finding_->step, finding_->iteration,
+                               finding_->issue.invariant.c_str(), finding_->issue.detail.c_str());
+            if (ImGui::Button("show it", ImVec2(-1, 0))) show_finding();
+        } else if (breaks_.invalid_step) ImGui::Text("broken at step %zu", *breaks_.invalid_step);
         else if (checker_applied_) ImGui::TextDisabled("every invariant held at every iteration");
     }
     if (!breaks_.empty() && run_) {

@@ -110,7 +110,11 @@ int run_hull(const Options& o) {
             for (const ValidationIssue& issue : check.issues) {
                 std::cerr << "check failed at iteration " << check.broken_iteration << ": " << issue.invariant
                           << ": " << issue.detail << '\n';
-                findings.push_back({{"invariant", issue.invariant}, {"detail", issue.detail}});
+                nlohmann::ordered_json finding = {{"invariant", issue.invariant}, {"detail", issue.detail}};
+                if (issue.face >= 0) finding["face"] = issue.face;
+                if (issue.point >= 0) finding["point"] = issue.point;
+                if (!std::isnan(issue.distance)) finding["distance"] = issue.distance, finding["limit"] = issue.limit;
+                findings.push_back(std::move(finding));
             }
             line["check_iteration"] = check.broken_iteration;
             line["check_findings"] = std::move(findings);

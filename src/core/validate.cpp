@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 namespace hullscope {
@@ -12,9 +13,12 @@ namespace {
 struct Reporter {
     ValidationReport& report;
     const ValidationLimits& limits;
-    void add(const char* invariant, std::string detail) {
+    // `face`, `point`, `distance` and `limit` as ValidationIssue has them (-1: none).
+    void add(const char* invariant, std::string detail, int face = -1, int point = -1,
+             double distance = std::numeric_limits<double>::quiet_NaN(),
+             double limit = std::numeric_limits<double>::quiet_NaN()) {
         if (static_cast<int>(report.issues.size()) < limits.max_issues)
-            report.issues.push_back({invariant, std::move(detail)});
+            report.issues.push_back({invariant, std::move(detail), face, point, distance, limit});
         else if (static_cast<int>(report.issues.size()) == limits.max_issues)
             report.issues.push_back({"more", "further issues were not listed"});
     }
@@ -89,7 +93,8 @@ void check_hull(const Hull& hull, std::span<const Vec3> points, std::span<const 
                 const Compared c = compared(d, limit);
                 r.add("flat", "vertex of point " + std::to_string(hull.vertices[vi]) + " is " +
                                   c.value + " off the plane of face " + std::to_string(fi) +
-                                  " (limit " + c.bound + ")");
+                                  " (limit " + c.bound + ")",
+                      static_cast<int>(fi), hull.vertices[vi], d, limit);
             }
         }
     }
@@ -105,7 +110,8 @@ void check_hull(const Hull& hull, std::span<const Vec3> points, std::span<const 
                 r.add("convex", "the edge between faces " + std::to_string(E[e].face) + " and " +
                                     std::to_string(E[E[e].twin].face) + " is concave: point " +
                                     std::to_string(hull.vertices[vi]) + " is " + c.value +
-                                    " above (limit " + c.bound + ")");
+                                    " above (limit " + c.bound + ")",
+                      E[e].face, hull.vertices[vi], d, limit);
                 break;
             }
         }
@@ -118,7 +124,8 @@ void check_hull(const Hull& hull, std::span<const Vec3> points, std::span<const 
             if (d > limit) {
                 const Compared c = compared(d, limit);
                 r.add("outside", "point " + std::to_string(i) + " is " + c.value +
-                                     " above face " + std::to_string(fi) + " (limit " + c.bound + ")");
+                                     " above face " + std::to_string(fi) + " (limit " + c.bound + ")",
+                      static_cast<int>(fi), static_cast<int>(i), d, limit);
                 break;
             }
         }
@@ -145,7 +152,8 @@ void check_lower(const Hull& hull, std::span<const Vec3> points, Reporter& r) {
         if (d > r.report.max_outside) r.report.max_outside = d;
         if (d <= limit) return false;
         const Compared c = compared(d, limit);
-        r.add("outside", "point " + std::to_string(i) + " is " + c.value + " " + what() + " (limit " + c.bound + ")");
+        r.add("outside", "point " + std::to_string(i) + " is " + c.value + " " + what() + " (limit " + c.bound + ")",
+              -1, static_cast<int>(i), d, limit);
         return true;
     };
     if (hull.dimension == 0) {
@@ -281,7 +289,8 @@ std::vector<char> pending_points(const QuickHull3D& builder, Reporter& r) {
                 const Compared c = compared(d, builder.tolerance());
                 r.add("conflict", "point " + std::to_string(p) + " is in the conflict list of face " +
                                       std::to_string(m.faces[f].id) + " but " + c.value +
-                                      " above it (tolerance " + c.bound + ")");
+                                      " above it (tolerance " + c.bound + ")",
+                      m.faces[f].id, p, d, builder.tolerance());
             }
         }
     }
@@ -365,7 +374,8 @@ ValidationReport IncrementalValidator::check() {
                 const Compared c = compared(d, limit);
                 r.add("flat", "vertex of point " + std::to_string(v) + " is " + c.value +
                                   " off the plane of face " + std::to_string(face.id) +
-                                  " (limit " + c.bound + ")");
+                                  " (limit " + c.bound + ")",
+                      face.id, v, d, limit);
             }
         });
         // Both sides of each edge: the neighbour may be unchanged but border a new face.
@@ -384,7 +394,8 @@ ValidationReport IncrementalValidator::check() {
                         r.add("convex", "the edge between faces " + std::to_string(m.faces[a].id) +
                                             " and " + std::to_string(m.faces[b].id) +
                                             " is concave: point " + std::to_string(v) + " is " +
-                                            c.value + " above (limit " + c.bound + ")");
+                                            c.value + " above (limit " + c.bound + ")",
+                              m.faces[a].id, v, d, limit);
                     }
                 });
             }
@@ -401,7 +412,8 @@ ValidationReport IncrementalValidator::check() {
             if (d > limit) {
                 const Compared c = compared(d, limit);
                 r.add("outside", "point " + std::to_string(p) + " is " + c.value + " above face " +
-                                     std::to_string(m.faces[f].id) + " (limit " + c.bound + ")");
+                                     std::to_string(m.faces[f].id) + " (limit " + c.bound + ")",
+                      m.faces[f].id, static_cast<int>(p), d, limit);
                 break;
             }
         }

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -15,6 +16,14 @@ namespace hullscope {
 struct ValidationIssue {
     std::string invariant;  // short name, one of kInvariantNames (or "more": issues not listed)
     std::string detail;     // one sentence with the ids and numbers
+    // What the sentence names, for a viewer to show it (-1 / NaN where the invariant has none,
+    // as for the topology's): the face (its id in the events for IncrementalValidator and so
+    // check_build, else its index in Hull::faces), the point (input index), and the distance
+    // measured against the limit it broke, in the input's units.
+    int face = -1;
+    int point = -1;
+    double distance = std::numeric_limits<double>::quiet_NaN();
+    double limit = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Every invariant an issue can name: the mesh's topology (twin, next, face_loop, euler), its
