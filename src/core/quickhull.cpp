@@ -6,9 +6,11 @@
 // face (a pair coplanar by its centroids by its corners as well), then against either, so the
 // hull stays convex and its faces become true polygons.
 //
-// Hot-path notes: conflict lists hold copies of the points' coordinates, so redistributing
-// orphans streams through contiguous memory instead of gathering from the input; lists are
-// pooled and keep their capacity; nothing is allocated for events unless a listener is attached.
+// Hot-path notes: conflict lists hold point indices (4 bytes a point, where Qhull keeps a
+// pointer), filled by a counting sort so that they never regrow; small lists are pooled and keep
+// their capacity, big ones give their memory back when they are emptied, so that what the
+// builder holds follows the points still outside; nothing is allocated for events unless a
+// listener is attached.
 
 #include "hullscope/quickhull.hpp"
 
@@ -22,10 +24,7 @@
 #include <type_traits>
 
 #include "farthest_plane.hpp"
-
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "mesh_to_hull.hpp"
 
 // The per-point lambdas of distribute() must be inlined into its loops; GCC otherwise calls
 // them once a point through a closure, which halves the speed of the hottest loop.
@@ -44,39 +43,16 @@ double tolerance_for_scale(double max_x, double max_y, double max_z) {
     return 3.0 * (max_x + max_y + max_z) * DBL_EPSILON;
 }
 
-// Trivial on purpose: lists are allocated without being zeroed, then written once.
-struct ConflictPoint {
-    double x, y, z;
-    int index;
-    Vec3 p() const { return {x, y, z}; }
+// Conflict lists and per-point slots live in big blocks (big_memory.hpp). Trivial types only:
+// the memory is not initialised.
+struct BigBlockDeleter {
+    void operator()(void* p) const { free_big_block(p); }
 };
-
-// Memory for conflict lists and per-point slots. The first lists of a large input hold most
-// of its points, and faulting in tens of megabytes of fresh pages 4 KiB at a time is a visible
-// share of a first build; big blocks are therefore aligned to 2 MiB and offered to the kernel
-// for transparent huge pages (Linux, where THP is "madvise"): a first build of 10^6 points in
-// a cube went from 76 to 69 ms (least of 6). Trivial types only: the memory is not initialised.
-struct FreeDeleter {
-    void operator()(void* p) const { std::free(p); }
-};
-template <class T> using BigBuffer = std::unique_ptr<T[], FreeDeleter>;
+template <class T> using BigBuffer = std::unique_ptr<T[], BigBlockDeleter>;
 
 template <class T> BigBuffer<T> allocate_big(std::size_t n) {
     static_assert(std::is_trivial_v<T>);
-    constexpr std::size_t kHugePage = std::size_t(2) << 20;
-    const std::size_t bytes = n * sizeof(T);
-    void* p = nullptr;
-    if (bytes >= kHugePage) {
-        const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-        p = std::aligned_alloc(kHugePage, rounded);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-        if (p) madvise(p, rounded, MADV_HUGEPAGE);  // a hint: failure only costs speed
-#endif
-    } else {
-        p = std::malloc(bytes > 0 ? bytes : 1);
-    }
-    if (!p) throw std::bad_alloc();
-    return BigBuffer<T>(static_cast<T*>(p));
+    return BigBuffer<T>(static_cast<T*>(allocate_big_block(n * sizeof(T), alignof(T))));
 }
 
 // A per-point scratch array that keeps its capacity.
@@ -96,31 +72,43 @@ private:
     std::size_t capacity_ = 0;
 };
 
-// A face's outside points: a buffer sized exactly before it is filled (see distribute), kept
-// with its capacity in a pool.
+// A face's outside (or coplanar) points, as input indices: a buffer sized exactly before it is
+// filled (see distribute), kept with its capacity in a pool while it is small.
 class PointList {
 public:
+    // Emptied lists keep a buffer up to this many points for the next face; a bigger one is
+    // freed, so that the pool's capacity does not ratchet up to the largest lists ever held.
+    static constexpr std::size_t kPooledCapacity = 64;
+
     std::size_t size() const { return size_; }
     bool empty() const { return size_ == 0; }
-    ConflictPoint& operator[](std::size_t i) { return data_[i]; }
-    const ConflictPoint* begin() const { return data_.get(); }
-    const ConflictPoint* end() const { return data_.get() + size_; }
+    int& operator[](std::size_t i) { return data_[i]; }
+    const int* begin() const { return data_.get(); }
+    const int* end() const { return data_.get() + size_; }
     void clear() { size_ = 0; }
+    // Empty, and without its buffer when that is big.
+    void release() {
+        size_ = 0;
+        if (capacity_ > kPooledCapacity) {
+            data_.reset();
+            capacity_ = 0;
+        }
+    }
     void start_fill(std::size_t n) {  // drops the content; room for n points
         if (n > capacity_) {
-            data_ = allocate_big<ConflictPoint>(n);
+            data_ = allocate_big<int>(n);
             capacity_ = n;
         }
         size_ = 0;
     }
-    void push_back(const ConflictPoint& cp) { data_[size_++] = cp; }  // within start_fill's n
+    void push_back(int p) { data_[size_++] = p; }  // within start_fill's n
     // Bulk writing: the caller writes n points from end_for_writing() on, then commits them.
-    ConflictPoint* end_for_writing() { return data_.get() + size_; }
+    int* end_for_writing() { return data_.get() + size_; }
     void commit(std::size_t n) { size_ += n; }
     void grow(std::size_t extra) {  // room for `extra` more, keeping the content
         if (size_ + extra <= capacity_) return;
         std::size_t cap = std::max(size_ + extra, 2 * capacity_);
-        BigBuffer<ConflictPoint> bigger = allocate_big<ConflictPoint>(cap);
+        BigBuffer<int> bigger = allocate_big<int>(cap);
         std::copy(begin(), end(), bigger.get());
         data_ = std::move(bigger);
         capacity_ = cap;
@@ -132,10 +120,10 @@ public:
     }
     void pop_back() { --size_; }
     void truncate(std::size_t n) { size_ = std::min(size_, n); }
-    ConflictPoint& back() { return data_[size_ - 1]; }
+    int& back() { return data_[size_ - 1]; }
 
 private:
-    BigBuffer<ConflictPoint> data_;
+    BigBuffer<int> data_;
     std::size_t size_ = 0, capacity_ = 0;
 };
 
@@ -232,12 +220,12 @@ struct QuickHull3D::Impl {
     std::vector<int> horizon_tails;
     std::vector<double> visible_dist;
     std::vector<HorizonEdge> horizon_out;
-    std::vector<ConflictPoint> orphans;  // points dropped by a refitted face
-    std::vector<ConflictPoint> refit_scratch;
+    std::vector<int> orphans;  // points dropped by a refitted face
+    std::vector<int> refit_scratch;
     struct Lifted {
         int face;
         double distance;
-        ConflictPoint point;
+        int point;
     };
     std::vector<int> beside, beside_new;
     std::vector<Lifted> lifted;
@@ -249,10 +237,10 @@ struct QuickHull3D::Impl {
     std::vector<int> cand_count, cand_best_at;
     std::vector<double> cand_best;
     std::vector<PointList*> cand_list;
-    std::vector<ConflictPoint*> cand_out;
+    std::vector<int*> cand_out;
     detail::PlaneSet plane_set;  // the candidates' planes, arranged for farthest_plane
     std::vector<int> cand_ids;
-    ConflictPoint interior_sink{};
+    int interior_sink = 0;
     Scratch<int> target;  // per point being distributed: its slot (see distribute)
     PointMoves moves;  // only with a listener
     std::vector<int> ev_removed, ev_polygon, ev_also,
@@ -266,6 +254,10 @@ struct QuickHull3D::Impl {
 
     // ---- conflict lists -------------------------------------------------------------------
 
+    void release_list(int l) {
+        lists[l].release();
+        free_lists.push_back(l);
+    }
     int acquire_list() {
         if (!free_lists.empty()) {
             int l = free_lists.back();
@@ -301,8 +293,7 @@ struct QuickHull3D::Impl {
         if (keep.coplanar == kNone) { keep.coplanar = from; return; }
         if (lists[from].size() > lists[keep.coplanar].size()) std::swap(from, keep.coplanar);
         lists[keep.coplanar].append(lists[from]);
-        lists[from].clear();
-        free_lists.push_back(from);
+        release_list(from);
     }
 
     // Distributes points to the candidate faces. A point more than the tolerance above some face
@@ -312,8 +303,10 @@ struct QuickHull3D::Impl {
     // would otherwise leave such points outside) or a new face is made beside it at a small
     // sine; any other point is interior, for good.
     // Two passes, a counting sort: the first finds each point's list, the second copies it
-    // into a list sized exactly, so lists never regrow. visit(fn) calls fn(ConflictPoint) for
-    // every point, in the same order both times.
+    // into a list sized exactly, so lists never regrow. visit(fn, ahead) calls fn(index) for
+    // every point, in the same order both times; ahead is nullptr in the second pass, and in the
+    // first a function that visit may call on points some way further on (it prefetches their
+    // coordinates).
     template <class Visit>
     void distribute(Visit&& visit, std::size_t expected, std::span<const int> candidates) {
         const int k = static_cast<int>(candidates.size());
@@ -321,31 +314,35 @@ struct QuickHull3D::Impl {
         // but never stored), so that every point has a slot and the loop needs no branch.
         cand_count.assign(3 * k, 0);
         cand_best.assign(k, -1.0);
-        cand_best_at.assign(k, -1);
+        cand_best_at.assign(3 * k, -1);  // the coplanar and interior slots' stay -1
         plane_set.resize(k);
         for (int j = 0; j < k; ++j) plane_set.set(j, mesh.faces[candidates[j]].plane);
         // Everything the loops touch in locals: they make no calls, so nothing has to be
         // reloaded from memory a point.
-        int* slot_of = target.reserve(expected);
+        int* const slots = target.reserve(expected);
+        int* slot_of = slots;
+        int point_number = 0;
         int* count = cand_count.data();
         double* farthest = cand_best.data();
-        int* farthest_at = cand_best_at.data();
+        int* farthest_at = cand_best_at.data();  // first the point's number, then its place
         const detail::PlaneSet& planes = plane_set;
         const double tol = eps;
+        const Vec3* at = pts.data();
         // kPlanes > 0 fixes the number of candidates at compile time, so the plane loop unrolls.
         auto first_pass = [&]<int kPlanes>() {
-        visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
+        visit([&](int p) HULLSCOPE_INLINE {
             // Whether a point is outside is random too, so the slot is arithmetic.
-            const auto [best, best_j] = detail::farthest_plane<kPlanes>(planes, cp.x, cp.y, cp.z);
+            const Vec3 q = at[p];
+            const auto [best, best_j] = detail::farthest_plane<kPlanes>(planes, q.x, q.y, q.z);
             const bool outside = best > tol;
             const int slot = best_j + k * (static_cast<int>(best <= tol) + static_cast<int>(best <= -tol));
             if (outside & (best > farthest[best_j])) {  // rare once a far point is found
                 farthest[best_j] = best;
-                farthest_at[best_j] = count[best_j];
+                farthest_at[best_j] = point_number;
             }
-            ++count[slot];
+            ++point_number;
             *slot_of++ = slot;
-        });
+        }, [&](int p) HULLSCOPE_INLINE { __builtin_prefetch(at + p); });
         };
         // Cones of up to eight faces (most of them) get a loop unrolled for their size.
         switch (k) {
@@ -356,6 +353,15 @@ struct QuickHull3D::Impl {
             case 7: first_pass.template operator()<7>(); break;
             case 8: first_pass.template operator()<8>(); break;
             default: first_pass.template operator()<0>(); break;
+        }
+        // The counts, in a pass of their own: counting in the first pass made each point's
+        // increment wait on the store of an earlier point whose coordinates came later from
+        // memory, and the loop ran a third slower. The farthest point's number becomes its
+        // place in its list on the way (a number is never below a place, so never met again).
+        for (int i = 0; i < point_number; ++i) {
+            const int slot = slots[i];
+            if (farthest_at[slot] == i) farthest_at[slot] = count[slot];
+            ++count[slot];
         }
         cand_list.assign(2 * k, nullptr);
         for (int j = 0; j < k; ++j) {
@@ -417,20 +423,20 @@ struct QuickHull3D::Impl {
             for (int j = 0; j < k; ++j) cand_ids[j] = mesh.faces[candidates[j]].id;
         }
         const int* t = target.data();
-        ConflictPoint** out = cand_out.data();
+        int** out = cand_out.data();
         const int* ids = cand_ids.data();
         auto second_pass = [&]<bool kRecording>() {
-            visit([&](const ConflictPoint& cp) HULLSCOPE_INLINE {
+            visit([&](int p) HULLSCOPE_INLINE {
                 const int slot = *t++;
-                *out[slot] = cp;
+                *out[slot] = p;
                 out[slot] += slot < 2 * k;  // interior points stay on the sink
                 if constexpr (kRecording) {
                     const int cls = static_cast<int>(slot >= k) + static_cast<int>(slot >= 2 * k);
-                    *index_out[cls]++ = cp.index;
+                    *index_out[cls]++ = p;
                     *face_out[cls] = ids[slot - cls * k];
                     face_out[cls] += cls < 2;
                 }
-            });
+            }, nullptr);
         };
         if (listener) second_pass.template operator()<true>();
         else second_pass.template operator()<false>();
@@ -639,9 +645,9 @@ struct QuickHull3D::Impl {
 
         // Every other point goes to the face it is farthest above, or is inside the simplex.
         const int simplex_faces[4] = {0, 1, 2, 3};
-        distribute([&](auto&& fn) HULLSCOPE_INLINE {
+        distribute([&](auto&& fn, auto&&) HULLSCOPE_INLINE {  // in order: nothing to prefetch
             for (int i = 0; i < n; ++i)
-                if (i != a && i != b && i != c && i != d) fn(ConflictPoint{points[i].x, points[i].y, points[i].z, i});
+                if (i != a && i != b && i != c && i != d) fn(i);
         }, n - 4, simplex_faces);
         return status;
     }
@@ -799,23 +805,23 @@ struct QuickHull3D::Impl {
         ++iteration;
         Face& sf = mesh.faces[start_face];
         auto& slist = lists[sf.conflict];
-        const ConflictPoint ep = slist[sf.farthest];
+        const int ep = slist[sf.farthest];
         const double ep_distance = sf.farthest_distance;
         slist[sf.farthest] = slist.back();
         slist.pop_back();
-        __builtin_prefetch(&pts[ep.index]);  // the new vertex: the repair reads it
+        const Vec3 apex = pts[ep];
         if (listener) {
             ExtremePointEvent ev;
             ev.iteration = iteration;
             ev.face = sf.id;
-            ev.point = ep.index;
+            ev.point = ep;
             ev.distance = ep_distance;
             listener->on_event(ev);
         }
 
-        find_visible(start_face, ep.p());
-        if (!find_horizon(ep.p())) return false;
-        build_cone(ep);
+        find_visible(start_face, apex);
+        if (!find_horizon(apex)) return false;
+        build_cone(ep, apex);
         repair_inverted();
         merge_new_faces();
         if (finished) return false;
@@ -980,7 +986,7 @@ struct QuickHull3D::Impl {
     }
 
     // Deletes the visible faces and joins each horizon edge to the extreme point.
-    void build_cone(const ConflictPoint& ep) {
+    void build_cone(int ep, Vec3 apex) {
         ev_removed.clear();
         if (listener) {
             // Vertices of the visible region that are not on the horizon leave the hull. A
@@ -1025,14 +1031,13 @@ struct QuickHull3D::Impl {
         for (int f : visible) mesh.free_faces.push_back(f);
         new_faces.clear();
         for (int i = 0; i < h; ++i) {
-            const int tri[3] = {cone_outer[3 * i], cone_outer[3 * i + 1], ep.index};
+            const int tri[3] = {cone_outer[3 * i], cone_outer[3 * i + 1], ep};
             int f = add_face(tri);
             int e = mesh.faces[f].edge;
             int outer = cone_outer[3 * i + 2];
             mesh.edges[e].twin = outer;
             mesh.edges[outer].twin = e;
-            // The apex from ep itself, the same coordinates: pts[ep] is often a cache miss.
-            triangle_plane(pts[tri[0]], pts[tri[1]], ep.p(), mesh.faces[f]);
+            triangle_plane(pts[tri[0]], pts[tri[1]], apex, mesh.faces[f]);
             new_faces.push_back(f);
         }
         for (int i = 0; i < h; ++i) {  // face i's edge head->apex is face i+1's apex->tail
@@ -1046,11 +1051,11 @@ struct QuickHull3D::Impl {
             for (int i = 0; i < h; ++i) {
                 ev_face_vertices.push_back(cone_outer[3 * i]);
                 ev_face_vertices.push_back(cone_outer[3 * i + 1]);
-                ev_face_vertices.push_back(ep.index);
+                ev_face_vertices.push_back(ep);
             }
             NewFacesEvent ev;
             ev.iteration = iteration;
-            ev.apex = ep.index;
+            ev.apex = ep;
             to_ids(new_faces, ev_ids);
             ev.faces = ev_ids;
             ev.face_vertices = ev_face_vertices;
@@ -1260,7 +1265,7 @@ struct QuickHull3D::Impl {
             if (requeued.empty()) requeued.assign(pts.size(), 0);
             if (requeued[v] >= kRequeues) continue;
             ++requeued[v];
-            orphans.push_back({pts[v].x, pts[v].y, pts[v].z, v});
+            orphans.push_back(v);
         }
         return true;
     }
@@ -1343,16 +1348,16 @@ struct QuickHull3D::Impl {
         refit_lists(h);
     }
 
-    // Appends cp, d above hf, to hf's conflict list (which has room for it), keeping track of
+    // Appends p, d above hf, to hf's conflict list (which has room for it), keeping track of
     // the farthest point and recording the move.
-    void push_outside(Face& hf, const ConflictPoint& cp, double d) {
+    void push_outside(Face& hf, int p, double d) {
         PointList& list = lists[hf.conflict];
         if (hf.farthest == kNone || d > hf.farthest_distance) {
             hf.farthest = static_cast<int>(list.size());
             hf.farthest_distance = d;
         }
-        list.push_back(cp);
-        if (listener) moves.assigned.push_back(cp.index), moves.assigned_to.push_back(hf.id);
+        list.push_back(p);
+        if (listener) moves.assigned.push_back(p), moves.assigned_to.push_back(hf.id);
     }
 
     // h's plane moved (it lost a vertex): its outside and coplanar points are sorted again
@@ -1363,15 +1368,14 @@ struct QuickHull3D::Impl {
         for (int* l : {&hf.conflict, &hf.coplanar}) {
             if (*l == kNone) continue;
             refit_scratch.insert(refit_scratch.end(), lists[*l].begin(), lists[*l].end());
-            lists[*l].clear();
-            free_lists.push_back(*l);
+            release_list(*l);
             *l = kNone;
         }
         hf.farthest = kNone;
         hf.farthest_distance = 0;
         std::size_t outside = 0, coplanar = 0;
-        for (const ConflictPoint& cp : refit_scratch) {
-            double d = hf.plane.distance(cp.p());
+        for (int p : refit_scratch) {
+            double d = hf.plane.distance(pts[p]);
             if (d > eps) ++outside;
             else if (d > -eps) ++coplanar;
         }
@@ -1383,15 +1387,15 @@ struct QuickHull3D::Impl {
             hf.coplanar = acquire_list();
             lists[hf.coplanar].start_fill(coplanar);
         }
-        for (const ConflictPoint& cp : refit_scratch) {
-            double d = hf.plane.distance(cp.p());
+        for (int p : refit_scratch) {
+            double d = hf.plane.distance(pts[p]);
             if (d > eps) {
-                push_outside(hf, cp, d);
+                push_outside(hf, p, d);
             } else if (d > -eps) {
-                lists[hf.coplanar].push_back(cp);
-                if (listener) { moves.coplanar.push_back(cp.index); moves.coplanar_to.push_back(hf.id); }
+                lists[hf.coplanar].push_back(p);
+                if (listener) { moves.coplanar.push_back(p); moves.coplanar_to.push_back(hf.id); }
             } else {
-                orphans.push_back(cp);
+                orphans.push_back(p);
             }
         }
         if (outside > 0) queue_face(h, outside);
@@ -1406,15 +1410,30 @@ struct QuickHull3D::Impl {
         new_faces.resize(live);
         std::size_t total = orphans.size();
         for (int l : orphan_lists) total += lists[l].size();
-        distribute([&](auto&& fn) HULLSCOPE_INLINE {
+        distribute([&](auto&& fn, auto&& ahead) HULLSCOPE_INLINE {
+            // The points are gathered from the input by index. In the first pass a second cursor
+            // runs kAhead points ahead over the same lists and asks for their coordinates, so
+            // that the cache misses overlap; it crosses from list to list, as most lists hold
+            // only a few dozen points.
+            constexpr bool kPrefetch = !std::is_null_pointer_v<std::remove_reference_t<decltype(ahead)>>;
+            constexpr std::size_t kAhead = 32;
+            const std::size_t lists_count = orphan_lists.size();
+            std::size_t lead = 0, lead_at = 0;
+            auto step_lead = [&]() HULLSCOPE_INLINE {
+                if constexpr (kPrefetch) {
+                    while (lead < lists_count && lead_at == lists[orphan_lists[lead]].size()) ++lead, lead_at = 0;
+                    if (lead < lists_count) ahead(lists[orphan_lists[lead]][lead_at++]);
+                }
+            };
+            for (std::size_t i = 0; i < kAhead; ++i) step_lead();
             for (int l : orphan_lists)
-                for (const ConflictPoint& cp : lists[l]) fn(cp);
-            for (const ConflictPoint& cp : orphans) fn(cp);
+                for (int p : lists[l]) {
+                    step_lead();
+                    fn(p);
+                }
+            for (int p : orphans) fn(p);
         }, total, new_faces);
-        for (int l : orphan_lists) {
-            lists[l].clear();
-            free_lists.push_back(l);
-        }
+        for (int l : orphan_lists) release_list(l);
         orphan_lists.clear();
         orphans.clear();
     }
@@ -1467,19 +1486,19 @@ struct QuickHull3D::Impl {
             PointList& list = lists[gf.coplanar];
             std::size_t kept = 0;
             for (std::size_t i = 0; i < list.size(); ++i) {
-                const ConflictPoint cp = list[i];
+                const int p = list[i];
                 double best = eps;
                 int to = kNone;
                 for (int h : beside_new) {
-                    const double d = mesh.faces[h].plane.distance(cp.p());
+                    const double d = mesh.faces[h].plane.distance(pts[p]);
                     if (d > best) best = d, to = h;
                 }
-                if (to == kNone) list[kept++] = cp;
-                else lifted.push_back({to, best, cp});
+                if (to == kNone) list[kept++] = p;
+                else lifted.push_back({to, best, p});
             }
             list.truncate(kept);
             if (kept == 0) {
-                free_lists.push_back(gf.coplanar);
+                release_list(gf.coplanar);
                 gf.coplanar = kNone;
             }
         }
@@ -1523,7 +1542,9 @@ struct QuickHull3D::Impl {
     }
 
     void flat_hull(Hull& h) const;
-    Hull make_hull() const {
+    // The hull as it stands. `consume` (build()): the working memory is freed first and the
+    // mesh handed back as the hull is written (see mesh_to_hull), which ends the run.
+    Hull make_hull(bool consume) {
         Hull h;
         h.status = status;
         h.message = message;
@@ -1535,49 +1556,21 @@ struct QuickHull3D::Impl {
         h.fallback = fallback;
         std::copy(std::begin(extents), std::end(extents), h.extents);
         h.dropped_axis = dropped_axis;
+        if (consume) release_working_memory();
         if (status != HullStatus::Ok) return h;
         if (dimension < 3) {
             flat_hull(h);
             return h;
         }
-        // Hull vertices in ascending input order, and each point's vertex number.
-        std::vector<int> vertex_of(pts.size(), kNone);
-        for (const HalfEdge& e : mesh.edges)
-            if (e.face != kNone) vertex_of[e.vert] = 0;
-        for (std::size_t p = 0; p < pts.size(); ++p)
-            if (vertex_of[p] == 0) {
-                vertex_of[p] = static_cast<int>(h.vertices.size());
-                h.vertices.push_back(static_cast<int>(p));
-                h.positions.push_back(pts[p]);
-            }
-        // Compact ids for faces and half-edges, in face order.
-        std::vector<int> edge_id(mesh.edges.size(), kNone);
-        int next_edge = 0;
-        for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-            const Face& face = mesh.faces[f];
-            if (face.state != FaceState::Live) continue;
-            int e = face.edge;
-            do { edge_id[e] = next_edge++; e = mesh.edges[e].next; } while (e != face.edge);
-        }
-        h.edges.resize(next_edge);
-        h.faces.reserve(mesh.faces.size());
-        for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-            const Face& face = mesh.faces[f];
-            if (face.state != FaceState::Live) continue;
-            HullFace out;
-            out.plane = face.plane;
-            const int fid = static_cast<int>(h.faces.size());
-            int e = face.edge;
-            do {
-                const HalfEdge& he = mesh.edges[e];
-                int v = vertex_of[he.vert];
-                out.vertices.push_back(v);
-                h.edges[edge_id[e]] = {v, edge_id[he.next], edge_id[he.twin], fid};
-                e = he.next;
-            } while (e != face.edge);
-            h.faces.push_back(std::move(out));
-        }
+        detail::mesh_to_hull(mesh, pts, consume, h);
         return h;
+    }
+
+    // Everything but the mesh and the run's results: conflict lists, queues, scratch.
+    void release_working_memory() {
+        auto free = [](auto&... held) { ((held = std::remove_reference_t<decltype(held)>()), ...); };
+        free(lists, free_lists, target, big, small, orphans, orphan_lists, refit_scratch, requeued,
+             vertex_stamp, moves, mesh.free_edges, mesh.free_faces);
     }
 };
 
@@ -1627,7 +1620,7 @@ Hull QuickHull3D::build(std::span<const Vec3> points, const HullOptions& options
                         HullListener* listener) {
     if (start(points, options, listener) == HullStatus::Ok)
         while (step()) {}
-    return hull();
+    return impl_->make_hull(true);
 }
 
 HullStatus QuickHull3D::start(std::span<const Vec3> points, const HullOptions& options,
@@ -1635,7 +1628,7 @@ HullStatus QuickHull3D::start(std::span<const Vec3> points, const HullOptions& o
     return impl_->start(points, options, listener);
 }
 bool QuickHull3D::step() { return impl_->step(); }
-Hull QuickHull3D::hull() const { return impl_->make_hull(); }
+Hull QuickHull3D::hull() const { return impl_->make_hull(false); }
 const HalfEdgeMesh& QuickHull3D::mesh() const { return impl_->mesh; }
 std::span<const Vec3> QuickHull3D::points() const { return impl_->pts; }
 double QuickHull3D::tolerance() const { return impl_->eps; }
@@ -1649,7 +1642,7 @@ std::vector<int> QuickHull3D::conflict_points(int face) const {
     if (face < 0 || face >= static_cast<int>(faces.size())) return out;
     int l = faces[face].conflict;
     if (faces[face].state != FaceState::Live || l == kNone) return out;
-    for (const auto& cp : impl_->lists[l]) out.push_back(cp.index);
+    out.assign(impl_->lists[l].begin(), impl_->lists[l].end());
     return out;
 }
 

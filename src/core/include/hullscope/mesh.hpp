@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hullscope/big_memory.hpp"
 #include "hullscope/vec3.hpp"
 
 namespace hullscope {
@@ -46,8 +47,8 @@ struct alignas(64) Face {
 static_assert(sizeof(Face) == 128);
 
 struct HalfEdgeMesh {
-    std::vector<HalfEdge> edges;
-    std::vector<Face> faces;
+    MeshArray<HalfEdge> edges;  // pages of their own (big_memory.hpp)
+    MeshArray<Face> faces;
     std::vector<int> free_edges;
     std::vector<int> free_faces;
 
