@@ -10,8 +10,18 @@ target_link_libraries(hullscope_viewer_model
   PUBLIC hullscope_core hullscope_gen hullscope_io hullscope_replay hullscope_render Threads::Threads)
 hullscope_warnings(hullscope_viewer_model)
 
-add_library(hullscope_viewer STATIC viewer.cpp file_dialog.cpp)
+# GLFW is not linked: glfw_api.cpp opens it when the window opens, so that the commands that
+# draw nothing never load it (nor X11). Dear ImGui's GLFW backend is therefore compiled here from
+# the sources libimgui-dev ships, its glfw* calls mapped to the same table (glfw_loader.h), in
+# place of the prebuilt one in libimgui.a, which calls GLFW directly.
+add_library(hullscope_imgui_glfw STATIC ${HULLSCOPE_IMGUI_BACKENDS}/imgui_impl_glfw.cpp)
+target_include_directories(hullscope_imgui_glfw SYSTEM PUBLIC ${GLFW_INCLUDE_DIRS} ${HULLSCOPE_IMGUI_BACKEND_HEADERS})
+# -w: third-party code, kept out of our warnings.
+target_compile_options(hullscope_imgui_glfw PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/glfw_loader.h -w)
+target_link_libraries(hullscope_imgui_glfw PUBLIC PkgConfig::IMGUI)
+
+add_library(hullscope_viewer STATIC viewer.cpp file_dialog.cpp glfw_api.cpp)
 target_link_libraries(hullscope_viewer
   PUBLIC hullscope_viewer_model
-  PRIVATE PkgConfig::GLFW PkgConfig::IMGUI nlohmann_json::nlohmann_json)
+  PRIVATE hullscope_imgui_glfw PkgConfig::IMGUI nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 hullscope_warnings(hullscope_viewer)

@@ -11,8 +11,6 @@
 #include <memory>
 #include <optional>
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -27,6 +25,7 @@
 #include "hullscope/text.hpp"
 
 #include "file_dialog.hpp"
+#include "glfw_loader.h"
 #include "inspect.hpp"
 #include "timeline.hpp"
 #include "view_control.hpp"
@@ -262,6 +261,11 @@ std::string glfw_error;
 void glfw_error_callback(int, const char* description) { glfw_error = description ? description : ""; }
 
 int Viewer::run() {
+    if (std::string why; !load_glfw(&why)) {
+        std::cerr << "hullscope view: no window library: " << why
+                  << "; use `hullscope render FILE --out shot.png` to draw steps without one\n";
+        return kViewerNoDisplay;
+    }
     glfwSetErrorCallback(glfw_error_callback);
     auto no_display = [&] {
         std::cerr << "hullscope view: no display to open a window on (" << (glfw_error.empty() ? "GLFW failed" : glfw_error)

@@ -46,8 +46,9 @@ llvmpipe, whose shaders already smooth the edges of points and lines.
 and key press to new frame) as JSON when the window closes; --quit-after S
 closes it after S seconds (for measurements and tests).
 
-Without a display it says so and exits with code 5: `hullscope render` draws
-any step to a PNG with none.
+Without a display (or without GLFW, libglfw.so.3, which is opened only then)
+it says so and exits with code 5: `hullscope render` draws any step to a PNG
+with none.
 
 Exit codes:
   0  the window was closed
@@ -55,7 +56,7 @@ Exit codes:
   2  bad usage: an unknown --break, a bad --size or --camera, an unknown --gen
   3  the input could not be opened (unreadable or malformed; the window says
      why until another run opens) and no other run was opened before closing
-  5  no display to open a window on)";
+  5  no display to open a window on, or no libglfw.so.3 to open it with)";
 
 bool parse_int(const std::string& text, int& out) {
     auto r = std::from_chars(text.data(), text.data() + text.size(), out);

@@ -59,7 +59,10 @@ add_library(hullscope_render
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp)
 target_include_directories(hullscope_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# OSMesa's header only: the library is opened at run time, when the first context is made
+# (osmesa_context.cpp), so that commands which draw nothing never load it and LLVM with it.
+target_include_directories(hullscope_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(hullscope_render
   PUBLIC hullscope_core hullscope_replay glm::glm hullscope_imgui_gl3
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::LIBPNG nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 hullscope_warnings(hullscope_render)

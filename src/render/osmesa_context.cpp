@@ -1,4 +1,11 @@
-// The OSMesa implementation of OffscreenContext.
+// The OSMesa implementation of OffscreenContext. libOSMesa (and LLVM, which it links) is
+// opened when the first context is made, not at start-up, so that the commands that draw
+// nothing do not load it: its few entry points are looked up in it by name.
+
+#include <dlfcn.h>
+
+#include <string>
+#include <type_traits>
 
 #include <GL/osmesa.h>
 
@@ -8,14 +15,63 @@ namespace hullscope {
 
 namespace {
 
-GlProc osmesa_proc(const char* name) { return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name)); }
+// The OSMesa functions used, typed from the header's declarations (which are never linked).
+struct OsMesaApi {
+    decltype(&::OSMesaCreateContextAttribs) CreateContextAttribs = nullptr;
+    decltype(&::OSMesaMakeCurrent) MakeCurrent = nullptr;
+    decltype(&::OSMesaDestroyContext) DestroyContext = nullptr;
+    decltype(&::OSMesaGetProcAddress) GetProcAddress = nullptr;
+};
+
+constexpr const char* kOsMesaLibrary = "libOSMesa.so.8";
+
+// Opened once and kept for the process's life (Mesa is not made to be unloaded). Null, with
+// `error` saying why, when the library or one of its functions is missing.
+const OsMesaApi* osmesa(std::string& error) {
+    static std::string failure;
+    static const OsMesaApi* api = [] () -> const OsMesaApi* {
+        void* library = dlopen(kOsMesaLibrary, RTLD_NOW | RTLD_LOCAL);
+        if (!library) {
+            const char* why = dlerror();
+            failure = std::string("cannot load ") + kOsMesaLibrary + (why ? std::string(" (") + why + ")" : "");
+            return nullptr;
+        }
+        static OsMesaApi loaded;
+        auto find = [&](auto& entry, const char* name) {
+            entry = reinterpret_cast<std::remove_reference_t<decltype(entry)>>(dlsym(library, name));
+            if (!entry) failure += (failure.empty() ? "" : ", ") + std::string(name);
+        };
+        find(loaded.CreateContextAttribs, "OSMesaCreateContextAttribs");
+        find(loaded.MakeCurrent, "OSMesaMakeCurrent");
+        find(loaded.DestroyContext, "OSMesaDestroyContext");
+        find(loaded.GetProcAddress, "OSMesaGetProcAddress");
+        if (!failure.empty()) {
+            failure = std::string(kOsMesaLibrary) + " lacks " + failure;
+            return nullptr;
+        }
+        return &loaded;
+    }();
+    if (!api) error = failure;
+    return api;
+}
+
+// A context exists only once osmesa() has succeeded.
+const OsMesaApi& loaded_osmesa() {
+    std::string unused;
+    return *osmesa(unused);
+}
+
+GlProc osmesa_proc(const char* name) {
+    return reinterpret_cast<GlProc>(loaded_osmesa().GetProcAddress(name));
+}
 
 class OsMesaContext final : public OffscreenContext {
 public:
     explicit OsMesaContext(OSMesaContext context) : context_(context) {}
     ~OsMesaContext() override {
-        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // release the framebuffer before the context
-        OSMesaDestroyContext(context_);
+        const OsMesaApi& api = loaded_osmesa();
+        api.MakeCurrent(nullptr, nullptr, 0, 0, 0);  // release the framebuffer before the context
+        api.DestroyContext(context_);
     }
     OsMesaContext(const OsMesaContext&) = delete;
     OsMesaContext& operator=(const OsMesaContext&) = delete;
@@ -23,7 +79,7 @@ public:
     bool make_current() override {
         // OSMesa needs a colour buffer to make a context current. Frames are drawn into
         // framebuffer objects of their own size, so this one stays 1x1 and unused.
-        return OSMesaMakeCurrent(context_, pixel_, GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
+        return loaded_osmesa().MakeCurrent(context_, pixel_, GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
     }
     GlGetProcAddress proc_address() const override { return &osmesa_proc; }
     const char* backend() const override { return "osmesa"; }
@@ -36,6 +92,8 @@ private:
 // The default OSMesa context is a compatibility profile of at most 3.0; the renderer's
 // shaders are GLSL 3.30 core, so ask for that profile and version explicitly.
 std::unique_ptr<OffscreenContext> create_osmesa(std::string& error) {
+    const OsMesaApi* api = osmesa(error);
+    if (!api) return nullptr;
     const int attribs[] = {OSMESA_FORMAT,                OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,            24,
                            OSMESA_STENCIL_BITS,          0,
@@ -44,7 +102,7 @@ std::unique_ptr<OffscreenContext> create_osmesa(std::string& error) {
                            OSMESA_CONTEXT_MAJOR_VERSION, 3,
                            OSMESA_CONTEXT_MINOR_VERSION, 3,
                            0};
-    OSMesaContext raw = OSMesaCreateContextAttribs(attribs, nullptr);
+    OSMesaContext raw = api->CreateContextAttribs(attribs, nullptr);
     if (!raw) {
         error = "OSMesaCreateContextAttribs refused a 3.3 core profile context";
         return nullptr;
