@@ -12,8 +12,12 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
+#include <variant>
 #include <vector>
+
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
@@ -769,6 +773,71 @@ TEST(ReadFormats, ManyPointsRoundTripInEveryFormat) {
         ASSERT_EQ(s.points.size(), expected.size());
         for (std::size_t i = 0; i < expected.size(); ++i) ASSERT_EQ(s.points[i], expected[i]) << i;
     }
+}
+
+// read_points reads a file a piece at a time (a megabyte), and a pipe without knowing its size:
+// every format gives the same points from memory, a regular file and a pipe, with lines and
+// binary records that straddle the pieces.
+namespace piped {
+
+// Reads `bytes` with read_points through a named pipe, written by another thread, so that the
+// reader cannot know the size beforehand; the ReadError's message instead, when it throws.
+std::variant<PointSet, std::string> read_through_pipe(const std::string& bytes, const std::filesystem::path& dir) {
+    const std::filesystem::path fifo = dir / "pipe";
+    std::filesystem::remove(fifo);
+    EXPECT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    std::thread writer([&] {
+        std::ofstream out(fifo, std::ios::binary);
+        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    });
+    std::variant<PointSet, std::string> result;
+    try {
+        result = read_points(fifo.string());
+    } catch (const ReadError& e) {
+        result = std::string(e.what());
+    }
+    writer.join();  // the failures here are found at the end of the input: the writer finishes
+    return result;
+}
+
+}  // namespace piped
+
+TEST(ReadFormats, FilesAndPipesGiveWhatMemoryGives) {
+    const std::filesystem::path dir = temp_dir();
+    std::vector<Vec3> expected;
+    for (int i = 0; i < 60000; ++i) expected.push_back({i * 0.1, -i / 3.0, 1e-5 * i * i});
+    std::string text = "3 big\n" + std::to_string(expected.size()) + "\n", ply;
+    ply = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(expected.size()) +
+          "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+    char buf[128];
+    for (Vec3 p : expected) {
+        std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", p.x, p.y, p.z);
+        text += buf;
+        put(ply, p.x);
+        put(ply, p.y);
+        put(ply, p.z);
+    }
+    ASSERT_GT(text.size(), std::size_t(2) << 20);  // more than two pieces
+    for (const std::string* bytes : {&text, &ply}) {
+        std::ofstream(dir / "points.dat", std::ios::binary) << *bytes;
+        EXPECT_EQ(read_points((dir / "points.dat").string()).points, expected);
+        auto piped = piped::read_through_pipe(*bytes, dir);
+        ASSERT_TRUE(std::holds_alternative<PointSet>(piped)) << std::get<std::string>(piped);
+        EXPECT_EQ(std::get<PointSet>(piped).points, expected);
+    }
+    // A binary body cut short says the same where its size was not known beforehand.
+    std::string cut = ply_float_header(1000) + std::string(1000 * 12 - 400, '\0');
+    const std::string reason = "binary body ends at byte " + std::to_string(cut.size()) + ", 400 bytes short of 1000 vertices";
+    EXPECT_NE(format_error(cut, PointFormat::Detect).find(reason), std::string::npos);
+    auto piped = piped::read_through_pipe(cut, dir);
+    ASSERT_TRUE(std::holds_alternative<std::string>(piped));
+    EXPECT_NE(std::get<std::string>(piped).find(reason), std::string::npos) << std::get<std::string>(piped);
+    // A header count far beyond the data allocates nothing for it, in a pipe too.
+    piped = piped::read_through_pipe(ply_float_header(1000000000) + std::string(12, '\0'), dir);
+    ASSERT_TRUE(std::holds_alternative<std::string>(piped));
+    EXPECT_NE(std::get<std::string>(piped).find("11999999988 bytes short of 1000000000 vertices"), std::string::npos)
+        << std::get<std::string>(piped);
+    std::filesystem::remove_all(dir);
 }
 
 // ---- writers ----------------------------------------------------------------------------------

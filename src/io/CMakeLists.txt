@@ -1,4 +1,4 @@
-add_library(hullscope_io point_io.cpp hull_io.cpp event_json.cpp trace_io.cpp)
+add_library(hullscope_io byte_input.cpp point_io.cpp hull_io.cpp event_json.cpp trace_io.cpp)
 target_include_directories(hullscope_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hullscope_io PUBLIC hullscope_core nlohmann_json::nlohmann_json)
 # Written into every trace file (trace_io.cpp).

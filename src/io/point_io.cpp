@@ -1,5 +1,7 @@
 #include "hullscope/point_io.hpp"
 
+#include "byte_input.hpp"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -51,18 +53,17 @@ constexpr auto kSeparators = [] {
 
 bool is_separator(char c) { return kSeparators[static_cast<unsigned char>(c)]; }
 
-// Physical lines with '#' comments cut off; blank ones are skipped, numbers count them all.
+// The input's lines, read a piece at a time (byte_input.hpp): a line handed out stays valid
+// until the next one is asked for, and only then are its bytes dropped.
 class Lines {
 public:
-    explicit Lines(std::string_view text, int lines_before = 0) : rest_(text), number_(lines_before) {}
+    explicit Lines(io::ByteInput& in, int lines_before = 0) : in_(in), number_(lines_before) {}
 
-    // The next line holding anything but separators; false at the end.
+    // The next line holding anything but separators, with its '#' comment cut off; blank lines
+    // are skipped, numbers count them all. False at the end.
     bool next(std::string_view& line, int& number) {
-        while (!rest_.empty()) {
-            std::size_t end = rest_.find('\n');
-            std::string_view raw = rest_.substr(0, end);
-            rest_ = end == std::string_view::npos ? std::string_view{} : rest_.substr(end + 1);
-            ++number_;
+        std::string_view raw;
+        while (next_raw(raw)) {
             if (std::size_t hash = raw.find('#'); hash != std::string_view::npos)
                 raw = raw.substr(0, hash);
             if (std::any_of(raw.begin(), raw.end(), [](char c) { return !is_separator(c); })) {
@@ -74,8 +75,40 @@ public:
         return false;
     }
 
+    // The next physical line as it is, without its '\n'; false at the end.
+    bool next_raw(std::string_view& line) {
+        in_.drop(held_);
+        held_ = 0;
+        for (std::size_t scanned = 0;;) {
+            const std::string_view buffered = in_.buffered();
+            const std::size_t end = buffered.find('\n', scanned);
+            if (end != std::string_view::npos) {
+                line = buffered.substr(0, end);
+                held_ = end + 1;
+                break;
+            }
+            scanned = buffered.size();
+            if (!in_.want(scanned + 1)) {  // the last line, without a '\n' (want may move it)
+                if (scanned == 0) return false;
+                line = in_.buffered();
+                held_ = line.size();
+                break;
+            }
+        }
+        ++number_;
+        return true;
+    }
+
+    int number() const { return number_; }  // of the last line handed out
+    // Drops the last line handed out: the input goes on after it.
+    void release() {
+        in_.drop(held_);
+        held_ = 0;
+    }
+
 private:
-    std::string_view rest_;
+    io::ByteInput& in_;
+    std::size_t held_ = 0;  // bytes of the line handed out, not yet dropped
     int number_;
 };
 
@@ -174,6 +207,8 @@ int read_line(std::string_view line, double* c, const std::string& source, int n
 }
 
 // Every point must take at least "0 0\n": bounds what a header may make us reserve.
+// `bytes` is the input's size where it is known beforehand, else 0: nothing is reserved from a
+// header's counts then, and the points grow as they come.
 std::size_t reserve_bound(std::size_t bytes, int dim) { return bytes / (2 * static_cast<std::size_t>(dim)); }
 
 PointSet parse_qhull(Lines& lines, std::string_view header, int header_line, std::size_t bytes,
@@ -514,7 +549,7 @@ bool load_count(const unsigned char* p, PlyType t, std::uint64_t& count) {
 
 class PlyReader {
 public:
-    PlyReader(std::string_view data, const std::string& source) : data_(data), source_(source) {}
+    PlyReader(io::ByteInput& in, const std::string& source) : in_(in), lines_(in), source_(source) {}
 
     PointSet read() {
         read_header();
@@ -531,11 +566,7 @@ public:
 private:
     // The next header line without its line end; false at the end of the data.
     bool header_line(std::string_view& line) {
-        if (pos_ >= data_.size()) return false;
-        std::size_t end = data_.find('\n', pos_);
-        if (end == std::string_view::npos) end = data_.size();
-        line = data_.substr(pos_, end - pos_);
-        pos_ = std::min(end + 1, data_.size());
+        if (!lines_.next_raw(line)) return false;
         ++line_;
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         return true;
@@ -634,68 +665,84 @@ private:
 
     // ---- binary
 
-    // Steps over element e's data from pos_, or says where it runs out.
+    // The input's whole size: known beforehand, or found where it ended.
+    std::size_t total_size() const { return in_.size() ? *in_.size() : in_.offset() + in_.buffered().size(); }
+
+    // Steps over element e's data, or says where it runs out.
     void skip_binary(const PlyElement& e) {
-        const auto* bytes = reinterpret_cast<const unsigned char*>(data_.data());
-        std::size_t size = data_.size();
         bool lists = std::any_of(e.properties.begin(), e.properties.end(), [](const PlyProperty& p) { return p.list; });
         if (!lists) {
             std::size_t stride = 0;
             for (const PlyProperty& p : e.properties) stride += ply_size(p.type);
-            check_fits(e, stride);
-            pos_ += static_cast<std::size_t>(e.count) * stride;
+            const std::size_t start = in_.offset();
+            if (in_.size()) check_fits(e, stride, start, *in_.size());
+            const bool countable = stride == 0 || static_cast<std::uint64_t>(e.count) <= SIZE_MAX / stride;
+            if (!countable || !in_.skip(static_cast<std::size_t>(e.count) * stride)) {
+                in_.skip(SIZE_MAX);  // to the end, which the message names
+                check_fits(e, stride, start, total_size());
+            }
             return;
         }
         for (long long i = 0; i < e.count; ++i) {
             for (const PlyProperty& p : e.properties) {
                 std::size_t need = ply_size(p.list ? p.count_type : p.type);
-                if (size - pos_ < need) short_inside(e, i);
+                if (!in_.want(need)) short_inside(e, i);
                 if (p.list) {
                     std::uint64_t count = 0;
-                    if (!load_count(bytes + pos_, p.count_type, count))
-                        fail_at_byte(source_, pos_, "a negative list count in " + e.name + " " + std::to_string(i + 1));
-                    pos_ += need;
+                    if (!load_count(reinterpret_cast<const unsigned char*>(in_.buffered().data()), p.count_type, count))
+                        fail_at_byte(source_, in_.offset(), "a negative list count in " + e.name + " " + std::to_string(i + 1));
+                    in_.drop(need);
                     std::size_t item = ply_size(p.type);
-                    if (count > (size - pos_) / item) short_inside(e, i);
+                    const std::size_t left = in_.size() ? *in_.size() - in_.offset() : SIZE_MAX;
+                    if (count > left / item) short_inside(e, i);
                     need = static_cast<std::size_t>(count) * item;
                 }
-                pos_ += need;
+                if (!in_.skip(need)) short_inside(e, i);
             }
         }
     }
 
     [[noreturn]] void short_inside(const PlyElement& e, long long i) {
-        fail_at_byte(source_, data_.size(), "binary body ends at byte " + std::to_string(data_.size()) + ", inside " +
-                                                 e.name + " " + std::to_string(i + 1) + " of " + std::to_string(e.count));
+        const std::size_t size = total_size();
+        fail_at_byte(source_, size, "binary body ends at byte " + std::to_string(size) + ", inside " +
+                                        e.name + " " + std::to_string(i + 1) + " of " + std::to_string(e.count));
     }
 
-    // Element e of fixed size `stride` fits in what is left, or the error says by how much not.
-    void check_fits(const PlyElement& e, std::size_t stride) {
-        std::size_t left = data_.size() - pos_;
+    // Element e of fixed size `stride`, from byte `start`, fits in an input of `size` bytes, or
+    // the error says by how much not.
+    void check_fits(const PlyElement& e, std::size_t stride, std::size_t start, std::size_t size) {
+        std::size_t left = size - start;
         if (stride == 0 || static_cast<std::uint64_t>(e.count) <= left / stride) return;
         std::string by = static_cast<std::uint64_t>(e.count) <= SIZE_MAX / stride
                              ? std::to_string(static_cast<std::size_t>(e.count) * stride - left) + " bytes"
                              : "far";
-        fail_at_byte(source_, data_.size(), "binary body ends at byte " + std::to_string(data_.size()) + ", " + by +
-                                                 " short of " + count_of(e.count, e.name));
+        fail_at_byte(source_, size, "binary body ends at byte " + std::to_string(size) + ", " + by +
+                                        " short of " + count_of(e.count, e.name));
     }
 
     void read_binary(std::size_t v, PointSet& set) {
+        lines_.release();  // the binary body starts after the header's last line
         for (std::size_t i = 0; i < v; ++i) skip_binary(elements_[i]);
         const PlyElement& e = elements_[v];
-        check_fits(e, stride_);  // before any allocation: a header cannot make us reserve more
-        const auto* bytes = reinterpret_cast<const unsigned char*>(data_.data());
-        set.points.resize(static_cast<std::size_t>(e.count));
-        for (std::size_t i = 0; i < set.points.size(); ++i, pos_ += stride_) {
+        const std::size_t start = in_.offset();
+        // Before any allocation: a header cannot make us reserve more than the input holds.
+        if (in_.size()) {
+            check_fits(e, stride_, start, *in_.size());
+            set.points.reserve(static_cast<std::size_t>(e.count));
+        }
+        for (long long i = 0; i < e.count; ++i) {
+            if (!in_.want(stride_)) check_fits(e, stride_, start, total_size());
+            const auto* record = reinterpret_cast<const unsigned char*>(in_.buffered().data());
             double c[3];
             for (int k = 0; k < 3; ++k) {
-                c[k] = load_float(bytes + pos_ + xyz_offset_[k], xyz_type_[k]);
+                c[k] = load_float(record + xyz_offset_[k], xyz_type_[k]);
                 if (!std::isfinite(c[k]))
-                    fail_at_byte(source_, pos_ + xyz_offset_[k],
+                    fail_at_byte(source_, in_.offset() + xyz_offset_[k],
                                  "vertex " + std::to_string(i + 1) + " coordinate " + std::to_string(k + 1) + " is " +
                                      (std::isnan(c[k]) ? "nan" : c[k] > 0 ? "inf" : "-inf") + ": not finite");
             }
-            set.points[i] = {c[0], c[1], c[2]};
+            set.points.push_back({c[0], c[1], c[2]});
+            in_.drop(stride_);
         }
         for (std::size_t i = v + 1; i < elements_.size(); ++i) skip_binary(elements_[i]);
     }
@@ -703,7 +750,7 @@ private:
     // ---- ascii: one element instance a line
 
     void read_ascii(std::size_t v, PointSet& set) {
-        Lines lines(data_.substr(pos_), line_);
+        Lines& lines = lines_;  // numbered on from the header's lines
         std::string_view line;
         int number = 0;
         for (std::size_t i = 0; i < v; ++i) {
@@ -716,7 +763,7 @@ private:
         std::vector<signed char> coordinate(e.properties.size(), -1);  // column -> 0, 1, 2 or none
         for (int k = 0; k < 3; ++k) coordinate[static_cast<std::size_t>(xyz_column_[k])] = static_cast<signed char>(k);
         int columns = static_cast<int>(e.properties.size());
-        set.points.reserve(std::min(static_cast<std::size_t>(e.count), data_.size() / (2 * e.properties.size())));
+        set.points.reserve(std::min(static_cast<std::size_t>(e.count), in_.size().value_or(0) / (2 * e.properties.size())));
         for (long long i = 0; i < e.count; ++i) {
             if (!lines.next(line, number))
                 fail(source_, e.line, "header says " + count_of(e.count, e.name) + " but the body holds " + std::to_string(i));
@@ -769,9 +816,9 @@ private:
     }
 
     static constexpr int kTokens = 6;
-    std::string_view data_;
+    io::ByteInput& in_;
+    Lines lines_;
     const std::string& source_;
-    std::size_t pos_ = 0;  // the next byte to read
     int line_ = 0;         // header lines read
     bool binary_ = false;
     std::string_view tokens_[kTokens];
@@ -782,28 +829,59 @@ private:
     int xyz_column_[3] = {0, 1, 2};
 };
 
-bool starts_ply(std::string_view data) {
-    std::string_view line = data.substr(0, data.find('\n'));
-    while (!line.empty() && is_separator(line.back())) line.remove_suffix(1);
-    return line == "ply" && line.size() < data.size();
+// Whether the first line is "ply" (trailing separators allowed) with more after it, read only
+// as far as it takes to tell.
+bool starts_ply(io::ByteInput& in) {
+    constexpr std::string_view kPly = "ply";
+    for (std::size_t n = 64;; n *= 2) {
+        const bool more = in.want(n);
+        const std::string_view buffered = in.buffered();
+        const std::size_t end = buffered.find('\n');
+        std::string_view line = buffered.substr(0, end);
+        const std::size_t head = std::min(line.size(), kPly.size());
+        if (line.substr(0, head) != kPly.substr(0, head) ||
+            !std::all_of(line.begin() + static_cast<std::ptrdiff_t>(head), line.end(), is_separator))
+            return false;
+        if (end == std::string_view::npos && more) continue;  // "ply", then only separators so far
+        while (!line.empty() && is_separator(line.back())) line.remove_suffix(1);
+        return line == kPly && line.size() < buffered.size();
+    }
 }
 
-// The whole input in one buffer; `size_hint` (the file's size, when known) saves regrowing it.
-std::string read_all(std::FILE* file, const std::string& source, std::size_t size_hint = 0) {
-    std::string data;
-    std::size_t used = 0;
-    data.resize(std::max<std::size_t>(size_hint + 1, 1 << 16));
-    while (true) {
-        used += std::fread(data.data() + used, 1, data.size() - used, file);
-        if (used < data.size()) break;
-        data.resize(data.size() * 2);
+PointSet parse(io::ByteInput& in, const std::string& source, PointFormat format) {
+    if (in.at_end()) throw ReadError(source + ": the input is empty");
+    if (format == PointFormat::Ply || (format == PointFormat::Detect && starts_ply(in)))
+        return PlyReader(in, source).read();  // binary: offsets count from the first byte
+
+    const std::size_t bytes = in.size().value_or(0);
+    if (in.want(3) && in.buffered().substr(0, 3) == "\xEF\xBB\xBF") in.drop(3);  // a UTF-8 byte-order mark
+    if (in.at_end()) throw ReadError(source + ": the input is empty");
+
+    Lines lines(in);
+    std::string_view first;
+    int first_line = 0;
+    if (!lines.next(first, first_line))
+        throw ReadError(source + ": no points, only comments and blank lines");
+
+    if (format == PointFormat::Detect) {
+        std::string_view token = first_token(first);
+        bool dims = false;
+        std::string unsupported;
+        format = off_keyword(token, dims, unsupported) ? PointFormat::Off
+                 : obj_statement(token)                ? PointFormat::Obj
+                                                       : PointFormat::Text;
     }
-    if (std::ferror(file)) {
-        int err = errno;
-        throw ReadError(source + ": cannot read: " + std::strerror(err));
-    }
-    data.resize(used);
-    return data;
+    if (format == PointFormat::Off) return parse_off(lines, first, first_line, bytes, source);
+    if (format == PointFormat::Obj) return parse_obj(lines, first, first_line, source);
+
+    // A qhull header is a lone integer (the dimension), or one followed by a comment as rbox
+    // writes it ("3 rbox 1000 D3"); a plain point line is all numbers.
+    std::string_view tokens[2];
+    int n = split(first, tokens, 2);
+    long long dim = 0;
+    if (parse_integer(tokens[0], dim) && (n == 1 || !is_number(tokens[1])))
+        return parse_qhull(lines, first, first_line, bytes, source);
+    return parse_plain(lines, first, first_line, bytes, source);
 }
 
 }  // namespace
@@ -819,52 +897,23 @@ PointFormat format_for_path(const std::string& path) {
 }
 
 PointSet parse_points(std::string_view text, const std::string& source, PointFormat format) {
-    if (text.empty()) throw ReadError(source + ": the input is empty");
-    if (format == PointFormat::Ply || (format == PointFormat::Detect && starts_ply(text)))
-        return PlyReader(text, source).read();  // binary: offsets count from the first byte
-
-    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
-    if (text.empty()) throw ReadError(source + ": the input is empty");
-
-    Lines lines(text);
-    std::string_view first;
-    int first_line = 0;
-    if (!lines.next(first, first_line))
-        throw ReadError(source + ": no points, only comments and blank lines");
-
-    if (format == PointFormat::Detect) {
-        std::string_view token = first_token(first);
-        bool dims = false;
-        std::string unsupported;
-        format = off_keyword(token, dims, unsupported) ? PointFormat::Off
-                 : obj_statement(token)                ? PointFormat::Obj
-                                                       : PointFormat::Text;
-    }
-    if (format == PointFormat::Off) return parse_off(lines, first, first_line, text.size(), source);
-    if (format == PointFormat::Obj) return parse_obj(lines, first, first_line, source);
-
-    // A qhull header is a lone integer (the dimension), or one followed by a comment as rbox
-    // writes it ("3 rbox 1000 D3"); a plain point line is all numbers.
-    std::string_view tokens[2];
-    int n = split(first, tokens, 2);
-    long long dim = 0;
-    if (parse_integer(tokens[0], dim) && (n == 1 || !is_number(tokens[1])))
-        return parse_qhull(lines, first, first_line, text.size(), source);
-    return parse_plain(lines, first, first_line, text.size(), source);
+    io::ByteInput in(text);
+    return parse(in, source, format);
 }
 
 PointSet read_points(const std::string& path) {
     // Standard input is read as bytes, like a file: POSIX has no text mode, so binary PLY works.
-    if (path == "-") return parse_points(read_all(stdin, "<stdin>"), "<stdin>");
+    if (path == "-") {
+        io::ByteInput in(stdin, "<stdin>");
+        return parse(in, "<stdin>", PointFormat::Detect);
+    }
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) {
         int err = errno;
         throw ReadError(path + ": cannot open: " + std::strerror(err));
     }
-    std::error_code ec;
-    std::uintmax_t size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
-    return parse_points(read_all(file.get(), path, ec ? 0 : static_cast<std::size_t>(size)), path,
-                        format_for_path(path));
+    io::ByteInput in(file.get(), path);
+    return parse(in, path, format_for_path(path));
 }
 
 }  // namespace hullscope
