@@ -11,9 +11,12 @@
 #include <map>
 #include <span>
 #include <string>
+#include <thread>
 #include <utility>
 #include <variant>
 #include <vector>
+
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
@@ -765,6 +768,46 @@ TEST(Trace, OpenRunReadsPointFilesAndTraces) {
     EXPECT_THROW(open_run(dir + "/no-such-file.trace"), ReadError);
     std::remove(points.c_str());
     std::remove(trace.c_str());
+}
+
+// The trace written as the run goes is byte for byte the one encoded from its EventLog, to a
+// file (whose event count is written over at the end) and to a pipe (which gets it in order),
+// for runs long enough to pass through the writer's buffer many times.
+TEST(Trace, WriterAsTheRunGoesGivesTheEncodedBytes) {
+    const std::string dir = ::testing::TempDir();
+    for (const std::vector<Vec3>& pts : {gen::on_sphere(3000, 5), gen::lattice(6), gen::uniform_cube(5, 2)}) {
+        EventLog log;
+        QuickHull3D().build(pts, {}, &log);
+        const std::string expected = encode_trace(pts, 3, {}, log);
+        const std::string file = dir + "/writer.trace";
+        {
+            TraceWriter writer(file, pts, 3, {});
+            QuickHull3D().build(pts, {}, &writer);
+            EXPECT_EQ(writer.events(), log.size());
+            EXPECT_EQ(writer.finish(), expected.size());
+        }
+        std::ifstream in(file, std::ios::binary);
+        EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), expected);
+        std::remove(file.c_str());
+
+        const std::string fifo = dir + "/writer.fifo";
+        std::remove(fifo.c_str());
+        ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+        std::string piped;
+        std::thread reader([&] {
+            std::ifstream pipe(fifo, std::ios::binary);
+            piped.assign(std::istreambuf_iterator<char>(pipe), {});
+        });
+        {
+            TraceWriter writer(fifo, pts, 3, {});
+            QuickHull3D().build(pts, {}, &writer);
+            EXPECT_EQ(writer.finish(), expected.size());
+        }
+        reader.join();
+        EXPECT_EQ(piped, expected);
+        std::remove(fifo.c_str());
+    }
+    EXPECT_THROW(TraceWriter(dir + "/no/such/dir/x.trace", {}, 3, {}), std::runtime_error);
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ the input points, their dimension, the options and the whole event stream, in
 the versioned binary format of src/io/include/hullscope/trace_io.hpp. The
 replay engine, `render` and the viewer open a trace as they open a point file.
 Prints one JSON line: the counts of `hull`, then events (their number), bytes
-(the trace's size), ms (build time with the log, writing excluded) and out.
+(the trace's size), ms (build time, the trace written as the build goes) and
+out.
 
 Exit codes:
   0  done
@@ -98,22 +99,26 @@ int TraceCommand::run() const {
     }
     if (o.eps > 0 || !from_trace) options.tolerance = o.eps;  // 0: derived from the data
     options.input_dimension = set.dimension;
-    EventLog log;
-    const auto t0 = std::chrono::steady_clock::now();
-    Hull hull = QuickHull3D().build(set.points, options, &log);
-    const auto t1 = std::chrono::steady_clock::now();
-    const std::string bytes = encode_trace(set.points, set.dimension, options, log);
+    // Each event is written as it is made: the run's events are never all held.
+    Hull hull;
+    std::size_t events = 0, bytes = 0;
+    std::chrono::steady_clock::duration took{};
     try {
-        write_trace(o.out, bytes);
+        TraceWriter writer(o.out, set.points, set.dimension, options);
+        const auto t0 = std::chrono::steady_clock::now();
+        hull = QuickHull3D().build(set.points, options, &writer);
+        took = std::chrono::steady_clock::now() - t0;
+        events = writer.events();
+        bytes = writer.finish();
     } catch (const std::runtime_error& e) {
         std::cerr << "hullscope trace: " << e.what() << '\n';
         return kWriteFailed;
     }
     // The `hull` line, and what the trace holds.
     nlohmann::ordered_json line = hull_summary(hull, set.points.size(), set.dimension,
-                                               std::chrono::duration<double, std::milli>(t1 - t0).count());
-    line["events"] = log.size();
-    line["bytes"] = bytes.size();
+                                               std::chrono::duration<double, std::milli>(took).count());
+    line["events"] = events;
+    line["bytes"] = bytes;
     line["out"] = o.out;
     std::cout << line.dump() << std::endl;
     if (hull.status != HullStatus::Ok) {

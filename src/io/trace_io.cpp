@@ -29,20 +29,49 @@ namespace {
 
 constexpr std::size_t kMaxVersionLength = 255;
 
-// CRC-32 (IEEE 802.3, reflected, as zlib's crc32), table-driven: trace_crc32.
-std::uint32_t crc32(std::string_view bytes) {
+// CRC-32 (IEEE 802.3, reflected, as zlib's crc32), table-driven: trace_crc32. crc32_update
+// carries it over bytes given in pieces: crc32(a + b) == crc32_update(crc32(a), b).
+constexpr std::uint32_t kCrcPolynomial = 0xEDB88320u;
+
+std::uint32_t crc32_update(std::uint32_t crc, std::string_view bytes) {
     static const std::array<std::uint32_t, 256> table = [] {
         std::array<std::uint32_t, 256> t{};
         for (std::uint32_t i = 0; i < 256; ++i) {
             std::uint32_t c = i;
-            for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+            for (int k = 0; k < 8; ++k) c = c & 1 ? kCrcPolynomial ^ (c >> 1) : c >> 1;
             t[i] = c;
         }
         return t;
     }();
-    std::uint32_t c = 0xFFFFFFFFu;
+    std::uint32_t c = crc ^ 0xFFFFFFFFu;
     for (unsigned char b : bytes) c = table[(c ^ b) & 0xFF] ^ (c >> 8);
     return c ^ 0xFFFFFFFFu;
+}
+
+std::uint32_t crc32(std::string_view bytes) { return crc32_update(0, bytes); }
+
+// The CRC of a followed by b, from crc32(a), crc32(b) and b's length, by arithmetic on the
+// polynomials modulo the CRC's (in its reflected order, the top bit the constant term):
+// crc(a b) = crc(a) x^(8 |b|) + crc(b), since the CRC is linear and the pre- and post-inversions
+// cancel between the two. Lets the trace writer fix the event count at the end without reading
+// the file again.
+std::uint32_t multiply_mod(std::uint32_t a, std::uint32_t b) {
+    std::uint32_t product = 0;
+    for (std::uint32_t bit = 0x80000000u; bit != 0; bit >>= 1) {
+        if (a & bit) product ^= b;
+        b = b & 1 ? (b >> 1) ^ kCrcPolynomial : b >> 1;
+    }
+    return product;
+}
+
+std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::uint64_t length_b) {
+    std::uint32_t power = 0x80000000u;   // x^0
+    std::uint32_t square = 0x00800000u;  // x^8: one byte
+    for (std::uint64_t n = length_b; n != 0; n >>= 1) {
+        if (n & 1) power = multiply_mod(power, square);
+        square = multiply_mod(square, square);
+    }
+    return multiply_mod(power, crc_a) ^ crc_b;
 }
 
 // ---- writing --------------------------------------------------------------------------------
@@ -591,10 +620,12 @@ bool file_is_trace(const std::string& path) {
     return is_trace(std::string_view(head, static_cast<std::size_t>(in.gcount())));
 }
 
-std::string encode_trace(std::span<const Vec3> points, int input_dimension, const HullOptions& options,
-                         const EventLog& log) {
-    Out o;
-    o.bytes.reserve(64 + points.size() * 24);
+namespace {
+
+// Everything before the event count: magic, version, options, the points (each point handed
+// to `flush`-sized pieces through o, when given, so that a writer need not hold them all).
+template <class Flush>
+void encode_head(Out& o, std::span<const Vec3> points, int input_dimension, const HullOptions& options, Flush&& flush) {
     o.bytes.append(kTraceMagic);
     o.u32(kTraceFormatVersion);
     o.u32(static_cast<std::uint32_t>(input_dimension));
@@ -607,11 +638,100 @@ std::string encode_trace(std::span<const Vec3> points, int input_dimension, cons
         o.f64(p.x);
         o.f64(p.y);
         o.f64(p.z);
+        flush(o);
     }
+}
+
+}  // namespace
+
+std::string encode_trace(std::span<const Vec3> points, int input_dimension, const HullOptions& options,
+                         const EventLog& log) {
+    Out o;
+    o.bytes.reserve(64 + points.size() * 24);
+    encode_head(o, points, input_dimension, options, [](Out&) {});
     o.u64(log.size());
     for (const Event& e : log.events()) encode_event(o, e);
     o.u32(crc32(o.bytes));
     return std::move(o.bytes);
+}
+
+struct TraceWriter::State {
+    std::FILE* file = nullptr;
+    std::string path;
+    bool seekable = false;     // else the events are kept, and written after their count
+    Out out;                   // bytes not yet written
+    std::uint32_t head_crc = 0, events_crc = 0;
+    std::uint64_t head_bytes = 0, events_bytes = 0, events = 0;
+    bool in_events = false;
+    std::string error;         // the first write error, thrown by finish()
+
+    void fail(const std::string& why) {
+        if (error.empty()) error = "cannot write " + path + ": " + why;
+    }
+    // Writes the buffered bytes out (when `force`, or once they are a piece's worth).
+    void flush(bool force) {
+        static constexpr std::size_t kPiece = std::size_t(1) << 20;
+        if (out.bytes.empty() || (!force && out.bytes.size() < kPiece)) return;
+        if (in_events && !seekable && !force) return;  // kept until the count is known
+        if (in_events) events_crc = crc32_update(events_crc, out.bytes), events_bytes += out.bytes.size();
+        else head_crc = crc32_update(head_crc, out.bytes), head_bytes += out.bytes.size();
+        if (error.empty() && std::fwrite(out.bytes.data(), 1, out.bytes.size(), file) != out.bytes.size())
+            fail(std::strerror(errno));
+        out.bytes.clear();
+    }
+};
+
+TraceWriter::TraceWriter(const std::string& path, std::span<const Vec3> points, int input_dimension,
+                         const HullOptions& options)
+    : s_(std::make_unique<State>()) {
+    s_->path = path;
+    s_->file = std::fopen(path.c_str(), "wb");
+    if (!s_->file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    s_->seekable = std::fseek(s_->file, 0, SEEK_CUR) == 0 && std::ftell(s_->file) == 0;
+    encode_head(s_->out, points, input_dimension, options, [&](Out&) { s_->flush(false); });
+    s_->flush(true);
+    // The event count's place, written over at the end (a pipe gets it then, in order).
+    static constexpr char kPlace[8] = {};
+    if (s_->seekable && std::fwrite(kPlace, 1, 8, s_->file) != 8) s_->fail(std::strerror(errno));
+    s_->in_events = true;
+}
+
+TraceWriter::~TraceWriter() {
+    if (s_ && s_->file) std::fclose(s_->file);
+}
+
+void TraceWriter::on_event(const Event& event) {
+    encode_event(s_->out, event);
+    ++s_->events;
+    s_->flush(false);
+}
+
+std::size_t TraceWriter::events() const { return static_cast<std::size_t>(s_->events); }
+
+std::size_t TraceWriter::finish() {
+    State& st = *s_;
+    Out count;
+    count.u64(st.events);
+    if (st.seekable) {
+        st.flush(true);
+        if (st.error.empty() && (std::fseek(st.file, static_cast<long>(st.head_bytes), SEEK_SET) != 0 ||
+                                 std::fwrite(count.bytes.data(), 1, 8, st.file) != 8 ||
+                                 std::fseek(st.file, 0, SEEK_END) != 0))
+            st.fail(std::strerror(errno));
+    } else {
+        if (st.error.empty() && std::fwrite(count.bytes.data(), 1, 8, st.file) != 8) st.fail(std::strerror(errno));
+        st.flush(true);
+    }
+    const std::uint32_t head_and_count = crc32_combine(st.head_crc, crc32(count.bytes), 8);
+    const std::uint32_t crc = crc32_combine(head_and_count, st.events_crc, st.events_bytes);
+    Out tail;
+    tail.u32(crc);
+    if (st.error.empty() && std::fwrite(tail.bytes.data(), 1, 4, st.file) != 4) st.fail(std::strerror(errno));
+    const int closed = std::fclose(st.file);
+    st.file = nullptr;
+    if (closed != 0) st.fail(std::strerror(errno));
+    if (!st.error.empty()) throw std::runtime_error(st.error);
+    return static_cast<std::size_t>(st.head_bytes + 8 + st.events_bytes + 4);
 }
 
 void write_trace(const std::string& path, std::span<const Vec3> points, int input_dimension,

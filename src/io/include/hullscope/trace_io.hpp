@@ -58,6 +58,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -102,6 +103,34 @@ void write_trace(const std::string& path, std::span<const Vec3> points, int inpu
                  const HullOptions& options, const EventLog& log);
 // Writes bytes already encoded (encode_trace), the same way.
 void write_trace(const std::string& path, std::string_view bytes);
+
+// A trace written as the run goes: a listener that encodes each event into the file when it is
+// told, so that neither the events nor the trace's bytes are ever all held (a pipe is the
+// exception: there the events are kept until the end, since their count comes first).
+//
+//   TraceWriter writer(path, points, dimension, options);  // the header and the points
+//   QuickHull3D().build(points, options, &writer);
+//   std::size_t bytes = writer.finish();                    // the count and the checksum
+class TraceWriter final : public HullListener {
+public:
+    // Opens `path` and writes all that comes before the events; throws std::runtime_error
+    // naming the file when it cannot.
+    TraceWriter(const std::string& path, std::span<const Vec3> points, int input_dimension,
+                const HullOptions& options);
+    ~TraceWriter() override;
+    TraceWriter(const TraceWriter&) = delete;
+    TraceWriter& operator=(const TraceWriter&) = delete;
+
+    void on_event(const Event& event) override;  // a write error is kept for finish()
+    std::size_t events() const;                  // told so far
+    // Writes the event count and the checksum and closes the file; returns the trace's size
+    // in bytes. Throws std::runtime_error naming the file when any of it could not be written.
+    std::size_t finish();
+
+private:
+    struct State;
+    std::unique_ptr<State> s_;
+};
 
 // Parses a trace; `source` names it in errors. Throws ReadError.
 Trace decode_trace(std::string_view bytes, const std::string& source);
