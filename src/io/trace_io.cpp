@@ -3,6 +3,7 @@
 // index against what the trace has declared so far, so that no byte string can crash it.
 #include "hullscope/trace_io.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cerrno>
@@ -14,7 +15,10 @@
 #include <iostream>
 #include <iterator>
 #include <stdexcept>
+#include <memory>
 #include <type_traits>
+
+#include <sys/stat.h>
 
 #include "hullscope/point_io.hpp"
 
@@ -356,11 +360,19 @@ private:
     std::uint64_t bound_ = 0;
 };
 
-void decode_event(In& in, Checker& check, EventLog& log, std::uint32_t format_version) {
-    const std::size_t start = in.pos();
-    const std::uint8_t type = in.u8("event type");
+// An event's arrays as they are read, kept from one event to the next for their capacity
+// (the log copies them): allocating them afresh for each of a big trace's millions of events
+// was a fifth of its decoding.
+struct DecodeScratch {
     std::vector<int> a, b, c, d;
     std::vector<double> ds;
+    std::vector<HorizonEdge> edges;
+};
+
+void decode_event(In& in, Checker& check, EventLog& log, std::uint32_t format_version, DecodeScratch& scratch) {
+    const std::size_t start = in.pos();
+    const std::uint8_t type = in.u8("event type");
+    auto& [a, b, c, d, ds, edges] = scratch;
     switch (type) {
         case 0: {
             in.where += "(dimension): ";
@@ -453,7 +465,7 @@ void decode_event(In& in, Checker& check, EventLog& log, std::uint32_t format_ve
             check.iteration(e.iteration, at);
             // An edge takes at least 4 varint bytes, and 8 more for its distance in format 2.
             const std::size_t n = in.count(format_version >= 2 ? 12 : 4, "edges");
-            std::vector<HorizonEdge> edges(n);
+            edges.assign(n, HorizonEdge{});
             HorizonEdge prev{0, 0, 0, 0};
             for (HorizonEdge& h : edges) {
                 const std::size_t eat = in.pos();
@@ -603,6 +615,16 @@ void decode_event(In& in, Checker& check, EventLog& log, std::uint32_t format_ve
         default:
             in.fail(start, in.where + "unknown event type " + std::to_string(type));
     }
+}
+
+}  // namespace
+
+namespace {
+
+// A regular file's size (0 for anything else, or when it cannot be told).
+std::size_t file_size(std::FILE* file) {
+    struct stat st {};
+    return fstat(fileno(file), &st) == 0 && S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) : 0;
 }
 
 }  // namespace
@@ -797,9 +819,10 @@ Trace decode_trace(std::string_view bytes, const std::string& source) {
         in.fail(at, "truncated: " + std::to_string(m) + " events but " + std::to_string(in.left()) +
                         " bytes are left");
     Checker check(in, t.points.size());
+    DecodeScratch scratch;
     for (std::uint64_t i = 0; i < m; ++i) {
         in.where = "event " + std::to_string(i) + " ";
-        decode_event(in, check, t.log, version);
+        decode_event(in, check, t.log, version, scratch);
     }
     in.where.clear();
     at = in.pos();
@@ -816,10 +839,19 @@ Trace read_trace(const std::string& path) {
         data.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
         return decode_trace(data, "<stdin>");
     }
-    std::ifstream file(path, std::ios::binary);
+    // In one read of the size the file has: copying it in through a stream iterator, regrowing
+    // the string as it went, took 2 of the 16 s that loading a 396 MB trace took.
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) throw ReadError(path + ": cannot open: " + std::strerror(errno));
-    data.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-    if (file.bad()) throw ReadError(path + ": read error");
+    std::size_t used = 0;
+    data.resize(std::max<std::size_t>(file_size(file.get()) + 1, 1 << 16));
+    while (true) {
+        used += std::fread(data.data() + used, 1, data.size() - used, file.get());
+        if (used < data.size()) break;
+        data.resize(2 * data.size());
+    }
+    if (std::ferror(file.get())) throw ReadError(path + ": read error: " + std::strerror(errno));
+    data.resize(used);
     return decode_trace(data, path);
 }
 
