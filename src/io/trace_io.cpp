@@ -236,10 +236,14 @@ public:
     std::size_t left() const { return data_.size() - pos_; }
     std::string_view consumed() const { return data_.substr(0, pos_); }
 
+    // The checks stay in the loops, their messages out of them: reading a big trace is a
+    // few calls a byte.
     void need(std::size_t bytes, const char* what) const {
-        if (left() < bytes)
-            fail(pos_, "truncated: " + where + std::string(what) + " needs " + std::to_string(bytes) +
-                           " bytes but " + std::to_string(left()) + " are left");
+        if (left() < bytes) [[unlikely]] truncated(bytes, what);
+    }
+    [[noreturn, gnu::noinline, gnu::cold]] void truncated(std::size_t bytes, const char* what) const {
+        fail(pos_, "truncated: " + where + std::string(what) + " needs " + std::to_string(bytes) +
+                       " bytes but " + std::to_string(left()) + " are left");
     }
     std::uint8_t u8(const char* what) {
         need(1, what);
@@ -278,16 +282,19 @@ public:
         std::uint64_t z = 0;
         for (int shift = 0;; shift += 7) {
             const std::uint8_t b = u8(what);
-            if (shift == 35 || (shift == 28 && (b & 0x60) != 0))  // beyond 33 bits
-                fail(at, where + std::string(what) + ": a number longer than 5 bytes");
+            if (shift == 35 || (shift == 28 && (b & 0x60) != 0)) [[unlikely]]  // beyond 33 bits
+                out_of_range(at, what, "a number longer than 5 bytes");
             z |= std::uint64_t(b & 0x7F) << shift;
             if (!(b & 0x80)) break;
         }
         const std::int64_t d = static_cast<std::int64_t>(z >> 1) ^ -static_cast<std::int64_t>(z & 1);
         const std::int64_t v = prev + d;
-        if (v < INT32_MIN || v > INT32_MAX)
-            fail(at, where + std::string(what) + ": value " + std::to_string(v) + " is out of the 32-bit range");
+        if (v < INT32_MIN || v > INT32_MAX) [[unlikely]]
+            out_of_range(at, what, "value " + std::to_string(v) + " is out of the 32-bit range");
         return static_cast<int>(v);
+    }
+    [[noreturn, gnu::noinline, gnu::cold]] void out_of_range(std::size_t at, const char* what, const std::string& why) const {
+        fail(at, where + std::string(what) + ": " + why);
     }
     void ints(std::vector<int>& out, const char* what) {
         const std::size_t n = count(1, what);  // each value takes at least one byte
