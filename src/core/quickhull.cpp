@@ -1566,11 +1566,13 @@ struct QuickHull3D::Impl {
         return h;
     }
 
-    // Everything but the mesh and the run's results: conflict lists, queues, scratch.
+    // Everything but the mesh and the run's results: conflict lists, queues, scratch. The
+    // recorded moves keep their capacity for the next run: they exist only with a listener,
+    // which keeps more than they do, and regrowing them made a logged build a fifth slower.
     void release_working_memory() {
         auto free = [](auto&... held) { ((held = std::remove_reference_t<decltype(held)>()), ...); };
         free(lists, free_lists, target, big, small, orphans, orphan_lists, refit_scratch, requeued,
-             vertex_stamp, moves, mesh.free_edges, mesh.free_faces);
+             vertex_stamp, mesh.free_edges, mesh.free_faces);
     }
 };
 
