@@ -34,9 +34,12 @@ namespace {
 
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
+// From 16 MiB on: a huge page is resident whole, and below that the rounding up to whole huge
+// pages cost more memory than the faults it saves are worth (a 10^4-point sphere's 2.5 MB of
+// faces took 4 MB).
 void offer_huge_pages(void* pages, std::size_t bytes) {
 #if defined(MADV_HUGEPAGE)
-    if (bytes >= kHugePage) madvise(pages, bytes, MADV_HUGEPAGE);  // a hint
+    if (bytes >= 8 * kHugePage) madvise(pages, bytes, MADV_HUGEPAGE);  // a hint
 #else
     (void)pages, (void)bytes;
 #endif
