@@ -44,6 +44,35 @@ add_executable(bench_hull bench_hull.cpp)
 target_link_libraries(bench_hull PRIVATE hullscope_core hullscope_gen hullscope_test_support)
 hullscope_warnings(bench_hull)
 add_test(NAME bench_smoke COMMAND bench_hull --quick)
+# akuukka's quickhull and Jolt's ConvexHullBuilder beside the checkout (../shared/peers), for
+# the benchmark's other columns; without them it says so and leaves those columns out.
+set(HULLSCOPE_PEERS_DIR "${PROJECT_SOURCE_DIR}/../shared/peers" CACHE PATH "Other hull libraries, for bench_hull")
+set(HULLSCOPE_PEER_SOURCES
+  ${HULLSCOPE_PEERS_DIR}/akuukka/QuickHull.cpp
+  ${HULLSCOPE_PEERS_DIR}/jolt/Jolt/Geometry/ConvexHullBuilder.cpp
+  ${HULLSCOPE_PEERS_DIR}/jolt/Jolt/Geometry/ConvexHullBuilder2D.cpp
+  ${HULLSCOPE_PEERS_DIR}/jolt/Jolt/Core/Memory.cpp
+  ${HULLSCOPE_PEERS_DIR}/jolt/Jolt/Core/IssueReporting.cpp)
+set(HULLSCOPE_HAVE_PEERS ON)
+foreach(source ${HULLSCOPE_PEER_SOURCES})
+  if(NOT EXISTS ${source})
+    set(HULLSCOPE_HAVE_PEERS OFF)
+  endif()
+endforeach()
+if(HULLSCOPE_HAVE_PEERS)
+  # Their code, kept out of our warnings; Jolt wants SSE4.2 and NDEBUG.
+  add_library(hullscope_peers STATIC ${HULLSCOPE_PEER_SOURCES})
+  target_include_directories(hullscope_peers SYSTEM PUBLIC ${HULLSCOPE_PEERS_DIR}/akuukka ${HULLSCOPE_PEERS_DIR}/jolt)
+  target_compile_options(hullscope_peers PUBLIC -msse4.2 PRIVATE -w)
+  target_compile_definitions(hullscope_peers PUBLIC NDEBUG)
+  add_library(hullscope_peer_hulls STATIC support/peer_hulls.cpp)
+  target_link_libraries(hullscope_peer_hulls PUBLIC hullscope_core hullscope_peers)
+  hullscope_warnings(hullscope_peer_hulls)
+  target_link_libraries(bench_hull PRIVATE hullscope_peer_hulls)
+  target_compile_definitions(bench_hull PRIVATE HULLSCOPE_HAVE_PEERS)
+else()
+  message(STATUS "bench_hull: no akuukka/Jolt in ${HULLSCOPE_PEERS_DIR}; their columns are left out")
+endif()
 
 # libFuzzer targets (clang only): tests/fuzz/README.md.
 if(HULLSCOPE_FUZZ)

@@ -52,9 +52,8 @@ std::vector<coordT> to_coords(std::span<const Vec3> points) {
 
 // One Qhull run on prepared coordinates; qhT is allocated and freed here, so calls are
 // independent (and could run on several threads).
-QhullResult run(std::vector<coordT>& coords, const char* options, bool with_facets, int dim = 3) {
+QhullResult run(coordT* coords, int n, const char* options, bool with_facets, int dim = 3) {
     QhullResult result;
-    const int n = static_cast<int>(coords.size() / dim);
     ErrorStream err;
     FILE* errfile = err.file() ? err.file() : stderr;
     auto qh_storage = std::make_unique<qhT>();
@@ -62,8 +61,7 @@ QhullResult run(std::vector<coordT>& coords, const char* options, bool with_face
     qh_zero(qh, errfile);
     std::string command = options;  // qh_new_qhull wants a mutable string
     // outfile = nullptr: Qhull prepares its output but prints nothing.
-    result.exit_code = qh_new_qhull(qh, dim, n, coords.data(), False, command.data(), nullptr,
-                                    errfile);
+    result.exit_code = qh_new_qhull(qh, dim, n, coords, False, command.data(), nullptr, errfile);
     result.ok = result.exit_code == 0;
     if (result.ok) {
         // The vertices of the facets (not qh->vertex_list, which may hold vertices that
@@ -104,7 +102,14 @@ QhullResult run(std::vector<coordT>& coords, const char* options, bool with_face
 
 QhullResult qhull_hull(std::span<const Vec3> points, const char* options, bool with_facets) {
     std::vector<coordT> coords = to_coords(points);
-    return run(coords, options, with_facets);
+    return run(coords.data(), static_cast<int>(points.size()), options, with_facets);
+}
+
+QhullResult qhull_hull_in_place(std::span<const Vec3> points, const char* options) {
+    static_assert(sizeof(Vec3) == 3 * sizeof(coordT));
+    // Qhull reads the points and leaves them as they are with these options (ismalloc False).
+    auto* coords = const_cast<coordT*>(&points.data()->x);
+    return run(coords, static_cast<int>(points.size()), options, false);
 }
 
 QhullResult qhull_hull_2d(std::span<const Vec3> points, const char* options) {
@@ -114,7 +119,7 @@ QhullResult qhull_hull_2d(std::span<const Vec3> points, const char* options) {
         coords.push_back(p.x);
         coords.push_back(p.y);
     }
-    return run(coords, options, true, 2);
+    return run(coords.data(), static_cast<int>(points.size()), options, true, 2);
 }
 
 QhullTiming time_qhull(std::span<const Vec3> points, int repeats, const char* options) {
@@ -122,7 +127,7 @@ QhullTiming time_qhull(std::span<const Vec3> points, int repeats, const char* op
     std::vector<coordT> coords = to_coords(points);
     for (int r = 0; r < std::max(repeats, 1); ++r) {
         const auto t0 = std::chrono::steady_clock::now();
-        timing.result = run(coords, options, false);
+        timing.result = run(coords.data(), static_cast<int>(points.size()), options, false);
         const auto t1 = std::chrono::steady_clock::now();
         timing.runs_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     }

@@ -34,6 +34,10 @@ struct QhullResult {
 QhullResult qhull_hull(std::span<const Vec3> points, const char* options = kQhullOptions,
                        bool with_facets = true);
 
+// The same without facets, on the points where they are: no copy into Qhull's coordinate array
+// (a Vec3 is three doubles), for measuring Qhull's own memory.
+QhullResult qhull_hull_in_place(std::span<const Vec3> points, const char* options = kQhullOptions);
+
 // Qhull in 2-D on the points' x and y (z ignored). Facets are edges; planes have z = 0.
 QhullResult qhull_hull_2d(std::span<const Vec3> points, const char* options = kQhullOptions);
 
