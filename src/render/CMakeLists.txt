@@ -65,4 +65,11 @@ target_include_directories(hullscope_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS
 target_link_libraries(hullscope_render
   PUBLIC hullscope_core hullscope_replay glm::glm hullscope_imgui_gl3
   PRIVATE PkgConfig::LIBPNG nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# LeakSanitizer reads every thread's dynamic TLS when it checks for leaks at exit, and with
+# libOSMesa opened at run time it crashed there, on a slot not yet set (Mesa and LLVM keep
+# much in thread-locals), in test_render under ctest. Sanitizer builds therefore load it at
+# start-up as well, where its TLS is static; the code still opens it by name and finds it loaded.
+if(HULLSCOPE_SANITIZE)
+  target_link_libraries(hullscope_render PUBLIC "-Wl,--push-state,--no-as-needed" PkgConfig::OSMESA "-Wl,--pop-state")
+endif()
 hullscope_warnings(hullscope_render)
