@@ -750,24 +750,39 @@ TEST(ReadFormats, CommittedFiles) {
     }
 }
 
-TEST(ReadFormats, ManyPointsRoundTripInEveryFormat) {
-    std::vector<Vec3> expected;
-    for (int i = 0; i < 20000; ++i) expected.push_back({i * 0.1, -i / 3.0, 1e-5 * i * i});
-    std::string off = "OFF\n" + std::to_string(expected.size()) + " 0 0\n", obj, ascii, binary;
-    ascii = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(expected.size()) +
-            "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
-    binary = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(expected.size()) +
-             "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+// n points that need all 17 digits, written in every format.
+struct EveryFormat {
+    std::vector<Vec3> points;
+    std::string qhull, off, obj, ascii_ply, binary_ply;
+};
+
+EveryFormat every_format(int n) {
+    EveryFormat f;
+    for (int i = 0; i < n; ++i) f.points.push_back({i * 0.1, -i / 3.0, 1e-5 * i * i});
+    const std::string count = std::to_string(f.points.size());
+    const std::string properties = "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+    f.qhull = "3 big\n" + count + "\n";
+    f.off = "OFF\n" + count + " 0 0\n";
+    f.ascii_ply = "ply\nformat ascii 1.0\nelement vertex " + count + properties;
+    f.binary_ply = "ply\nformat binary_little_endian 1.0\nelement vertex " + count + properties;
     char buf[128];
-    for (Vec3 p : expected) {
+    for (Vec3 p : f.points) {
         std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", p.x, p.y, p.z);
-        off += buf;
-        ascii += buf;
-        obj += std::string("v ") + buf;
-        put(binary, p.x);
-        put(binary, p.y);
-        put(binary, p.z);
+        f.qhull += buf;
+        f.off += buf;
+        f.ascii_ply += buf;
+        f.obj += std::string("v ") + buf;
+        put(f.binary_ply, p.x);
+        put(f.binary_ply, p.y);
+        put(f.binary_ply, p.z);
     }
+    return f;
+}
+
+TEST(ReadFormats, ManyPointsRoundTripInEveryFormat) {
+    const EveryFormat f = every_format(20000);
+    const std::vector<Vec3>& expected = f.points;
+    const std::string &off = f.off, &obj = f.obj, &ascii = f.ascii_ply, &binary = f.binary_ply;
     for (const std::string* text : {&off, &obj, &ascii, &binary}) {
         PointSet s = parse_points(*text, "big");
         ASSERT_EQ(s.points.size(), expected.size());
@@ -804,19 +819,9 @@ std::variant<PointSet, std::string> read_through_pipe(const std::string& bytes, 
 
 TEST(ReadFormats, FilesAndPipesGiveWhatMemoryGives) {
     const std::filesystem::path dir = temp_dir();
-    std::vector<Vec3> expected;
-    for (int i = 0; i < 60000; ++i) expected.push_back({i * 0.1, -i / 3.0, 1e-5 * i * i});
-    std::string text = "3 big\n" + std::to_string(expected.size()) + "\n", ply;
-    ply = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(expected.size()) +
-          "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
-    char buf[128];
-    for (Vec3 p : expected) {
-        std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", p.x, p.y, p.z);
-        text += buf;
-        put(ply, p.x);
-        put(ply, p.y);
-        put(ply, p.z);
-    }
+    const EveryFormat f = every_format(60000);
+    const std::vector<Vec3>& expected = f.points;
+    const std::string &text = f.qhull, &ply = f.binary_ply;
     ASSERT_GT(text.size(), std::size_t(2) << 20);  // more than two pieces
     for (const std::string* bytes : {&text, &ply}) {
         std::ofstream(dir / "points.dat", std::ios::binary) << *bytes;

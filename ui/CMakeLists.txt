@@ -23,5 +23,5 @@ target_link_libraries(hullscope_imgui_glfw PUBLIC PkgConfig::IMGUI)
 add_library(hullscope_viewer STATIC viewer.cpp file_dialog.cpp glfw_api.cpp)
 target_link_libraries(hullscope_viewer
   PUBLIC hullscope_viewer_model
-  PRIVATE hullscope_imgui_glfw PkgConfig::IMGUI nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE hullscope_imgui_glfw PkgConfig::IMGUI nlohmann_json::nlohmann_json)
 hullscope_warnings(hullscope_viewer)

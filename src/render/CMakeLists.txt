@@ -48,6 +48,7 @@ target_link_libraries(hullscope_imgui_gl3 PUBLIC PkgConfig::IMGUI)
 
 add_library(hullscope_render
   gl_api.cpp
+  runtime_library.cpp
   osmesa_context.cpp
   image.cpp
   camera.cpp

@@ -2,14 +2,12 @@
 // opened when the first context is made, not at start-up, so that the commands that draw
 // nothing do not load it: its few entry points are looked up in it by name.
 
-#include <dlfcn.h>
-
 #include <string>
-#include <type_traits>
 
 #include <GL/osmesa.h>
 
 #include "hullscope/offscreen_context.hpp"
+#include "hullscope/runtime_library.hpp"
 
 namespace hullscope {
 
@@ -23,33 +21,19 @@ struct OsMesaApi {
     decltype(&::OSMesaGetProcAddress) GetProcAddress = nullptr;
 };
 
-constexpr const char* kOsMesaLibrary = "libOSMesa.so.8";
-
-// Opened once and kept for the process's life (Mesa is not made to be unloaded). Null, with
-// `error` saying why, when the library or one of its functions is missing.
+// Opened once, when the first context is made. Null, with `error` saying why, when the library
+// or one of its functions is missing.
 const OsMesaApi* osmesa(std::string& error) {
     static std::string failure;
-    static const OsMesaApi* api = [] () -> const OsMesaApi* {
-        void* library = dlopen(kOsMesaLibrary, RTLD_NOW | RTLD_LOCAL);
-        if (!library) {
-            const char* why = dlerror();
-            failure = std::string("cannot load ") + kOsMesaLibrary + (why ? std::string(" (") + why + ")" : "");
-            return nullptr;
-        }
+    static const OsMesaApi* api = []() -> const OsMesaApi* {
+        static RuntimeLibrary library("libOSMesa.so.8");
         static OsMesaApi loaded;
-        auto find = [&](auto& entry, const char* name) {
-            entry = reinterpret_cast<std::remove_reference_t<decltype(entry)>>(dlsym(library, name));
-            if (!entry) failure += (failure.empty() ? "" : ", ") + std::string(name);
-        };
-        find(loaded.CreateContextAttribs, "OSMesaCreateContextAttribs");
-        find(loaded.MakeCurrent, "OSMesaMakeCurrent");
-        find(loaded.DestroyContext, "OSMesaDestroyContext");
-        find(loaded.GetProcAddress, "OSMesaGetProcAddress");
-        if (!failure.empty()) {
-            failure = std::string(kOsMesaLibrary) + " lacks " + failure;
-            return nullptr;
-        }
-        return &loaded;
+        library.find(loaded.CreateContextAttribs, "OSMesaCreateContextAttribs");
+        library.find(loaded.MakeCurrent, "OSMesaMakeCurrent");
+        library.find(loaded.DestroyContext, "OSMesaDestroyContext");
+        library.find(loaded.GetProcAddress, "OSMesaGetProcAddress");
+        failure = library.error();
+        return library.ok() ? &loaded : nullptr;
     }();
     if (!api) error = failure;
     return api;
