@@ -51,8 +51,9 @@ llvmpipe, whose shaders already smooth the edges of points and lines.
 and key press to new frame) as JSON when the window closes; --quit-after S
 closes it after S seconds (for measurements and tests).
 
-Without a display it says so and exits with code 5: `hullscope render` draws
-any step to a PNG with none.)";
+Without a display (or without GLFW, libglfw.so.3, which is opened only then)
+it says so and exits with code 5: `hullscope render` draws any step to a PNG
+with none.)";
 
 
 int usage(const std::string& message) {

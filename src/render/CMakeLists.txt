@@ -48,6 +48,7 @@ target_link_libraries(hullscope_imgui_gl3 PUBLIC PkgConfig::IMGUI)
 
 add_library(hullscope_render
   gl_api.cpp
+  runtime_library.cpp
   osmesa_context.cpp
   image.cpp
   camera.cpp
@@ -59,7 +60,17 @@ add_library(hullscope_render
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp)
 target_include_directories(hullscope_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# OSMesa's header only: the library is opened at run time, when the first context is made
+# (osmesa_context.cpp), so that commands which draw nothing never load it and LLVM with it.
+target_include_directories(hullscope_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(hullscope_render
   PUBLIC hullscope_core hullscope_replay glm::glm hullscope_imgui_gl3
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::LIBPNG nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+# LeakSanitizer reads every thread's dynamic TLS when it checks for leaks at exit, and with
+# libOSMesa opened at run time it crashed there, on a slot not yet set (Mesa and LLVM keep
+# much in thread-locals), in test_render under ctest. Sanitizer builds therefore load it at
+# start-up as well, where its TLS is static; the code still opens it by name and finds it loaded.
+if(HULLSCOPE_SANITIZE)
+  target_link_libraries(hullscope_render PUBLIC "-Wl,--push-state,--no-as-needed" PkgConfig::OSMESA "-Wl,--pop-state")
+endif()
 hullscope_warnings(hullscope_render)
