@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <memory>
 #include <type_traits>
@@ -688,7 +689,8 @@ std::string encode_trace(std::span<const Vec3> points, int input_dimension, cons
 }
 
 struct TraceWriter::State {
-    std::FILE* file = nullptr;
+    std::optional<OutputFile> output;  // whole or not at all: a writer not finished leaves nothing
+    std::FILE* file = nullptr;         // output's stream
     std::string path;
     bool seekable = false;     // else the events are kept, and written after their count
     Out out;                   // bytes not yet written
@@ -697,8 +699,8 @@ struct TraceWriter::State {
     bool in_events = false;
     std::string error;         // the first write error, thrown by finish()
 
-    void fail(const std::string& why) {
-        if (error.empty()) error = "cannot write " + path + ": " + why;
+    void fail(int errnum) {
+        if (error.empty()) error = write_error_message(path, errnum);
     }
     // Writes the buffered bytes out (when `force`, or once they are a piece's worth).
     void flush(bool force) {
@@ -708,7 +710,7 @@ struct TraceWriter::State {
         if (in_events) events_crc = crc32_update(events_crc, out.bytes), events_bytes += out.bytes.size();
         else head_crc = crc32_update(head_crc, out.bytes), head_bytes += out.bytes.size();
         if (error.empty() && std::fwrite(out.bytes.data(), 1, out.bytes.size(), file) != out.bytes.size())
-            fail(std::strerror(errno));
+            fail(errno);
         out.bytes.clear();
     }
 };
@@ -717,20 +719,18 @@ TraceWriter::TraceWriter(const std::string& path, std::span<const Vec3> points, 
                          const HullOptions& options)
     : s_(std::make_unique<State>()) {
     s_->path = path;
-    s_->file = std::fopen(path.c_str(), "wb");
-    if (!s_->file) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    s_->output.emplace(path);  // WriteError: a folder, a missing folder, ... said now
+    s_->file = s_->output->stream();
     s_->seekable = std::fseek(s_->file, 0, SEEK_CUR) == 0 && std::ftell(s_->file) == 0;
     encode_head(s_->out, points, input_dimension, options, [&](Out&) { s_->flush(false); });
     s_->flush(true);
     // The event count's place, written over at the end (a pipe gets it then, in order).
     static constexpr char kPlace[8] = {};
-    if (s_->seekable && std::fwrite(kPlace, 1, 8, s_->file) != 8) s_->fail(std::strerror(errno));
+    if (s_->seekable && std::fwrite(kPlace, 1, 8, s_->file) != 8) s_->fail(errno);
     s_->in_events = true;
 }
 
-TraceWriter::~TraceWriter() {
-    if (s_ && s_->file) std::fclose(s_->file);
-}
+TraceWriter::~TraceWriter() = default;
 
 void TraceWriter::on_event(const Event& event) {
     encode_event(s_->out, event);
@@ -749,20 +749,19 @@ std::size_t TraceWriter::finish() {
         if (st.error.empty() && (std::fseek(st.file, static_cast<long>(st.head_bytes), SEEK_SET) != 0 ||
                                  std::fwrite(count.bytes.data(), 1, 8, st.file) != 8 ||
                                  std::fseek(st.file, 0, SEEK_END) != 0))
-            st.fail(std::strerror(errno));
+            st.fail(errno);
     } else {
-        if (st.error.empty() && std::fwrite(count.bytes.data(), 1, 8, st.file) != 8) st.fail(std::strerror(errno));
+        if (st.error.empty() && std::fwrite(count.bytes.data(), 1, 8, st.file) != 8) st.fail(errno);
         st.flush(true);
     }
     const std::uint32_t head_and_count = crc32_combine(st.head_crc, crc32(count.bytes), 8);
     const std::uint32_t crc = crc32_combine(head_and_count, st.events_crc, st.events_bytes);
     Out tail;
     tail.u32(crc);
-    if (st.error.empty() && std::fwrite(tail.bytes.data(), 1, 4, st.file) != 4) st.fail(std::strerror(errno));
-    const int closed = std::fclose(st.file);
+    if (st.error.empty() && std::fwrite(tail.bytes.data(), 1, 4, st.file) != 4) st.fail(errno);
+    if (!st.error.empty()) throw WriteError(st.error);  // output's temporary goes with the writer
     st.file = nullptr;
-    if (closed != 0) st.fail(std::strerror(errno));
-    if (!st.error.empty()) throw std::runtime_error(st.error);
+    st.output->commit();
     return static_cast<std::size_t>(st.head_bytes + 8 + st.events_bytes + 4);
 }
 

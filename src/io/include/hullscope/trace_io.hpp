@@ -115,8 +115,8 @@ void write_trace(const std::string& path, std::string_view bytes);
 //   std::size_t bytes = writer.finish();                    // the count and the checksum
 class TraceWriter final : public HullListener {
 public:
-    // Opens `path` and writes all that comes before the events; throws std::runtime_error
-    // naming the file when it cannot.
+    // Opens `path` (an OutputFile: a writer destroyed before finish() leaves no file) and
+    // writes all that comes before the events; throws WriteError when it cannot.
     TraceWriter(const std::string& path, std::span<const Vec3> points, int input_dimension,
                 const HullOptions& options);
     ~TraceWriter() override;
@@ -125,8 +125,9 @@ public:
 
     void on_event(const Event& event) override;  // a write error is kept for finish()
     std::size_t events() const;                  // told so far
-    // Writes the event count and the checksum and closes the file; returns the trace's size
-    // in bytes. Throws std::runtime_error naming the file when any of it could not be written.
+    // Writes the event count and the checksum and puts the file in place; returns the trace's
+    // size in bytes. Throws WriteError naming the file and the system's reason when any of it
+    // could not be written.
     std::size_t finish();
 
 private:
