@@ -1,134 +1,166 @@
 #include "hullscope/events.hpp"
 
-#include "hullscope/text.hpp"
-
 #include <algorithm>
 #include <cstring>
-#include <iterator>
 #include <string>
+
+#include "hullscope/event_fields.hpp"
+#include "hullscope/text.hpp"
 
 namespace hullscope {
 
+// ---- names ------------------------------------------------------------------------------------
 
-std::span<const std::string_view> event_type_names() {
-    static constexpr std::string_view names[] = {
-        "dimension", "initial_simplex", "extreme_point", "visible_faces", "horizon", "new_faces",
-        "merge", "inverted_face", "points_reassigned", "points_discarded", "points_coplanar", "done"};
-    static_assert(std::size(names) == std::variant_size_v<Event>);
+template <> std::span<const std::string_view> enum_names<Fallback>() {
+    static constexpr std::string_view names[] = {"none", "polygon", "segment", "point"};
+    return names;
+}
+template <> std::span<const std::string_view> enum_names<PointStatus>() {
+    static constexpr std::string_view names[] = {"unprocessed", "assigned", "coplanar", "interior", "vertex"};
+    return names;
+}
+template <> std::span<const std::string_view> enum_names<MergeReason>() {
+    static constexpr std::string_view names[] = {"coplanar", "concave", "inverted"};
+    return names;
+}
+template <> std::span<const std::string_view> enum_names<MergeRule>() {
+    static constexpr std::string_view names[] = {"centroid", "corner", "repair"};
+    return names;
+}
+template <> std::span<const std::string_view> enum_names<StageKind>() {
+    static constexpr std::string_view names[] = {"setup", "iteration", "finish", "step"};
+    return names;
+}
+template <> std::span<const std::string_view> enum_names<Layer>() {
+    static constexpr std::string_view names[] = {"structure", "mutation", "decision"};
     return names;
 }
 
-std::string_view event_type_name(const Event& event) { return event_type_names()[event.index()]; }
+std::span<const EventInfo> event_infos() {
+    static const auto infos = []<std::size_t... I>(std::index_sequence<I...>) {
+        return std::array<EventInfo, kEventTypeCount>{std::variant_alternative_t<I, Event>::info...};
+    }(std::make_index_sequence<kEventTypeCount>{});
+    return infos;
+}
 
-std::string describe_event(const Event& event) {
+const EventInfo& event_info(const Event& event) { return event_infos()[event.index()]; }
+
+std::string_view event_type_name(const Event& event, int dimension) {
+    const EventInfo& info = event_info(event);
+    return dimension == 2 ? info.name_2d : info.name;
+}
+
+int event_type_index(std::string_view name) {
+    const auto infos = event_infos();
+    for (std::size_t i = 0; i < infos.size(); ++i)
+        if (infos[i].name == name || infos[i].name_2d == name) return static_cast<int>(i);
+    return -1;
+}
+
+// ---- captions ---------------------------------------------------------------------------------
+
+namespace {
+
+std::string ids(std::span<const int> v, std::size_t most = 6) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size() && i < most; ++i) {
+        if (i) s += ", ";
+        s += std::to_string(v[i]);
+    }
+    if (v.size() > most) s += ", ...";
+    return s;
+}
+
+}  // namespace
+
+std::string describe_event(const Event& event, int dimension) {
+    const bool flat = dimension == 2;
+    const char* face = flat ? "edge" : "face";
+    const char* faces = flat ? "edges" : "faces";
     return std::visit(
         Overloaded{
+            [](const StageEvent& e) {
+                return e.label.empty() ? std::string(enum_name(e.kind)) + " " + std::to_string(e.number)
+                                       : std::string(e.label);
+            },
             [](const DimensionEvent& e) {
                 std::string s = "affine dimension " + std::to_string(e.dimension) + " of a " +
                                 std::to_string(e.input_dimension) + "-D input";
-                if (e.fallback != Fallback::None) s += ": fallback to " + std::string(fallback_name(e.fallback));
+                if (e.fallback != Fallback::None) s += ": its hull is a " + std::string(enum_name(e.fallback));
+                return s + ", tolerance " + number_text(e.tolerance);
+            },
+            [&](const DoneEvent& e) {
+                return "finished: " + plural(static_cast<std::size_t>(e.vertices), "vertex", "vertices") + ", " +
+                       plural(static_cast<std::size_t>(e.faces), face, faces) + ", " +
+                       plural(static_cast<std::size_t>(e.merges), "merge", "merges") + ", " +
+                       plural(static_cast<std::size_t>(e.inverted_repairs), "repair", "repairs");
+            },
+            [&](const FacesCreatedEvent& e) {
+                return plural(e.faces.size(), face, faces) + " made (" + ids(e.faces) + ")";
+            },
+            [&](const FacesChangedEvent& e) {
+                return plural(e.faces.size(), face, faces) + " given a new " + (flat ? "segment" : "polygon") +
+                       " and plane (" + ids(e.faces) + ")";
+            },
+            [&](const FacesDeletedEvent& e) {
+                return plural(e.faces.size(), face, faces) + " deleted (" + ids(e.faces) + ")";
+            },
+            [&](const PointsMovedEvent& e) {
+                std::string n = plural(e.points.size(), "point", "points");
+                switch (e.status) {
+                    case PointStatus::Assigned: return n + " onto conflict lists";
+                    case PointStatus::Coplanar: return n + " within tolerance of a " + std::string(face) + ", above none";
+                    case PointStatus::Interior: return n + " inside the hull, never looked at again";
+                    case PointStatus::Vertex: return n + (e.points.size() == 1 ? " now a hull vertex" : " now hull vertices");
+                    case PointStatus::Unprocessed: return n + " back to unprocessed";
+                }
+                return n + " moved";
+            },
+            [](const PointsAddedEvent& e) { return plural(e.points.size(), "point", "points") + " added"; },
+            [](const PointsRemovedEvent& e) { return plural(e.points.size(), "point", "points") + " removed"; },
+            [](const SimplexSearchEvent& e) {
+                std::string s = "extreme points " + ids(e.points) + ": the farthest pair " +
+                                number_text(e.pair_distance) + " apart";
+                if (e.points.size() > 2) s += ", off their line by " + number_text(e.line_distance);
+                if (e.points.size() > 3) s += ", off their plane by " + number_text(e.plane_distance);
                 return s;
             },
-            [](const InitialSimplexEvent& e) {
-                std::string s = "initial simplex on points";
-                for (int p : e.points) {
-                    s += ' ';  // appended apart: GCC 12 warns falsely (-Wrestrict) on " " + string
-                    s += std::to_string(p);
-                }
-                return s + ": " + plural(e.faces.size(), "face", "faces");
+            [&](const ExtremePointEvent& e) {
+                return "extreme point: point " + std::to_string(e.point) + ", " + number_text(e.distance) + " above " +
+                       face + " " + std::to_string(e.face);
             },
-            [](const ExtremePointEvent& e) {
-                return "EP = point " + std::to_string(e.point) + ", " + number_text(e.distance) + " above face " +
-                       std::to_string(e.face);
+            [&](const VisibleFacesEvent& e) {
+                return plural(e.faces.size(), face, faces) + (e.faces.size() == 1 ? " sees" : " see") +
+                       " the extreme point";
             },
-            [](const VisibleFacesEvent& e) { return plural(e.faces.size(), "face sees", "faces see") + " EP"; },
-            [](const HorizonEvent& e) {
-                return "horizon of " + plural(e.edges.size(), "edge", "edges") + ", counter-clockwise seen from EP";
+            [&](const HorizonEvent& e) {
+                if (flat) return std::string("horizon: the two vertices where the visible edges end");
+                return "horizon of " + plural(e.edges.size(), "edge", "edges") +
+                       ", counter-clockwise seen from the extreme point";
             },
-            [](const NewFacesEvent& e) {
-                return "cone of " + plural(e.faces.size(), "new face", "new faces") + " at apex " +
-                       std::to_string(e.apex) + "; " + plural(e.deleted_faces.size(), "face", "faces") +
-                       " deleted";
-            },
-            [](const MergeEvent& e) {
-                std::string s = "face " + std::to_string(e.face) + " absorbs " + std::to_string(e.absorbed);
+            [&](const MergeEvent& e) {
+                std::string s = std::string(face) + " " + std::to_string(e.face) + " absorbs " + std::to_string(e.absorbed);
                 for (int f : e.also_absorbed) s += " + " + std::to_string(f);
-                return s + " (" + std::string(merge_reason_name(e.reason)) + "): distance " + number_text(e.distance) +
-                       " vs tolerance " + number_text(e.tolerance);
+                s += " (" + std::string(enum_name(e.reason));
+                if (e.rule != MergeRule::Repair)
+                    s += ", " + std::string(enum_name(e.rule)) + " " + number_text(e.distance) + " against " +
+                         number_text(e.limit);
+                return s + ")";
             },
-            [](const InvertedFaceEvent& e) {
-                return "face " + std::to_string(e.face) + " inverted (reference distance " +
-                       number_text(e.reference_distance) + ", area " + number_text(e.area) + "): merge into " +
-                       std::to_string(e.neighbor);
-            },
-            [](const PointsReassignedEvent& e) {
-                return plural(e.points.size(), "point", "points") + " moved to new conflict lists";
-            },
-            [](const PointsDiscardedEvent& e) {
-                return plural(e.points.size(), "point", "points") + " inside the hull, discarded";
-            },
-            [](const PointsCoplanarEvent& e) {
-                return plural(e.points.size(), "point", "points") + " coplanar with a face";
-            },
-            [](const DoneEvent& e) {
-                return "done: " + std::to_string(e.vertices) + " vertices, " + std::to_string(e.faces) +
-                       " faces, " + std::to_string(e.merges) + " merges, " +
-                       std::to_string(e.inverted_repairs) + " repairs";
+            [&](const InvertedFaceEvent& e) {
+                return std::string(face) + " " + std::to_string(e.face) + " inverted (reference point " +
+                       number_text(e.reference_distance) + " above it, area " + number_text(e.area) +
+                       "): it goes into " + std::to_string(e.neighbor);
             },
         },
         event);
 }
 
-std::string_view merge_reason_name(MergeReason reason) {
-    switch (reason) {
-        case MergeReason::Coplanar: return "coplanar";
-        case MergeReason::Concave: return "concave";
-        case MergeReason::Inverted: return "inverted";
-    }
-    return "unknown";
-}
-
-void PointMoves::emit(HullListener& listener, int iteration) {
-    if (!assigned.empty()) {
-        PointsReassignedEvent ev;
-        ev.iteration = iteration;
-        ev.points = assigned;
-        ev.faces = assigned_to;
-        listener.on_event(ev);
-    }
-    if (!discarded.empty()) {
-        PointsDiscardedEvent ev;
-        ev.iteration = iteration;
-        ev.points = discarded;
-        listener.on_event(ev);
-    }
-    if (!coplanar.empty()) {
-        PointsCoplanarEvent ev;
-        ev.iteration = iteration;
-        ev.points = coplanar;
-        ev.faces = coplanar_to;
-        listener.on_event(ev);
-    }
-    assigned.clear();
-    assigned_to.clear();
-    discarded.clear();
-    coplanar.clear();
-    coplanar_to.clear();
-}
-
-std::string_view fallback_name(Fallback fallback) {
-    switch (fallback) {
-        case Fallback::None: return "none";
-        case Fallback::Polygon: return "polygon";
-        case Fallback::Segment: return "segment";
-        case Fallback::Point: return "point";
-    }
-    return "unknown";
-}
+// ---- EventLog ---------------------------------------------------------------------------------
 
 // Blocks of raw bytes that never move once allocated; a span is kept whole inside one block.
 // Not zeroed (for_overwrite): every byte handed out is written by the copy at once, and zeroing
-// first doubled the memory traffic of a 10^6-point run's first, 8 MB, reassignment event.
+// first doubled the memory traffic of a 10^6-point run's first, 8 MB, point move.
 struct EventLog::Arena {
     static constexpr std::size_t kBlock = 1 << 20;
     std::vector<std::unique_ptr<std::byte[]>> blocks;  // the last one is being filled
@@ -149,6 +181,16 @@ struct EventLog::Arena {
         used += bytes;
         return p;
     }
+    template <class T> std::span<const T> keep(std::span<const T> data) {
+        if (data.empty()) return {};
+        T* copy = static_cast<T*>(allocate(data.size_bytes()));
+        std::memcpy(static_cast<void*>(copy), data.data(), data.size_bytes());
+        return {copy, data.size()};
+    }
+    std::string_view keep(std::string_view text) {
+        const auto kept = keep(std::span<const char>(text.data(), text.size()));
+        return {kept.data(), kept.size()};
+    }
 };
 
 EventLog::EventLog() : arena_(std::make_unique<Arena>()) {}
@@ -162,43 +204,19 @@ void EventLog::clear() {
     arena_ = std::make_unique<Arena>();
 }
 
-template <class T> std::span<const T> EventLog::keep(std::span<const T> data) {
-    if (data.empty()) return {};
-    T* copy = static_cast<T*>(arena_->allocate(data.size_bytes()));
-    std::memcpy(static_cast<void*>(copy), data.data(), data.size_bytes());
-    return {copy, data.size()};
-}
-
 void EventLog::on_event(const Event& event) {
-    Event copy = event;
-    std::visit(Overloaded{
-        [&](DimensionEvent& e) { e.points = keep(e.points); },
-        [&](InitialSimplexEvent& e) {
-            e.points = keep(e.points); e.faces = keep(e.faces);
-            e.face_vertices = keep(e.face_vertices);
-        },
-        [](ExtremePointEvent&) {},
-        [&](VisibleFacesEvent& e) { e.faces = keep(e.faces); e.distances = keep(e.distances); },
-        [&](HorizonEvent& e) { e.edges = keep(e.edges); },
-        [&](NewFacesEvent& e) {
-            e.faces = keep(e.faces); e.face_vertices = keep(e.face_vertices);
-            e.deleted_faces = keep(e.deleted_faces); e.removed_vertices = keep(e.removed_vertices);
-        },
-        [&](MergeEvent& e) {
-            e.also_absorbed = keep(e.also_absorbed); e.polygon = keep(e.polygon);
-            e.removed_vertices = keep(e.removed_vertices); },
-        [](InvertedFaceEvent&) {},
-        [&](PointsReassignedEvent& e) { e.points = keep(e.points); e.faces = keep(e.faces); },
-        [&](PointsDiscardedEvent& e) { e.points = keep(e.points); },
-        [&](PointsCoplanarEvent& e) { e.points = keep(e.points); e.faces = keep(e.faces); },
-        [](DoneEvent&) {},
-    }, copy);
     if ((count_ & (kBlockSize - 1)) == 0) {
         blocks_.emplace_back();
         blocks_.back().reserve(kBlockSize);
     }
-    blocks_.back().push_back(copy);
+    Event& kept = blocks_.back().emplace_back(event);
     ++count_;
+    std::visit([&](auto& e) {
+        for_each_field(e, [&](std::string_view, auto& value, Ref) {
+            using V = std::remove_cvref_t<decltype(value)>;
+            if constexpr (is_span_v<V> || std::is_same_v<V, std::string_view>) value = arena_->keep(value);
+        });
+    }, kept);
 }
 
 }  // namespace hullscope
