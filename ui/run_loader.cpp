@@ -22,8 +22,10 @@ public:
     explicit ProgressListener(std::atomic<float>& progress) : progress_(progress) {}
     void expect(std::size_t points) { n_ = points; }
     void on_event(const Event& e) override {
-        if (const auto* d = std::get_if<PointsDiscardedEvent>(&e)) settled_ += d->points.size();
-        else if (std::holds_alternative<ExtremePointEvent>(e)) ++settled_;
+        // Points made interior or vertices are settled: none comes back.
+        if (const auto* m = std::get_if<PointsMovedEvent>(&e);
+            m && (m->status == PointStatus::Interior || m->status == PointStatus::Vertex))
+            settled_ += m->points.size();
         else return;
         if (n_ > 0) progress_ = std::min(1.0f, static_cast<float>(settled_) / static_cast<float>(n_));
     }
@@ -220,10 +222,12 @@ std::optional<ValidationIssue> RunChecker::finding() const {
 }
 
 std::size_t step_after_iteration(const Replay& replay, int iteration) {
-    // The step before the next iteration's extreme_point event (or before done).
+    // The step before the next iteration's stage event (or before the finish).
     const EventLog::Events events = replay.events();
     for (std::size_t i = 0; i < events.size(); ++i) {
-        if (const auto* ep = std::get_if<ExtremePointEvent>(&events[i]); ep && ep->iteration > iteration) return i;
+        if (const auto* st = std::get_if<StageEvent>(&events[i]);
+            st && (st->kind == StageKind::Finish || (st->kind == StageKind::Iteration && st->number > iteration)))
+            return i;
         if (std::holds_alternative<DoneEvent>(events[i])) return i;
     }
     return replay.step_count() - 1;

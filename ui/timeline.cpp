@@ -9,8 +9,10 @@ namespace hullscope::ui {
 
 namespace {
 
+// A stage of the algorithm begins (an iteration, the finish) or the run ends.
 bool starts_iteration(const Event& e) {
-    return std::holds_alternative<ExtremePointEvent>(e) || std::holds_alternative<DoneEvent>(e);
+    if (const auto* s = std::get_if<StageEvent>(&e)) return s->kind != StageKind::Setup;
+    return std::holds_alternative<DoneEvent>(e);
 }
 
 bool contains(std::span<const int> ids, int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
@@ -46,13 +48,17 @@ std::string Breakpoints::hit(const Replay& replay, std::size_t step) const {
     if (step == 0 || step > replay.events().size()) return "";
     if (invalid && invalid_step && *invalid_step == step) return "the validator found a broken invariant";
     const Event& e = replay.events()[step - 1];
-    if (types[e.index()]) return std::string(event_type_name(e));
-    if (const auto* ep = std::get_if<ExtremePointEvent>(&e); ep && contains(iterations, ep->iteration))
-        return "iteration " + std::to_string(ep->iteration);
+    const int dimension = replay.state().dimension();
+    if (types[e.index()]) return std::string(event_type_name(e, dimension));
+    if (const auto* st = std::get_if<StageEvent>(&e);
+        st && st->kind == StageKind::Iteration && contains(iterations, st->number))
+        return "iteration " + std::to_string(st->number);
+    const double tolerance = replay.state().tolerance();
     for (int p : points)
-        if (std::string what = point_event_text(e, p); !what.empty()) return "point " + std::to_string(p) + ": " + what;
+        if (std::string what = point_event_text(e, p, tolerance); !what.empty()) return "point " + std::to_string(p) + ": " + what;
     for (int f : faces)
-        if (std::string what = face_event_text(e, f); !what.empty()) return "face " + std::to_string(f) + ": " + what;
+        if (std::string what = face_event_text(e, f, tolerance, dimension); !what.empty())
+            return (dimension == 2 ? "edge " : "face ") + std::to_string(f) + ": " + what;
     return "";
 }
 
@@ -80,25 +86,32 @@ std::vector<std::uint32_t> filter_events(const Replay& replay, const EventFilter
     const std::string needle = lower(filter.search);
     std::vector<std::uint32_t> out;
     const EventLog::Events events = replay.events();
+    const int dimension = replay.state().dimension();
     for (std::size_t i = 0; i < events.size(); ++i) {
         const Event& e = events[i];
         if (!filter.types[e.index()]) continue;
-        if (!needle.empty() && lower(event_type_name(e)).find(needle) == std::string::npos &&
-            lower(describe_event(e)).find(needle) == std::string::npos)
+        if (!needle.empty() && lower(event_type_name(e, dimension)).find(needle) == std::string::npos &&
+            lower(describe_event(e, dimension)).find(needle) == std::string::npos)
             continue;
         out.push_back(static_cast<std::uint32_t>(i));
     }
     return out;
 }
 
-std::string event_label(const Event& event) {
-    std::string s(event_type_name(event));
-    if (const auto* m = std::get_if<MergeEvent>(&event)) s += " (" + std::string(merge_reason_name(m->reason)) + ")";
+std::string event_label(const Event& event, int dimension) {
+    std::string s(event_type_name(event, dimension));
+    if (const auto* m = std::get_if<MergeEvent>(&event)) s += " (" + std::string(enum_name(m->reason)) + ")";
     return s;
 }
 
-bool checked_far_enough(const Event& next, int checked) {
-    return !std::holds_alternative<DoneEvent>(next) && iteration_of(next) <= checked;
+bool checked_far_enough(const Replay& replay, int checked) {
+    const std::size_t next = replay.step();  // the event that leads to the next step
+    if (next >= replay.events().size()) return true;
+    const Event& e = replay.events()[next];
+    if (std::holds_alternative<DoneEvent>(e)) return false;
+    if (const auto* st = std::get_if<StageEvent>(&e))
+        return st->kind == StageKind::Iteration ? st->number <= checked : st->kind != StageKind::Finish;
+    return replay.state().iteration() <= checked;
 }
 
 }  // namespace hullscope::ui

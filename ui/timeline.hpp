@@ -15,23 +15,22 @@
 
 namespace hullscope::ui {
 
-constexpr std::size_t kEventTypeCount = std::variant_size_v<Event>;
-
-// The step at which the iteration after (or before) `step`'s starts: the step just after an
-// extreme_point event (or the done event, or the last step when none is left); and back, the
-// start of the iteration under way, or of the previous one when `step` is already at a start.
+// The step at which the iteration after (or before) `step`'s starts: the step just after a stage
+// event (an iteration's, the finish's; or the done event, or the last step when none is left);
+// and back, the start of the iteration under way, or of the previous one when `step` is already
+// at a start.
 std::size_t next_iteration_step(const Replay& replay, std::size_t step);
 std::size_t previous_iteration_step(const Replay& replay, std::size_t step);
 
 struct Breakpoints {
-    std::array<bool, kEventTypeCount> types{};  // by Event alternative (event_type_names())
+    std::array<bool, kEventTypeCount> types{};  // by Event alternative (event_infos())
     // Points and faces: at every event of their history in the inspector (point_event_text,
     // face_event_text): a point in the simplex, EP, apex, reassigned, discarded, coplanar, no
     // longer a vertex; a face made, giving EP, seeing it, on the horizon, merging, inverted,
     // deleted.
     std::vector<int> points;
     std::vector<int> faces;
-    std::vector<int> iterations;  // when the iteration starts (its extreme_point event)
+    std::vector<int> iterations;  // when the iteration starts (its stage event)
     bool invalid = false;         // at the first step the validator finds an invariant broken
     std::optional<std::size_t> invalid_step;  // that step, once a check of the run found one
 
@@ -42,10 +41,10 @@ struct Breakpoints {
     std::optional<std::size_t> next_hit(const Replay& replay, std::size_t from, std::size_t last) const;
 };
 
-// While the background check for `invalid` runs, play stays behind it: whether it may apply
-// `next`, the check having found iterations 0..checked whole (-1: none yet). An event of a
-// later iteration waits, and done waits for the whole check.
-bool checked_far_enough(const Event& next, int checked);
+// While the background check for `invalid` runs, play stays behind it: whether it may apply the
+// replay's next event, the check having found iterations 0..checked whole (-1: none yet). An
+// event of a later iteration waits, and the finish waits for the whole check.
+bool checked_far_enough(const Replay& replay, int checked);
 
 // Play: a speed in steps a second, and the fraction of a step carried between frames.
 class Player {
@@ -74,7 +73,8 @@ struct EventFilter {
 };
 std::vector<std::uint32_t> filter_events(const Replay& replay, const EventFilter& filter);
 
-// "merge (coplanar)": the event's type, and its reason for merges.
-std::string event_label(const Event& event);
+// "merge (coplanar)": the event's type in the words of a run of `dimension`, and its reason for
+// merges.
+std::string event_label(const Event& event, int dimension = 3);
 
 }  // namespace hullscope::ui

@@ -201,6 +201,7 @@ private:
         frame_dirty_ = true;
     }
     int pick_point_input_ = 0, pick_face_input_ = 0;
+    bool full_precision_ = false;  // the inspector's numbers at 17 significant digits
 
     RunRequest settings_;  // the Run tab's edits
     std::string camera_text_;
@@ -559,7 +560,7 @@ void Viewer::play_frame(double seconds) {
         }
         // With a breakpoint on a broken invariant, play keeps behind the background check:
         // into an iteration only once it is checked (done: once the whole check is).
-        if (breaks_.invalid && !checker_applied_ && !checked_far_enough(replay.events()[replay.step()], checker_.checked())) {
+        if (breaks_.invalid && !checker_applied_ && !checked_far_enough(replay, checker_.checked())) {
             waiting_for_check_ = true;
             return;
         }
@@ -809,7 +810,8 @@ void Viewer::timeline_panel() {
     const Replay::State& s = replay.state();
     ImGui::Text("iteration %d", s.iteration());
     ImGui::SameLine();
-    if (const Event* e = s.event()) ImGui::TextWrapped("%s: %s", event_label(*e).c_str(), describe_event(*e).c_str());
+    if (const Event* e = s.event())
+        ImGui::TextWrapped("%s: %s", event_label(*e, s.dimension()).c_str(), describe_event(*e, s.dimension()).c_str());
     else ImGui::TextDisabled("before the first event");
 }
 
@@ -821,13 +823,18 @@ void Viewer::events_panel() {
     if (ImGui::TreeNode("types shown")) {
         for (std::size_t i = 0; i < kEventTypeCount; ++i) {
             bool on = filter_.types[i];
-            if (ImGui::Checkbox(std::string(event_type_names()[i]).c_str(), &on)) filter_.types[i] = on;
+            if (ImGui::Checkbox(std::string(event_infos()[i].name).c_str(), &on)) filter_.types[i] = on;
         }
         if (ImGui::SmallButton("all")) filter_.types.fill(true);
         ImGui::SameLine();
-        if (ImGui::SmallButton("iterations only")) {
+        if (ImGui::SmallButton("decisions only")) {
+            for (std::size_t i = 0; i < kEventTypeCount; ++i)
+                filter_.types[i] = event_infos()[i].layer != Layer::Mutation;
+        }
+        ImGui::SameLine();
+        if (ImGui::SmallButton("stages only")) {
             filter_.types.fill(false);
-            filter_.types[Event(ExtremePointEvent{}).index()] = true;
+            filter_.types[Event(StageEvent{}).index()] = true;
         }
         ImGui::TreePop();
     }
@@ -865,9 +872,9 @@ void Viewer::events_panel() {
                 if (ImGui::Selectable(step.c_str(), i + 1 == current, ImGuiSelectableFlags_SpanAllColumns))
                     player_.pause(), seek(i + 1);
                 ImGui::TableNextColumn();
-                ImGui::TextColored(type_color(e), "%s", std::string(event_type_name(e)).c_str());
+                ImGui::TextColored(type_color(e), "%s", std::string(event_type_name(e, replay.state().dimension())).c_str());
                 ImGui::TableNextColumn();
-                const std::string what = describe_event(e);
+                const std::string what = describe_event(e, replay.state().dimension());
                 ImGui::TextUnformatted(what.c_str());
                 if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", what.c_str());
             }
@@ -914,9 +921,23 @@ void Viewer::inspector_tab() {
                                f.distance / s.tolerance(), f.limit / s.tolerance(), f.limit);
         ImGui::Separator();
     }
+    // Numbers at 3 significant digits to read, or at 17, which give every double back exactly.
+    if (ImGui::Checkbox("full precision (17 digits)", &full_precision_)) report_step_ = static_cast<std::size_t>(-1),
+                                                                         point_report_.reset(), face_report_.reset();
+    const int digits = full_precision_ ? kFullPrecision : 3;
+    auto copy_button = [](const char* id, const std::string& text) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton(id)) ImGui::SetClipboardText(text.c_str());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("copy, at full precision");
+    };
     if (ImGui::CollapsingHeader("The current event", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (const Event* e = s.event()) ImGui::TextWrapped("step %zu: %s", s.step(), event_label(*e).c_str());
-        for (const std::string& line : decision_lines(replay)) ImGui::TextWrapped("%s", line.c_str());
+        if (const Event* e = s.event()) {
+            ImGui::TextWrapped("step %zu: %s", s.step(), event_label(*e, s.dimension()).c_str());
+            std::string all;
+            for (const std::string& line : decision_lines(replay, kFullPrecision)) all += line + "\n";
+            copy_button("copy##event", all);
+        }
+        for (const std::string& line : decision_lines(replay, digits)) ImGui::TextWrapped("%s", line.c_str());
     }
     ImGui::Separator();
     ImGui::SetNextItemWidth(110);
@@ -961,10 +982,10 @@ void Viewer::inspector_tab() {
         // load resets the reports), and only its state now is brought up to the step.
         if (selected_point_ < 0) point_report_.reset();
         else if (point_report_ && point_report_->point == selected_point_) update_point_report(replay, *point_report_);
-        else point_report_ = inspect_point(replay, selected_point_);
+        else point_report_ = inspect_point(replay, selected_point_, digits);
         if (selected_face_ < 0) face_report_.reset();
         else if (face_report_ && face_report_->face == selected_face_) update_face_report(replay, *face_report_);
-        else face_report_ = inspect_face(replay, selected_face_);
+        else face_report_ = inspect_face(replay, selected_face_, digits);
         report_step_ = s.step();
     }
     auto history = [&](const std::vector<HistoryEntry>& h) {
@@ -993,14 +1014,19 @@ void Viewer::inspector_tab() {
         const PointReport& r = *point_report_;
         ImGui::Separator();
         ImGui::Text("point %d", r.point);
-        ImGui::Text("(%.9g, %.9g, %.9g)", r.position.x, r.position.y, r.position.z);
+        const std::string at = number_text(r.position.x, digits) + ", " + number_text(r.position.y, digits) + ", " +
+                               number_text(r.position.z, digits);
+        ImGui::TextWrapped("(%s)", at.c_str());
+        copy_button("copy##point", number_text(r.position.x, kFullPrecision) + " " + number_text(r.position.y, kFullPrecision) +
+                                       " " + number_text(r.position.z, kFullPrecision));
         ImGui::Text("now: %s", std::string(point_status_name(r.now.status)).c_str());
         if (r.now.face >= 0) {
             ImGui::SameLine();
             ImGui::Text("of face %d", r.now.face);
         }
         if (r.has_face)
-            ImGui::Text("%s above its face's plane (tolerance %s)", number_text(r.distance).c_str(), number_text(r.tolerance).c_str());
+            ImGui::TextWrapped("%s above its face's plane (the builder's; tolerance %s)",
+                               distance_text(r.distance, r.tolerance, digits).c_str(), number_text(r.tolerance, digits).c_str());
         std::string faces;
         for (int f : r.faces_assigned) faces += (faces.empty() ? "" : ", ") + std::to_string(f);
         ImGui::TextWrapped("assigned to: %s", faces.empty() ? "no face" : faces.c_str());
@@ -1019,9 +1045,14 @@ void Viewer::inspector_tab() {
             std::string v;
             for (int p : r.polygon) v += (v.empty() ? "" : " ") + std::to_string(p);
             ImGui::TextWrapped("vertices: %s", v.c_str());
-            ImGui::Text("plane: n = (%.5f, %.5f, %.5f)", r.normal.x, r.normal.y, r.normal.z);
-            ImGui::Text("       offset %.9g", r.offset);
-            ImGui::Text("%s %s", s.dimension() == 2 ? "length" : "area", number_text(r.area).c_str());
+            const Plane& p = r.plane;
+            const std::string plane = "n = (" + number_text(p.normal.x, digits) + ", " + number_text(p.normal.y, digits) +
+                                      ", " + number_text(p.normal.z, digits) + "), offset " + number_text(p.offset, digits);
+            ImGui::TextWrapped("plane (the builder's): %s", plane.c_str());
+            copy_button("copy##plane", number_text(p.normal.x, kFullPrecision) + " " + number_text(p.normal.y, kFullPrecision) +
+                                           " " + number_text(p.normal.z, kFullPrecision) + " " +
+                                           number_text(p.offset, kFullPrecision));
+            ImGui::Text("%s %s", s.dimension() == 2 ? "length" : "area", number_text(r.area, digits).c_str());
         }
         // The whole life, ahead of the current step too (greyed there), for jumping to it.
         auto when = [&](const char* what, std::size_t step) {
@@ -1053,7 +1084,7 @@ void Viewer::breakpoints_tab() {
     section("on every event of a type");
     for (std::size_t i = 0; i < kEventTypeCount; ++i) {
         bool on = breaks_.types[i];
-        if (ImGui::Checkbox(std::string(event_type_names()[i]).c_str(), &on)) breaks_.types[i] = on;
+        if (ImGui::Checkbox(std::string(event_infos()[i].name).c_str(), &on)) breaks_.types[i] = on;
         if (i % 2 == 0) ImGui::SameLine(180);
     }
     auto id_list = [&](const char* what, std::vector<int>& ids, int& input, const char* tip) {
@@ -1258,7 +1289,7 @@ void Viewer::status_bar() {
         ImGui::SameLine();
         ImGui::TextDisabled("|");
         ImGui::SameLine();
-        ImGui::Text("%s", s.event() ? event_label(*s.event()).c_str() : "start");
+        ImGui::Text("%s", s.event() ? event_label(*s.event(), s.dimension()).c_str() : "start");
         ImGui::SameLine();
         ImGui::TextDisabled("| iteration %d | %zu points | %zu %s | %zu hull vertices | frame %.1f ms (scene %.1f, view %.1f)",
                             s.iteration(), s.point_count(), face_count_, s.dimension() == 2 ? "edges" : "faces",
@@ -1460,7 +1491,7 @@ void Viewer::update_title() {
         const Replay::State& s = run_->replay->state();
         t += " - " + run_->request.name() + " - step " + std::to_string(s.step()) + "/" +
              std::to_string(run_->replay->step_count() - 1);
-        if (const Event* e = s.event()) t += " " + event_label(*e);
+        if (const Event* e = s.event()) t += " " + event_label(*e, s.dimension());
         if (player_.playing()) t += " [playing]";
     }
     if (loader_.busy()) t += " [loading]";

@@ -25,6 +25,7 @@
 #include "hullscope/validate.hpp"
 
 #include "build_input.hpp"
+#include "check_command.hpp"
 #include "cli_checks.hpp"
 #include "exit_codes.hpp"
 #include "hull_summary.hpp"
@@ -125,10 +126,15 @@ int run_hull(const Options& o) {
     return checked_ok ? kDone : kFailed;
 }
 
-// Events as JSON lines, stopping at the first that cannot be written (main says why).
-void print_events(const EventLog& log) {
+// The run as a JSON-lines stream (event_json.hpp): the header with the points, then the events,
+// named in the words of the run's dimension; stopping at the first line that cannot be written
+// (main says why).
+void print_stream(std::span<const Vec3> points, int input_dimension, const HullOptions& options, const EventLog& log) {
+    std::cout << stream_header_json(points, input_dimension, options).dump() << '\n';
+    int dimension = 3;
     for (const Event& event : log.events()) {
-        std::cout << event_to_json(event).dump() << '\n';
+        if (const auto* d = std::get_if<DimensionEvent>(&event)) dimension = d->dimension;
+        std::cout << event_to_json(event, dimension).dump() << '\n';
         if (!std::cout) return;
     }
 }
@@ -141,13 +147,13 @@ int run_events(const Options& o) {
             std::cerr << "hullscope events: --eps applies to point files; a trace's events are as recorded\n";
             return kUsage;
         }
-        print_events(trace->log);
+        print_stream(trace->points, trace->input_dimension, trace->options, trace->log);
         return kDone;
     }
     const cli::BuildInput in = cli::build_input(std::move(input), o.eps);
     EventLog log;
     Hull hull = QuickHull3D().build(in.points, in.options, &log);
-    print_events(log);
+    print_stream(in.points, in.dimension, in.options, log);
     return hull.status == HullStatus::Ok ? kDone : no_hull(hull);
 }
 
@@ -196,11 +202,15 @@ constexpr const char* kHullDetail = R"(Prints one JSON line:
   checked_iterations.
 )";
 
-constexpr const char* kEventsDetail = R"(Each line is one event, in the order the algorithm makes them: the initial
-simplex, then per iteration the extreme point, visible faces, horizon, new
-faces, merges, inverted faces and reassigned or discarded points, then done.
-The same input gives the same lines, byte for byte. FILE may also be a trace
-(`hullscope trace`): its events are printed as recorded, and --eps is refused.
+constexpr const char* kEventsDetail = R"(Prints the run as a JSON-lines event stream (README "Event stream"): a header
+line with the points and options, then one event a line in the order the
+algorithm makes them: a stage event where each step begins (the setup, each
+iteration, the finish), the decisions (the simplex search, the extreme point,
+the visible faces, the horizon, merge tests, inverted faces) and the mutations
+that follow them (faces created, changed and deleted with their planes, points
+moved). The same input gives the same lines, byte for byte. `view`, `render`,
+`trace` and `check` read such a stream back. FILE may also be a trace or a
+stream: its events are printed as recorded, and --eps is refused.
 )";
 
 constexpr const char* kDemoDetail = R"(The points: a 5x5x5 lattice on [-1,1]^3, whose faces are full of coplanar
@@ -219,9 +229,9 @@ int run(int argc, char** argv) {
     if (argc > 1 && argv[1][0] != '-') {
         std::string sub = argv[1];
         if (sub != "hull" && sub != "events" && sub != "gen" && sub != "trace" && sub != "render" &&
-            sub != "view" && sub != "reduce" && sub != "demo") {
+            sub != "view" && sub != "reduce" && sub != "check" && sub != "demo") {
             std::cerr << "hullscope: unknown subcommand '" << sub
-                      << "' (expected view, hull, events, gen, trace, render, reduce or demo; see hullscope --help)\n";
+                      << "' (expected view, hull, events, gen, trace, render, check, reduce or demo; see hullscope --help)\n";
             return kUsage;
         }
     }
@@ -252,6 +262,7 @@ int run(int argc, char** argv) {
 
     cli::GenCommand gen_command(app);  // hullscope gen: src/cli/gen_command.cpp
     cli::TraceCommand trace_command(app);  // hullscope trace: src/cli/trace_command.cpp
+    cli::CheckCommand check_command(app);  // hullscope check: src/cli/check_command.cpp
     cli::RenderCommand render_command(app);  // hullscope render: src/cli/render_command.cpp
     cli::ViewCommand view_command(app);  // hullscope view: src/cli/view_command.cpp, ui/
     cli::ReduceCommand reduce_command(app);  // hullscope reduce: src/cli/reduce_command.cpp, src/reduce/
@@ -271,6 +282,7 @@ int run(int argc, char** argv) {
         if (events->parsed()) return run_events(o);
         if (gen_command.parsed()) return gen_command.run();
         if (trace_command.parsed()) return trace_command.run();
+        if (check_command.parsed()) return check_command.run();
         if (render_command.parsed()) return render_command.run();
         if (reduce_command.parsed()) return reduce_command.run();
         if (demo->parsed()) return run_demo();

@@ -194,12 +194,8 @@ int RenderCommand::run() const {
         return usage("--diff and --threshold go with --compare GOLDEN.png");
     if (!o.event.empty()) {
         const std::string type = o.event.substr(0, o.event.rfind(':'));
-        const std::span<const std::string_view> names = event_type_names();
-        if (std::find(names.begin(), names.end(), type) == names.end()) {
-            std::string all;
-            for (std::string_view t : names) all += (all.empty() ? "" : ", ") + std::string(t);
-            return usage("--event " + o.event + ": '" + type + "' is not an event type (" + all + ")");
-        }
+        if (event_type_index(type) < 0)
+            return usage("--event " + o.event + ": '" + type + "' is not an event type (" + event_type_list() + ")");
     }
 
     HullOptions options;

@@ -31,9 +31,32 @@ event recorded, and writes the run to the trace file PATH:
 the input points, their dimension, the options and the whole event stream, in
 the versioned binary format of src/io/include/hullscope/trace_io.hpp. The
 replay engine, `render` and the viewer open a trace as they open a point file.
+A JSON-lines event stream written by another program (README "Event stream")
+is written to the trace as it is, its events as recorded, not built again.
 Prints one JSON line: the counts of `hull`, then events (their number), bytes
 (the trace's size), ms (build time, the trace written as the build goes) and
 out.)";
+
+int usage_error(const std::string& message) {
+    std::cerr << "hullscope trace: " << message << '\n';
+    return kUsage;
+}
+
+// A JSON-lines stream, another program's run as it told it: written to the trace as recorded.
+int record_stream(const Trace& stream, const std::string& out) {
+    const std::string bytes = encode_trace(stream.points, stream.input_dimension, stream.options, stream.log);
+    try {
+        write_trace(out, bytes);
+    } catch (const WriteError& e) {
+        std::cerr << "hullscope trace: " << e.what() << '\n';
+        return kFailed;
+    }
+    const nlohmann::ordered_json line = {{"points", stream.points.size()}, {"dimension", stream.input_dimension},
+                                         {"writer", stream.writer_version}, {"events", stream.log.size()},
+                                         {"bytes", bytes.size()}, {"out", out}};
+    std::cout << line.dump() << std::endl;
+    return kDone;
+}
 
 }  // namespace
 
@@ -61,8 +84,13 @@ int TraceCommand::run() const {
     const Options& o = *o_;
     BuildInput in;
     try {
+        RunInput input = read_run_input(o.input);
+        if (const auto* stream = std::get_if<Trace>(&input); stream && stream->from_stream) {
+            if (o.eps > 0) return usage_error("--eps applies to point files and traces; a stream is recorded as it is");
+            return record_stream(*stream, o.out);
+        }
         // A trace: its input and options, built again (re-recorded by this hullscope).
-        in = build_input(read_run_input(o.input), o.eps);
+        in = build_input(std::move(input), o.eps);
     } catch (const ReadError& e) {
         std::cerr << "hullscope: " << e.what() << '\n';
         return kBadInput;

@@ -140,14 +140,11 @@ int ViewCommand::run() const {
             else if (what == "iteration") v.breaks.iterations.push_back(n);
             else return usage("--break " + b + ": expected point:N, face:N or iteration:N");
         } else {
-            const std::span<const std::string_view> names = event_type_names();
-            const auto type = std::find(names.begin(), names.end(), b);
-            if (type == names.end()) {
-                std::string types;
-                for (std::string_view t : names) types += (types.empty() ? "" : ", ") + std::string(t);
-                return usage("--break " + b + ": not an event type (" + types + "), point:N, face:N, iteration:N or invalid");
-            }
-            v.breaks.types[static_cast<std::size_t>(type - names.begin())] = true;
+            const int type = event_type_index(b);
+            if (type < 0)
+                return usage("--break " + b + ": not an event type (" + event_type_list() +
+                             "), point:N, face:N, iteration:N or invalid");
+            v.breaks.types[static_cast<std::size_t>(type)] = true;
         }
     }
     if (!o.camera.empty()) {

@@ -1,6 +1,7 @@
 add_library(hullscope_core
   big_memory.cpp
   events.cpp
+  planes.cpp
   mesh_to_hull.cpp
   quickhull.cpp
   quickhull2d.cpp

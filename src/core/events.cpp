@@ -16,7 +16,7 @@ template <> std::span<const std::string_view> enum_names<Fallback>() {
     return names;
 }
 template <> std::span<const std::string_view> enum_names<PointStatus>() {
-    static constexpr std::string_view names[] = {"unprocessed", "assigned", "coplanar", "interior", "vertex"};
+    static constexpr std::string_view names[] = {"unprocessed", "assigned", "coplanar", "interior", "vertex", "removed"};
     return names;
 }
 template <> std::span<const std::string_view> enum_names<MergeReason>() {
@@ -55,6 +55,15 @@ int event_type_index(std::string_view name) {
     for (std::size_t i = 0; i < infos.size(); ++i)
         if (infos[i].name == name || infos[i].name_2d == name) return static_cast<int>(i);
     return -1;
+}
+
+std::string event_type_list() {
+    std::string all;
+    for (const EventInfo& info : event_infos()) {
+        if (!all.empty()) all += ", ";
+        all += info.name;
+    }
+    return all;
 }
 
 // ---- captions ---------------------------------------------------------------------------------
@@ -113,6 +122,7 @@ std::string describe_event(const Event& event, int dimension) {
                     case PointStatus::Interior: return n + " inside the hull, never looked at again";
                     case PointStatus::Vertex: return n + (e.points.size() == 1 ? " now a hull vertex" : " now hull vertices");
                     case PointStatus::Unprocessed: return n + " back to unprocessed";
+                    case PointStatus::Removed: return n + " removed";
                 }
                 return n + " moved";
             },

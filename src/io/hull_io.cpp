@@ -75,7 +75,7 @@ nlohmann::json hull_to_json(const Hull& hull) {
     json out = {
         {"status", hull_status_name(hull.status)},
         {"dimension", hull.dimension},
-        {"fallback", fallback_name(hull.fallback)},
+        {"fallback", enum_name(hull.fallback)},
         {"extents", {hull.extents[0], hull.extents[1], hull.extents[2]}},
         {"tolerance", hull.tolerance},
         {"vertices", std::move(vertices)},

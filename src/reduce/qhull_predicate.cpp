@@ -87,7 +87,7 @@ bool VerticesDifferFromQhull::fails(std::span<const Vec3> points) {
         return false;
     }
     if (hull.dimension < 2) {
-        finding_ = std::string("hullscope's hull is a ") + std::string(fallback_name(hull.fallback)) + ": nothing to compare";
+        finding_ = std::string("hullscope's hull is a ") + std::string(enum_name(hull.fallback)) + ": nothing to compare";
         return false;
     }
     const double limit = ValidationLimits{}.factor * hull.tolerance;

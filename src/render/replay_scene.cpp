@@ -70,7 +70,7 @@ std::string title_of(const Replay::State& s, std::size_t steps) {
     std::string t = "step " + std::to_string(s.step()) + " / " + std::to_string(steps - 1);
     if (s.step() == 0) return t + "  ·  before the first event";
     t += "  ·  " + std::string(s.event_type());
-    if (const MergeEvent* m = s.merge()) t += " (" + std::string(merge_reason_name(m->reason)) + ")";
+    if (const MergeEvent* m = s.merge()) t += " (" + std::string(enum_name(m->reason)) + ")";
     return t;
 }
 
@@ -81,7 +81,9 @@ Rgba event_color(const Event& e) {
                           [](const ExtremePointEvent&) { return kExtreme; },
                           [](const VisibleFacesEvent&) { return kVisible; },
                           [](const HorizonEvent&) { return kHorizon; },
-                          [](const NewFacesEvent&) { return kNew; },
+                          [](const FacesCreatedEvent&) { return kNew; },
+                          [](const FacesDeletedEvent&) { return kVisible; },
+                          [](const FacesChangedEvent&) { return kMerged; },
                           [](const MergeEvent&) { return kMerged; },
                           [](const InvertedFaceEvent&) { return kRepaired; },
                           [](const DoneEvent&) { return kSelected; },
@@ -367,7 +369,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
     const std::size_t interior_budget = std::max<std::size_t>(1, open_budget / 5);
     // Counted over all points, before toggles and thinning choose what is drawn: the legend
     // and the caption give the state, not the picture.
-    std::array<std::size_t, 5> of_status{};
+    std::array<std::size_t, kPointStatusCount> of_status{};
     std::size_t orphans = 0;
     for (std::size_t i = 0; i < n; ++i) {
         of_status[static_cast<std::size_t>(status[i])]++;
@@ -378,12 +380,12 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
     auto stride_for = [](std::size_t count, std::size_t budget) {
         return std::max<std::size_t>(1, (count + budget - 1) / budget);
     };
-    std::array<std::size_t, 5> stride{};
-    for (std::size_t i = 0; i < 5; ++i) stride[i] = stride_for(of_status[i], open_budget);
+    std::array<std::size_t, kPointStatusCount> stride{};
+    for (std::size_t i = 0; i < kPointStatusCount; ++i) stride[i] = stride_for(of_status[i], open_budget);
     stride[static_cast<std::size_t>(PointStatus::Interior)] =
         stride_for(of_status[static_cast<std::size_t>(PointStatus::Interior)], interior_budget);
     stride[static_cast<std::size_t>(PointStatus::Vertex)] = 1;
-    std::array<std::size_t, 5> seen{};
+    std::array<std::size_t, kPointStatusCount> seen{};
     scene.points.reserve(n);
     // Lines from outside points to their faces' centres, for the conflict lists.
     std::vector<glm::dvec3> centre_of;
@@ -421,6 +423,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             sp.color = kVertex;
             sp.size_px = base + 2;
             break;
+        case PointStatus::Removed: continue;  // out of the input (point_status hides it anyway)
         }
         scene.points.push_back(sp);
     }
@@ -441,7 +444,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
                 fill(scene.top_faces, polygon, with_alpha(kVisible, 120));
                 outline(scene.top_segments, polygon, kVisible, hl);
             }
-            if (any) marks.push_back({LegendEntry::Mark::Swatch, kVisible, "faces that see EP"});
+            if (any) marks.push_back({LegendEntry::Mark::Swatch, kVisible, flat ? "edges that see EP" : "faces that see EP"});
         }
         if (!s.new_faces().empty() && !s.horizon().empty()) {
             bool any = false;
@@ -451,7 +454,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
                 fill(scene.top_faces, polygon, with_alpha(kNew, 45));
                 outline(scene.top_segments, polygon, with_alpha(kNew, 230), flat ? hl : 2.0f);
             }
-            if (any) marks.push_back({LegendEntry::Mark::Line, kNew, "new faces (the cone)"});
+            if (any) marks.push_back({LegendEntry::Mark::Line, kNew, flat ? "new edges" : "new faces (the cone)"});
         }
         // The horizon under the merged and repaired faces' outlines, which lie on it.
         if (options.horizon && !s.horizon().empty() && s.in_iteration()) {
@@ -473,18 +476,26 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             if (live_polygon(inv->face, polygon)) {
                 fill(scene.top_faces, polygon, with_alpha(kRepaired, 90));
                 outline(scene.top_segments, polygon, kRepaired, hl + 1);
-                marks.push_back({LegendEntry::Mark::Swatch, kRepaired, "inverted face, repaired"});
+                marks.push_back({LegendEntry::Mark::Swatch, kRepaired, flat ? "inverted edge, repaired" : "inverted face, repaired"});
             }
             if (live_polygon(inv->neighbor, polygon) && !s.merge())
                 outline(scene.top_segments, polygon, with_alpha(kRepaired, 160), 2.0f);
         }
         if (const MergeEvent* m = s.merge()) {
-            if (live_polygon(m->face, polygon)) {
+            // At the test the faces to be merged, then the survivor as the mutations make it.
+            bool any = false;
+            auto mark = [&](int id) {
+                if (!live_polygon(id, polygon)) return;
+                any = true;
                 fill(scene.top_faces, polygon, with_alpha(kMerged, 80));
                 outline(scene.top_segments, polygon, kMerged, hl + 1);
+            };
+            mark(m->face);
+            mark(m->absorbed);
+            for (int f : m->also_absorbed) mark(f);
+            if (any)
                 marks.push_back({LegendEntry::Mark::Swatch, kMerged,
-                                 "merged face (" + std::string(merge_reason_name(m->reason)) + ")"});
-            }
+                                 std::string(flat ? "merged edge (" : "merged face (") + std::string(enum_name(m->reason)) + ")"});
         }
         if (const ExtremePointEvent* ep = s.extreme_point(); ep && s.in_iteration() && valid(ep->point)) {
             scene.top_points.push_back({at(ep->point), 17.0f * scale, kExtreme});
@@ -521,7 +532,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
                            plural(faces.size(), flat ? "edge" : "face", flat ? "edges" : "faces") + "  ·  " +
                            plural(of_status[static_cast<std::size_t>(PointStatus::Vertex)], "vertex", "vertices");
         overlay.caption.push_back(line);
-        if (const Event* e = s.event()) overlay.caption.push_back(describe_event(*e));
+        if (const Event* e = s.event()) overlay.caption.push_back(describe_event(*e, s.dimension()));
         std::string about = options.source.empty() ? std::string() : options.source + "  ·  ";
         about += plural(n, "point", "points") + "  ·  " + std::to_string(s.dimension()) + "-D run";
         if (s.tolerance() > 0) about += "  ·  tolerance " + number_text(s.tolerance());

@@ -1,11 +1,8 @@
 #include "hullscope/hull_state.hpp"
 
-#include <algorithm>
+#include "hullscope/mutations.hpp"
 
 namespace hullscope {
-
-namespace {
-}  // namespace
 
 HullState::HullState(std::size_t point_count)
     : status_(point_count, PointStatus::Unprocessed), assigned_(point_count, -1) {}
@@ -28,92 +25,47 @@ std::vector<int> HullState::vertices() const {
     return out;
 }
 
-void HullState::create(int face, std::span<const int> polygon) {
+void HullState::create_face(int face, std::span<const int> polygon, const Plane& plane) {
+    if (face < 0) return;
     if (face >= static_cast<int>(polygons_.size())) {
         polygons_.resize(face + 1);
+        planes_.resize(face + 1);
         live_.resize(face + 1, 0);
     }
     polygons_[face].assign(polygon.begin(), polygon.end());
+    planes_[face] = plane;
     live_[face] = 1;
 }
 
-void HullState::remove_face(int face) {
+void HullState::change_face(int face, std::span<const int> polygon, const Plane& plane) {
+    if (face_live(face)) create_face(face, polygon, plane);
+}
+
+void HullState::delete_face(int face) {
     if (!face_live(face)) return;
     live_[face] = 0;
     polygons_[face].clear();
 }
 
+void HullState::move_point(int point, PointStatus status, int face) {
+    if (!point_ok(point)) return;
+    status_[point] = status;
+    assigned_[point] = face;
+}
+
+void HullState::add_point(int point, Vec3 position) {
+    if (point != static_cast<int>(status_.size())) return;  // ids are the next free indices
+    status_.push_back(PointStatus::Unprocessed);
+    assigned_.push_back(-1);
+    added_.resize(status_.size());
+    added_.back() = position;
+}
+
+void HullState::remove_point(int point) { move_point(point, PointStatus::Removed, -1); }
+
 void HullState::apply(const Event& event) {
-    std::visit(Overloaded{
-        [&](const DimensionEvent& e) {
-            // The fallbacks without faces: the hull is the two end points, or the one point.
-            std::size_t hull = e.fallback == Fallback::Segment ? 2 : e.fallback == Fallback::Point ? 1 : 0;
-            for (std::size_t i = 0; i < std::min(hull, e.points.size()); ++i)
-                if (e.points[i] >= 0 && static_cast<std::size_t>(e.points[i]) < status_.size())
-                    status_[e.points[i]] = PointStatus::Vertex;
-        },
-        [&](const InitialSimplexEvent& e) {
-            const std::size_t stride = e.faces.empty() ? 3 : e.face_vertices.size() / e.faces.size();
-            for (std::size_t i = 0; i < e.faces.size(); ++i)
-                create(e.faces[i], e.face_vertices.subspan(stride * i, stride));
-            for (int p : e.points) status_[p] = PointStatus::Vertex;
-        },
-        [&](const ExtremePointEvent& e) {
-            status_[e.point] = PointStatus::Vertex;
-            assigned_[e.point] = -1;
-        },
-        [](const VisibleFacesEvent&) {},
-        [](const HorizonEvent&) {},
-        [&](const NewFacesEvent& e) {
-            for (int f : e.deleted_faces) remove_face(f);
-            const std::size_t stride = e.faces.empty() ? 3 : e.face_vertices.size() / e.faces.size();
-            for (std::size_t i = 0; i < e.faces.size(); ++i)
-                create(e.faces[i], e.face_vertices.subspan(stride * i, stride));
-            for (int v : e.removed_vertices) status_[v] = PointStatus::Interior;
-        },
-        [&](const MergeEvent& e) {
-            // The absorbed faces' coplanar points pass to the survivor.
-            auto absorbed = [&](int f) {
-                return f == e.absorbed ||
-                       std::find(e.also_absorbed.begin(), e.also_absorbed.end(), f) !=
-                           e.also_absorbed.end();
-            };
-            for (std::size_t p = 0; p < status_.size(); ++p)
-                if (status_[p] == PointStatus::Coplanar && absorbed(assigned_[p]))
-                    assigned_[p] = e.face;
-            remove_face(e.absorbed);
-            for (int f : e.also_absorbed) remove_face(f);
-            create(e.face, e.polygon);
-            for (int v : e.removed_vertices) {
-                status_[v] = PointStatus::Interior;
-                for (std::size_t f = 0; f < polygons_.size(); ++f) {
-                    if (!live_[f]) continue;
-                    auto& poly = polygons_[f];
-                    poly.erase(std::remove(poly.begin(), poly.end(), v), poly.end());
-                }
-            }
-        },
-        [](const InvertedFaceEvent&) {},
-        [&](const PointsReassignedEvent& e) {
-            for (std::size_t i = 0; i < e.points.size(); ++i) {
-                status_[e.points[i]] = PointStatus::Assigned;
-                assigned_[e.points[i]] = e.faces[i];
-            }
-        },
-        [&](const PointsDiscardedEvent& e) {
-            for (int p : e.points) {
-                status_[p] = PointStatus::Interior;
-                assigned_[p] = -1;
-            }
-        },
-        [&](const PointsCoplanarEvent& e) {
-            for (std::size_t i = 0; i < e.points.size(); ++i) {
-                status_[e.points[i]] = PointStatus::Coplanar;
-                assigned_[e.points[i]] = e.faces[i];
-            }
-        },
-        [&](const DoneEvent&) { done_ = true; },
-    }, event);
+    apply_mutations(event, *this);
+    if (std::holds_alternative<DoneEvent>(event)) done_ = true;
 }
 
 }  // namespace hullscope

@@ -9,6 +9,7 @@
 #include <utility>
 #include <variant>
 
+#include "hullscope/mutations.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/trace_io.hpp"
 
@@ -31,16 +32,7 @@ constexpr std::uint64_t kMinKeyframeOps = 2048;
 
 }  // namespace
 
-std::string_view point_status_name(PointStatus status) {
-    switch (status) {
-        case PointStatus::Unprocessed: return "unprocessed";
-        case PointStatus::Assigned: return "assigned";
-        case PointStatus::Coplanar: return "coplanar";
-        case PointStatus::Interior: return "interior";
-        case PointStatus::Vertex: return "vertex";
-    }
-    return "unknown";
-}
+std::string_view point_status_name(PointStatus status) { return enum_name(status); }
 
 struct Replay::Impl {
     std::vector<Vec3> points;
@@ -62,6 +54,7 @@ struct Replay::Impl {
         std::uint64_t offset;
         std::uint32_t size;
         std::uint32_t step;  // the step that set it
+        Plane plane;         // as the stream gave it
     };
     std::vector<int> arena;
     std::vector<Version> versions;
@@ -87,21 +80,6 @@ struct Replay::Impl {
     std::vector<std::uint64_t> changed_offset;
     std::vector<int> changed;
 
-    // Coplanar hand-overs: face f was absorbed into alias_parent[f] at step alias_step[f]
-    // (kNever: not absorbed), and its coplanar points went with it. Steps grow towards the
-    // roots; alias_jump[f] is an ancestor reached in one hop (alias_jump_step[f]: the step of
-    // the last hand-over on the way).
-    static constexpr std::uint32_t kNever = 0xFFFFFFFFu;
-    std::vector<int> alias_parent, alias_jump;
-    std::vector<std::uint32_t> alias_step, alias_jump_step;
-    // The face a point recorded coplanar to f at step `since` is coplanar to at step k.
-    int resolve(int f, std::uint32_t since, std::uint32_t k) const {
-        if (f < 0 || static_cast<std::size_t>(f) >= alias_parent.size() || alias_step[f] <= since) return f;
-        while (alias_parent[f] >= 0 && alias_step[f] <= k)
-            f = alias_jump_step[f] <= k ? alias_jump[f] : alias_parent[f];
-        return f;
-    }
-
     // Keyframes: the live faces at step `step` as a bitset by face id, the words
     // kf_bits[offset .. offset + words) (faces from 64 * words on are not live), `live` of
     // them set. Keyframe 0 is step 0 (empty).
@@ -120,10 +98,13 @@ struct Replay::Impl {
     std::vector<int> live;
     std::vector<int> live_pos;  // by face id: index in live (meaningful while live)
 
-    // The iteration under way at the current step (events indices, or -1).
+    // The step of the algorithm under way at the current step (event indices, or -1): its
+    // stage, the iteration's decisions so far, the cone's mutations (the first faces deleted and
+    // made after the horizon), the merge or repair whose test or mutations the current event is.
     struct Context {
         int iteration = 0;
-        long ep = -1, visible = -1, horizon = -1, new_faces = -1, merge = -1, inverted = -1;
+        long stage = -1, ep = -1, visible = -1, horizon = -1, cone_deleted = -1, cone_made = -1, merge = -1,
+             inverted = -1;
     } ctx;
 
     void build();
@@ -167,42 +148,36 @@ void Replay::Impl::toggle(int f) {
     word ^= bit;
 }
 
-// Walks the events once, as HullState applies them, recording what each changes.
+// Walks the events once, applying their mutations (apply_mutations) and recording what each
+// changes.
 void Replay::Impl::build() {
     auto events = log.events();
     event_count = events.size();
-    const std::size_t n = points.size();
-    auto point_ok = [&](int p) { return p >= 0 && static_cast<std::size_t>(p) < n; };
 
     // Face ids are dense (never reused, counted from 0): size the per-face arrays by the
-    // largest id created.
+    // largest id made; points by the input and those the stream adds.
     int max_face = -1;
+    std::size_t added = 0;
     for (const Event& ev : events) {
-        if (const auto* s = std::get_if<InitialSimplexEvent>(&ev))
-            for (int f : s->faces) max_face = std::max(max_face, f);
-        else if (const auto* nf = std::get_if<NewFacesEvent>(&ev))
-            for (int f : nf->faces) max_face = std::max(max_face, f);
-        else if (const auto* m = std::get_if<MergeEvent>(&ev))
-            max_face = std::max(max_face, m->face);
+        if (const auto* c = std::get_if<FacesCreatedEvent>(&ev))
+            for (int f : c->faces) max_face = std::max(max_face, f);
+        else if (const auto* a = std::get_if<PointsAddedEvent>(&ev))
+            added += a->points.size();
     }
+    points.reserve(points.size() + added);
+    const std::size_t n_input = points.size(), n = n_input + added;
     const std::size_t faces = static_cast<std::size_t>(max_face + 1);
-    auto face_ok = [&](int f) { return f >= 0 && static_cast<std::size_t>(f) < faces; };
     live_bits.assign((faces + 63) / 64, 0);
     live_pos.assign(faces, -1);
     face_created_step.assign(faces, 0);
     face_created_iteration.assign(faces, 0);
 
     // The walk's own state: each face's version now (-1: not live; indices in the order set,
-    // regrouped by face at the end), points as now, and the faces containing each vertex (so a
-    // removed vertex is dropped from its faces without scanning them all).
+    // regrouped by face at the end) and each point's status now.
     std::vector<int> cur(faces, -1);
     std::vector<int> version_face;  // by version, in the order set: its face
     std::vector<PointStatus> status(n, PointStatus::Unprocessed);
     std::vector<int> assigned(n, -1);
-    std::vector<std::vector<int>> faces_of(n);
-    alias_parent.assign(faces, -1);
-    alias_step.assign(faces, kNever);
-    std::vector<int> absorbed_order;  // faces in the order they were absorbed
     struct TmpRec {
         std::uint32_t point, at;
         int face;
@@ -218,161 +193,73 @@ void Replay::Impl::build() {
 
     std::uint32_t at = 0;  // the step being recorded
     int iteration = 0;
-    auto set_point = [&](int p, PointStatus s, int f) {
-        if (!point_ok(p)) return;
-        // A coplanar point's face may have moved on by a merge since (an alias), so the walk
-        // cannot tell a repeat: coplanar records are always kept.
-        if (status[p] == s && assigned[p] == f && s != PointStatus::Coplanar) return;
-        status[p] = s;
-        assigned[p] = f;
-        recs.push_back({static_cast<std::uint32_t>(p), at, f, s});
-    };
-    auto polygon_of = [&](int version) {
-        const Version& v = versions[version];
-        return std::span<const int>(arena.data() + v.offset, v.size);
-    };
-    auto change = [&](int f, int to) {
-        const int from = cur[f];
-        if (from >= 0)
-            for (int v : polygon_of(from)) {
-                if (!point_ok(v)) continue;
-                auto& list = faces_of[v];
-                auto it = std::find(list.begin(), list.end(), f);
-                if (it != list.end()) {
-                    *it = list.back();
-                    list.pop_back();
-                }
+    struct Sink {
+        Impl& m;
+        std::uint32_t& at;
+        int& iteration;
+        std::vector<int>& cur;
+        std::vector<int>& version_face;
+        std::vector<PointStatus>& status;
+        std::vector<int>& assigned;
+        std::vector<TmpRec>& recs;
+        std::size_t& max_live;
+        std::size_t n_input;
+        bool face_ok(int f) const { return f >= 0 && static_cast<std::size_t>(f) < cur.size(); }
+        bool point_ok(int p) const { return p >= 0 && static_cast<std::size_t>(p) < status.size(); }
+        void set(int f, std::span<const int> polygon, const Plane& plane) {
+            if (cur[f] < 0) {
+                m.face_created_step[f] = at;
+                m.face_created_iteration[f] = iteration;
+                m.ops.push_back(f);  // made: a record; a new polygon of a live face needs none
+                m.toggle(f);
+                max_live = std::max(max_live, m.live.size());
             }
-        if (to >= 0)
-            for (int v : polygon_of(to))
-                if (point_ok(v)) faces_of[v].push_back(f);
-        cur[f] = to;
-        if ((from < 0) != (to < 0)) {  // made or unmade: a record; a new polygon needs none
-            ops.push_back(f);
-            toggle(f);
-            max_live = std::max(max_live, live.size());
+            m.versions.push_back({m.arena.size(), static_cast<std::uint32_t>(polygon.size()), at, plane});
+            version_face.push_back(f);
+            m.arena.insert(m.arena.end(), polygon.begin(), polygon.end());
+            cur[f] = static_cast<int>(m.versions.size() - 1);
         }
-    };
-    auto set_polygon = [&](int f, std::span<const int> polygon) {
-        if (!face_ok(f)) return;
-        if (cur[f] < 0) {
-            face_created_step[f] = at;
-            face_created_iteration[f] = iteration;
+        void create_face(int f, std::span<const int> polygon, const Plane& plane) {
+            if (face_ok(f)) set(f, polygon, plane);
         }
-        versions.push_back({arena.size(), static_cast<std::uint32_t>(polygon.size()), at});
-        version_face.push_back(f);
-        arena.insert(arena.end(), polygon.begin(), polygon.end());
-        change(f, static_cast<int>(versions.size() - 1));
-    };
-    auto kill = [&](int f) {
-        if (face_ok(f) && cur[f] >= 0) change(f, -1);
-    };
-    auto create_all = [&](std::span<const int> ids, std::span<const int> verts) {
-        if (ids.empty()) return;
-        const std::size_t stride = verts.size() / ids.size();
-        for (std::size_t i = 0; i < ids.size(); ++i) set_polygon(ids[i], verts.subspan(stride * i, stride));
-    };
-    std::vector<int> scratch, holders;
-    // Marks for one merge's removed vertices and the faces holding them.
-    std::uint32_t stamp = 0;
-    std::vector<std::uint32_t> removed_mark(n, 0), face_mark(faces, 0);
+        void change_face(int f, std::span<const int> polygon, const Plane& plane) {
+            if (face_ok(f) && cur[f] >= 0) set(f, polygon, plane);
+        }
+        void delete_face(int f) {
+            if (!face_ok(f) || cur[f] < 0) return;
+            cur[f] = -1;
+            m.ops.push_back(f);
+            m.toggle(f);
+        }
+        void move_point(int p, PointStatus s, int f) {
+            if (!point_ok(p) || (status[p] == s && assigned[p] == f)) return;
+            status[p] = s;
+            assigned[p] = f;
+            recs.push_back({static_cast<std::uint32_t>(p), at, f, s});
+        }
+        void add_point(int p, Vec3 position) {
+            if (static_cast<std::size_t>(p) != m.points.size() || !point_ok(p)) return;  // the next free id
+            m.points.push_back(position);
+        }
+        void remove_point(int p) { move_point(p, PointStatus::Removed, -1); }
+    } sink{*this, at, iteration, cur, version_face, status, assigned, recs, max_live, n_input};
     std::size_t made = 0;  // 1 + the largest face id made so far: the bitset words in use
 
     for (std::size_t i = 0; i < event_count; ++i) {
         at = static_cast<std::uint32_t>(i + 1);
-        std::visit(Overloaded{
-            [&](const DimensionEvent& e) {
-                dimension = e.dimension;
-                fallback = e.fallback;
-                normal = e.normal;
-                dropped_axis = e.dropped_axis;
-                tolerance = e.tolerance;
-                // The fallbacks without faces: the hull is the end points (or the one point).
-                std::size_t hull = e.fallback == Fallback::Segment ? 2 : e.fallback == Fallback::Point ? 1 : 0;
-                for (std::size_t j = 0; j < std::min(hull, e.points.size()); ++j)
-                    if (point_ok(e.points[j])) set_point(e.points[j], PointStatus::Vertex, assigned[e.points[j]]);
-            },
-            [&](const InitialSimplexEvent& e) {
-                iteration = 0;
-                tolerance = e.tolerance;
-                create_all(e.faces, e.face_vertices);
-                for (int p : e.points)
-                    if (point_ok(p)) set_point(p, PointStatus::Vertex, assigned[p]);
-            },
-            [&](const ExtremePointEvent& e) {
-                iteration = e.iteration;
-                set_point(e.point, PointStatus::Vertex, -1);
-            },
-            [](const VisibleFacesEvent&) {},
-            [](const HorizonEvent&) {},
-            [&](const NewFacesEvent& e) {
-                iteration = e.iteration;
-                for (int f : e.deleted_faces) kill(f);
-                create_all(e.faces, e.face_vertices);
-                for (int v : e.removed_vertices)
-                    if (point_ok(v)) set_point(v, PointStatus::Interior, assigned[v]);
-            },
-            [&](const MergeEvent& e) {
-                iteration = e.iteration;
-                // The absorbed faces' coplanar points pass to the survivor: recorded once, as
-                // an alias from each absorbed face to the survivor, not once a point (a face
-                // full of coplanar points may be absorbed by one new face after another).
-                // Only roots get parents and only roots become parents, so no cycle can form
-                // whatever the events.
-                auto hand_on = [&](int f) {
-                    if (!face_ok(f) || !face_ok(e.face) || f == e.face || alias_parent[f] >= 0 ||
-                        alias_parent[e.face] >= 0)
-                        return;
-                    alias_parent[f] = e.face;
-                    alias_step[f] = at;
-                    absorbed_order.push_back(f);
-                };
-                hand_on(e.absorbed);
-                for (int f : e.also_absorbed) hand_on(f);
-                kill(e.absorbed);
-                for (int f : e.also_absorbed) kill(f);
-                set_polygon(e.face, e.polygon);
-                // Removed vertices leave every polygon: each face holding any of them is
-                // filtered once, so the cost is their polygons' sizes, not that times the
-                // number of vertices removed.
-                if (e.removed_vertices.empty()) return;
-                ++stamp;
-                holders.clear();
-                for (int v : e.removed_vertices) {
-                    if (!point_ok(v)) continue;
-                    set_point(v, PointStatus::Interior, assigned[v]);
-                    removed_mark[v] = stamp;
-                    for (int f : faces_of[v])
-                        if (face_mark[f] != stamp) {
-                            face_mark[f] = stamp;
-                            holders.push_back(f);
-                        }
-                }
-                for (int f : holders) {
-                    if (cur[f] < 0) continue;
-                    scratch.clear();
-                    for (int x : polygon_of(cur[f]))
-                        if (!point_ok(x) || removed_mark[x] != stamp) scratch.push_back(x);
-                    set_polygon(f, scratch);
-                }
-            },
-            [&](const InvertedFaceEvent& e) { iteration = e.iteration; },
-            [&](const PointsReassignedEvent& e) {
-                const std::size_t m = std::min(e.points.size(), e.faces.size());
-                for (std::size_t j = 0; j < m; ++j) set_point(e.points[j], PointStatus::Assigned, e.faces[j]);
-            },
-            [&](const PointsDiscardedEvent& e) {
-                for (int p : e.points) set_point(p, PointStatus::Interior, -1);
-            },
-            [&](const PointsCoplanarEvent& e) {
-                const std::size_t m = std::min(e.points.size(), e.faces.size());
-                for (std::size_t j = 0; j < m; ++j) set_point(e.points[j], PointStatus::Coplanar, e.faces[j]);
-            },
-            [&](const DoneEvent& e) {
-                iteration = e.iterations;
-                if (tolerance == 0) tolerance = e.tolerance;
-            },
-        }, events[i]);
+        const Event& event = events[i];
+        if (const auto* d = std::get_if<DimensionEvent>(&event)) {
+            dimension = d->dimension;
+            fallback = d->fallback;
+            normal = d->normal;
+            dropped_axis = d->dropped_axis;
+            tolerance = d->tolerance;
+        } else if (const auto* st = std::get_if<StageEvent>(&event)) {
+            if (st->kind == StageKind::Iteration) iteration = st->number;
+        } else if (const auto* done = std::get_if<DoneEvent>(&event)) {
+            if (tolerance == 0) tolerance = done->tolerance;
+        }
+        apply_mutations(event, sink);
         op_offset.push_back(ops.size());
         changed_offset.push_back(recs.size());
         // A keyframe once the records since the last one outnumber an eighth of a restore
@@ -389,7 +276,7 @@ void Replay::Impl::build() {
             ops_at_keyframe = ops.size();
         }
     }
-    // A 2-D run has edges (2 vertices a face) even when its DimensionEvent is missing.
+    // A 2-D run has edges (2 vertices a face) even when its dimension event is missing.
     if (!versions.empty() && dimension == 3 && versions.front().size == 2) dimension = 2;
 
     // Versions regrouped by face (a stable counting sort: each face's stay in the order set).
@@ -401,33 +288,6 @@ void Replay::Impl::build() {
         std::vector<std::uint32_t> fill(version_begin.begin(), version_begin.end() - 1);
         for (std::size_t v = 0; v < versions.size(); ++v) grouped[fill[version_face[v]]++] = versions[v];
         versions = std::move(grouped);
-    }
-
-    if (absorbed_order.empty()) {  // no merge: no hand-over to resolve, so keep no arrays
-        alias_parent = {};
-        alias_step = {};
-    }
-    // Jump pointers on the alias forest (skew-binary, as in Myers' "An applicative random-access
-    // stack"), so that following a face's aliases up to a step takes O(log depth) hops.
-    // Parents are absorbed after their children, so reverse absorption order visits each
-    // parent before its children.
-    alias_jump.assign(alias_parent.size(), -1);
-    alias_jump_step.assign(alias_parent.size(), kNever);
-    if (!alias_parent.empty()) {
-        std::vector<int> depth(faces, 0);
-        for (std::size_t f = 0; f < faces; ++f) alias_jump[f] = static_cast<int>(f);
-        for (std::size_t i = absorbed_order.size(); i-- > 0;) {
-            const int x = absorbed_order[i], p = alias_parent[x];
-            depth[x] = depth[p] + 1;
-            const int jp = alias_jump[p], jjp = alias_jump[jp];
-            if (alias_parent[p] >= 0 && depth[p] - depth[jp] == depth[jp] - depth[jjp]) {
-                alias_jump[x] = jjp;
-                alias_jump_step[x] = alias_jump_step[jp];  // the last (largest) step on the way
-            } else {
-                alias_jump[x] = p;
-                alias_jump_step[x] = alias_step[x];
-            }
-        }
     }
 
     // Point histories, grouped by point; a stable counting sort keeps each point's by step.
@@ -515,45 +375,49 @@ void Replay::Impl::move_to(std::size_t k) {
     step = k;
 }
 
-// One scan back from the current event to the start of its iteration (so bounded by the
-// iteration's length), keeping the latest event of each kind met on the way.
+// One scan back from the current event to its stage event (so bounded by the stage's length),
+// keeping the latest event of each kind met on the way.
 void Replay::Impl::refresh_context() {
     ctx = Context{};
     if (step == 0) return;
-    const std::size_t cur = step - 1;
-    long visible = -1, horizon = -1, new_faces = -1, inverted = -1;
-    for (std::size_t j = cur + 1; j-- > 0;) {
+    bool decided = false;             // a decision met between the current event and here
+    bool decided_but_repair = false;  // one that is not an inverted face's repairing merge
+    long cone_deleted = -1, cone_made = -1;
+    for (std::size_t j = step; j-- > 0;) {
         const Event& ev = event(j);
         const long at = static_cast<long>(j);
-        if (const auto* ep = std::get_if<ExtremePointEvent>(&ev)) {
-            ctx.ep = at;
-            ctx.iteration = ep->iteration;
-            ctx.visible = visible;
-            ctx.horizon = horizon;
-            ctx.new_faces = new_faces;
-            ctx.inverted = inverted;
+        if (const auto* stage = std::get_if<StageEvent>(&ev)) {
+            ctx.stage = at;
+            ctx.iteration = stage->number;
             break;
         }
-        if (std::holds_alternative<InitialSimplexEvent>(ev) || std::holds_alternative<DimensionEvent>(ev) ||
-            std::holds_alternative<DoneEvent>(ev))
-            break;  // not in an iteration
-        if (std::holds_alternative<VisibleFacesEvent>(ev)) {
-            if (visible < 0) visible = at;
-        } else if (std::holds_alternative<HorizonEvent>(ev)) {
-            if (horizon < 0) horizon = at;
-        } else if (std::holds_alternative<NewFacesEvent>(ev)) {
-            if (new_faces < 0) new_faces = at;
-        } else if (std::holds_alternative<InvertedFaceEvent>(ev)) {
-            if (inverted < 0) inverted = at;
+        if (const auto* done = std::get_if<DoneEvent>(&ev)) {
+            ctx.iteration = done->iterations;
+            break;
         }
-    }
-    const Event& now = event(cur);
-    if (const auto* d = std::get_if<DoneEvent>(&now)) ctx.iteration = d->iterations;
-    if (const auto* m = std::get_if<MergeEvent>(&now)) {
-        ctx.merge = static_cast<long>(cur);
-        if (m->reason != MergeReason::Inverted) ctx.inverted = -1;
-    } else if (!std::holds_alternative<InvertedFaceEvent>(now)) {
-        ctx.inverted = -1;
+        if (const auto* m = std::get_if<MergeEvent>(&ev)) {
+            if (!decided) ctx.merge = at;
+            decided = true;
+            if (m->reason != MergeReason::Inverted) decided_but_repair = true;
+            continue;
+        }
+        if (std::holds_alternative<InvertedFaceEvent>(ev)) {
+            if (!decided_but_repair) ctx.inverted = at;
+        } else if (std::holds_alternative<ExtremePointEvent>(ev)) {
+            if (ctx.ep < 0) ctx.ep = at;
+        } else if (std::holds_alternative<VisibleFacesEvent>(ev)) {
+            if (ctx.visible < 0) ctx.visible = at;
+        } else if (std::holds_alternative<HorizonEvent>(ev)) {
+            if (ctx.horizon < 0) {
+                ctx.horizon = at;
+                ctx.cone_deleted = cone_deleted, ctx.cone_made = cone_made;  // the first after it
+            }
+        } else if (std::holds_alternative<FacesDeletedEvent>(ev)) {
+            if (ctx.horizon < 0) cone_deleted = at;
+        } else if (std::holds_alternative<FacesCreatedEvent>(ev)) {
+            if (ctx.horizon < 0) cone_made = at;
+        }
+        if (event_info(ev).layer == Layer::Decision) decided = decided_but_repair = true;
     }
 }
 
@@ -617,8 +481,8 @@ std::vector<ReplayFace> Replay::face_versions(int id) const {
     const auto f = static_cast<std::size_t>(id);
     for (std::uint32_t v = m.version_begin[f]; v < m.version_begin[f + 1]; ++v) {
         const Impl::Version& x = m.versions[v];
-        out.push_back({id, std::span<const int>(m.arena.data() + x.offset, x.size), m.face_created_iteration[f],
-                       m.face_created_step[f], x.step});
+        out.push_back({id, std::span<const int>(m.arena.data() + x.offset, x.size), x.plane,
+                       m.face_created_iteration[f], m.face_created_step[f], x.step});
     }
     return out;
 }
@@ -629,8 +493,7 @@ Replay::Memory Replay::memory() const {
     const Impl& m = *impl_;
     auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     Memory out;
-    out.point_history = bytes(m.hist) + bytes(m.hist_offset) + bytes(m.changed) + bytes(m.changed_offset) +
-                        bytes(m.alias_parent) + bytes(m.alias_jump) + bytes(m.alias_step) + bytes(m.alias_jump_step);
+    out.point_history = bytes(m.hist) + bytes(m.hist_offset) + bytes(m.changed) + bytes(m.changed_offset);
     out.face_changes = bytes(m.ops) + bytes(m.op_offset);
     out.polygons = bytes(m.arena) + bytes(m.versions) + bytes(m.version_begin) + bytes(m.face_created_step) +
                    bytes(m.face_created_iteration);
@@ -651,17 +514,14 @@ const Event* Replay::State::event() const {
 
 std::string_view Replay::State::event_type() const {
     const Event* e = event();
-    return e ? event_type_name(*e) : std::string_view();
+    return e ? event_type_name(*e, dimension()) : std::string_view();
 }
 
-int Replay::State::iteration() const {
+int Replay::State::iteration() const { return r_->impl_->ctx.iteration; }
+
+const StageEvent* Replay::State::stage() const {
     const auto& m = *r_->impl_;
-    if (m.step == 0) return 0;
-    int it = m.ctx.iteration;
-    std::visit([&](const auto& e) {
-        if constexpr (requires { e.iteration; }) it = e.iteration;
-    }, m.event(m.step - 1));
-    return it;
+    return m.ctx.stage < 0 ? nullptr : std::get_if<StageEvent>(&m.event(static_cast<std::size_t>(m.ctx.stage)));
 }
 
 int Replay::State::dimension() const { return r_->impl_->dimension; }
@@ -679,7 +539,7 @@ ReplayFace Replay::State::face_by_id(int id) const {
     const auto& m = *r_->impl_;
     if (!face_live(id)) return {};
     const auto& v = m.version_of(id);
-    return {id, std::span<const int>(m.arena.data() + v.offset, v.size), m.face_created_iteration[id],
+    return {id, std::span<const int>(m.arena.data() + v.offset, v.size), v.plane, m.face_created_iteration[id],
             m.face_created_step[id], v.step};
 }
 
@@ -721,13 +581,15 @@ std::span<const HorizonEdge> Replay::State::horizon() const {
 
 std::span<const int> Replay::State::new_faces() const {
     const auto& m = *r_->impl_;
-    return m.ctx.new_faces < 0 ? std::span<const int>() : std::get<NewFacesEvent>(m.event(m.ctx.new_faces)).faces;
+    return m.ctx.cone_made < 0 ? std::span<const int>()
+                               : std::get<FacesCreatedEvent>(m.event(static_cast<std::size_t>(m.ctx.cone_made))).faces;
 }
 
 std::span<const int> Replay::State::deleted_faces() const {
     const auto& m = *r_->impl_;
-    return m.ctx.new_faces < 0 ? std::span<const int>()
-                               : std::get<NewFacesEvent>(m.event(m.ctx.new_faces)).deleted_faces;
+    return m.ctx.cone_deleted < 0
+               ? std::span<const int>()
+               : std::get<FacesDeletedEvent>(m.event(static_cast<std::size_t>(m.ctx.cone_deleted))).faces;
 }
 
 const MergeEvent* Replay::State::merge() const {
@@ -750,7 +612,6 @@ ReplayPoint Replay::State::point(int p) const {
     const auto* it = std::upper_bound(first, last, step, [](std::uint32_t s, const Impl::Rec& r) { return s < r.step; });
     if (it == first) return {};
     --it;
-    if (it->status == PointStatus::Coplanar) return {it->status, m.resolve(it->face, it->step, step)};
     return {it->status, it->face};
 }
 
@@ -775,9 +636,10 @@ std::span<const int> Replay::State::changed_points() const {
 std::optional<std::size_t> step_after_event(const EventLog& log, std::string_view type, std::size_t nth,
                                             std::size_t* count) {
     std::size_t seen = 0, step = 0;
+    const int index = event_type_index(type);
     for (const Event& e : log.events()) {
         ++step;
-        if (event_type_name(e) == type && ++seen == nth && nth > 0) return step;
+        if (index >= 0 && static_cast<int>(e.index()) == index && ++seen == nth && nth > 0) return step;
     }
     if (count) *count = seen;
     return std::nullopt;

@@ -58,8 +58,9 @@ enum class Fallback : std::uint8_t {
 };
 
 // A point's status. Assigned: in a face's conflict list (outside it). Coplanar: within tolerance
-// of a face's plane, on the surface but not a vertex.
-enum class PointStatus : std::uint8_t { Unprocessed, Assigned, Coplanar, Interior, Vertex };
+// of a face's plane, on the surface but not a vertex. Removed: taken out of the input by an edit.
+enum class PointStatus : std::uint8_t { Unprocessed, Assigned, Coplanar, Interior, Vertex, Removed };
+inline constexpr std::size_t kPointStatusCount = 6;
 
 enum class MergeReason : std::uint8_t {
     Coplanar,  // the smaller face lies within tolerance of the larger's plane
@@ -385,6 +386,8 @@ std::span<const EventInfo> event_infos();
 std::string_view event_type_name(const Event& event, int dimension = 3);
 // The alternative index of a type named in either dimension's words, or -1.
 int event_type_index(std::string_view name);
+// Every type's name, ", " between them, for messages that list them.
+std::string event_type_list();
 // One sentence on an event, with its numbers ("face 12 absorbs 9 (coplanar, centroid 3e-17
 // against 6.7e-16)"), in the words of a run of `dimension`, for captions and event lists.
 std::string describe_event(const Event& event, int dimension = 3);

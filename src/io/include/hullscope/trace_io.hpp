@@ -2,59 +2,27 @@
 // binary file, so that a run can be replayed, shown or attached to a bug report without
 // building it again. `hullscope trace FILE --out run.trace` writes one.
 //
-// Format, version 2 (version 1, still read, lacks the horizon's outside_distance, read as NaN).
-// All numbers little-endian; i32/u32 4 bytes, u64/f64 8 bytes (IEEE 754).
-// An "array of T" is a u32 count followed by count values of T. An "array of ids" is a u32
-// count followed by count varints, each the difference from the value before it (the first
-// from 0): a varint is the difference zigzag-coded (0, -1, 1, -2, ... as 0, 1, 2, 3, ...) in
-// LEB128 (7 bits a byte, low first, high bit set on all but the last byte; at most 5 bytes),
-// and every value it gives must fit an i32. Ids in one event are mostly close together (new
-// faces are consecutive, orphaned points ascending), so most take one or two bytes.
+// Format, version 3 (versions 1 and 2 are still read, their events converted to version 3's
+// vocabulary: see trace_legacy.cpp). All numbers little-endian; u32 4 bytes, u64/f64 8 bytes
+// (IEEE 754).
 //
 //   offset  field
 //   0       magic, 8 bytes: "HSTRACE" then 0x1A
-//   8       u32 format version (2; 1 is read too)
+//   8       u32 format version (3)
 //   12      u32 input dimension: 2 or 3 (2-D inputs are stored with z = 0)
 //   16      f64 tolerance option: 0 = derived from the data, else the --eps in force
 //   24      u32 length L (at most 255), then L bytes: the hullscope version that wrote it
 //   28+L    u64 point count n, then n points, each f64 x, y, z (finite)
-//           u64 event count m, then m events, each a u8 type then its fields, in order:
-//     0 dimension        i32 dimension (0..3), i32 input_dimension (2, 3), u8 fallback (0 none,
-//                        1 polygon, 2 segment, 3 point), array of ids points (-1 allowed),
-//                        f64 pair_distance, f64 line_distance, f64 plane_distance,
-//                        f64 tolerance, i32 dropped_axis (-1..2), f64 normal x, y, z
-//     1 initial_simplex  array of ids points, f64 pair_distance, f64 line_distance,
-//                        f64 plane_distance, array of ids faces, array of ids face_vertices,
-//                        f64 tolerance
-//     2 extreme_point    i32 iteration, i32 face, i32 point, f64 distance
-//     3 visible_faces    i32 iteration, array of ids faces, array of f64 distances
-//     4 horizon          i32 iteration, u32 count, count edges, each 4 varints: tail, head,
-//                        inside, outside, each the difference from the same field of the edge
-//                        before (of 0, 0, 0, 0 for the first), then (version 2) its own f64
-//                        outside_distance
-//     5 new_faces        i32 iteration, i32 apex, array of ids faces, array of ids
-//                        face_vertices, array of ids deleted_faces, array of ids
-//                        removed_vertices
-//     6 merge            i32 iteration, i32 face, i32 absorbed, u8 reason (0 coplanar,
-//                        1 concave, 2 inverted), f64 distance, f64 tolerance, array of ids
-//                        also_absorbed, array of ids polygon, array of ids removed_vertices
-//     7 inverted_face    i32 iteration, i32 face, f64 reference_distance, f64 area,
-//                        i32 neighbor (-1 allowed)
-//     8 points_reassigned  i32 iteration, array of ids points, array of ids faces (as long)
-//     9 points_discarded i32 iteration, array of ids points
-//    10 points_coplanar  as points_reassigned
-//    11 done             i32 iterations, i32 vertices, i32 faces, i32 edges, i32 merges,
-//                        i32 inverted_repairs, f64 tolerance
+//           u64 event count m, then m events, each as event_codec.hpp writes it: a u8 tag
+//           (events.hpp's EventTag) and its fields in the order of its field table
 //           u32 CRC-32 (IEEE, as zlib's crc32) of every byte before it; then the end of file.
 //
-// The event types and their fields are those of events.hpp, in the same order. Reading checks,
-// and names the file, the byte offset and the problem in a ReadError: the magic, the version,
-// every count against the bytes left before allocating anything, the enums and small fields
-// (dimension, fallback, reason, dropped axis), every point index (< n; iteration >= 0), every
-// face id (a face referenced must have been created by an earlier event; new face ids must be
-// below the number of faces created so far, so ids stay dense), the face_vertices stride (2 or
-// 3 a face), equal lengths of paired arrays, trailing bytes and the checksum. Any byte string
-// gives a Trace or a ReadError, never a crash or an unbounded allocation.
+// Reading checks, and names the file, the byte offset and the problem in a ReadError: the
+// magic, the version, every count against the bytes left before allocating anything, each
+// event as StreamChecker checks a stream (event_checks.hpp: every point index in range, every
+// face referenced made by an earlier event, new face ids 0, 1, 2, ... in the order faces are
+// made, paired arrays of equal length, enumerations in range), trailing bytes and the checksum.
+// Any byte string gives a Trace or a ReadError, never a crash or an unbounded allocation.
 #pragma once
 
 #include <cstdint>
@@ -73,7 +41,7 @@
 namespace hullscope {
 
 inline constexpr std::string_view kTraceMagic{"HSTRACE\x1a", 8};
-inline constexpr std::uint32_t kTraceFormatVersion = 2;  // written; 1 and 2 are read
+inline constexpr std::uint32_t kTraceFormatVersion = 3;  // written; 1 to 3 are read
 
 // The hullscope version compiled in ("0.1.0"), written into every trace.
 std::string_view hullscope_version();
@@ -82,7 +50,8 @@ struct Trace {
     std::vector<Vec3> points;
     int input_dimension = 3;
     HullOptions options;         // tolerance as given (0 = derived)
-    std::string writer_version;  // of the hullscope that wrote the trace
+    std::string writer_version;  // of the hullscope (or, for a stream, the program) that wrote it
+    bool from_stream = false;    // read from a JSON-lines event stream, not a binary trace
     EventLog log;                // the events, spans owned by the log
 };
 
@@ -141,8 +110,9 @@ Trace decode_trace(std::string_view bytes, const std::string& source);
 // Reads the file ("-" for standard input) and decodes it. Throws ReadError.
 Trace read_trace(const std::string& path);
 
-// What every command that takes a run reads: a point file or a trace, told apart by the trace's
-// magic, from `path` or "-" (standard input, read once). Throws ReadError.
+// What every command that takes a run reads: a point file, a trace or a JSON-lines event stream
+// (event_json.hpp, read into a Trace), told apart by their first bytes, from `path` or "-"
+// (standard input, read once). Throws ReadError.
 using RunInput = std::variant<PointSet, Trace>;
 RunInput read_run_input(const std::string& path);
 // The same for bytes already read; `source` names them in errors.

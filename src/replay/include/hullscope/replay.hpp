@@ -11,17 +11,18 @@
 // Steps. A run of N events has N + 1 steps: step 0 is the empty state before any event, step
 // k (1..N) the state after events [0, k), led to by event k - 1. step_count() is N + 1.
 //
-// How (see replay.cpp): the constructor walks the events once and records, per event, the faces
-// it makes or unmakes (one record a face, the same record undone going back), so that one event
-// is applied or undone in time proportional to the faces it makes or deletes, and a walk over
-// many steps is one loop over their records; every polygon a face had is kept with the step
-// that set it, so a live face's polygon at any step is looked up, not replayed; every point's
-// status changes are kept per point, sorted by step, so that a point's status at any step is a
-// binary search and moving costs nothing for points; a merge's hand-over of coplanar points is
-// kept once, as an alias from the absorbed face to the survivor (with jump pointers, O(log)
-// hops to resolve), not once a point; keyframes of the live faces (a bit per face id) are taken
-// whenever the records since the last one number an eighth of a restore (the live faces), so a
-// seek restores one keyframe and walks at most a sixteenth of a live set of records.
+// How (see replay.cpp): the constructor walks the events once, applying their mutations
+// (mutations.hpp: nothing else changes the state), and records, per event, the faces it makes
+// or unmakes (one record a face, the same record undone going back), so that one event is
+// applied or undone in time proportional to the faces it makes or deletes, and a walk over many
+// steps is one loop over their records; every polygon a face had is kept, with its plane and the
+// step that set it, so a live face's polygon at any step is looked up, not replayed; every
+// point's status changes are kept per point, sorted by step, so that a point's status at any
+// step is a binary search and moving costs nothing for points; keyframes of the live faces (a
+// bit per face id) are taken whenever the records since the last one number an eighth of a
+// restore (the live faces), so a seek restores one keyframe and walks at most a sixteenth of a
+// live set of records. The decisions (extreme point, horizon, merges, ...) are read from the
+// events themselves, for the step of the algorithm under way.
 #pragma once
 
 #include <cstddef>
@@ -34,7 +35,7 @@
 #include <vector>
 
 #include "hullscope/events.hpp"
-#include "hullscope/hull_state.hpp"  // PointStatus
+#include "hullscope/hull_state.hpp"
 #include "hullscope/quickhull.hpp"   // HullOptions, Hull
 #include "hullscope/vec3.hpp"
 
@@ -75,7 +76,8 @@ inline Run open_run(const std::string& path, const HullOptions& options = {}) {
 Run build_run(std::vector<Vec3> points, int input_dimension, std::string source, const HullOptions& options,
               HullListener* also = nullptr);
 
-// The step just after the nth event (1: the first) of type `type` ("horizon", "merge", ...),
+// The step just after the nth event (1: the first) of type `type` ("horizon", "merge", ...; a
+// 2-D run's names, "edges_created", name the same types),
 // as `render --event TYPE:N` names it; nothing when the run has fewer (then *count, when given,
 // is how many it has).
 std::optional<std::size_t> step_after_event(const EventLog& log, std::string_view type, std::size_t nth,
@@ -89,6 +91,7 @@ std::string_view point_status_name(PointStatus status);
 struct ReplayFace {
     int id = -1;                        // the face id of the events (never reused in a run)
     std::span<const int> polygon;       // point indices, CCW from outside; 2 (an edge) in 2-D
+    Plane plane;                        // as the stream gave it (the builder's own)
     int created_iteration = 0;          // iteration whose event created the face (0: simplex)
     std::uint32_t created_step = 0;     // step at which the face appeared (its event index + 1)
     std::uint32_t polygon_step = 0;     // step at which this polygon was set (creation, merge,
@@ -112,9 +115,10 @@ public:
         // The event that led to this step (events()[step() - 1]); nullptr at step 0.
         const Event* event() const;
         std::string_view event_type() const;     // its type name ("merge", ...); "" at step 0
-        // The iteration the step belongs to: 0 for the simplex and the first sorting of the
-        // points, then that of the latest ExtremePointEvent (DoneEvent: its `iterations`).
+        // The number of the stage the step belongs to (0: the setup; an iteration's number; the
+        // done event's iteration count) and that stage event (nullptr before the first).
         int iteration() const;
+        const StageEvent* stage() const;
 
         // --- the run (the same at every step) ---
         int dimension() const;       // 3; 2 for a 2-D run, whose faces are edges (2 vertices);
@@ -145,20 +149,18 @@ public:
                                                             // distance above each
         std::span<const HorizonEdge> horizon() const;   // the horizon loop in order, CCW seen
                                                         // from EP (empty before its event)
-        std::span<const int> new_faces() const;         // the cone's faces as created (some
-                                                        // may have been merged away since)
+        std::span<const int> new_faces() const;         // the cone's faces as made (some may
+                                                        // have been merged away since), once made
         std::span<const int> deleted_faces() const;     // faces deleted by the cone (= visible)
-        // The merge that led to this step (the current event is a MergeEvent), else nullptr:
-        // survivor `face`, `absorbed` (+ also_absorbed), reason, distance, new polygon.
+        // The merge whose test or mutations the current event is (no other decision since it),
+        // else nullptr: survivor `face`, `absorbed` (+ also_absorbed), reason, rule, distance.
         const MergeEvent* merge() const;
-        // The inverted-face repair under way: the current event when it is an
-        // InvertedFaceEvent, or the InvertedFaceEvent repaired by the current MergeEvent
-        // (reason Inverted); else nullptr.
+        // The inverted face under repair: from its InvertedFaceEvent to its repairing merge's
+        // mutations; else nullptr.
         const InvertedFaceEvent* inverted_face() const;
 
         // --- points ---
-        // Status and face of point p at this step: a binary search in its history, then for a
-        // coplanar point O(log) hops along the merges that handed it on.
+        // Status and face of point p at this step: a binary search in its history.
         ReplayPoint point(int p) const;
         PointStatus point_status(int p) const { return point(p).status; }
         int assigned_face(int p) const { return point(p).face; }
@@ -167,10 +169,7 @@ public:
         // Points whose status or face the current event changed, that is, the points that
         // differ between steps step() - 1 and step() (so a renderer can update only those:
         // after forward(), the list of the step reached; before back(), the list of the step
-        // about to be left); empty at step 0. Not listed: the coplanar points that a merge
-        // hands from the absorbed faces to the survivor (status stays Coplanar, face changes);
-        // after a merge step, re-read the points coplanar to merge()->absorbed and
-        // also_absorbed if the face matters.
+        // about to be left); empty at step 0.
         std::span<const int> changed_points() const;
 
     private:

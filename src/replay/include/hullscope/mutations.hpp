@@ -1,0 +1,59 @@
+// What a stream's mutations do, said once for every consumer that rebuilds a hull from them
+// (the replay engine, HullState, `hullscope check`): each mutation event turned into calls on a
+// sink, in order. Structure and decision events change nothing here.
+//
+// A sink has:
+//   void create_face(int face, std::span<const int> polygon, const Plane& plane);
+//   void change_face(int face, std::span<const int> polygon, const Plane& plane);
+//   void delete_face(int face);
+//   void move_point(int point, PointStatus status, int face);  // face -1 but for assigned, coplanar
+//   void add_point(int point, Vec3 position);
+//   void remove_point(int point);
+#pragma once
+
+#include <span>
+
+#include "hullscope/events.hpp"
+
+namespace hullscope {
+
+template <class Sink> void apply_mutations(const Event& event, Sink& sink) {
+    // Face i's polygon of an event with sizes and vertices (both already checked to agree by
+    // whoever read the stream; cut short rather than overrun if not).
+    auto each_polygon = [](const auto& e, auto&& fn) {
+        std::size_t offset = 0;
+        for (std::size_t i = 0; i < e.faces.size() && i < e.sizes.size(); ++i) {
+            const auto size = static_cast<std::size_t>(e.sizes[i] > 0 ? e.sizes[i] : 0);
+            if (offset + size > e.vertices.size()) return;
+            fn(e.faces[i], e.vertices.subspan(offset, size), i < e.planes.size() ? e.planes[i] : Plane{});
+            offset += size;
+        }
+    };
+    std::visit(Overloaded{
+                   [&](const FacesCreatedEvent& e) {
+                       each_polygon(e, [&](int f, std::span<const int> p, const Plane& pl) { sink.create_face(f, p, pl); });
+                   },
+                   [&](const FacesChangedEvent& e) {
+                       each_polygon(e, [&](int f, std::span<const int> p, const Plane& pl) { sink.change_face(f, p, pl); });
+                   },
+                   [&](const FacesDeletedEvent& e) {
+                       for (int f : e.faces) sink.delete_face(f);
+                   },
+                   [&](const PointsMovedEvent& e) {
+                       const bool with_face = e.status == PointStatus::Assigned || e.status == PointStatus::Coplanar;
+                       for (std::size_t i = 0; i < e.points.size(); ++i)
+                           sink.move_point(e.points[i], e.status, with_face && i < e.faces.size() ? e.faces[i] : -1);
+                   },
+                   [&](const PointsAddedEvent& e) {
+                       for (std::size_t i = 0; i < e.points.size() && i < e.positions.size(); ++i)
+                           sink.add_point(e.points[i], e.positions[i]);
+                   },
+                   [&](const PointsRemovedEvent& e) {
+                       for (int p : e.points) sink.remove_point(p);
+                   },
+                   [](const auto&) {},
+               },
+               event);
+}
+
+}  // namespace hullscope
