@@ -1,7 +1,15 @@
 add_library(hullscope_core
   big_memory.cpp
+  conflict_lists.cpp
   events.cpp
+  face_geometry.cpp
+  face_merging.cpp
+  initial_simplex.cpp
+  lower_dimension.cpp
+  mesh_surgery.cpp
   mesh_to_hull.cpp
+  narration.cpp
+  point_distribution.cpp
   quickhull.cpp
   quickhull2d.cpp
   validate.cpp

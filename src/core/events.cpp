@@ -88,34 +88,6 @@ std::string_view merge_reason_name(MergeReason reason) {
     return "unknown";
 }
 
-void PointMoves::emit(HullListener& listener, int iteration) {
-    if (!assigned.empty()) {
-        PointsReassignedEvent ev;
-        ev.iteration = iteration;
-        ev.points = assigned;
-        ev.faces = assigned_to;
-        listener.on_event(ev);
-    }
-    if (!discarded.empty()) {
-        PointsDiscardedEvent ev;
-        ev.iteration = iteration;
-        ev.points = discarded;
-        listener.on_event(ev);
-    }
-    if (!coplanar.empty()) {
-        PointsCoplanarEvent ev;
-        ev.iteration = iteration;
-        ev.points = coplanar;
-        ev.faces = coplanar_to;
-        listener.on_event(ev);
-    }
-    assigned.clear();
-    assigned_to.clear();
-    discarded.clear();
-    coplanar.clear();
-    coplanar_to.clear();
-}
-
 std::string_view fallback_name(Fallback fallback) {
     switch (fallback) {
         case Fallback::None: return "none";

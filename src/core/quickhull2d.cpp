@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "narration.hpp"
+#include "polygon_run.hpp"
+
 namespace hullscope {
 
 namespace {
@@ -27,15 +30,15 @@ struct Edge {
 
 class Run {
 public:
-    Run(std::span<const Vec3> points, int dropped_axis, double eps, HullListener* listener)
-        : eps_(eps), listener_(listener) {
+    Run(std::span<const Vec3> points, int dropped_axis, double eps, detail::Narrator& narrate)
+        : eps_(eps), narrate_(narrate) {
         const int ua = (dropped_axis + 1) % 3, va = (dropped_axis + 2) % 3;
         pts_.resize(points.size());
         for (std::size_t i = 0; i < points.size(); ++i)
             pts_[i] = {component(points[i], ua), component(points[i], va)};
     }
 
-    Polygon2D build(const DimensionEvent* first) {
+    Polygon2D build() {
         Polygon2D out;
         const int n = static_cast<int>(pts_.size());
         if (n < 3) return out;
@@ -68,24 +71,12 @@ public:
         if (!(out.line_distance > eps_)) return out;
         out.extremes[0] = a; out.extremes[1] = b; out.extremes[2] = c;
         out.ok = true;
-        if (listener_ && first) listener_->on_event(*first);
 
         const int tri[3] = {a, area > 0 ? b : c, area > 0 ? c : b};
         int slots[3];
         for (int k = 0; k < 3; ++k) slots[k] = add_edge(tri[k], tri[(k + 1) % 3]);
         for (int k = 0; k < 3; ++k) link(slots[k], slots[(k + 1) % 3]);
-        if (listener_) {
-            const int ids[3] = {0, 1, 2};
-            const int verts[6] = {tri[0], tri[1], tri[1], tri[2], tri[2], tri[0]};
-            InitialSimplexEvent ev;
-            ev.points = out.extremes;
-            ev.pair_distance = out.pair_distance;
-            ev.line_distance = out.line_distance;
-            ev.faces = ids;
-            ev.face_vertices = verts;
-            ev.tolerance = eps_;
-            listener_->on_event(ev);
-        }
+        narrate_.simplex_chosen(tri, {out.extremes, out.pair_distance, out.line_distance, 0, eps_});
         orphans_.clear();
         for (int i = 0; i < n; ++i)
             if (i != a && i != b && i != c) orphans_.push_back(i);
@@ -168,17 +159,16 @@ private:
                     e.farthest_distance = best;
                 }
                 e.points.push_back(p);
-                if (listener_) { moves_.assigned.push_back(p); moves_.assigned_to.push_back(e.id); }
+                narrate_.point_outside(p, e.id);
                 if (!e.queued) { e.queued = true; stack_.push_back(at); }
-            } else if (listener_ && best >= -eps_) {
-                moves_.coplanar.push_back(p);
-                moves_.coplanar_to.push_back(edges_[at].id);
-            } else if (listener_) {
-                moves_.discarded.push_back(p);
+            } else if (best >= -eps_) {
+                narrate_.point_coplanar(p, edges_[at].id);
+            } else {
+                narrate_.point_inside(p);
             }
         }
         orphans_.clear();
-        if (listener_) moves_.emit(*listener_, iteration_);
+        narrate_.points_sorted();
     }
 
     // One iteration: the farthest point of edge s becomes a vertex.
@@ -190,14 +180,7 @@ private:
         se.points[se.farthest] = se.points.back();
         se.points.pop_back();
         se.farthest = -1;  // s sees p, so it is deleted below and its points sorted again
-        if (listener_) {
-            ExtremePointEvent ev;
-            ev.iteration = iteration_;
-            ev.face = se.id;
-            ev.point = p;
-            ev.distance = p_distance;
-            listener_->on_event(ev);
-        }
+        narrate_.extreme_point_picked(iteration_, se.id, p, p_distance);
         // The visible chain: a convex polygon's edges that see p are contiguous. Walked from s
         // forward, then back; visible_ keeps that order for the event.
         visible_.assign(1, s);
@@ -212,39 +195,13 @@ private:
         }
         const int before = edges_[first].prev, after = edges_[last].next;
         const int h0 = edges_[first].tail, h1 = edges_[last].head;
-        if (listener_) {
-            ev_ids_.clear(); ev_dist_.clear(); ev_removed_.clear();
-            for (int e : visible_) { ev_ids_.push_back(edges_[e].id); ev_dist_.push_back(distance(e, p)); }
-            for (int e = first; e != last; e = edges_[e].next) ev_removed_.push_back(edges_[e].head);
-            VisibleFacesEvent vis;
-            vis.iteration = iteration_;
-            vis.faces = ev_ids_;
-            vis.distances = ev_dist_;
-            listener_->on_event(vis);
-            const HorizonEdge horizon[2] = {{h0, h0, edges_[first].id, edges_[before].id, distance(before, p)},
-                                            {h1, h1, edges_[last].id, edges_[after].id, distance(after, p)}};
-            HorizonEvent hor;
-            hor.iteration = iteration_;
-            hor.edges = horizon;
-            listener_->on_event(hor);
-        }
+        if (narrate_.listening()) tell_chain(first, last, p);
         for (int e : visible_) kill(e);
         const int e1 = add_edge(h0, p), e2 = add_edge(p, h1);
         link(before, e1);
         link(e1, e2);
         link(e2, after);
-        if (listener_) {
-            const int ids[2] = {edges_[e1].id, edges_[e2].id};
-            const int verts[4] = {h0, p, p, h1};
-            NewFacesEvent ev;
-            ev.iteration = iteration_;
-            ev.apex = p;
-            ev.faces = ids;
-            ev.face_vertices = verts;
-            ev.deleted_faces = ev_ids_;
-            ev.removed_vertices = ev_removed_;
-            listener_->on_event(ev);
-        }
+        narrate_.edges_built(p, {edges_[e1].id, edges_[e2].id}, {h0, p, p, h1}, removed_);
         // A vertex beside the cone that stands out of the chord of its two neighbours by no more
         // than the tolerance (or lies inside it: concave) is merged away, repeatedly. d is its
         // distance outside that chord.
@@ -273,24 +230,28 @@ private:
         distribute(std::span<const int>(cand, count));
     }
 
+    // What the narrator is told of the visible chain first..last, seen from p: the edges, p's
+    // distance above each, the vertices inside the chain, and its two ends. Before the chain's
+    // slots are reused, which changes their lines.
+    void tell_chain(int first, int last, int p) {
+        chain_ids_.clear(); chain_distances_.clear(); removed_.clear();
+        for (int e : visible_) { chain_ids_.push_back(edges_[e].id); chain_distances_.push_back(distance(e, p)); }
+        for (int e = first; e != last; e = edges_[e].next) removed_.push_back(edges_[e].head);
+        const int before = edges_[first].prev, after = edges_[last].next;
+        const detail::ChainEnd ends[2] = {
+            {edges_[first].tail, edges_[first].id, edges_[before].id, distance(before, p)},
+            {edges_[last].head, edges_[last].id, edges_[after].id, distance(after, p)}};
+        narrate_.chain_found(chain_ids_, chain_distances_, ends);
+    }
+
     void merged(int survivor, int absorbed, int vertex, double d) {
         ++merges_;
         const int absorbed_id = edges_[absorbed].id;
         kill(absorbed);
-        if (!listener_) return;
-        const int polygon[2] = {edges_[survivor].tail, edges_[survivor].head};
-        const int removed[1] = {vertex};
-        MergeEvent ev;
-        ev.iteration = iteration_;
-        ev.face = edges_[survivor].id;
-        ev.absorbed = absorbed_id;
         // As in 3-D: the distance is positive when concave, so the vertex's depth inside the chord.
-        ev.reason = d < -eps_ ? MergeReason::Concave : MergeReason::Coplanar;
-        ev.distance = -d;
-        ev.tolerance = eps_;
-        ev.polygon = polygon;
-        ev.removed_vertices = removed;
-        listener_->on_event(ev);
+        const MergeReason reason = d < -eps_ ? MergeReason::Concave : MergeReason::Coplanar;
+        narrate_.edges_merged(edges_[survivor].id, {edges_[survivor].tail, edges_[survivor].head}, absorbed_id,
+                              vertex, reason, -d, eps_);
     }
 
     void finish(Polygon2D& out) {
@@ -303,35 +264,33 @@ private:
         }
         out.iterations = iteration_;
         out.merges = merges_;
-        if (!listener_) return;
-        const int count = static_cast<int>(out.vertices.size());
-        DoneEvent ev;
-        ev.iterations = iteration_;
-        ev.vertices = count;
-        ev.faces = count;
-        ev.edges = count;
-        ev.merges = merges_;
-        ev.tolerance = eps_;
-        listener_->on_event(ev);
+        narrate_.polygon_done(iteration_, static_cast<int>(out.vertices.size()), merges_, eps_);
     }
 
     std::vector<P2> pts_;
     double eps_;
-    HullListener* listener_;
+    detail::Narrator& narrate_;
     std::vector<Edge> edges_;
     std::vector<int> free_, stack_, orphans_, visible_;
     int next_id_ = 0, live_count_ = 0, iteration_ = 0, merges_ = 0;
-    PointMoves moves_;  // only with a listener
-    std::vector<int> ev_ids_, ev_removed_;
-    std::vector<double> ev_dist_;
+    std::vector<int> chain_ids_, removed_;  // only with a listener
+    std::vector<double> chain_distances_;
 };
 
 }  // namespace
 
+Polygon2D detail::polygon_run(std::span<const Vec3> points, int dropped_axis, double tolerance,
+                              detail::Narrator& narrate) {
+    Run run(points, dropped_axis, tolerance, narrate);
+    return run.build();
+}
+
 Polygon2D QuickHull2D::build(std::span<const Vec3> points, int dropped_axis, double tolerance,
                              HullListener* listener, const DimensionEvent* first) {
-    Run run(points, dropped_axis, tolerance, listener);
-    return run.build(first);
+    detail::Narrator narrate;
+    narrate.start(listener, points.size());
+    if (first) narrate.dimension_found_if_polygon(*first);
+    return detail::polygon_run(points, dropped_axis, tolerance, narrate);
 }
 
 }  // namespace hullscope

@@ -203,13 +203,6 @@ public:
     virtual void on_event(const Event& event) = 0;
 };
 
-// Point moves gathered while points are sorted, told as up to three events in this order:
-// points_reassigned, points_discarded, points_coplanar. Shared by the 3-D and 2-D builders.
-struct PointMoves {
-    std::vector<int> assigned, assigned_to, discarded, coplanar, coplanar_to;
-    void emit(HullListener& listener, int iteration);  // the non-empty ones; then clears all
-};
-
 // A listener that keeps every event. Events are stored in fixed-size blocks and their spans
 // deep-copied into a chunked arena, so nothing ever moves: recording a million events never
 // copies the ones already kept, and the spans stay valid for the log's lifetime.
