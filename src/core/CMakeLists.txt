@@ -2,7 +2,6 @@ add_library(hullscope_core
   big_memory.cpp
   conflict_lists.cpp
   events.cpp
-  face_geometry.cpp
   face_merging.cpp
   initial_simplex.cpp
   lower_dimension.cpp

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "hullscope/big_memory.hpp"
 #include "hullscope/event_fields.hpp"
 #include "hullscope/text.hpp"
 
@@ -169,22 +170,27 @@ std::string describe_event(const Event& event, int dimension) {
 // ---- EventLog ---------------------------------------------------------------------------------
 
 // Blocks of raw bytes that never move once allocated; a span is kept whole inside one block.
-// Not zeroed (for_overwrite): every byte handed out is written by the copy at once, and zeroing
-// first doubled the memory traffic of a 10^6-point run's first, 8 MB, point move.
+// Not zeroed: every byte handed out is written by the copy at once. Big blocks (big_memory.hpp)
+// so that a long run's log is faulted in by huge pages: page faults were a tenth of a logged build.
 struct EventLog::Arena {
-    static constexpr std::size_t kBlock = 1 << 20;
-    std::vector<std::unique_ptr<std::byte[]>> blocks;  // the last one is being filled
-    std::vector<std::unique_ptr<std::byte[]>> large;   // spans bigger than a block, one each
+    static constexpr std::size_t kBlock = 2 << 20;
+    struct Free {
+        void operator()(std::byte* p) const { free_big_block(p); }
+    };
+    using Block = std::unique_ptr<std::byte[], Free>;
+    static Block block(std::size_t bytes) { return Block(static_cast<std::byte*>(allocate_big_block(bytes, 16))); }
+    std::vector<Block> blocks;  // the last one is being filled
+    std::vector<Block> large;   // spans bigger than a block, one each
     std::size_t used = kBlock;
 
     void* allocate(std::size_t bytes) {
         bytes = (bytes + 15) & ~std::size_t(15);
         if (bytes > kBlock) {
-            large.push_back(std::make_unique_for_overwrite<std::byte[]>(bytes));
+            large.push_back(block(bytes));
             return large.back().get();
         }
         if (used + bytes > kBlock) {
-            blocks.push_back(std::make_unique_for_overwrite<std::byte[]>(kBlock));
+            blocks.push_back(block(kBlock));
             used = 0;
         }
         void* p = blocks.back().get() + used;

@@ -4,13 +4,13 @@
 #pragma once
 
 #include "hullscope/mesh.hpp"
+#include "hullscope/planes.hpp"
 #include "hullscope/vec3.hpp"
 
 namespace hullscope::detail {
 
-// Twice a triangle's area along its normal, from the two edges that meet at the vertex opposite
-// the longest edge: the cross product of the two shorter edges loses the least precision.
-Vec3 triangle_area_vector(const Vec3& a, const Vec3& b, const Vec3& c);
+// Twice a triangle's area along its normal (planes.hpp, where readers of traces find it too).
+using hullscope::triangle_area_vector;
 
 // sum += v, with what that rounded off (exactly, by Knuth's two-sum) added to rounded_off:
 // sum + rounded_off is then correct to about an ulp however many terms went in (compensated
@@ -31,7 +31,7 @@ struct AccurateSum {
     Vec3 value() const { return sum + rounded_off; }
 };
 
-// A triangle's plane, area and centroid.
+// A triangle's plane (as hullscope::triangle_plane makes it, bit for bit), area and centroid.
 inline void triangle_plane(const Vec3& a, const Vec3& b, const Vec3& c, Face& face) {
     const Vec3 n = triangle_area_vector(a, b, c);
     double len = length(n);

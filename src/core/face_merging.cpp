@@ -36,9 +36,9 @@ void QuickHull3D::Impl::repair_inverted() {
         double height = longest_length > 0 ? 2 * face.area / longest_length : 0;
         double ref_distance = face.plane.distance(reference);
         if (ref_distance < 0 && height > eps) continue;
-        narrate.inverted_face_found(mesh, f, ref_distance, mesh.twin_face(longest));
+        narrate.inverted_face_found(mesh, f, reference, ref_distance, mesh.twin_face(longest));
         ++repairs;
-        if (!merge(f, longest, MergeReason::Inverted, ref_distance) && !finished)
+        if (!merge(f, longest, MergeReason::Inverted, MergeRule::Repair, ref_distance) && !finished)
             fail("inverted face " + std::to_string(face.id) + " cannot be merged across its longest edge");
         if (finished) return;
     }
@@ -79,6 +79,7 @@ bool QuickHull3D::Impl::merge_adjacent(int f, MergeTest test) {
         const bool f_larger = first_is_larger(f, g);
         bool do_merge = false;
         double measured = 0;
+        MergeRule rule = MergeRule::Centroid;
         if (test == MergeTest::Either) {
             measured = std::max(g_above_f, f_above_g);
             do_merge = measured > -eps;
@@ -101,12 +102,12 @@ bool QuickHull3D::Impl::merge_adjacent(int f, MergeTest test) {
             const int lesser = f_larger ? g : f, greater = f_larger ? f : g;
             auto [lo, hi] = corner_range(lesser, mesh.faces[greater].plane);
             hi = std::max(hi, corner_range(greater, mesh.faces[lesser].plane).second);
-            if (hi > eps) measured = hi;
+            if (hi > eps) measured = hi, rule = MergeRule::Corner;
             else if (lo <= -eps) do_merge = false;
         }
         if (do_merge) {
             MergeReason reason = measured > eps ? MergeReason::Concave : MergeReason::Coplanar;
-            if (merge(f, e, reason, measured)) return true;
+            if (merge(f, e, reason, rule, measured)) return true;
             if (finished) return false;
         }
         e = mesh.edges[e].next;

@@ -107,7 +107,7 @@ HullStatus QuickHull3D::Impl::start(std::span<const Vec3> points, const HullOpti
                                     HullListener* listener) {
     reset();
     pts = points;
-    narrate.start(listener, points.size());
+    narrate.start(listener, points);
     AxisExtremes axes;
     if (!accept_input(axes)) return status;
     eps = options.tolerance > 0 ? options.tolerance : tolerance_for_scale(axes.max_x, axes.max_y, axes.max_z);

@@ -114,7 +114,7 @@ void QuickHull3D::Impl::build_cone(int ep, Vec3 apex) {
 
 // f absorbs the face across its edge e. Returns false (and changes nothing) when the two
 // faces touch along more than one chain of edges, which no convex pair does.
-bool QuickHull3D::Impl::merge(int f, int e, MergeReason reason, double measured) {
+bool QuickHull3D::Impl::merge(int f, int e, MergeReason reason, MergeRule rule, double measured) {
     const int g = mesh.twin_face(e);
     auto& E = mesh.edges;
     // The maximal chain of f's edges bordering g, first..last in f's order.
@@ -166,6 +166,7 @@ bool QuickHull3D::Impl::merge(int f, int e, MergeReason reason, double measured)
     add_area(f, gf.area_vector, g_rounded_off);
     gf.state = FaceState::Merged;
     gf.edge = kNone;
+    hand_over_coplanar(gf);
     lists.absorb(mesh.faces[f], gf);
     mesh.free_faces.push_back(g);
     mesh.faces[f].edge = f_after;
@@ -174,9 +175,16 @@ bool QuickHull3D::Impl::merge(int f, int e, MergeReason reason, double measured)
     if (!remove_redundant_vertices(f)) return true;  // failed; finished is set
     compute_plane(f);
     if (reason == MergeReason::Coplanar) mesh.faces[f].plane = kept_plane;
-    narrate.faces_merged(mesh, f, g_id, reason, measured, eps, merge_also_absorbed, merge_removed);
+    narrate.faces_merged(mesh, f, g_id, reason, rule, measured, eps, merge_also_absorbed, merge_removed);
     requeue_merged_vertices();
     return true;
+}
+
+// An absorbed face's coplanar points become the survivor's (ConflictLists::absorb): told so.
+void QuickHull3D::Impl::hand_over_coplanar(const Face& gone) {
+    if (!narrate.listening() || gone.coplanar == kNone) return;
+    const detail::PointList& list = lists[gone.coplanar];
+    narrate.coplanar_handed_over(std::span<const int>(list.begin(), list.size()));
 }
 
 // After a merge, a vertex of f whose two edges border the same face h has degree two.
@@ -232,6 +240,7 @@ void QuickHull3D::Impl::fix_degree_two(int f, int a, int b, int h) {
         add_area(f, hf.area_vector, {});  // h is a triangle
         hf.state = FaceState::Merged;
         hf.edge = kNone;
+        hand_over_coplanar(hf);
         lists.absorb(mesh.faces[f], hf);
         merge_also_absorbed.push_back(hf.id);
         mesh.free_faces.push_back(h);
@@ -254,6 +263,7 @@ void QuickHull3D::Impl::fix_degree_two(int f, int a, int b, int h) {
     mesh.free_edge(a);
     mesh.free_edge(ta);
     compute_plane(h);
+    narrate.face_lost_vertex(h);
     refit_lists(h);
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "hullscope/planes.hpp"
+
 namespace hullscope::detail {
 
 namespace {
@@ -14,12 +16,17 @@ void to_ids(const HalfEdgeMesh& mesh, std::span<const int> slots, std::vector<in
     for (int f : slots) out.push_back(mesh.faces[f].id);
 }
 
-// Each face's corners, from its edge on, appended to out.
-void append_polygons(const HalfEdgeMesh& mesh, std::span<const int> faces, std::vector<int>& out) {
+// Each face's corners, from its edge on, appended to vertices, its corner count to sizes and
+// its plane to planes.
+void append_faces(const HalfEdgeMesh& mesh, std::span<const int> faces, std::vector<int>& vertices,
+                  std::vector<int>& sizes, std::vector<Plane>& planes) {
     for (int f : faces) {
+        const std::size_t before = vertices.size();
         const int e0 = mesh.faces[f].edge;
         int e = e0;
-        do { out.push_back(mesh.edges[e].vert); e = mesh.edges[e].next; } while (e != e0);
+        do { vertices.push_back(mesh.edges[e].vert); e = mesh.edges[e].next; } while (e != e0);
+        sizes.push_back(static_cast<int>(vertices.size() - before));
+        planes.push_back(mesh.faces[f].plane);
     }
 }
 
@@ -28,10 +35,6 @@ DimensionEvent dimension_event(const DimensionFacts& facts) {
     ev.dimension = facts.dimension;
     ev.input_dimension = facts.input_dimension;
     ev.fallback = facts.fallback;
-    ev.points = facts.search.extremes;
-    ev.pair_distance = facts.search.pair_distance;
-    ev.line_distance = facts.search.line_distance;
-    ev.plane_distance = facts.search.plane_distance;
     ev.tolerance = facts.search.tolerance;
     ev.dropped_axis = facts.dropped_axis;
     ev.normal = facts.normal;
@@ -42,43 +45,114 @@ DimensionEvent dimension_event(const DimensionFacts& facts) {
 
 // The recorded moves keep their capacity from run to run: they exist only with a listener,
 // which keeps more than they do, and regrowing them made a logged build a fifth slower.
-void Narrator::start(HullListener* listener, std::size_t point_count) {
+void Narrator::start(HullListener* listener, std::span<const Vec3> points) {
     PointMoves kept = std::move(moves_);
     *this = Narrator{};
     moves_ = std::move(kept);
     listener_ = listener;
-    point_count_ = point_count;
+    points_ = points;
+    point_count_ = points.size();
 }
 
 void Narrator::release_working_memory() { vertex_stamp_ = {}; }
 
+// ---- the pieces every event is told with ------------------------------------------------------
+
+// Builder stages carry no label: readers name them from kind and number ("iteration 12").
+void Narrator::tell_stage(StageKind kind, int number) {
+    StageEvent ev;
+    ev.kind = kind;
+    ev.number = number;
+    listener_->on_event(ev);
+}
+
+void Narrator::tell_search(const SimplexSearch& search) {
+    SimplexSearchEvent ev;
+    ev.points = search.extremes;
+    ev.pair_distance = search.pair_distance;
+    ev.line_distance = search.line_distance;
+    ev.plane_distance = search.plane_distance;
+    ev.tolerance = search.tolerance;
+    listener_->on_event(ev);
+}
+
+void Narrator::tell_moved(PointStatus status, std::span<const int> points, std::span<const int> faces) {
+    PointsMovedEvent ev;
+    ev.status = status;
+    ev.points = points;
+    ev.faces = faces;
+    listener_->on_event(ev);
+}
+
+// The faces (mesh slots) as they are now: polygons and the planes the builder gave them.
+void Narrator::tell_created(const HalfEdgeMesh& mesh, std::span<const int> slots) {
+    to_ids(mesh, slots, ids_);
+    face_vertices_.clear(), sizes_.clear(), planes_.clear();
+    append_faces(mesh, slots, face_vertices_, sizes_, planes_);
+    FacesCreatedEvent ev;
+    ev.faces = ids_;
+    ev.sizes = sizes_;
+    ev.vertices = face_vertices_;
+    ev.planes = planes_;
+    listener_->on_event(ev);
+}
+
+void Narrator::tell_deleted(std::span<const int> ids) {
+    FacesDeletedEvent ev;
+    ev.faces = ids;
+    listener_->on_event(ev);
+}
+
+// A 2-D run's edges (tail, head pairs), with the lines its builder fits them (edge_plane).
+void Narrator::tell_edges_created(std::span<const int> ids, std::span<const int> vertices) {
+    sizes_.assign(ids.size(), 2);
+    planes_.clear();
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        planes_.push_back(edge_plane(points_[vertices[2 * i]], points_[vertices[2 * i + 1]], dropped_axis_));
+    FacesCreatedEvent ev;
+    ev.faces = ids;
+    ev.sizes = sizes_;
+    ev.vertices = vertices;
+    ev.planes = planes_;
+    listener_->on_event(ev);
+}
+
 // ---- every run -------------------------------------------------------------------------------
 
-void Narrator::tell_dimension(const DimensionFacts& facts) { listener_->on_event(dimension_event(facts)); }
+void Narrator::tell_dimension(const DimensionFacts& facts) {
+    tell_stage(StageKind::Setup, 0);
+    tell_search(facts.search);
+    listener_->on_event(dimension_event(facts));
+}
 
 void Narrator::keep_dimension(const DimensionFacts& facts) {
     pending_dimension_ = dimension_event(facts);
     pending_extremes_.assign(facts.search.extremes.begin(), facts.search.extremes.end());
-    pending_dimension_.points = pending_extremes_;
-    dimension_pending_ = true;
+    pending_search_ = facts.search;
+    pending_search_.extremes = pending_extremes_;
+    dimension_pending_ = search_pending_ = true;
 }
 
 void Narrator::keep_dimension(const DimensionEvent& event) {
     pending_dimension_ = event;
-    pending_extremes_.assign(event.points.begin(), event.points.end());
-    pending_dimension_.points = pending_extremes_;
     dimension_pending_ = true;
+    search_pending_ = false;
 }
 
+// The setup stage of a 2-D run: the pending dimension, with the search that found it.
 void Narrator::tell_pending_dimension() {
+    tell_stage(StageKind::Setup, 0);
     if (!dimension_pending_) return;
     dimension_pending_ = false;
+    if (search_pending_) tell_search(pending_search_);
     listener_->on_event(pending_dimension_);
 }
 
 void Narrator::tell_fall_back(const DimensionFacts& facts, std::span<const int> hull_vertices) {
     dimension_pending_ = false;  // the 2-D run found no triangle
     tell_dimension(facts);
+    if (!hull_vertices.empty()) tell_moved(PointStatus::Vertex, hull_vertices);
+    tell_stage(StageKind::Finish, 0);
     DoneEvent done;
     done.vertices = static_cast<int>(hull_vertices.size());
     done.tolerance = facts.search.tolerance;
@@ -87,8 +161,8 @@ void Narrator::tell_fall_back(const DimensionFacts& facts, std::span<const int> 
 
 void Narrator::tell_extreme_point(int iteration, int face_id, int point, double distance) {
     iteration_ = iteration;
+    tell_stage(StageKind::Iteration, iteration);
     ExtremePointEvent ev;
-    ev.iteration = iteration;
     ev.face = face_id;
     ev.point = point;
     ev.distance = distance;
@@ -120,26 +194,9 @@ MoveCursors Narrator::reserve_moves(const HalfEdgeMesh& mesh, std::span<const in
 }
 
 void Narrator::tell_moves() {
-    if (!moves_.assigned.empty()) {
-        PointsReassignedEvent ev;
-        ev.iteration = iteration_;
-        ev.points = moves_.assigned;
-        ev.faces = moves_.assigned_to;
-        listener_->on_event(ev);
-    }
-    if (!moves_.discarded.empty()) {
-        PointsDiscardedEvent ev;
-        ev.iteration = iteration_;
-        ev.points = moves_.discarded;
-        listener_->on_event(ev);
-    }
-    if (!moves_.coplanar.empty()) {
-        PointsCoplanarEvent ev;
-        ev.iteration = iteration_;
-        ev.points = moves_.coplanar;
-        ev.faces = moves_.coplanar_to;
-        listener_->on_event(ev);
-    }
+    if (!moves_.assigned.empty()) tell_moved(PointStatus::Assigned, moves_.assigned, moves_.assigned_to);
+    if (!moves_.discarded.empty()) tell_moved(PointStatus::Interior, moves_.discarded);
+    if (!moves_.coplanar.empty()) tell_moved(PointStatus::Coplanar, moves_.coplanar, moves_.coplanar_to);
     moves_.assigned.clear();
     moves_.assigned_to.clear();
     moves_.discarded.clear();
@@ -150,25 +207,14 @@ void Narrator::tell_moves() {
 // ---- a 3-D run -------------------------------------------------------------------------------
 
 void Narrator::tell_simplex(const HalfEdgeMesh& mesh, std::span<const int> faces, const SimplexSearch& search) {
-    to_ids(mesh, faces, ids_);
-    face_vertices_.clear();
-    append_polygons(mesh, faces, face_vertices_);
-    InitialSimplexEvent ev;
-    ev.points = search.extremes;
-    ev.pair_distance = search.pair_distance;
-    ev.line_distance = search.line_distance;
-    ev.plane_distance = search.plane_distance;
-    ev.faces = ids_;
-    ev.face_vertices = face_vertices_;
-    ev.tolerance = search.tolerance;
-    listener_->on_event(ev);
+    tell_created(mesh, faces);
+    tell_moved(PointStatus::Vertex, search.extremes.first(std::min<std::size_t>(4, search.extremes.size())));
 }
 
 // The visible faces' ids are also the faces the cone deletes.
 void Narrator::tell_visible(const HalfEdgeMesh& mesh, std::span<const int> faces, std::span<const double> distances) {
     to_ids(mesh, faces, deleted_ids_);
     VisibleFacesEvent ev;
-    ev.iteration = iteration_;
     ev.faces = deleted_ids_;
     ev.distances = distances;
     listener_->on_event(ev);
@@ -185,7 +231,6 @@ void Narrator::tell_horizon(const HalfEdgeMesh& mesh, std::span<const int> horiz
                             mesh.faces[across].plane.distance(apex)});
     }
     HorizonEvent ev;
-    ev.iteration = iteration_;
     ev.edges = horizon_;
     listener_->on_event(ev);
     note_inside_horizon(mesh, horizon, visible);
@@ -213,47 +258,68 @@ void Narrator::note_inside_horizon(const HalfEdgeMesh& mesh, std::span<const int
     std::sort(removed_.begin(), removed_.end());
 }
 
+// The visible faces go, the cone comes, the apex is a vertex and what the horizon enclosed is
+// inside. The visible faces' points are sorted (and told) after the merges.
 void Narrator::tell_cone(const HalfEdgeMesh& mesh, std::span<const int> faces, int apex) {
-    to_ids(mesh, faces, ids_);
-    face_vertices_.clear();
-    append_polygons(mesh, faces, face_vertices_);
-    NewFacesEvent ev;
-    ev.iteration = iteration_;
-    ev.apex = apex;
-    ev.faces = ids_;
-    ev.face_vertices = face_vertices_;
-    ev.deleted_faces = deleted_ids_;
-    ev.removed_vertices = removed_;
-    listener_->on_event(ev);
+    tell_deleted(deleted_ids_);
+    tell_created(mesh, faces);
+    const int vertex[1] = {apex};
+    tell_moved(PointStatus::Vertex, vertex);
+    if (!removed_.empty()) tell_moved(PointStatus::Interior, removed_);
 }
 
-void Narrator::tell_inverted(const HalfEdgeMesh& mesh, int face, double reference_distance, int neighbor) {
+void Narrator::tell_inverted(const HalfEdgeMesh& mesh, int face, const Vec3& reference, double reference_distance,
+                             int neighbor) {
     InvertedFaceEvent ev;
-    ev.iteration = iteration_;
     ev.face = mesh.faces[face].id;
+    ev.reference = reference;
     ev.reference_distance = reference_distance;
     ev.area = mesh.faces[face].area;
     ev.neighbor = id_of(mesh, neighbor);
     listener_->on_event(ev);
 }
 
-void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, double distance,
-                          double tolerance, std::span<const int> also_absorbed_ids,
+// The decision, then what it did: the absorbed faces deleted; the survivor and the faces that
+// lost a vertex to it reshaped; the absorbed faces' coplanar points now the survivor's; the
+// vertices between them inside.
+void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, MergeRule rule,
+                          double distance, double limit, std::span<const int> also_absorbed_ids,
                           std::span<const int> removed_vertices) {
-    polygon_.clear();
-    const int one[1] = {face};
-    append_polygons(mesh, one, polygon_);
+    const int survivor = mesh.faces[face].id;
     MergeEvent ev;
-    ev.iteration = iteration_;
-    ev.face = mesh.faces[face].id;
+    ev.face = survivor;
     ev.absorbed = absorbed_id;
-    ev.reason = reason;
-    ev.distance = distance;
-    ev.tolerance = tolerance;
     ev.also_absorbed = also_absorbed_ids;
-    ev.polygon = polygon_;
-    ev.removed_vertices = removed_vertices;
+    ev.reason = reason;
+    ev.rule = rule;
+    ev.distance = distance;
+    ev.limit = limit;
     listener_->on_event(ev);
+
+    ids_.assign(1, absorbed_id);
+    ids_.insert(ids_.end(), also_absorbed_ids.begin(), also_absorbed_ids.end());
+    tell_deleted(ids_);
+
+    // A face may lose several vertices, or lose one and then be absorbed: each live one once.
+    reshaped_.insert(reshaped_.begin(), face);
+    std::sort(reshaped_.begin() + 1, reshaped_.end());
+    reshaped_.erase(std::unique(reshaped_.begin() + 1, reshaped_.end()), reshaped_.end());
+    std::erase_if(reshaped_, [&](int f) { return mesh.faces[f].state != FaceState::Live; });
+    to_ids(mesh, reshaped_, ids_);
+    face_vertices_.clear(), sizes_.clear(), planes_.clear();
+    append_faces(mesh, reshaped_, face_vertices_, sizes_, planes_);
+    FacesChangedEvent changed;
+    changed.faces = ids_;
+    changed.sizes = sizes_;
+    changed.vertices = face_vertices_;
+    changed.planes = planes_;
+    listener_->on_event(changed);
+
+    if (!handed_.empty()) {
+        ids_.assign(handed_.size(), survivor);
+        tell_moved(PointStatus::Coplanar, handed_, ids_);
+    }
+    if (!removed_vertices.empty()) tell_moved(PointStatus::Interior, removed_vertices);
 }
 
 void Narrator::tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance) {
@@ -265,6 +331,7 @@ void Narrator::tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, i
         if (!seen[e.vert]) { seen[e.vert] = 1; ++vertices; }
     }
     for (const Face& f : mesh.faces) faces += f.state == FaceState::Live;
+    tell_stage(StageKind::Finish, iterations);
     DoneEvent ev;
     ev.iterations = iterations;
     ev.vertices = vertices;
@@ -278,18 +345,16 @@ void Narrator::tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, i
 
 // ---- a 2-D run -------------------------------------------------------------------------------
 
-void Narrator::tell_triangle(const int (&triangle)[3], const SimplexSearch& search) {
+// The setup (the dimension a 3-D builder found, if any), the 2-D run's own search, the
+// triangle.
+void Narrator::tell_triangle(const int (&triangle)[3], const SimplexSearch& search, int dropped_axis) {
+    dropped_axis_ = dropped_axis;
     tell_pending_dimension();
+    tell_search(search);
     const int ids[3] = {0, 1, 2};
     const int verts[6] = {triangle[0], triangle[1], triangle[1], triangle[2], triangle[2], triangle[0]};
-    InitialSimplexEvent ev;
-    ev.points = search.extremes;
-    ev.pair_distance = search.pair_distance;
-    ev.line_distance = search.line_distance;
-    ev.faces = ids;
-    ev.face_vertices = verts;
-    ev.tolerance = search.tolerance;
-    listener_->on_event(ev);
+    tell_edges_created(ids, verts);
+    tell_moved(PointStatus::Vertex, triangle);
 }
 
 // A 2-D horizon is its two end vertices (events.hpp); the chain's edges are deleted by the
@@ -297,7 +362,6 @@ void Narrator::tell_triangle(const int (&triangle)[3], const SimplexSearch& sear
 void Narrator::tell_chain(std::span<const int> ids, std::span<const double> distances, const ChainEnd (&ends)[2]) {
     deleted_ids_.assign(ids.begin(), ids.end());
     VisibleFacesEvent vis;
-    vis.iteration = iteration_;
     vis.faces = deleted_ids_;
     vis.distances = distances;
     listener_->on_event(vis);
@@ -305,39 +369,46 @@ void Narrator::tell_chain(std::span<const int> ids, std::span<const double> dist
     for (int k = 0; k < 2; ++k)
         horizon[k] = {ends[k].vertex, ends[k].vertex, ends[k].inside_id, ends[k].outside_id, ends[k].outside_distance};
     HorizonEvent hor;
-    hor.iteration = iteration_;
     hor.edges = horizon;
     listener_->on_event(hor);
 }
 
 void Narrator::tell_edges(int apex, const int (&ids)[2], const int (&vertices)[4],
                           std::span<const int> removed_vertices) {
-    NewFacesEvent ev;
-    ev.iteration = iteration_;
-    ev.apex = apex;
-    ev.faces = ids;
-    ev.face_vertices = vertices;
-    ev.deleted_faces = deleted_ids_;
-    ev.removed_vertices = removed_vertices;
-    listener_->on_event(ev);
+    tell_deleted(deleted_ids_);
+    tell_edges_created(ids, vertices);
+    const int vertex[1] = {apex};
+    tell_moved(PointStatus::Vertex, vertex);
+    if (!removed_vertices.empty()) tell_moved(PointStatus::Interior, removed_vertices);
 }
 
+// In 2-D the test is the shared vertex against the chord of its neighbours (rule corner).
 void Narrator::tell_edge_merge(int survivor_id, const int (&polygon)[2], int absorbed_id, int vertex,
                                MergeReason reason, double distance, double tolerance) {
-    const int removed[1] = {vertex};
     MergeEvent ev;
-    ev.iteration = iteration_;
     ev.face = survivor_id;
     ev.absorbed = absorbed_id;
     ev.reason = reason;
+    ev.rule = MergeRule::Corner;
     ev.distance = distance;
-    ev.tolerance = tolerance;
-    ev.polygon = polygon;
-    ev.removed_vertices = removed;
+    ev.limit = tolerance;
     listener_->on_event(ev);
+    const int gone[1] = {absorbed_id};
+    tell_deleted(gone);
+    const int face[1] = {survivor_id}, size[1] = {2};
+    const Plane plane[1] = {edge_plane(points_[polygon[0]], points_[polygon[1]], dropped_axis_)};
+    FacesChangedEvent changed;
+    changed.faces = face;
+    changed.sizes = size;
+    changed.vertices = polygon;
+    changed.planes = plane;
+    listener_->on_event(changed);
+    const int removed[1] = {vertex};
+    tell_moved(PointStatus::Interior, removed);
 }
 
 void Narrator::tell_polygon_done(int iterations, int vertices, int merges, double tolerance) {
+    tell_stage(StageKind::Finish, iterations);
     DoneEvent ev;
     ev.iterations = iterations;
     ev.vertices = vertices;

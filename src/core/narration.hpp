@@ -6,8 +6,8 @@
 //
 // Each method is inline and does nothing without a listener: one branch, where the builder
 // asks; the telling is out of line (narration.cpp). Events name faces by id (Face::id, never
-// reused within a run). The events of an iteration carry the number extreme_point_picked was
-// given (0 before the first). Internal to the core.
+// reused within a run); the events of an iteration follow the stage event extreme_point_picked
+// tells. What changes is told as mutations, why as decisions (events.hpp). Internal to the core.
 #pragma once
 
 #include <cstddef>
@@ -58,8 +58,8 @@ struct ChainEnd {
 
 class Narrator {
 public:
-    // A new run over point_count points, told to listener (nullptr: nothing is told or kept).
-    void start(HullListener* listener, std::size_t point_count);
+    // A new run over points, told to listener (nullptr: nothing is told or kept).
+    void start(HullListener* listener, std::span<const Vec3> points);
     bool listening() const { return listener_ != nullptr; }
     void release_working_memory();  // what only a run in progress needs
 
@@ -74,7 +74,7 @@ public:
     void fell_back(const DimensionFacts& facts, std::span<const int> hull_vertices) {
         if (listener_) tell_fall_back(facts, hull_vertices);
     }
-    // An iteration starts: the face picked and its farthest point.
+    // An iteration starts (its stage event): the face picked and its farthest point.
     void extreme_point_picked(int iteration, int face_id, int point, double distance) {
         if (listener_) tell_extreme_point(iteration, face_id, point, distance);
     }
@@ -111,25 +111,38 @@ public:
     void cone_built(const HalfEdgeMesh& mesh, std::span<const int> faces, int apex) {
         if (listener_) tell_cone(mesh, faces, apex);
     }
-    void inverted_face_found(const HalfEdgeMesh& mesh, int face, double reference_distance, int neighbor) {
-        if (listener_) tell_inverted(mesh, face, reference_distance, neighbor);
+    // reference: the interior point the face's plane was tested against.
+    void inverted_face_found(const HalfEdgeMesh& mesh, int face, const Vec3& reference, double reference_distance,
+                             int neighbor) {
+        if (listener_) tell_inverted(mesh, face, reference, reference_distance, neighbor);
+    }
+    // While a merge joins faces: a face that is absorbed hands its coplanar points to the
+    // survivor; a face beside it that loses a vertex (slot) has a new polygon and plane. Told
+    // with the merge.
+    void coplanar_handed_over(std::span<const int> points) {
+        if (listener_) handed_.insert(handed_.end(), points.begin(), points.end());
+    }
+    void face_lost_vertex(int slot) {
+        if (listener_) reshaped_.push_back(slot);
     }
     // face absorbed the face absorbed_id (and the triangles also_absorbed_ids); removed_vertices
-    // left the hull. distance was measured against tolerance.
-    void faces_merged(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason,
-                      double distance, double tolerance, std::span<const int> also_absorbed_ids,
+    // left the hull. The test (reason, rule) measured distance against limit.
+    void faces_merged(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, MergeRule rule,
+                      double distance, double limit, std::span<const int> also_absorbed_ids,
                       std::span<const int> removed_vertices) {
         if (listener_)
-            tell_merge(mesh, face, absorbed_id, reason, distance, tolerance, also_absorbed_ids, removed_vertices);
+            tell_merge(mesh, face, absorbed_id, reason, rule, distance, limit, also_absorbed_ids, removed_vertices);
+        handed_.clear(), reshaped_.clear();
     }
     void done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance) {
         if (listener_) tell_done(mesh, iterations, merges, repairs, tolerance);
     }
 
     // ---- a 2-D run: faces are the polygon's directed edges, named by id ----------------------
-    // The triangle, counter-clockwise; its edges are ids 0, 1, 2.
-    void simplex_chosen(const int (&triangle)[3], const SimplexSearch& search) {
-        if (listener_) tell_triangle(triangle, search);
+    // The triangle, counter-clockwise; its edges are ids 0, 1, 2. The run works on the two
+    // coordinates after dropped_axis.
+    void simplex_chosen(const int (&triangle)[3], const SimplexSearch& search, int dropped_axis) {
+        if (listener_) tell_triangle(triangle, search, dropped_axis);
     }
     // The edges that see the point, and the ends of their chain.
     void chain_found(std::span<const int> ids, std::span<const double> distances, const ChainEnd (&ends)[2]) {
@@ -149,8 +162,8 @@ public:
     }
 
 private:
-    // Point moves, told as up to three events in this order: points_reassigned,
-    // points_discarded, points_coplanar.
+    // Point moves, told as up to three points_moved events in this order: outside (assigned),
+    // interior, coplanar.
     struct PointMoves {
         std::vector<int> assigned, assigned_to, discarded, coplanar, coplanar_to;
     };
@@ -158,6 +171,12 @@ private:
     void keep_dimension(const DimensionFacts& facts);
     void keep_dimension(const DimensionEvent& event);
     void tell_pending_dimension();
+    void tell_stage(StageKind kind, int number);
+    void tell_search(const SimplexSearch& search);
+    void tell_moved(PointStatus status, std::span<const int> points, std::span<const int> faces = {});
+    void tell_created(const HalfEdgeMesh& mesh, std::span<const int> slots);
+    void tell_deleted(std::span<const int> ids);
+    void tell_edges_created(std::span<const int> ids, std::span<const int> vertices);
     void tell_dimension(const DimensionFacts& facts);
     void tell_fall_back(const DimensionFacts& facts, std::span<const int> hull_vertices);
     void tell_extreme_point(int iteration, int face_id, int point, double distance);
@@ -168,11 +187,13 @@ private:
                       const Vec3& apex);
     void note_inside_horizon(const HalfEdgeMesh& mesh, std::span<const int> horizon, std::span<const int> visible);
     void tell_cone(const HalfEdgeMesh& mesh, std::span<const int> faces, int apex);
-    void tell_inverted(const HalfEdgeMesh& mesh, int face, double reference_distance, int neighbor);
-    void tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, double distance,
-                    double tolerance, std::span<const int> also_absorbed_ids, std::span<const int> removed_vertices);
+    void tell_inverted(const HalfEdgeMesh& mesh, int face, const Vec3& reference, double reference_distance,
+                       int neighbor);
+    void tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, MergeRule rule,
+                    double distance, double limit, std::span<const int> also_absorbed_ids,
+                    std::span<const int> removed_vertices);
     void tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance);
-    void tell_triangle(const int (&triangle)[3], const SimplexSearch& search);
+    void tell_triangle(const int (&triangle)[3], const SimplexSearch& search, int dropped_axis);
     void tell_chain(std::span<const int> ids, std::span<const double> distances, const ChainEnd (&ends)[2]);
     void tell_edges(int apex, const int (&ids)[2], const int (&vertices)[4], std::span<const int> removed_vertices);
     void tell_edge_merge(int survivor_id, const int (&polygon)[2], int absorbed_id, int vertex, MergeReason reason,
@@ -180,17 +201,22 @@ private:
     void tell_polygon_done(int iterations, int vertices, int merges, double tolerance);
 
     HullListener* listener_ = nullptr;
+    std::span<const Vec3> points_;
     std::size_t point_count_ = 0;
+    int dropped_axis_ = -1;  // a 2-D run's, for its edges' planes
     int iteration_ = 0;
     PointMoves moves_;
     int interior_face_sink_ = 0;
     // The dimension a flat 3-D input's 2-D run tells first, with its own copy of the extremes.
-    bool dimension_pending_ = false;
+    bool dimension_pending_ = false, search_pending_ = false;
     DimensionEvent pending_dimension_;
+    SimplexSearch pending_search_;
     std::vector<int> pending_extremes_;
     // Per-event scratch, kept to reuse its capacity. deleted_ids_ and removed_ hold what the
     // horizon (or a 2-D chain) enclosed until the cone is told.
-    std::vector<int> ids_, deleted_ids_, removed_, face_vertices_, polygon_;
+    std::vector<int> ids_, deleted_ids_, removed_, face_vertices_, sizes_;
+    std::vector<Plane> planes_;
+    std::vector<int> handed_, reshaped_;  // of the merge in progress
     std::vector<HorizonEdge> horizon_;
     std::vector<int> vertex_stamp_;  // per point: marks the horizon, then each removed vertex once
     int stamp_ = 0;

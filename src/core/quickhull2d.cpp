@@ -31,7 +31,7 @@ struct Edge {
 class Run {
 public:
     Run(std::span<const Vec3> points, int dropped_axis, double eps, detail::Narrator& narrate)
-        : eps_(eps), narrate_(narrate) {
+        : eps_(eps), dropped_axis_(dropped_axis), narrate_(narrate) {
         const int ua = (dropped_axis + 1) % 3, va = (dropped_axis + 2) % 3;
         pts_.resize(points.size());
         for (std::size_t i = 0; i < points.size(); ++i)
@@ -76,7 +76,7 @@ public:
         int slots[3];
         for (int k = 0; k < 3; ++k) slots[k] = add_edge(tri[k], tri[(k + 1) % 3]);
         for (int k = 0; k < 3; ++k) link(slots[k], slots[(k + 1) % 3]);
-        narrate_.simplex_chosen(tri, {out.extremes, out.pair_distance, out.line_distance, 0, eps_});
+        narrate_.simplex_chosen(tri, {out.extremes, out.pair_distance, out.line_distance, 0, eps_}, dropped_axis_);
         orphans_.clear();
         for (int i = 0; i < n; ++i)
             if (i != a && i != b && i != c) orphans_.push_back(i);
@@ -269,6 +269,7 @@ private:
 
     std::vector<P2> pts_;
     double eps_;
+    int dropped_axis_;
     detail::Narrator& narrate_;
     std::vector<Edge> edges_;
     std::vector<int> free_, stack_, orphans_, visible_;
@@ -288,7 +289,7 @@ Polygon2D detail::polygon_run(std::span<const Vec3> points, int dropped_axis, do
 Polygon2D QuickHull2D::build(std::span<const Vec3> points, int dropped_axis, double tolerance,
                              HullListener* listener, const DimensionEvent* first) {
     detail::Narrator narrate;
-    narrate.start(listener, points.size());
+    narrate.start(listener, points);
     if (first) narrate.dimension_found_if_polygon(*first);
     return detail::polygon_run(points, dropped_axis, tolerance, narrate);
 }
