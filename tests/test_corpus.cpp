@@ -186,7 +186,7 @@ Hull check_input(std::span<const Vec3> pts, const std::string& name, Tally& tall
         const auto ref = qhull_hull(pts, kQhullOptions, false);
         if (ref.ok) ++tally.lower_qhull_3d;
         Tally::note(tally.lower_names,
-                    name + " (" + std::string(fallback_name(hull.fallback)) +
+                    name + " (" + std::string(enum_name(hull.fallback)) +
                         (ref.ok ? ", Qhull: " + std::to_string(ref.vertices.size()) + " vertices in 3-D)"
                                 : ")"));
     }

@@ -157,7 +157,7 @@ TEST(Flat, TiltedPlaneGivesItsPolygon) {
         EXPECT_EQ(j["fallback"], "polygon");
         EXPECT_EQ(j["dimension"], 2);
         EXPECT_EQ(j["faces"].size(), 2u);
-        const auto& dim = std::get<DimensionEvent>(log.events().front());
+        const auto& dim = std::get<DimensionEvent>(log.events()[2]);
         EXPECT_EQ(dim.fallback, Fallback::Polygon);
         EXPECT_EQ(dim.dimension, 2);
         EXPECT_EQ(dim.dropped_axis, hull.dropped_axis);
@@ -237,16 +237,22 @@ TEST(Flat, CollinearGivesTheEndPoints) {
     std::sort(ends.begin(), ends.end());
     EXPECT_EQ(hull.vertices, ends);
     EXPECT_NE(hull.message.find("collinear"), std::string::npos) << hull.message;
+    // setup stage, search, dimension, the end points as vertices, finish stage, done.
     const auto ev = log.events();
-    ASSERT_EQ(ev.size(), 2u);
-    const auto& dim = std::get<DimensionEvent>(ev[0]);
+    ASSERT_EQ(ev.size(), 6u);
+    const auto& search = std::get<SimplexSearchEvent>(ev[1]);
+    const auto& dim = std::get<DimensionEvent>(ev[2]);
     EXPECT_EQ(dim.dimension, 1);
     EXPECT_EQ(dim.fallback, Fallback::Segment);
-    std::vector<int> named = {dim.points[0], dim.points[1]};
+    std::vector<int> named = {search.points[0], search.points[1]};
     std::sort(named.begin(), named.end());
-    EXPECT_EQ(named, ends);  // the event names the end points first
-    EXPECT_LE(dim.line_distance, dim.tolerance);
-    EXPECT_EQ(std::get<DoneEvent>(ev[1]).vertices, 2);
+    EXPECT_EQ(named, ends);  // the search names the end points first
+    EXPECT_LE(search.line_distance, dim.tolerance);
+    const auto& vertices = std::get<PointsMovedEvent>(ev[3]);
+    EXPECT_EQ(vertices.status, PointStatus::Vertex);
+    EXPECT_EQ(std::vector<int>(vertices.points.begin(), vertices.points.end()), ends);
+    EXPECT_EQ(std::get<StageEvent>(ev[4]).kind, StageKind::Finish);
+    EXPECT_EQ(std::get<DoneEvent>(ev[5]).vertices, 2);
 }
 
 TEST(Flat, DuplicatesAndNearDuplicatesAreOneVertex) {
@@ -301,15 +307,19 @@ TEST(Flat, EventsRebuildThePolygon) {
         const Hull hull = QuickHull3D().build(pts, kind == 2 ? HullOptions{} : two_d(), &log);
         expect_valid(hull, pts);
         const auto ev = log.events();
-        ASSERT_GE(ev.size(), 3u);
-        const auto& dim = std::get<DimensionEvent>(ev[0]);
+        ASSERT_GE(ev.size(), 7u);
+        const auto& dim = std::get<DimensionEvent>(ev[2]);
         EXPECT_EQ(dim.dimension, 2);
         EXPECT_EQ(dim.input_dimension, kind == 2 ? 3 : 2);
         EXPECT_EQ(dim.dropped_axis, kind == 2 ? 0 : 2);
-        const auto& simplex = std::get<InitialSimplexEvent>(ev[1]);
-        EXPECT_EQ(simplex.points.size(), 3u);
+        // The 2-D run's own search, then the triangle's edges, then its corners as vertices.
+        const auto& search = std::get<SimplexSearchEvent>(ev[3]);
+        EXPECT_EQ(search.points.size(), 3u);
+        const auto& simplex = std::get<FacesCreatedEvent>(ev[4]);
         EXPECT_EQ(simplex.faces.size(), 3u);
-        EXPECT_EQ(simplex.face_vertices.size(), 6u);
+        EXPECT_EQ(simplex.vertices.size(), 6u);
+        EXPECT_EQ(std::vector<int>(simplex.sizes.begin(), simplex.sizes.end()), std::vector<int>(3, 2));
+        EXPECT_EQ(event_type_name(ev[4], 2), "edges_created");
 
         HullState state(pts.size());
         int iterations = 0, merges = 0;
@@ -317,30 +327,52 @@ TEST(Flat, EventsRebuildThePolygon) {
             state.apply(ev[i]);
             if (const auto* ep = std::get_if<ExtremePointEvent>(&ev[i])) {
                 ++iterations;
+                ASSERT_LT(i + 5, ev.size());
                 const auto& vis = std::get<VisibleFacesEvent>(ev[i + 1]);
                 const auto& hor = std::get<HorizonEvent>(ev[i + 2]);
-                const auto& cone = std::get<NewFacesEvent>(ev[i + 3]);
+                const auto& gone = std::get<FacesDeletedEvent>(ev[i + 3]);
+                const auto& cone = std::get<FacesCreatedEvent>(ev[i + 4]);
+                const auto& apex = std::get<PointsMovedEvent>(ev[i + 5]);
                 EXPECT_EQ(vis.faces.front(), ep->face);
+                EXPECT_EQ(gone.faces.size(), vis.faces.size());
                 ASSERT_EQ(hor.edges.size(), 2u);
                 for (const HorizonEdge& e : hor.edges) {
                     EXPECT_EQ(e.tail, e.head);
-                    EXPECT_LE(e.outside_distance, simplex.tolerance);  // the edge that stays does not see EP
+                    EXPECT_LE(e.outside_distance, search.tolerance);  // the edge that stays does not see EP
                 }
                 ASSERT_EQ(cone.faces.size(), 2u);
-                EXPECT_EQ(cone.apex, ep->point);
-                EXPECT_EQ(cone.face_vertices[0], hor.edges[0].tail);
-                EXPECT_EQ(cone.face_vertices[3], hor.edges[1].head);
-                EXPECT_EQ(cone.removed_vertices.size() + 1, vis.faces.size());
+                EXPECT_EQ(apex.points[0], ep->point);
+                EXPECT_EQ(cone.vertices[0], hor.edges[0].tail);
+                EXPECT_EQ(cone.vertices[1], ep->point);
+                EXPECT_EQ(cone.vertices[3], hor.edges[1].head);
+                // Each edge's line, as the builder fits it: through both ends, unit normal in the plane.
+                for (int k = 0; k < 2; ++k) {
+                    const Plane& line = cone.planes[static_cast<std::size_t>(k)];
+                    EXPECT_NEAR(length(line.normal), 1.0, 1e-12);
+                    EXPECT_EQ(component(line.normal, dim.dropped_axis), 0.0);
+                    for (int c = 0; c < 2; ++c)
+                        EXPECT_LE(std::fabs(line.distance(pts[cone.vertices[2 * k + c]])), search.tolerance);
+                }
+                // The vertices inside the chain leave the hull (the visible edges' inner ends).
+                if (vis.faces.size() > 1) {
+                    ASSERT_LT(i + 6, ev.size());
+                    const auto& inside = std::get<PointsMovedEvent>(ev[i + 6]);
+                    EXPECT_EQ(inside.status, PointStatus::Interior);
+                    EXPECT_EQ(inside.points.size() + 1, vis.faces.size());
+                }
             }
             if (const auto* m = std::get_if<MergeEvent>(&ev[i])) {
                 ++merges;
-                EXPECT_EQ(m->polygon.size(), 2u);
-                EXPECT_EQ(m->removed_vertices.size(), 1u);
+                EXPECT_EQ(m->rule, MergeRule::Corner);
+                const auto& changed = std::get<FacesChangedEvent>(ev[i + 2]);
+                ASSERT_EQ(changed.faces.size(), 1u);
+                EXPECT_EQ(changed.vertices.size(), 2u);
+                EXPECT_EQ(std::get<PointsMovedEvent>(ev[i + 3]).points.size(), 1u);
                 if (m->reason == MergeReason::Coplanar) {
-                    EXPECT_LE(std::fabs(m->distance), m->tolerance);
+                    EXPECT_LE(std::fabs(m->distance), m->limit);
                 } else {
                     EXPECT_EQ(m->reason, MergeReason::Concave);
-                    EXPECT_GT(m->distance, m->tolerance);
+                    EXPECT_GT(m->distance, m->limit);
                 }
             }
         }

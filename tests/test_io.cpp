@@ -25,6 +25,7 @@
 
 #include <unistd.h>
 
+#include "hullscope/event_fields.hpp"
 #include "hullscope/event_json.hpp"
 #include "hullscope/hull_io.hpp"
 #include "hullscope/output_file.hpp"
@@ -1095,82 +1096,73 @@ TEST(WriteHull, BuiltHullIsCcw) {
 
 TEST(EventJson, EveryTypeHasItsFields) {
     const std::map<std::string, std::set<std::string>> expected = {
-        {"dimension", {"dimension", "input_dimension", "fallback", "points", "pair_distance", "line_distance",
-                       "plane_distance", "tolerance", "dropped_axis", "normal"}},
-        {"initial_simplex", {"points", "pair_distance", "line_distance", "plane_distance", "faces",
-                             "face_vertices", "tolerance"}},
-        {"extreme_point", {"iteration", "face", "point", "distance"}},
-        {"visible_faces", {"iteration", "faces", "distances"}},
-        {"horizon", {"iteration", "edges"}},
-        {"new_faces", {"iteration", "apex", "faces", "face_vertices", "deleted_faces", "removed_vertices"}},
-        {"merge", {"iteration", "face", "absorbed", "reason", "distance", "tolerance", "also_absorbed",
-                   "polygon", "removed_vertices"}},
-        {"inverted_face", {"iteration", "face", "reference_distance", "area", "neighbor"}},
-        {"points_reassigned", {"iteration", "points", "faces"}},
-        {"points_discarded", {"iteration", "points"}},
-        {"points_coplanar", {"iteration", "points", "faces"}},
+        {"stage", {"kind", "number", "label"}},
+        {"dimension", {"dimension", "input_dimension", "fallback", "tolerance", "dropped_axis", "normal"}},
         {"done", {"iterations", "vertices", "faces", "edges", "merges", "inverted_repairs", "tolerance"}},
+        {"faces_created", {"faces", "sizes", "vertices", "planes"}},
+        {"faces_changed", {"faces", "sizes", "vertices", "planes"}},
+        {"faces_deleted", {"faces"}},
+        {"points_moved", {"status", "points", "faces"}},
+        {"points_added", {"points", "positions"}},
+        {"points_removed", {"points"}},
+        {"simplex_search", {"points", "pair_distance", "line_distance", "plane_distance", "tolerance"}},
+        {"extreme_point", {"face", "point", "distance"}},
+        {"visible_faces", {"faces", "distances"}},
+        {"horizon", {"edges"}},
+        {"merge", {"face", "absorbed", "also_absorbed", "reason", "rule", "distance", "limit"}},
+        {"inverted_face", {"face", "reference", "reference_distance", "area", "neighbor"}},
     };
-    std::vector<Event> events = {DimensionEvent{},      InitialSimplexEvent{}, ExtremePointEvent{}, VisibleFacesEvent{},
-                                 HorizonEvent{},        NewFacesEvent{},     MergeEvent{},
-                                 InvertedFaceEvent{},   PointsReassignedEvent{},
-                                 PointsDiscardedEvent{}, PointsCoplanarEvent{}, DoneEvent{}};
-    ASSERT_EQ(events.size(), std::variant_size_v<Event>);
-    for (const Event& e : events) {
-        json j = event_to_json(e);
-        std::string type = j["type"];
-        EXPECT_EQ(type, event_type_name(e));
-        ASSERT_TRUE(expected.count(type)) << type;
-        std::set<std::string> want = expected.at(type);
-        want.insert("type");
-        EXPECT_EQ(keys(j), want) << type;
-    }
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < kEventTypeCount; ++i)
+        with_event_type(i, [&](const auto& blank) {
+            const Event e = blank;
+            json j = event_to_json(e);
+            std::string type = j["type"];
+            EXPECT_EQ(type, event_type_name(e));
+            ASSERT_TRUE(expected.count(type)) << type;
+            std::set<std::string> want = expected.at(type);
+            want.insert("type");
+            EXPECT_EQ(keys(j), want) << type;
+            seen.insert(type);
+        });
+    EXPECT_EQ(seen.size(), expected.size());
 }
 
 TEST(EventJson, SpansDoublesAndReasons) {
-    const int points[] = {4, 9, 2, 7};
-    const int faces[] = {0, 1, 2, 3};
-    const int tris[] = {4, 9, 2, 4, 2, 7, 4, 7, 9, 9, 7, 2};
-    InitialSimplexEvent simplex;
-    simplex.points = points;
-    simplex.faces = faces;
-    simplex.face_vertices = tris;
-    simplex.pair_distance = 0.1 + 0.2;  // 0.30000000000000004: must survive the text
-    simplex.tolerance = 3.3306690738754696e-16;
-    json j = json::parse(event_to_json(simplex).dump());
-    EXPECT_EQ(j["type"], "initial_simplex");
-    EXPECT_EQ(j["points"], json({4, 9, 2, 7}));
-    EXPECT_EQ(j["face_vertices"].size(), 12u);
-    EXPECT_EQ(j["pair_distance"].get<double>(), 0.1 + 0.2);
-    EXPECT_EQ(j["tolerance"].get<double>(), 3.3306690738754696e-16);
+    const int faces[] = {0, 1};
+    const int sizes[] = {3, 4};
+    const int polygons[] = {4, 9, 2, 4, 2, 7, 8};
+    const Plane planes[] = {{{0, 0, 1}, 0.1 + 0.2}, {{1, 0, 0}, -3.3306690738754696e-16}};
+    FacesCreatedEvent made;
+    made.faces = faces, made.sizes = sizes, made.vertices = polygons, made.planes = planes;
+    json j = json::parse(event_to_json(made).dump());
+    EXPECT_EQ(j["type"], "faces_created");
+    EXPECT_EQ(j["sizes"], json({3, 4}));
+    EXPECT_EQ(j["vertices"].size(), 7u);
+    EXPECT_EQ(j["planes"][0][3].get<double>(), 0.1 + 0.2);  // 0.30000000000000004: must survive the text
+    EXPECT_EQ(j["planes"][1][3].get<double>(), -3.3306690738754696e-16);
+    EXPECT_EQ(event_to_json(made, 2)["type"], "edges_created");  // a 2-D run's words
 
     const HorizonEdge edges[] = {{1, 2, 10, 11, -2.5e-16}, {2, 3, 12, 13}};
     HorizonEvent horizon;
-    horizon.iteration = 5;
     horizon.edges = edges;
     j = event_to_json(horizon);
-    EXPECT_EQ(j["iteration"], 5);
     EXPECT_EQ(j["edges"][0]["outside_distance"].get<double>(), -2.5e-16);
     // Not recorded (a trace of format 1): null.
     EXPECT_EQ(j["edges"][1],
               json({{"tail", 2}, {"head", 3}, {"inside", 12}, {"outside", 13}, {"outside_distance", nullptr}}));
 
-    const int polygon[] = {1, 2, 3, 4};
-    const int removed[] = {8};
     const int also[] = {12};
     MergeEvent merge;
-    merge.iteration = 2;
     merge.face = 6;
     merge.absorbed = 7;
     merge.reason = MergeReason::Concave;
+    merge.rule = MergeRule::Corner;
     merge.distance = -1e-17;
-    merge.polygon = polygon;
-    merge.removed_vertices = removed;
     merge.also_absorbed = also;
     j = event_to_json(merge);
     EXPECT_EQ(j["reason"], "concave");
-    EXPECT_EQ(j["polygon"], json({1, 2, 3, 4}));
-    EXPECT_EQ(j["removed_vertices"], json({8}));
+    EXPECT_EQ(j["rule"], "corner");
     EXPECT_EQ(j["also_absorbed"], json({12}));
     EXPECT_EQ(j["distance"].get<double>(), -1e-17);
     merge.reason = MergeReason::Inverted;
@@ -1184,8 +1176,9 @@ TEST(EventJson, SpansDoublesAndReasons) {
     j = json::parse(event_to_json(vis).dump());
     EXPECT_EQ(j["distances"][1].get<double>(), 1.0 / 3.0);
 
-    PointsDiscardedEvent discarded;  // empty spans are empty arrays, not null
-    j = event_to_json(discarded);
+    PointsMovedEvent moved;  // empty spans are empty arrays, not null
+    j = event_to_json(moved);
+    EXPECT_EQ(j["status"], "interior");
     EXPECT_TRUE(j["points"].is_array());
     EXPECT_TRUE(j["points"].empty());
 }
@@ -1201,7 +1194,8 @@ TEST(EventJson, RealRunRoundTrips) {
         EXPECT_EQ(j["type"], event_type_name(e));
         EXPECT_EQ(json::parse(j.dump()), j);  // nothing lost in the text, doubles included
     }
-    EXPECT_EQ(event_to_json(log.events().front())["type"], "dimension");  // every run's first event
-    EXPECT_EQ(event_to_json(log.events()[1])["type"], "initial_simplex");
+    EXPECT_EQ(event_to_json(log.events().front())["type"], "stage");  // every run's first event
+    EXPECT_EQ(event_to_json(log.events().front())["kind"], "setup");
+    EXPECT_EQ(event_to_json(log.events()[2])["type"], "dimension");
     EXPECT_EQ(event_to_json(log.events().back())["type"], "done");
 }

@@ -132,38 +132,53 @@ TEST(Events, StreamHasTheDocumentedShape) {
     EventLog log;
     Hull hull = QuickHull3D().build(pts, {}, &log);
     const auto ev = log.events();
-    ASSERT_FALSE(ev.empty());
-    ASSERT_GE(ev.size(), 3u);
-    ASSERT_TRUE(std::holds_alternative<DimensionEvent>(ev[0]));
-    ASSERT_TRUE(std::holds_alternative<InitialSimplexEvent>(ev[1]));
+    ASSERT_GE(ev.size(), 6u);
+    // The setup stage: the search, the dimension, the simplex and its vertices.
+    const auto* setup = std::get_if<StageEvent>(&ev[0]);
+    ASSERT_TRUE(setup);
+    EXPECT_EQ(setup->kind, StageKind::Setup);
+    const auto* search = std::get_if<SimplexSearchEvent>(&ev[1]);
+    const auto* dim = std::get_if<DimensionEvent>(&ev[2]);
+    const auto* simplex = std::get_if<FacesCreatedEvent>(&ev[3]);
+    const auto* corners = std::get_if<PointsMovedEvent>(&ev[4]);
+    ASSERT_TRUE(search && dim && simplex && corners);
+    EXPECT_EQ(dim->dimension, 3);
+    EXPECT_EQ(dim->fallback, Fallback::None);
+    EXPECT_EQ(dim->tolerance, hull.tolerance);
+    EXPECT_EQ(std::set<int>(search->points.begin(), search->points.end()).size(), 4u);
+    EXPECT_GT(search->pair_distance, 0);
+    EXPECT_GT(search->line_distance, 0);
+    EXPECT_GT(search->plane_distance, hull.tolerance);
+    EXPECT_EQ(search->tolerance, hull.tolerance);
+    EXPECT_EQ(simplex->faces.size(), 4u);
+    EXPECT_EQ(simplex->planes.size(), 4u);
+    EXPECT_EQ(corners->status, PointStatus::Vertex);
+    EXPECT_EQ(std::set<int>(corners->points.begin(), corners->points.end()),
+              std::set<int>(search->points.begin(), search->points.end()));
     ASSERT_TRUE(std::holds_alternative<DoneEvent>(ev.back()));
-    const auto& dim = std::get<DimensionEvent>(ev[0]);
-    EXPECT_EQ(dim.dimension, 3);
-    EXPECT_EQ(dim.fallback, Fallback::None);
-    const auto& simplex = std::get<InitialSimplexEvent>(ev[1]);
-    EXPECT_TRUE(std::equal(dim.points.begin(), dim.points.end(), simplex.points.begin(),
-                           simplex.points.end()));
-    EXPECT_EQ(dim.plane_distance, simplex.plane_distance);
-    EXPECT_EQ(std::set<int>(simplex.points.begin(), simplex.points.end()).size(), 4u);
-    EXPECT_GT(simplex.pair_distance, 0);
-    EXPECT_GT(simplex.line_distance, 0);
-    EXPECT_GT(simplex.plane_distance, hull.tolerance);
-    EXPECT_EQ(simplex.tolerance, hull.tolerance);
+    const auto* finish = std::get_if<StageEvent>(&ev[ev.size() - 2]);
+    ASSERT_TRUE(finish);
+    EXPECT_EQ(finish->kind, StageKind::Finish);
 
     int iterations = 0, merges = 0;
     for (std::size_t i = 0; i < ev.size(); ++i) {
-        if (const auto* ep = std::get_if<ExtremePointEvent>(&ev[i])) {
+        if (const auto* stage = std::get_if<StageEvent>(&ev[i]); stage && stage->kind == StageKind::Iteration) {
             ++iterations;
-            EXPECT_EQ(ep->iteration, iterations);
+            EXPECT_EQ(stage->number, iterations);
+            // An iteration is narrated in order: extreme point, visible faces, horizon, the
+            // visible faces deleted, the cone created, its apex a vertex.
+            ASSERT_LT(i + 6, ev.size());
+            const auto* ep = std::get_if<ExtremePointEvent>(&ev[i + 1]);
+            const auto* vis = std::get_if<VisibleFacesEvent>(&ev[i + 2]);
+            const auto* hor = std::get_if<HorizonEvent>(&ev[i + 3]);
+            const auto* gone = std::get_if<FacesDeletedEvent>(&ev[i + 4]);
+            const auto* cone = std::get_if<FacesCreatedEvent>(&ev[i + 5]);
+            const auto* apex = std::get_if<PointsMovedEvent>(&ev[i + 6]);
+            ASSERT_TRUE(ep && vis && hor && gone && cone && apex);
             EXPECT_GT(ep->distance, hull.tolerance);
-            // An iteration is narrated in order: visible faces, horizon, cone.
-            ASSERT_LT(i + 3, ev.size());
-            const auto* vis = std::get_if<VisibleFacesEvent>(&ev[i + 1]);
-            const auto* hor = std::get_if<HorizonEvent>(&ev[i + 2]);
-            const auto* cone = std::get_if<NewFacesEvent>(&ev[i + 3]);
-            ASSERT_TRUE(vis && hor && cone);
             EXPECT_EQ(vis->faces.front(), ep->face);  // the walk starts at the picked face
             for (double d : vis->distances) EXPECT_GT(d, hull.tolerance);
+            EXPECT_TRUE(std::equal(vis->faces.begin(), vis->faces.end(), gone->faces.begin(), gone->faces.end()));
             // The horizon is one closed loop: each edge starts where the previous ended.
             for (std::size_t k = 0; k < hor->edges.size(); ++k)
                 EXPECT_EQ(hor->edges[k].head, hor->edges[(k + 1) % hor->edges.size()].tail);
@@ -172,19 +187,40 @@ TEST(Events, StreamHasTheDocumentedShape) {
                 EXPECT_LE(e.outside_distance, hull.tolerance) << "face " << e.outside;
                 EXPECT_EQ(std::count(vis->faces.begin(), vis->faces.end(), e.outside), 0) << "face " << e.outside;
             }
-            EXPECT_EQ(cone->faces.size(), hor->edges.size());
-            EXPECT_EQ(cone->apex, ep->point);
+            // The cone: a triangle on each horizon edge, to the extreme point, with its plane.
+            ASSERT_EQ(cone->faces.size(), hor->edges.size());
+            ASSERT_EQ(cone->planes.size(), cone->faces.size());
+            for (std::size_t k = 0; k < cone->faces.size(); ++k) {
+                EXPECT_EQ(cone->sizes[k], 3);
+                EXPECT_EQ(cone->vertices[3 * k + 2], ep->point);
+                EXPECT_NEAR(length(cone->planes[k].normal), 1.0, 1e-12);
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_LE(std::fabs(cone->planes[k].distance(pts[cone->vertices[3 * k + c]])), hull.tolerance);
+            }
+            EXPECT_EQ(apex->status, PointStatus::Vertex);
+            ASSERT_EQ(apex->points.size(), 1u);
+            EXPECT_EQ(apex->points[0], ep->point);
         }
         if (const auto* m = std::get_if<MergeEvent>(&ev[i])) {
             ++merges;
-            EXPECT_EQ(m->tolerance, hull.tolerance);
+            EXPECT_EQ(m->limit, hull.tolerance);
             if (m->reason == MergeReason::Coplanar) {
-                EXPECT_LE(std::fabs(m->distance), m->tolerance);
+                EXPECT_LE(std::fabs(m->distance), m->limit);
             }
             if (m->reason == MergeReason::Concave) {
-                EXPECT_GT(m->distance, m->tolerance);
+                EXPECT_GT(m->distance, m->limit);
             }
-            EXPECT_GE(m->polygon.size(), 3u);
+            EXPECT_EQ(m->rule == MergeRule::Repair, m->reason == MergeReason::Inverted);
+            // Its mutations follow: the absorbed faces deleted, the survivor reshaped first.
+            ASSERT_LT(i + 2, ev.size());
+            const auto* gone = std::get_if<FacesDeletedEvent>(&ev[i + 1]);
+            const auto* changed = std::get_if<FacesChangedEvent>(&ev[i + 2]);
+            ASSERT_TRUE(gone && changed);
+            ASSERT_EQ(gone->faces.size(), 1 + m->also_absorbed.size());
+            EXPECT_EQ(gone->faces[0], m->absorbed);
+            ASSERT_FALSE(changed->faces.empty());
+            EXPECT_EQ(changed->faces[0], m->face);
+            EXPECT_GE(changed->sizes[0], 3);
         }
     }
     EXPECT_EQ(iterations, hull.iterations);

@@ -189,7 +189,7 @@ TEST(RenderGolden, TwoDimensionalStep) {  // a 2-D input: edges for faces, seen 
 }
 
 TEST(RenderGolden, FlatInput) {  // 3-D points on a plane: the 2-D hull in that plane
-    Shot s = shoot("disc150.txt", "new_faces", 3);
+    Shot s = shoot("disc150.txt", "edges_created", 4);  // the third cone after the triangle
     EXPECT_EQ(s.dimension, 2);
     golden("flat_disc_new_faces", s);
 }

@@ -217,7 +217,9 @@ TEST(Replay, ForwardThenBackIsIdentical) {
 // events (event indices, -1 for none): what the engine's scan back from the current event
 // must find at every step, however the step was reached.
 struct ExpectedContext {
-    long ep = -1, visible = -1, horizon = -1, new_faces = -1, inverted = -1;
+    long stage = -1, ep = -1, visible = -1, horizon = -1, cone_deleted = -1, cone_made = -1, merge = -1,
+         inverted = -1;
+    int iteration = 0;
 };
 
 std::vector<ExpectedContext> expected_contexts(EventLog::Events events) {
@@ -226,18 +228,27 @@ std::vector<ExpectedContext> expected_contexts(EventLog::Events events) {
     for (std::size_t j = 0; j < events.size(); ++j) {
         const Event& e = events[j];
         const long at = static_cast<long>(j);
-        if (std::holds_alternative<ExtremePointEvent>(e)) {
-            c = ExpectedContext{};
-            c.ep = at;
-        } else if (std::holds_alternative<InitialSimplexEvent>(e) || std::holds_alternative<DimensionEvent>(e) ||
-                   std::holds_alternative<DoneEvent>(e)) {
-            c = ExpectedContext{};  // no iteration under way
-        } else if (c.ep >= 0) {
-            if (std::holds_alternative<VisibleFacesEvent>(e)) c.visible = at;
-            if (std::holds_alternative<HorizonEvent>(e)) c.horizon = at;
-            if (std::holds_alternative<NewFacesEvent>(e)) c.new_faces = at;
-            if (std::holds_alternative<InvertedFaceEvent>(e)) c.inverted = at;
+        if (const auto* stage = std::get_if<StageEvent>(&e)) {
+            c = ExpectedContext{};  // a new step of the algorithm
+            c.stage = at;
+            c.iteration = stage->number;
+        } else if (const auto* done = std::get_if<DoneEvent>(&e)) {
+            c.iteration = done->iterations;
         }
+        // A decision ends the merge (and, unless it is the repairing merge, the inverted face)
+        // of the events before it.
+        if (event_info(e).layer == Layer::Decision) {
+            const auto* m = std::get_if<MergeEvent>(&e);
+            c.merge = m ? at : -1;
+            if (std::holds_alternative<InvertedFaceEvent>(e)) c.inverted = at;
+            else if (!m || m->reason != MergeReason::Inverted) c.inverted = -1;
+        }
+        if (std::holds_alternative<ExtremePointEvent>(e)) c.ep = at;
+        if (std::holds_alternative<VisibleFacesEvent>(e)) c.visible = at;
+        if (std::holds_alternative<HorizonEvent>(e)) c.horizon = at;
+        // The cone: the first faces deleted and the first made after the horizon.
+        if (c.horizon >= 0 && c.cone_deleted < 0 && std::holds_alternative<FacesDeletedEvent>(e)) c.cone_deleted = at;
+        if (c.horizon >= 0 && c.cone_made < 0 && std::holds_alternative<FacesCreatedEvent>(e)) c.cone_made = at;
         out.push_back(c);
     }
     return out;
@@ -275,7 +286,8 @@ void expect_context_at(const Replay& replay, std::size_t k, const std::vector<Ex
     const Event& e = events[k - 1];
     const ExpectedContext& c = expected[k];
     ASSERT_EQ(s.event(), &e);
-    EXPECT_EQ(s.event_type(), event_type_names()[e.index()]);
+    EXPECT_EQ(s.event_type(), event_type_name(e, s.dimension()));
+    EXPECT_EQ(s.stage(), event_at<StageEvent>(events, c.stage));
     EXPECT_EQ(s.in_iteration(), c.ep >= 0);
     const auto* ep = event_at<ExtremePointEvent>(events, c.ep);
     EXPECT_EQ(s.extreme_point(), ep);
@@ -284,39 +296,37 @@ void expect_context_at(const Replay& replay, std::size_t k, const std::vector<Ex
     EXPECT_TRUE(same_span(s.visible_distances(),
                           part_of<VisibleFacesEvent>(events, c.visible, [](const auto& v) { return v.distances; })));
     EXPECT_TRUE(same_span(s.horizon(), part_of<HorizonEvent>(events, c.horizon, [](const auto& h) { return h.edges; })));
-    EXPECT_TRUE(
-        same_span(s.new_faces(), part_of<NewFacesEvent>(events, c.new_faces, [](const auto& n) { return n.faces; })));
+    EXPECT_TRUE(same_span(s.new_faces(),
+                          part_of<FacesCreatedEvent>(events, c.cone_made, [](const auto& n) { return n.faces; })));
     EXPECT_TRUE(same_span(s.deleted_faces(),
-                          part_of<NewFacesEvent>(events, c.new_faces, [](const auto& n) { return n.deleted_faces; })));
+                          part_of<FacesDeletedEvent>(events, c.cone_deleted, [](const auto& n) { return n.faces; })));
+    EXPECT_EQ(s.merge(), event_at<MergeEvent>(events, c.merge));
+    EXPECT_EQ(s.inverted_face(), event_at<InvertedFaceEvent>(events, c.inverted));
+    EXPECT_EQ(s.iteration(), c.iteration);
     const auto* merge = std::get_if<MergeEvent>(&e);
-    EXPECT_EQ(s.merge(), merge);
-    // The inverted face under repair: the current event, or the one the current merge repairs.
-    const bool repairing = std::holds_alternative<InvertedFaceEvent>(e) ||
-                           (merge != nullptr && merge->reason == MergeReason::Inverted);
-    EXPECT_EQ(s.inverted_face(), repairing ? event_at<InvertedFaceEvent>(events, c.inverted) : nullptr);
-    int iteration = ep != nullptr ? ep->iteration : 0;
-    if (const auto* d = std::get_if<DoneEvent>(&e)) iteration = d->iterations;
-    std::visit([&](const auto& x) {
-        if constexpr (requires { x.iteration; }) iteration = x.iteration;
-    }, e);
-    EXPECT_EQ(s.iteration(), iteration);
 
     if (const auto* v = std::get_if<VisibleFacesEvent>(&e)) {
-        for (int f : v->faces) EXPECT_TRUE(s.face_live(f));  // deleted at new_faces
+        for (int f : v->faces) EXPECT_TRUE(s.face_live(f));  // deleted after the horizon
     }
-    if (const auto* nf = std::get_if<NewFacesEvent>(&e)) {
-        for (int f : nf->faces) {
+    if (const auto* made = std::get_if<FacesCreatedEvent>(&e)) {
+        for (int f : made->faces) {
             ASSERT_TRUE(s.face_live(f));
             EXPECT_EQ(s.face_by_id(f).created_step, k);
-            EXPECT_EQ(s.face_by_id(f).created_iteration, nf->iteration);
+            EXPECT_EQ(s.face_by_id(f).created_iteration, c.iteration);
         }
-        for (int f : nf->deleted_faces) EXPECT_FALSE(s.face_live(f));
     }
-    if (merge != nullptr) {
-        ASSERT_TRUE(s.face_live(merge->face));
-        EXPECT_EQ(s.face_by_id(merge->face).polygon_step, k);
-        EXPECT_FALSE(s.face_live(merge->absorbed));
-        for (int f : merge->also_absorbed) EXPECT_FALSE(s.face_live(f));
+    if (const auto* gone = std::get_if<FacesDeletedEvent>(&e)) {
+        for (int f : gone->faces) EXPECT_FALSE(s.face_live(f));
+    }
+    if (const auto* changed = std::get_if<FacesChangedEvent>(&e)) {
+        for (int f : changed->faces) {
+            ASSERT_TRUE(s.face_live(f));
+            EXPECT_EQ(s.face_by_id(f).polygon_step, k);
+        }
+    }
+    if (merge != nullptr) {  // the decision: the faces are still as they were
+        EXPECT_TRUE(s.face_live(merge->face));
+        EXPECT_TRUE(s.face_live(merge->absorbed));
     }
     ASSERT_EQ(s.live_face_ids().size(), s.face_count());
     for (std::size_t i = 0; i < s.face_count(); ++i) {
@@ -450,7 +460,9 @@ TEST(Replay, ChangedPointsListEveryChange) {
             const auto listed = replay.state().changed_points();
             lists.emplace_back(listed.begin(), listed.end());
             changes += expect_changes_listed(here, next, listed, events[k - 1], k);
-            if (std::holds_alternative<MergeEvent>(events[k - 1]))
+            // A merge's hand-over: the coplanar move right after its faces_changed.
+            if (k >= 2 && std::holds_alternative<PointsMovedEvent>(events[k - 1]) &&
+                std::holds_alternative<FacesChangedEvent>(events[k - 2]))
                 for (std::size_t p = 0; p < next.face.size(); ++p)
                     handovers += here.status[p] == PointStatus::Coplanar && next.status[p] == PointStatus::Coplanar &&
                                  here.face[p] != next.face[p];
@@ -734,7 +746,7 @@ TEST(Trace, ErrorsNameTheProblem) {
     put_u32(v, 8, 99);
     EXPECT_NE(message_of(v).find("byte 8: unsupported trace format version 99"), std::string::npos) << message_of(v);
     put_u32(v, 8, 0);
-    EXPECT_NE(message_of(v).find("byte 8: unsupported trace format version 0 (this hullscope reads versions 1 to 2)"),
+    EXPECT_NE(message_of(v).find("byte 8: unsupported trace format version 0 (this hullscope reads versions 1 to 3)"),
               std::string::npos)
         << message_of(v);
     // A point count far beyond the file: refused before allocating.
@@ -749,15 +761,19 @@ TEST(Trace, ErrorsNameTheProblem) {
     flipped[count_at + 8 + 3] ^= 0x04;  // in the first point's x
     EXPECT_NE(message_of(flipped).find("checksum mismatch"), std::string::npos) << message_of(flipped);
 
-    // A face id out of range: the first event after the simplex is points_reassigned; make
-    // its first face an id never created.
+    // A face id out of range: in the first points_moved that names faces (the points assigned
+    // after the simplex), make the first face an id never created.
     Trace t = decode_trace(bytes, "t.trace");
-    std::size_t points_reassigned = 0;
-    while (!std::holds_alternative<PointsReassignedEvent>(t.log.events()[points_reassigned])) ++points_reassigned;
+    auto names_faces = [](const Event& e) {
+        const auto* moved = std::get_if<PointsMovedEvent>(&e);
+        return moved && !moved->faces.empty();
+    };
+    std::size_t assigned = 0;
+    while (!names_faces(t.log.events()[assigned])) ++assigned;
     EventLog bad;
     for (std::size_t i = 0; i < t.log.size(); ++i) {
-        if (i == points_reassigned) {
-            PointsReassignedEvent e = std::get<PointsReassignedEvent>(t.log.events()[i]);
+        if (i == assigned) {
+            PointsMovedEvent e = std::get<PointsMovedEvent>(t.log.events()[i]);
             std::vector<int> faces(e.faces.begin(), e.faces.end());
             faces[0] = 1000;
             e.faces = faces;
@@ -767,7 +783,7 @@ TEST(Trace, ErrorsNameTheProblem) {
         }
     }
     const std::string m = message_of(encode_trace(t.points, 3, {}, bad));
-    EXPECT_NE(m.find("(points_reassigned): face 1000 was never created"), std::string::npos) << m;
+    EXPECT_NE(m.find("(points_moved): faces: 1000 was never made"), std::string::npos) << m;
 }
 
 TEST(Trace, OpenRunReadsPointFilesAndTraces) {

@@ -55,8 +55,10 @@ TEST(Timeline, IterationJumpsLandOnIterationStarts) {
     Replay r = replay_of(gen::demo_points());
     const std::size_t last = r.step_count() - 1;
     auto starts = [&](std::size_t k) {
-        return k == last || (k > 0 && (std::holds_alternative<ExtremePointEvent>(r.events()[k - 1]) ||
-                                       std::holds_alternative<DoneEvent>(r.events()[k - 1])));
+        if (k == last) return true;
+        if (k == 0) return false;
+        const auto* stage = std::get_if<StageEvent>(&r.events()[k - 1]);  // an iteration, the finish
+        return (stage && stage->kind != StageKind::Setup) || std::holds_alternative<DoneEvent>(r.events()[k - 1]);
     };
     for (std::size_t k = 0; k <= last; ++k) {
         const std::size_t next = next_iteration_step(r, k);
@@ -147,9 +149,10 @@ TEST(Breakpoints, OnTypesIterationsAndTheValidator) {
     it.iterations = {3};
     auto k = it.next_hit(r, 0, r.step_count() - 1);
     ASSERT_TRUE(k);
-    const auto* ep = std::get_if<ExtremePointEvent>(&r.events()[*k - 1]);
-    ASSERT_TRUE(ep);
-    EXPECT_EQ(ep->iteration, 3);
+    const auto* stage = std::get_if<StageEvent>(&r.events()[*k - 1]);  // it stops where iteration 3 begins
+    ASSERT_TRUE(stage);
+    EXPECT_EQ(stage->kind, StageKind::Iteration);
+    EXPECT_EQ(stage->number, 3);
 
     Breakpoints invalid;
     invalid.invalid = true;
@@ -304,8 +307,8 @@ TEST(Inspect, AssignedPointsAreAboveTheirFaceAndFacesHaveOutwardPlanes) {
         const FaceReport f = inspect_face(r, id);
         ASSERT_TRUE(f.live);
         EXPECT_GT(f.area, 0);
-        EXPECT_NEAR(length(f.normal), 1.0, 1e-12);
-        for (const Vec3& q : r.points()) EXPECT_LE(dot(f.normal, q) - f.offset, 1e-9) << "face " << id;
+        EXPECT_NEAR(length(f.plane.normal), 1.0, 1e-12);
+        for (const Vec3& q : r.points()) EXPECT_LE(f.plane.distance(q), 1e-9) << "face " << id;
         EXPECT_TRUE(f.conflict.empty());
         EXPECT_GT(f.created_step, 0u);
         EXPECT_EQ(f.deleted_step, 0u);
@@ -364,7 +367,7 @@ TEST(Inspect, AFaceReportCoversItsWholeLife) {
         for (std::size_t at : {k - 1, std::size_t{0}}) {
             r.seek(at);
             const FaceReport f = inspect_face(r, m->absorbed);
-            EXPECT_EQ(f.deleted_step, k) << "face " << m->absorbed;
+            EXPECT_EQ(f.deleted_step, k + 1) << "face " << m->absorbed;  // by the merge's faces_deleted
             EXPECT_EQ(f.absorbed_by, m->face) << "face " << m->absorbed;
             EXPECT_FALSE(f.deleted_by(at));
         }
@@ -377,18 +380,33 @@ TEST(Inspect, AFaceReportCoversItsWholeLife) {
     EXPECT_TRUE(none.polygon.empty());
 }
 
-TEST(Inspect, PolygonPlane) {
+TEST(Inspect, PolygonArea) {
     const std::vector<Vec3> pts = {{0, 0, 1}, {2, 0, 1}, {2, 2, 1}, {0, 2, 1}};
-    const std::vector<int> square = {0, 1, 2, 3};
-    Vec3 n;
-    double offset = 0, area = 0;
-    polygon_plane(pts, square, n, offset, area);
-    EXPECT_NEAR(area, 4, 1e-15);
-    EXPECT_EQ(n, (Vec3{0, 0, 1}));
-    EXPECT_NEAR(offset, 1, 1e-15);
-    const std::vector<int> reversed = {3, 2, 1, 0};
-    polygon_plane(pts, reversed, n, offset, area);
-    EXPECT_EQ(n, (Vec3{0, 0, -1}));
+    EXPECT_NEAR(polygon_area(pts, std::vector<int>{0, 1, 2, 3}), 4, 1e-15);
+    EXPECT_NEAR(polygon_area(pts, std::vector<int>{3, 2, 1, 0}), 4, 1e-15);  // either winding
+    EXPECT_NEAR(polygon_area(pts, std::vector<int>{0, 2}), std::sqrt(8.0), 1e-15);  // a 2-D edge: its length
+    EXPECT_EQ(polygon_area(pts, std::vector<int>{0, 9, 2}), 0);  // not a point of the run
+}
+
+// The inspector's plane is the builder's, bit for bit: the one in the event that made the face.
+TEST(Inspect, FacePlaneIsTheBuildersOwn) {
+    Replay r = replay_of(gen::uniform_ball(400, 3));
+    std::map<int, Plane> made;
+    for (const Event& e : r.events())
+        if (const auto* c = std::get_if<FacesCreatedEvent>(&e))
+            for (std::size_t i = 0; i < c->faces.size(); ++i) made[c->faces[i]] = c->planes[i];
+    r.seek(r.step_count() / 3);
+    std::size_t compared = 0;
+    for (int id : r.state().live_face_ids()) {
+        const FaceReport f = inspect_face(r, id);
+        const ReplayFace now = r.state().face_by_id(id);
+        if (now.polygon_step != now.created_step) continue;  // reshaped since: a later plane
+        ASSERT_TRUE(made.count(id));
+        EXPECT_EQ(f.plane.normal, made[id].normal) << "face " << id;
+        EXPECT_EQ(f.plane.offset, made[id].offset) << "face " << id;
+        ++compared;
+    }
+    EXPECT_GT(compared, 10u);
 }
 
 TEST(Inspect, DecisionLinesCarryTheNumbers) {
@@ -399,10 +417,10 @@ TEST(Inspect, DecisionLinesCarryTheNumbers) {
         ASSERT_FALSE(lines.empty()) << k;  // every branch gives a line; the numbers are what counts
         if (k > 0)
             if (const auto* ep = std::get_if<ExtremePointEvent>(&r.events()[k - 1])) {
-                const std::string expected = hullscope::number_text(ep->distance) + " > tolerance " + hullscope::number_text(r.state().tolerance());
+                const std::string expected = distance_text(ep->distance, r.state().tolerance(), 3) + " > tolerance " + hullscope::number_text(r.state().tolerance());
                 EXPECT_NE(lines[0].find(expected), std::string::npos) << lines[0];
             }
-        if (const auto* m = r.state().merge()) {
+        if (const auto* m = k > 0 ? std::get_if<MergeEvent>(&r.events()[k - 1]) : nullptr) {
             char distance[32];
             std::snprintf(distance, sizeof distance, "%.3g", m->distance);
             EXPECT_NE(lines[0].find(distance), std::string::npos) << lines[0];
@@ -415,13 +433,13 @@ TEST(Inspect, DecisionLinesCarryTheNumbers) {
         const std::string le = " <= " + hullscope::number_text(r.state().tolerance());
         const auto* h = k > 0 ? std::get_if<HorizonEvent>(&r.events()[k - 1]) : nullptr;
         for (const HorizonEdge& e : h ? h->edges : std::span<const HorizonEdge>()) {
-            EXPECT_TRUE(has("| " + std::to_string(e.outside) + ": " + hullscope::number_text(e.outside_distance) + le))
+            EXPECT_TRUE(has("| " + std::to_string(e.outside) + ": " + distance_text(e.outside_distance, r.state().tolerance(), 3) + le))
                 << "step " << k << " face " << e.outside;
             EXPECT_TRUE(e.outside_distance <= r.state().tolerance());
         }
         if (k > 0 && k < r.events().size() && std::holds_alternative<VisibleFacesEvent>(r.events()[k - 1])) {
             for (const HorizonEdge& e : std::get<HorizonEvent>(r.events()[k]).edges)
-                EXPECT_TRUE(has("face " + std::to_string(e.outside) + ": " + hullscope::number_text(e.outside_distance) + le))
+                EXPECT_TRUE(has("face " + std::to_string(e.outside) + ": " + distance_text(e.outside_distance, r.state().tolerance(), 3) + le))
                     << "step " << k << " face " << e.outside;
         }
     }
@@ -433,20 +451,24 @@ TEST(Breakpoints, PlayWaitsForTheCheck) {
     Replay r = replay_of(gen::uniform_ball(300, 5));
     const EventLog::Events ev = r.events();
     std::size_t last_allowed = 0;
+    int it = 0;  // the stage the next event belongs to
     for (std::size_t i = 0; i < ev.size(); ++i) {
-        const int it = iteration_of(ev[i]);
-        if (std::holds_alternative<DoneEvent>(ev[i])) {
-            EXPECT_FALSE(checked_far_enough(ev[i], it)) << "done waits for the whole check";
+        r.seek(i);  // the next event is ev[i]
+        if (const auto* stage = std::get_if<StageEvent>(&ev[i])) it = stage->number;
+        if (std::holds_alternative<DoneEvent>(ev[i]) ||
+            (std::holds_alternative<StageEvent>(ev[i]) && std::get<StageEvent>(ev[i]).kind == StageKind::Finish)) {
+            EXPECT_FALSE(checked_far_enough(r, it)) << "the finish waits for the whole check";
             continue;
         }
-        EXPECT_TRUE(checked_far_enough(ev[i], it)) << "event " << i;
-        EXPECT_FALSE(checked_far_enough(ev[i], it - 1)) << "event " << i;
-        if (checked_far_enough(ev[i], 3)) last_allowed = i + 1;
+        EXPECT_TRUE(checked_far_enough(r, it)) << "event " << i;
+        EXPECT_FALSE(checked_far_enough(r, it - 1)) << "event " << i;
+        if (checked_far_enough(r, 3)) last_allowed = i + 1;
     }
     // Checked up to iteration 3, play goes no further than the step that ends it: the step
     // where a break in iteration 4 would be found.
     EXPECT_EQ(last_allowed, step_after_iteration(r, 3));
-    EXPECT_FALSE(checked_far_enough(ev[0], -1)) << "nothing before the simplex is checked";
+    r.seek(0);
+    EXPECT_FALSE(checked_far_enough(r, -1)) << "nothing before the setup is checked";
 }
 
 TEST(ViewControl, OrbitPanZoom) {
@@ -736,7 +758,7 @@ TEST(ViewControl, PickTheFrontFaceUnderTheCursor) {
         picked.insert(f);
         // The picked face faces the eye, and the ray meets it nearer than any other face it meets.
         const FaceReport report = inspect_face(r, f);
-        const glm::dvec3 n(report.normal.x, report.normal.y, report.normal.z);
+        const glm::dvec3 n(report.plane.normal.x, report.plane.normal.y, report.plane.normal.z);
         const Ray ray = pick_ray(c, viewport * 0.5f, viewport);
         EXPECT_LT(glm::dot(n, ray.direction), 0) << "face " << f << " faces away from the eye";
     }
@@ -983,8 +1005,9 @@ TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {
     ASSERT_LT(step, r.events().size());
     // The step is the last of iteration 10: the next event starts iteration 11 or ends the run.
     const Event& next = r.events()[step];
-    EXPECT_TRUE(std::holds_alternative<DoneEvent>(next) ||
-                (std::holds_alternative<ExtremePointEvent>(next) && std::get<ExtremePointEvent>(next).iteration == 11));
+    const auto* stage = std::get_if<StageEvent>(&next);
+    ASSERT_TRUE(stage);
+    EXPECT_TRUE(stage->kind == StageKind::Finish || (stage->kind == StageKind::Iteration && stage->number == 11));
 }
 
 }  // namespace

@@ -101,6 +101,7 @@ std::vector<std::uint32_t> filter_events(const Replay& replay, const EventFilter
 std::string event_label(const Event& event, int dimension) {
     std::string s(event_type_name(event, dimension));
     if (const auto* m = std::get_if<MergeEvent>(&event)) s += " (" + std::string(enum_name(m->reason)) + ")";
+    if (const auto* st = std::get_if<StageEvent>(&event)) s += " (" + stage_name(*st) + ")";
     return s;
 }
 
@@ -109,8 +110,7 @@ bool checked_far_enough(const Replay& replay, int checked) {
     if (next >= replay.events().size()) return true;
     const Event& e = replay.events()[next];
     if (std::holds_alternative<DoneEvent>(e)) return false;
-    if (const auto* st = std::get_if<StageEvent>(&e))
-        return st->kind == StageKind::Iteration ? st->number <= checked : st->kind != StageKind::Finish;
+    if (const auto* st = std::get_if<StageEvent>(&e)) return st->kind != StageKind::Finish && st->number <= checked;
     return replay.state().iteration() <= checked;
 }
 

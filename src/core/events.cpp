@@ -83,16 +83,24 @@ std::string ids(std::span<const int> v, std::size_t most = 6) {
 
 }  // namespace
 
+std::string stage_name(const StageEvent& stage) {
+    if (!stage.label.empty()) return std::string(stage.label);
+    switch (stage.kind) {
+        case StageKind::Setup: return "setup";
+        case StageKind::Finish: return "finish";
+        case StageKind::Iteration: return "iteration " + std::to_string(stage.number);
+        case StageKind::Step: break;
+    }
+    return "step " + std::to_string(stage.number);
+}
+
 std::string describe_event(const Event& event, int dimension) {
     const bool flat = dimension == 2;
     const char* face = flat ? "edge" : "face";
     const char* faces = flat ? "edges" : "faces";
     return std::visit(
         Overloaded{
-            [](const StageEvent& e) {
-                return e.label.empty() ? std::string(enum_name(e.kind)) + " " + std::to_string(e.number)
-                                       : std::string(e.label);
-            },
+            [](const StageEvent& e) { return stage_name(e); },
             [](const DimensionEvent& e) {
                 std::string s = "affine dimension " + std::to_string(e.dimension) + " of a " +
                                 std::to_string(e.input_dimension) + "-D input";

@@ -86,7 +86,7 @@ public:
 
     void convert(const OldDimension& e) {
         dropped_axis_ = e.dropped_axis;
-        stage(StageKind::Setup, 0, "setup");
+        stage(StageKind::Setup, 0);
         SimplexSearchEvent s;
         s.points = e.points, s.pair_distance = e.pair_distance, s.line_distance = e.line_distance;
         s.plane_distance = e.plane_distance, s.tolerance = e.tolerance;
@@ -104,7 +104,7 @@ public:
         moved(PointStatus::Vertex, e.points, {});
     }
     void convert(const OldExtreme& e) {
-        stage(StageKind::Iteration, e.iteration, "iteration " + std::to_string(e.iteration));
+        stage(StageKind::Iteration, e.iteration);
         ExtremePointEvent x;
         x.face = e.face, x.point = e.point, x.distance = e.distance;
         log_.on_event(x);
@@ -180,7 +180,7 @@ public:
     void convert(const OldCoplanar& e) { moved(PointStatus::Coplanar, e.points, e.faces); }
     void convert(const OldDiscarded& e) { moved(PointStatus::Interior, e.points, {}); }
     void convert(const DoneEvent& e) {
-        stage(StageKind::Finish, e.iterations, "done");
+        stage(StageKind::Finish, e.iterations);
         log_.on_event(e);
     }
 
@@ -188,9 +188,10 @@ private:
     bool point_ok(int p) const { return p >= 0 && static_cast<std::size_t>(p) < points_.size(); }
     bool face_ok(int f) const { return f >= 0 && static_cast<std::size_t>(f) < polygon_.size(); }
 
-    void stage(StageKind kind, int number, const std::string& label) {
+    // As the builder tells them: no label (readers name them from kind and number).
+    void stage(StageKind kind, int number) {
         StageEvent s;
-        s.kind = kind, s.number = number, s.label = label;
+        s.kind = kind, s.number = number;
         log_.on_event(s);
     }
     void moved(PointStatus status, std::span<const int> points, std::span<const int> faces) {

@@ -383,17 +383,20 @@ void Replay::Impl::refresh_context() {
     bool decided = false;             // a decision met between the current event and here
     bool decided_but_repair = false;  // one that is not an inverted face's repairing merge
     long cone_deleted = -1, cone_made = -1;
+    const DoneEvent* done = nullptr;  // the current event, at the end: its count is the number
     for (std::size_t j = step; j-- > 0;) {
         const Event& ev = event(j);
         const long at = static_cast<long>(j);
         if (const auto* stage = std::get_if<StageEvent>(&ev)) {
             ctx.stage = at;
-            ctx.iteration = stage->number;
+            ctx.iteration = done ? done->iterations : stage->number;
             break;
         }
-        if (const auto* done = std::get_if<DoneEvent>(&ev)) {
-            ctx.iteration = done->iterations;
-            break;
+        if (const auto* d = std::get_if<DoneEvent>(&ev)) {
+            if (done || j + 1 != step) break;  // an earlier run's end (a stream without stages)
+            done = d;
+            ctx.iteration = d->iterations;
+            continue;
         }
         if (const auto* m = std::get_if<MergeEvent>(&ev)) {
             if (!decided) ctx.merge = at;

@@ -49,7 +49,7 @@ run "hull cube_ascii.ply" 0 "$HS" hull "$DATA/cube_ascii.ply" && expect "cube_as
 run "hull - <cube.off (by content)" 0 "$HS" hull - <"$DATA/cube.off" && expect "stdin OFF: the cube" "last['points'] == 8 and $cube"
 run "hull - <cube.obj (by content)" 0 "$HS" hull - <"$DATA/cube.obj" && expect "stdin OBJ: the cube" "last['points'] == 9 and $cube"
 run "events cube_ascii.ply" 0 "$HS" events "$DATA/cube_ascii.ply" &&
-    expect "events of a PLY: dimension, simplex, ..., done" 'json.loads(lines[0])["type"] == "dimension" and json.loads(lines[1])["type"] == "initial_simplex" and last["type"] == "done"'
+    expect "events of a PLY: the header, setup, ..., done" '"hullscope_stream" in json.loads(lines[0]) and json.loads(lines[1])["type"] == "stage" and json.loads(lines[3])["type"] == "dimension" and last["type"] == "done"'
 
 # A binary PLY written here: a double x, float y and z, scalar properties of every other type
 # around them, an element before the vertices and faces after them; the cube plus a point inside.
@@ -142,11 +142,14 @@ python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["counts"][
 # ---- events -----------------------------------------------------------------------------------
 
 run "events cube8.xyz" 0 "$HS" events "$DATA/cube8.xyz" &&
-    expect "events: JSON lines with a type, dimension and simplex first, done last" \
-        'len(lines) > 3 and all(isinstance(json.loads(l), dict) and "type" in json.loads(l) for l in lines)
-         and json.loads(lines[0])["type"] == "dimension"
-         and json.loads(lines[0])["dimension"] == 3 and json.loads(lines[0])["fallback"] == "none"
-         and json.loads(lines[1])["type"] == "initial_simplex" and json.loads(lines[-1])["type"] == "done"'
+    expect "events: the stream header, then JSON lines with a type: setup, search, dimension, simplex first, done last" \
+        'len(lines) > 6 and json.loads(lines[0])["hullscope_stream"] == 3 and len(json.loads(lines[0])["points"]) == 12
+         and all(isinstance(json.loads(l), dict) and "type" in json.loads(l) for l in lines[1:])
+         and json.loads(lines[1])["type"] == "stage" and json.loads(lines[1])["kind"] == "setup"
+         and json.loads(lines[2])["type"] == "simplex_search" and json.loads(lines[3])["type"] == "dimension"
+         and json.loads(lines[3])["dimension"] == 3 and json.loads(lines[3])["fallback"] == "none"
+         and json.loads(lines[4])["type"] == "faces_created" and len(json.loads(lines[4])["planes"]) == 4
+         and json.loads(lines[-1])["type"] == "done"'
 cp "$TMP/out" "$TMP/events1"
 run "events again" 0 "$HS" events "$DATA/cube8.xyz"
 cmp -s "$TMP/out" "$TMP/events1" && pass "events are byte-identical twice" || fail "events are byte-identical twice"
@@ -264,10 +267,10 @@ back = list(reversed(f1[1:]))
 assert any(back[k:] + back[:k] == f0[1:] for k in range(4)), (f0, f1)
 EOF
 run "coplanar points, events" 0 "$HS" events "$TMP/flat.xyz" &&
-    expect "coplanar events: a dimension event with the fall-back, then a 2-D run" \
-        'json.loads(lines[0])["type"] == "dimension" and json.loads(lines[0])["fallback"] == "polygon"
-         and json.loads(lines[0])["dimension"] == 2 and len(json.loads(lines[1])["points"]) == 3
-         and last["type"] == "done" and last["vertices"] == 4'
+    expect "coplanar events: a dimension event with the fall-back, then a 2-D run in edges" \
+        'json.loads(lines[3])["type"] == "dimension" and json.loads(lines[3])["fallback"] == "polygon"
+         and json.loads(lines[3])["dimension"] == 2 and len(json.loads(lines[4])["points"]) == 3
+         and json.loads(lines[5])["type"] == "edges_created" and last["type"] == "done" and last["vertices"] == 4'
 
 FILE=same.xyz points "1 2 3" "1 2 3" "1 2 3" "1 2 3" "1 2 3"
 run "coincident points" 0 "$HS" hull "$TMP/same.xyz" &&
@@ -279,8 +282,9 @@ run "collinear points --check" 0 "$HS" hull "$TMP/line.xyz" --check &&
         'last["affine_dimension"] == 1 and last["fallback"] == "segment" and last["vertices"] == 2
          and last["faces"] == 0 and "segment from point 0 to point 4" in err'
 run "collinear events" 0 "$HS" events "$TMP/line.xyz" &&
-    expect "collinear events: dimension then done" \
-        'len(lines) == 2 and json.loads(lines[0])["fallback"] == "segment" and sorted(json.loads(lines[0])["points"][:2]) == [0, 4]'
+    expect "collinear events: setup, search, dimension, the end points, finish, done" \
+        'len(lines) == 7 and json.loads(lines[3])["fallback"] == "segment" and sorted(json.loads(lines[2])["points"][:2]) == [0, 4]
+         and json.loads(lines[4])["status"] == "vertex" and sorted(json.loads(lines[4])["points"]) == [0, 4] and last["type"] == "done"'
 
 FILE=none.xyz points "3" "0"
 run "no points" 4 "$HS" hull "$TMP/none.xyz" && expect "no points: says so" '"no points" in err'
@@ -519,11 +523,11 @@ run "trace cube8.xyz --out" 0 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/cube8.tr
         'len(lines) == 1 and last["status"] == "ok" and (last["vertices"], last["faces"], last["edges"]) == (8, 6, 12)
          and last["events"] > 3 and last["out"].endswith("cube8.trace") and last["ms"] >= 0
          and __import__("os").path.getsize(last["out"]) == last["bytes"]'
-python3 - "$TMP/cube8.trace" <<'EOF' && pass "cube8.trace: magic, version 2, 3-D, 12 points" || fail "cube8.trace: magic, version 2, 3-D, 12 points"
+python3 - "$TMP/cube8.trace" <<'EOF' && pass "cube8.trace: magic, version 3, 3-D, 12 points" || fail "cube8.trace: magic, version 3, 3-D, 12 points"
 import struct, sys
 b = open(sys.argv[1], "rb").read()
 assert b[:8] == b"HSTRACE\x1a", b[:8]
-assert struct.unpack_from("<II", b, 8) == (2, 3)
+assert struct.unpack_from("<II", b, 8) == (3, 3)
 n = struct.unpack_from("<I", b, 24)[0]
 assert struct.unpack_from("<Q", b, 28 + n)[0] == 12
 EOF
@@ -650,15 +654,15 @@ print(json.dumps({"target": [pts[p][i] - (lo[i] / 2 + hi[i] / 2) for i in range(
 # ---- render for CI: stable colours, captions to order, --compare against a golden ---------------
 
 BALL="$DATA/../golden/inputs/ball200.txt"
-# Step 32 only sorts points (points_reassigned): the faces keep their colours, so the view right
+# Step 50 only sorts 8 points (points_moved): the faces keep their colours, so the view right
 # of the caption and legend changes in a few points' pixels, not in every face's.
-"$HS" render "$BALL" --step 31 --out "$TMP/st31.png" >/dev/null 2>&1
-"$HS" render "$BALL" --step 32 --out "$TMP/st32.png" >/dev/null 2>&1
+"$HS" render "$BALL" --step 49 --out "$TMP/st31.png" >/dev/null 2>&1
+"$HS" render "$BALL" --step 50 --out "$TMP/st32.png" >/dev/null 2>&1
 n=$(compare -metric AE -fuzz 2% "$TMP/st31.png[860x720+420+0]" "$TMP/st32.png[860x720+420+0]" null: 2>&1 | cut -d' ' -f1)
 [[ "$n" =~ ^[0-9]+$ && $n -lt 1000 ]] && pass "render: one more step recolours no face ($n pixels differ)" ||
     fail "render: one more step recolours no face" "differing pixels: $n"
 run "render --event with a misspelt type" 2 "$HS" render "$BALL" --event horizn:1 --out "$TMP/x.png" &&
-    expect "misspelt --event: the valid types named" '"horizn" in err and "not an event type" in err and "horizon, new_faces" in err'
+    expect "misspelt --event: the valid types named" '"horizn" in err and "not an event type" in err and "horizon, merge" in err'
 "$HS" trace "$BALL" --out "$TMP/ball.trace" >/dev/null 2>&1
 "$HS" render "$BALL" --event horizon:3 --caption-name ball --out "$TMP/golden.png" >/dev/null 2>&1
 run "render --compare: the same step from the trace, the same name" 0 "$HS" render - --event horizon:3 --caption-name ball \

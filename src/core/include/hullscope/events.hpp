@@ -388,6 +388,8 @@ std::string_view event_type_name(const Event& event, int dimension = 3);
 int event_type_index(std::string_view name);
 // Every type's name, ", " between them, for messages that list them.
 std::string event_type_list();
+// A stage's label, or what its kind and number say: "setup", "iteration 12", "finish", "step 3".
+std::string stage_name(const StageEvent& stage);
 // One sentence on an event, with its numbers ("face 12 absorbs 9 (coplanar, centroid 3e-17
 // against 6.7e-16)"), in the words of a run of `dimension`, for captions and event lists.
 std::string describe_event(const Event& event, int dimension = 3);
