@@ -28,6 +28,9 @@ hullscope_test(test_fuzz_cases test_fuzz_cases.cpp)    # what the hull fuzzer fo
 hullscope_test(test_event_goldens test_event_goldens.cpp)  # event streams, exactly as committed
 hullscope_test(test_corpus test_corpus.cpp)            # ../shared/corpus cases and Jolt clouds
 hullscope_test(test_io test_io.cpp)                    # readers, writers, event JSON
+hullscope_test(test_event_schema test_event_schema.cpp)  # the JSON Schema against the field tables
+target_compile_definitions(test_event_schema PRIVATE
+  HULLSCOPE_EVENT_SCHEMA="${PROJECT_SOURCE_DIR}/src/io/event_stream.schema.json")
 hullscope_test(test_point_writer test_point_writer.cpp)  # point files as `reduce` writes them
 hullscope_test(test_reduce test_reduce.cpp)            # ddmin and the point-set reduction
 target_link_libraries(test_reduce PRIVATE hullscope_reduce)
@@ -79,6 +82,10 @@ if(HULLSCOPE_HAVE_PEERS)
 else()
   message(STATUS "bench_hull: no akuukka/Jolt in ${HULLSCOPE_PEERS_DIR}; their columns are left out")
 endif()
+
+# A naive QuickHull from outside, instrumented with src/emit/hullscope_emit.h: its streams checked,
+# traced, drawn and viewed.
+add_subdirectory(naive_hull)
 
 # libFuzzer targets (clang only): tests/fuzz/README.md.
 if(HULLSCOPE_FUZZ)

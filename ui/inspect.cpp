@@ -61,7 +61,8 @@ std::vector<int> stage_numbers(const Replay& replay) {
     return out;
 }
 
-std::string point_event_text(const Event& e, int point, double tolerance, int* assigned_to, int digits) {
+std::string point_event_text(const Event& e, int point, double tolerance, int* assigned_to, int digits, int dimension) {
+    const char* face = dimension == 2 ? "edge" : "face";
     return std::visit(
         Overloaded{
             [&](const SimplexSearchEvent& x) {
@@ -69,7 +70,7 @@ std::string point_event_text(const Event& e, int point, double tolerance, int* a
             },
             [&](const ExtremePointEvent& x) {
                 return x.point == point ? "the extreme point, " + distance_text(x.distance, tolerance, digits) + " above " +
-                                              id("face", x.face)
+                                              id(face, x.face)
                                         : "";
             },
             [&](const PointsMovedEvent& x) {
@@ -79,8 +80,8 @@ std::string point_event_text(const Event& e, int point, double tolerance, int* a
                 switch (x.status) {
                     case PointStatus::Assigned:
                         if (assigned_to) *assigned_to = f;
-                        return "assigned to " + id("face", f);
-                    case PointStatus::Coplanar: return "coplanar with " + id("face", f);
+                        return "assigned to " + id(face, f);
+                    case PointStatus::Coplanar: return "coplanar with " + id(face, f);
                     case PointStatus::Interior: return std::string("interior: inside the hull");
                     case PointStatus::Vertex: return std::string("a hull vertex");
                     case PointStatus::Unprocessed: return std::string("unprocessed again");
@@ -189,7 +190,7 @@ PointReport inspect_point(const Replay& replay, int point, int digits) {
     const std::vector<int> stages = stage_numbers(replay);
     for (std::size_t i = 0; i < events.size(); ++i) {
         int assigned_to = -1;
-        std::string what = point_event_text(events[i], point, r.tolerance, &assigned_to, digits);
+        std::string what = point_event_text(events[i], point, r.tolerance, &assigned_to, digits, replay.state().dimension());
         if (what.empty()) continue;
         if (assigned_to >= 0) r.faces_assigned.push_back(assigned_to);
         r.history.push_back({i + 1, stages[i], std::move(what)});

@@ -68,7 +68,8 @@ void update_face_report(const Replay& replay, FaceReport& r);
 // What event `e` did to a point or a face, as their histories say it; "" when it did not concern
 // them. The breakpoints on points and faces stop where these are not empty. A reassignment also
 // gives the face the point went to in *assigned_to.
-std::string point_event_text(const Event& e, int point, double tolerance, int* assigned_to = nullptr, int digits = 3);
+std::string point_event_text(const Event& e, int point, double tolerance, int* assigned_to = nullptr, int digits = 3,
+                             int dimension = 3);
 std::string face_event_text(const Event& e, int face, double tolerance, int dimension = 3, int digits = 3);
 
 // The current event's decision with its numbers, one line each: the extreme point's distance,

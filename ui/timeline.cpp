@@ -55,7 +55,7 @@ std::string Breakpoints::hit(const Replay& replay, std::size_t step) const {
         return "iteration " + std::to_string(st->number);
     const double tolerance = replay.state().tolerance();
     for (int p : points)
-        if (std::string what = point_event_text(e, p, tolerance); !what.empty()) return "point " + std::to_string(p) + ": " + what;
+        if (std::string what = point_event_text(e, p, tolerance, nullptr, 3, dimension); !what.empty()) return "point " + std::to_string(p) + ": " + what;
     for (int f : faces)
         if (std::string what = face_event_text(e, f, tolerance, dimension); !what.empty())
             return (dimension == 2 ? "edge " : "face ") + std::to_string(f) + ": " + what;

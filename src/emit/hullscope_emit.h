@@ -204,6 +204,8 @@ static inline int hse__double(hse_writer* w, double v) {
     if (isnan(v)) return hse__puts(w, "null");
     if (isinf(v)) return hse__puts(w, v > 0 ? "\"inf\"" : "\"-inf\"");
     if (w->decimal) {
+        /* "-0" would be read as the integer 0, losing the sign. */
+        if (v == 0 && signbit(v)) return hse__puts(w, "-0.0");
         hse__decimal_double(v, buf);
         return hse__puts(w, buf);
     }

@@ -508,7 +508,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
     if (options.iteration) draw_iteration(polygon, hl);
     if (options.selected_face >= 0 && live_polygon(options.selected_face, polygon)) {
         outline(scene.top_segments, polygon, kSelected, hl + 1);
-        marks.push_back({LegendEntry::Mark::Line, kSelected, "selected face " + std::to_string(options.selected_face)});
+        marks.push_back({LegendEntry::Mark::Line, kSelected,
+                         std::string(flat ? "selected edge " : "selected face ") + std::to_string(options.selected_face)});
     }
     if (valid(options.selected_point)) {
         scene.top_points.push_back({at(options.selected_point), 14.0f * scale, kSelected});
@@ -545,7 +546,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             const char* name;
         };
         for (const Kind& k : {Kind{PointStatus::Vertex, kVertex, "vertex"},
-                              Kind{PointStatus::Assigned, ramp(0.5f), "outside (its face's colour)"},
+                              Kind{PointStatus::Assigned, ramp(0.5f),
+                                   flat ? "outside (its edge's colour)" : "outside (its face's colour)"},
                               Kind{PointStatus::Coplanar, kCoplanar, "coplanar"},
                               Kind{PointStatus::Unprocessed, kUnprocessed, "unprocessed"},
                               Kind{PointStatus::Interior, kInterior, "interior"}})
@@ -559,7 +561,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         }
         if (orphans > 0)
             overlay.legend.push_back({LegendEntry::Mark::Dot, kOrphan,
-                                      "outside a deleted face  " + std::to_string(orphans)});
+                                      std::string(flat ? "outside a deleted edge  " : "outside a deleted face  ") +
+                                          std::to_string(orphans)});
         overlay.legend.insert(overlay.legend.end(), marks.begin(), marks.end());
         if (!faces.empty()) {
             overlay.ramp = face_age_ramp();

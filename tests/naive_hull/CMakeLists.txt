@@ -15,3 +15,7 @@ hullscope_warnings(naive_quickhull)
 add_test(NAME naive_hull COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_naive_hull.sh $<TARGET_FILE:hullscope>
                                  $<TARGET_FILE:naive_quickhull> ${repo_dir}/src/io/event_stream.schema.json)
 set_tests_properties(naive_hull PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=2")
+
+# The emitter compiled as C++ and read back by hullscope's reader, every event type.
+hullscope_test(test_emit test_emit.cpp)
+target_include_directories(test_emit PRIVATE ${repo_dir}/src/emit)
