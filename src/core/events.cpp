@@ -178,18 +178,19 @@ std::string describe_event(const Event& event, int dimension) {
 // ---- EventLog ---------------------------------------------------------------------------------
 
 // Blocks of raw bytes that never move once allocated; a span is kept whole inside one block.
-// Not zeroed: every byte handed out is written by the copy at once. Big blocks (big_memory.hpp)
-// so that a long run's log is faulted in by huge pages: page faults were a tenth of a logged build.
+// Not zeroed: every byte handed out is written by the copy at once. Blocks grow from 64 KiB to
+// 2 MiB, so that a small run's log costs little and a long run's is faulted in by huge pages
+// (big_memory.hpp): page faults were a tenth of a logged build of 10^5 points.
 struct EventLog::Arena {
-    static constexpr std::size_t kBlock = 2 << 20;
+    static constexpr std::size_t kFirstBlock = 64 << 10, kBlock = 2 << 20;
     struct Free {
         void operator()(std::byte* p) const { free_big_block(p); }
     };
     using Block = std::unique_ptr<std::byte[], Free>;
     static Block block(std::size_t bytes) { return Block(static_cast<std::byte*>(allocate_big_block(bytes, 16))); }
     std::vector<Block> blocks;  // the last one is being filled
-    std::vector<Block> large;   // spans bigger than a block, one each
-    std::size_t used = kBlock;
+    std::vector<Block> large;   // spans bigger than the largest block, one each
+    std::size_t used = 0, size = 0;  // of the last block
 
     void* allocate(std::size_t bytes) {
         bytes = (bytes + 15) & ~std::size_t(15);
@@ -197,8 +198,9 @@ struct EventLog::Arena {
             large.push_back(block(bytes));
             return large.back().get();
         }
-        if (used + bytes > kBlock) {
-            blocks.push_back(block(kBlock));
+        if (used + bytes > size) {
+            size = std::min(kBlock, std::max({kFirstBlock, 2 * size, bytes}));
+            blocks.push_back(block(size));
             used = 0;
         }
         void* p = blocks.back().get() + used;
