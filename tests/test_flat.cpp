@@ -237,9 +237,9 @@ TEST(Flat, CollinearGivesTheEndPoints) {
     std::sort(ends.begin(), ends.end());
     EXPECT_EQ(hull.vertices, ends);
     EXPECT_NE(hull.message.find("collinear"), std::string::npos) << hull.message;
-    // setup stage, search, dimension, the end points as vertices, finish stage, done.
+    // setup stage, search, dimension, the end points as vertices, the rest inside, finish, done.
     const auto ev = log.events();
-    ASSERT_EQ(ev.size(), 6u);
+    ASSERT_EQ(ev.size(), 7u);
     const auto& search = std::get<SimplexSearchEvent>(ev[1]);
     const auto& dim = std::get<DimensionEvent>(ev[2]);
     EXPECT_EQ(dim.dimension, 1);
@@ -251,8 +251,11 @@ TEST(Flat, CollinearGivesTheEndPoints) {
     const auto& vertices = std::get<PointsMovedEvent>(ev[3]);
     EXPECT_EQ(vertices.status, PointStatus::Vertex);
     EXPECT_EQ(std::vector<int>(vertices.points.begin(), vertices.points.end()), ends);
-    EXPECT_EQ(std::get<StageEvent>(ev[4]).kind, StageKind::Finish);
-    EXPECT_EQ(std::get<DoneEvent>(ev[5]).vertices, 2);
+    const auto& inside = std::get<PointsMovedEvent>(ev[4]);
+    EXPECT_EQ(inside.status, PointStatus::Interior);
+    EXPECT_EQ(inside.points.size(), pts.size() - 2);
+    EXPECT_EQ(std::get<StageEvent>(ev[5]).kind, StageKind::Finish);
+    EXPECT_EQ(std::get<DoneEvent>(ev[6]).vertices, 2);
 }
 
 TEST(Flat, DuplicatesAndNearDuplicatesAreOneVertex) {

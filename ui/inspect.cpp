@@ -92,7 +92,7 @@ std::string point_event_text(const Event& e, int point, double tolerance, int* a
             [&](const PointsAddedEvent& x) { return find(x.points, point) >= 0 ? std::string("added to the input") : ""; },
             [&](const HorizonEvent& x) {
                 for (const HorizonEdge& h : x.edges)
-                    if (h.tail == point && h.head != point) return std::string("on the horizon");
+                    if (h.tail == point) return std::string("on the horizon");  // 2-D: tail == head, the end vertex
                 return std::string();
             },
             [](const auto&) { return std::string(); },

@@ -63,9 +63,11 @@ int CheckCommand::run() const {
     std::vector<Vec3> points;
     EventLog built;
     const EventLog* log = &built;
+    StreamCheckOptions options;
     if (auto* trace = std::get_if<Trace>(&input)) {
         points = std::move(trace->points);
         log = &trace->log;
+        options.tolerance = trace->options.tolerance;
         if (o.eps > 0) {
             std::cerr << "hullscope check: --eps applies to point files; a stream is judged as recorded\n";
             return kUsage;
@@ -75,7 +77,6 @@ int CheckCommand::run() const {
         QuickHull3D().build(in.points, in.options, &built);
         points = std::move(in.points);
     }
-    StreamCheckOptions options;
     options.factor = o.factor;
     const StreamCheckReport report = check_stream(points, *log, options);
     nlohmann::ordered_json line = {{"check", report.ok() ? "passed" : "failed"}, {"points", points.size()},
@@ -84,7 +85,7 @@ int CheckCommand::run() const {
         line["finding"] = {{"what", f->what}, {"detail", f->detail}, {"step", f->step}, {"stage", f->stage}};
         if (f->face >= 0) line["finding"]["face"] = f->face;
         if (f->point >= 0) line["finding"]["point"] = f->point;
-        if (f->limit > 0) line["finding"]["distance"] = f->distance, line["finding"]["limit"] = f->limit;
+        if (f->has_distance) line["finding"]["distance"] = f->distance, line["finding"]["limit"] = f->limit;
         if (f->what == "incomplete") line["still_outside"] = report.still_outside;
         std::cerr << "hullscope check: step " << f->step << " (stage " << f->stage << "): " << f->what << ": "
                   << f->detail << '\n';

@@ -152,6 +152,13 @@ void Narrator::tell_fall_back(const DimensionFacts& facts, std::span<const int> 
     dimension_pending_ = false;  // the 2-D run found no triangle
     tell_dimension(facts);
     if (!hull_vertices.empty()) tell_moved(PointStatus::Vertex, hull_vertices);
+    // Every other point lies on the segment, or at the point, within the tolerance: inside.
+    std::vector<char> vertex(point_count_, 0);
+    for (int v : hull_vertices) vertex[static_cast<std::size_t>(v)] = 1;
+    ids_.clear();
+    for (std::size_t p = 0; p < point_count_; ++p)
+        if (!vertex[p]) ids_.push_back(static_cast<int>(p));
+    if (!ids_.empty()) tell_moved(PointStatus::Interior, ids_);
     tell_stage(StageKind::Finish, 0);
     DoneEvent done;
     done.vertices = static_cast<int>(hull_vertices.size());
@@ -160,7 +167,6 @@ void Narrator::tell_fall_back(const DimensionFacts& facts, std::span<const int> 
 }
 
 void Narrator::tell_extreme_point(int iteration, int face_id, int point, double distance) {
-    iteration_ = iteration;
     tell_stage(StageKind::Iteration, iteration);
     ExtremePointEvent ev;
     ev.face = face_id;
@@ -194,6 +200,12 @@ MoveCursors Narrator::reserve_moves(const HalfEdgeMesh& mesh, std::span<const in
 }
 
 void Narrator::tell_moves() {
+    if (dropped_axis_ >= 0)  // a 2-D run
+        for (std::size_t i = 0; i < moves_.coplanar.size(); ++i) {
+            const auto edge = static_cast<std::size_t>(moves_.coplanar_to[i]);
+            if (edge >= collinear_.size()) collinear_.resize(edge + 1);
+            collinear_[edge].push_back(moves_.coplanar[i]);
+        }
     if (!moves_.assigned.empty()) tell_moved(PointStatus::Assigned, moves_.assigned, moves_.assigned_to);
     if (!moves_.discarded.empty()) tell_moved(PointStatus::Interior, moves_.discarded);
     if (!moves_.coplanar.empty()) tell_moved(PointStatus::Coplanar, moves_.coplanar, moves_.coplanar_to);
@@ -280,8 +292,8 @@ void Narrator::tell_inverted(const HalfEdgeMesh& mesh, int face, const Vec3& ref
 }
 
 // The decision, then what it did: the absorbed faces deleted; the survivor and the faces that
-// lost a vertex to it reshaped; the absorbed faces' coplanar points now the survivor's; the
-// vertices between them inside.
+// lost a vertex to it reshaped; the points of those refitted sorted against their new planes;
+// the absorbed faces' coplanar points now the survivor's; the vertices between them inside.
 void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, MergeRule rule,
                           double distance, double limit, std::span<const int> also_absorbed_ids,
                           std::span<const int> removed_vertices) {
@@ -315,6 +327,7 @@ void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, M
     changed.planes = planes_;
     listener_->on_event(changed);
 
+    tell_moves();  // the points of faces refitted against their new planes
     if (!handed_.empty()) {
         ids_.assign(handed_.size(), survivor);
         tell_moved(PointStatus::Coplanar, handed_, ids_);
@@ -380,6 +393,20 @@ void Narrator::tell_edges(int apex, const int (&ids)[2], const int (&vertices)[4
     const int vertex[1] = {apex};
     tell_moved(PointStatus::Vertex, vertex);
     if (!removed_vertices.empty()) tell_moved(PointStatus::Interior, removed_vertices);
+    // The visible edges' collinear points are inside the two new edges now.
+    take_collinear(deleted_ids_, collinear_out_);
+    if (!collinear_out_.empty()) tell_moved(PointStatus::Interior, collinear_out_);
+}
+
+// The collinear points told of the edges, into out; the edges keep none.
+void Narrator::take_collinear(std::span<const int> edge_ids, std::vector<int>& out) {
+    out.clear();
+    for (int id : edge_ids) {
+        const auto e = static_cast<std::size_t>(id);
+        if (e >= collinear_.size()) continue;
+        out.insert(out.end(), collinear_[e].begin(), collinear_[e].end());
+        collinear_[e] = {};
+    }
 }
 
 // In 2-D the test is the shared vertex against the chord of its neighbours (rule corner).
@@ -403,6 +430,16 @@ void Narrator::tell_edge_merge(int survivor_id, const int (&polygon)[2], int abs
     changed.vertices = polygon;
     changed.planes = plane;
     listener_->on_event(changed);
+    // The absorbed edge's collinear points lie along the survivor now.
+    take_collinear(gone, collinear_out_);
+    if (!collinear_out_.empty()) {
+        ids_.assign(collinear_out_.size(), survivor_id);
+        tell_moved(PointStatus::Coplanar, collinear_out_, ids_);
+        const auto survivor = static_cast<std::size_t>(survivor_id);
+        if (survivor >= collinear_.size()) collinear_.resize(survivor + 1);
+        auto& kept = collinear_[survivor];  // the survivor's now
+        kept.insert(kept.end(), collinear_out_.begin(), collinear_out_.end());
+    }
     const int removed[1] = {vertex};
     tell_moved(PointStatus::Interior, removed);
 }

@@ -204,7 +204,9 @@ private:
     std::span<const Vec3> points_;
     std::size_t point_count_ = 0;
     int dropped_axis_ = -1;  // a 2-D run's, for its edges' planes
-    int iteration_ = 0;
+    // A 2-D run keeps no coplanar (collinear) points; what it told of them is kept here, by edge
+    // id, so that they are told again when their edge goes: inside, or to the edge that absorbs it.
+    std::vector<std::vector<int>> collinear_;
     PointMoves moves_;
     int interior_face_sink_ = 0;
     // The dimension a flat 3-D input's 2-D run tells first, with its own copy of the extremes.
@@ -214,7 +216,8 @@ private:
     std::vector<int> pending_extremes_;
     // Per-event scratch, kept to reuse its capacity. deleted_ids_ and removed_ hold what the
     // horizon (or a 2-D chain) enclosed until the cone is told.
-    std::vector<int> ids_, deleted_ids_, removed_, face_vertices_, sizes_;
+    void take_collinear(std::span<const int> edge_ids, std::vector<int>& out);
+    std::vector<int> ids_, deleted_ids_, removed_, face_vertices_, sizes_, collinear_out_;
     std::vector<Plane> planes_;
     std::vector<int> handed_, reshaped_;  // of the merge in progress
     std::vector<HorizonEdge> horizon_;

@@ -255,7 +255,7 @@ void QuickHull3D::Impl::refit_lists(int h) {
         }
     }
     if (outside > 0) queue_face(h, outside);
-    narrate.points_sorted();  // now, so the replay sees the moves in the order they happened
+    // Its moves are told with the merge that refitted h, after h's new plane (Narrator::tell_merge).
 }
 
 // A point within the tolerance of its face's plane may lie well beside the face: where two

@@ -134,6 +134,11 @@ std::string StreamChecker::check(const Event& event) {
     }, event);
     if (problem.empty()) problem = shape(event);
     if (!problem.empty()) return problem;
+    if (const auto* c = std::get_if<FacesCreatedEvent>(&event))  // exactly the next ids: one face an id
+        for (std::size_t i = 0; i < c->faces.size(); ++i)
+            if (static_cast<std::uint64_t>(c->faces[i]) != made_ + i)
+                return "faces: new face " + std::to_string(c->faces[i]) + " is out of order (ids are 0, 1, 2, ... as " +
+                       "faces are made: the next is " + std::to_string(made_ + i) + ")";
     if (const auto* a = std::get_if<PointsAddedEvent>(&event)) {
         for (std::size_t i = 0; i < a->points.size(); ++i)
             if (a->points[i] < 0 || static_cast<std::size_t>(a->points[i]) != points_ + i)

@@ -254,12 +254,13 @@ Trace parse_event_stream(std::string_view text, const std::string& source, const
                     throw Bad{"the first line is the header, {\"hullscope_stream\": 3, \"points\": [...]}"};
                 if (j["hullscope_stream"] != kStreamFormatVersion)
                     throw Bad{"stream format " + j["hullscope_stream"].dump() + " (this hullscope reads 3)"};
-                t.input_dimension = j.value("input_dimension", 3);
+                t.input_dimension = j.contains("input_dimension") ? read_int(j["input_dimension"], "input_dimension") : 3;
                 if (t.input_dimension != 2 && t.input_dimension != 3) throw Bad{"input_dimension must be 2 or 3"};
                 t.options.input_dimension = t.input_dimension;
                 t.options.tolerance = j.contains("tolerance") ? read_double(j["tolerance"], "tolerance") : 0;
                 if (!std::isfinite(t.options.tolerance) || t.options.tolerance < 0)
                     throw Bad{"tolerance must be a finite number >= 0"};
+                if (j.contains("writer") && !j["writer"].is_string()) throw Bad{"writer must be a string"};
                 t.writer_version = j.value("writer", std::string());
                 if (j.contains("points")) {
                     for (const json& p : array_of(j["points"], "points")) {

@@ -23,13 +23,16 @@ bool processed(PointStatus s) {
 class Judge {
 public:
     Judge(std::span<const Vec3> points, const StreamCheckOptions& options)
-        : state_(points.size()), positions_(points.begin(), points.end()), options_(options) {}
+        : state_(points.size()), positions_(points.begin(), points.end()), options_(options),
+          tolerance_(options.tolerance) {}
 
     // False once something is found (report.finding).
     bool event(const Event& e, std::size_t step) {
         step_ = step;
         if (const auto* stage = std::get_if<StageEvent>(&e)) {
+            step_ = step - 1;  // the stage before ends at the step before this one
             if (seen_stage_ && !judge_stage()) return false;
+            step_ = step;
             seen_stage_ = true;
             stage_ = stage->number;
             visible_.clear();
@@ -43,7 +46,7 @@ public:
         if (const auto* done = std::get_if<DoneEvent>(&e)) {
             if (tolerance_ == 0) tolerance_ = done->tolerance;
             report.finished = true;
-            return judge_stage();
+            return judge_stage() && judge_done();
         }
         return true;
     }
@@ -114,8 +117,9 @@ private:
         for (std::size_t i = 0; i < p.size(); ++i) {
             const std::uint64_t k = key(p[i], p[(i + 1) % p.size()]);
             Owners& o = edges_[k];
-            (o.first < 0 ? o.first : o.second) = f;  // a third owner is lost: two are a finding
-            if (o.second >= 0) doubled_.insert(k);
+            if (o.first < 0) o.first = f;
+            else if (o.second < 0) o.second = f, doubled_.insert(k);
+            else extra_owners_.emplace(k, f), doubled_.insert(k);
             if (p.size() == 2) break;  // a 2-D edge is one directed segment
         }
         for (int v : p) ++uses_[v];
@@ -128,8 +132,17 @@ private:
             const auto it = edges_.find(key(p[i], p[(i + 1) % p.size()]));
             if (it == edges_.end()) continue;
             Owners& o = it->second;
-            if (o.first == f) o.first = o.second, o.second = -1;
-            else if (o.second == f) o.second = -1;
+            if (o.first == f || o.second == f) {
+                if (o.first == f) o.first = o.second;
+                o.second = -1;
+                if (const auto extra = extra_owners_.find(it->first); extra != extra_owners_.end()) {
+                    o.second = extra->second;  // a third owner moves up
+                    extra_owners_.erase(extra);
+                }
+            } else {
+                for (auto [a, b] = extra_owners_.equal_range(it->first); a != b; ++a)
+                    if (a->second == f) { extra_owners_.erase(a); break; }
+            }
             if (o.first < 0) edges_.erase(it);
             if (p.size() == 2) break;
         }
@@ -137,9 +150,34 @@ private:
             if (--uses_[v] == 0) uses_.erase(v);
     }
 
-    bool found(const char* what, std::string detail, int face = -1, int point = -1, double distance = 0, double limit = 0) {
-        report.finding = StreamFinding{step_, stage_, what, std::move(detail), face, point, distance, limit};
+    bool found(const char* what, std::string detail, int face = -1, int point = -1) {
+        report.finding = StreamFinding{step_, stage_, what, std::move(detail), face, point};
         return false;
+    }
+    bool found(const char* what, std::string detail, int face, int point, double distance, double limit) {
+        report.finding = StreamFinding{step_, stage_, what, std::move(detail), face, point, true, distance, limit};
+        return false;
+    }
+
+    // A finished run has no point waiting: none still outside a face or never looked at, and
+    // every coplanar point lies on a live face. (Points above a face were judged stage by stage.)
+    bool judge_done() {
+        for (std::size_t i = 0; i < positions_.size(); ++i) {
+            const int p = static_cast<int>(i);
+            const PointStatus s = state_.status(p);
+            if (s == PointStatus::Assigned)
+                return found("unfinished", "the run is done but point " + std::to_string(p) + " is still outside " +
+                                               face_name(state_.assigned_face(p)) + " (assigned to it)",
+                             state_.assigned_face(p), p);
+            if (s == PointStatus::Unprocessed)
+                return found("unfinished", "the run is done but point " + std::to_string(p) + " was never processed",
+                             -1, p);
+            if (s == PointStatus::Coplanar && !live(state_.assigned_face(p)))
+                return found("unfinished", "the run is done but point " + std::to_string(p) + " is coplanar with " +
+                                               face_name(state_.assigned_face(p)) + ", which is not live",
+                             state_.assigned_face(p), p);
+        }
+        return true;
     }
     bool live(int f) const { return state_.face_live(f); }
     std::string face_name(int f) const { return std::string(dimension_ == 2 ? "edge " : "face ") + std::to_string(f); }
@@ -304,7 +342,7 @@ private:
                 for (auto [a, b] : {std::pair{f, g}, std::pair{g, f}})
                     for (int v : state_.polygon(b))
                         if (const double d = above(a, v); d > limit)
-                            return found("convex", "the edge between " + face_name(a) + " and " + std::to_string(b) +
+                            return found("convex", "the edge between " + face_name(a) + " and " + face_name(b) +
                                                        " is concave: vertex " + std::to_string(v) + " is " + num(d) +
                                                        " above (limit " + num(limit) + ")",
                                          a, v, d, limit);
@@ -347,6 +385,7 @@ private:
         int first = -1, second = -1;
     };
     std::unordered_map<std::uint64_t, Owners> edges_;  // directed edge -> the live faces that hold it
+    std::unordered_multimap<std::uint64_t, int> extra_owners_;  // a third owner and more (a finding)
     std::unordered_set<std::uint64_t> doubled_;       // edges held twice at some moment of the stage
     std::unordered_map<int, int> uses_;  // vertex -> live faces holding it
     std::unordered_set<int> changed_;    // faces made, changed or deleted since the last judgement

@@ -282,8 +282,8 @@ run "collinear points --check" 0 "$HS" hull "$TMP/line.xyz" --check &&
         'last["affine_dimension"] == 1 and last["fallback"] == "segment" and last["vertices"] == 2
          and last["faces"] == 0 and "segment from point 0 to point 4" in err'
 run "collinear events" 0 "$HS" events "$TMP/line.xyz" &&
-    expect "collinear events: setup, search, dimension, the end points, finish, done" \
-        'len(lines) == 7 and json.loads(lines[3])["fallback"] == "segment" and sorted(json.loads(lines[2])["points"][:2]) == [0, 4]
+    expect "collinear events: setup, search, dimension, the end points, the rest inside, finish, done" \
+        'len(lines) == 8 and json.loads(lines[5])["status"] == "interior" and sorted(json.loads(lines[5])["points"]) == [1, 2, 3] and json.loads(lines[3])["fallback"] == "segment" and sorted(json.loads(lines[2])["points"][:2]) == [0, 4]
          and json.loads(lines[4])["status"] == "vertex" and sorted(json.loads(lines[4])["points"]) == [0, 4] and last["type"] == "done"'
 
 FILE=none.xyz points "3" "0"

@@ -17,8 +17,10 @@
 // list point indices counter-clockwise seen from outside the hull. 2-D runs (a 2-D input, or a
 // 3-D input found coplanar) have edges where 3-D runs have faces: an "edge" is a directed
 // segment [tail, head] of the polygon, counter-clockwise seen from the dimension event's normal,
-// with a plane whose normal lies in the run's plane (its distance is the distance to the edge's
-// line). The same structs carry both; their names in JSON and captions say edges in 2-D.
+// with the line the builder fits it: a unit normal in the coordinate plane the run projects onto
+// (the two axes after dropped_axis; the dropped component zero), so a distance is measured in
+// that projection (for a flat input tilted from it, shorter than in 3-D by the cosine of the
+// tilt). The same structs carry both; their names in JSON and captions say edges in 2-D.
 //
 // Every event type is one struct below with its stable numeric tag, its name and its field
 // table (fields()): the binary codec of traces, the JSON writer and reader, the checks on

@@ -29,11 +29,13 @@ namespace hullscope {
 
 struct StreamFinding {
     std::size_t step = 0;  // the step at which it was found (the event's index + 1; for a stage's
-                           // checks, the stage's last step)
+                           // checks, the stage's last step: the step before the next stage event)
     int stage = 0;         // the stage's number (an iteration's)
-    std::string what;      // "convex", "outside", "flat", "twin", "euler", "contradiction", "incomplete"
+    std::string what;      // "convex", "outside", "flat", "twin", "euler", "contradiction", "unfinished",
+                           // "incomplete"
     std::string detail;    // one sentence with the ids and the numbers
     int face = -1, point = -1;
+    bool has_distance = false;  // a measured distance against a limit (flat, convex, outside)
     double distance = 0, limit = 0;
 };
 
@@ -50,6 +52,8 @@ struct StreamCheckOptions {
     // Distances are judged against tolerance * factor, as the validator judges (merged faces
     // are fitted planes, their vertices a few tolerances off them).
     double factor = 4.0;
+    // The tolerance until a dimension (or done) event gives one: a stream's header's.
+    double tolerance = 0;
 };
 
 // Judges a stream of events over `points` (the input; points the stream adds are taken from its
