@@ -2,11 +2,11 @@ add_library(hullscope_core
   big_memory.cpp
   conflict_lists.cpp
   events.cpp
-  face_geometry.cpp
   face_merging.cpp
   initial_simplex.cpp
   lower_dimension.cpp
   mesh_surgery.cpp
+  planes.cpp
   mesh_to_hull.cpp
   narration.cpp
   point_distribution.cpp

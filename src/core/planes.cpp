@@ -1,6 +1,6 @@
-#include "face_geometry.hpp"
+#include "hullscope/planes.hpp"
 
-namespace hullscope::detail {
+namespace hullscope {
 
 // Built twice where the compiler can dispatch on the CPU: without FMA in the baseline x86-64
 // instruction set every std::fma is a call into libm, which made this function 9% of a
@@ -21,4 +21,23 @@ Vec3 triangle_area_vector(const Vec3& a, const Vec3& b, const Vec3& c) {
     return accurate_cross(edge[kNext[longest]], edge[kAfter[longest]]);
 }
 
-}  // namespace hullscope::detail
+Plane triangle_plane(const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 n = triangle_area_vector(a, b, c);
+    const double len = length(n);
+    const Vec3 normal = len > 0 ? n * (1.0 / len) : Vec3{};
+    return {normal, dot(normal, (a + b + c) * (1.0 / 3.0))};
+}
+
+Plane edge_plane(const Vec3& tail, const Vec3& head, int dropped_axis) {
+    const int ua = (dropped_axis + 1) % 3, va = (dropped_axis + 2) % 3;
+    const double tu = component(tail, ua), tv = component(tail, va);
+    const double hu = component(head, ua), hv = component(head, va);
+    const double du = hu - tu, dv = hv - tv, len = std::hypot(du, dv);
+    const double nu = dv / len, nv = -du / len;
+    Vec3 normal{};
+    (ua == 0 ? normal.x : ua == 1 ? normal.y : normal.z) = nu;
+    (va == 0 ? normal.x : va == 1 ? normal.y : normal.z) = nv;
+    return {normal, nu * 0.5 * (tu + hu) + nv * 0.5 * (tv + hv)};
+}
+
+}  // namespace hullscope
