@@ -1101,7 +1101,7 @@ TEST(EventJson, EveryTypeHasItsFields) {
         {"done", {"iterations", "vertices", "faces", "edges", "merges", "inverted_repairs", "tolerance"}},
         {"faces_created", {"faces", "sizes", "vertices", "planes"}},
         {"faces_changed", {"faces", "sizes", "vertices", "planes"}},
-        {"faces_deleted", {"faces"}},
+        {"faces_deleted", {"faces", "into"}},
         {"points_moved", {"status", "points", "faces"}},
         {"points_added", {"points", "positions"}},
         {"points_removed", {"points"}},

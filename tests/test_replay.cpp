@@ -417,19 +417,17 @@ std::size_t expect_changes_listed(const PointTable& earlier, const PointTable& l
         EXPECT_LT(static_cast<std::size_t>(p), in_list.size()) << "step " << k;
         if (p >= 0 && static_cast<std::size_t>(p) < in_list.size()) in_list[static_cast<std::size_t>(p)] = 1;
     }
-    const auto* merge = std::get_if<MergeEvent>(&event);
-    auto absorbed = [&](int f) {
-        return f == merge->absorbed ||
-               std::find(merge->also_absorbed.begin(), merge->also_absorbed.end(), f) != merge->also_absorbed.end();
-    };
+    // The one exception: faces deleted `into` a face hand it their coplanar points unlisted.
+    const auto* gone = std::get_if<FacesDeletedEvent>(&event);
+    auto absorbed = [&](int f) { return std::find(gone->faces.begin(), gone->faces.end(), f) != gone->faces.end(); };
     std::size_t changes = 0;
     for (std::size_t p = 0; p < in_list.size(); ++p) {
         if (earlier.status[p] == later.status[p] && earlier.face[p] == later.face[p]) continue;
         ++changes;
         if (in_list[p]) continue;
-        const bool handed_over = merge != nullptr && earlier.status[p] == PointStatus::Coplanar &&
+        const bool handed_over = gone != nullptr && gone->into >= 0 && earlier.status[p] == PointStatus::Coplanar &&
                                  later.status[p] == PointStatus::Coplanar && absorbed(earlier.face[p]) &&
-                                 later.face[p] == merge->face;
+                                 later.face[p] == gone->into;
         EXPECT_TRUE(handed_over) << "step " << k << " (" << event_type_name(event) << "): point " << p
                                  << " went from " << point_status_name(earlier.status[p]) << " " << earlier.face[p]
                                  << " to " << point_status_name(later.status[p]) << " " << later.face[p]
@@ -460,9 +458,8 @@ TEST(Replay, ChangedPointsListEveryChange) {
             const auto listed = replay.state().changed_points();
             lists.emplace_back(listed.begin(), listed.end());
             changes += expect_changes_listed(here, next, listed, events[k - 1], k);
-            // A merge's hand-over: the coplanar move right after its faces_changed.
-            if (k >= 2 && std::holds_alternative<PointsMovedEvent>(events[k - 1]) &&
-                std::holds_alternative<FacesChangedEvent>(events[k - 2]))
+            // A merge's hand-over: its faces deleted into the survivor.
+            if (const auto* gone = std::get_if<FacesDeletedEvent>(&events[k - 1]); gone && gone->into >= 0)
                 for (std::size_t p = 0; p < next.face.size(); ++p)
                     handovers += here.status[p] == PointStatus::Coplanar && next.status[p] == PointStatus::Coplanar &&
                                  here.face[p] != next.face[p];

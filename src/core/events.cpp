@@ -121,7 +121,10 @@ std::string describe_event(const Event& event, int dimension) {
                        " and plane (" + ids(e.faces) + ")";
             },
             [&](const FacesDeletedEvent& e) {
-                return plural(e.faces.size(), face, faces) + " deleted (" + ids(e.faces) + ")";
+                std::string s = plural(e.faces.size(), face, faces) + " deleted (" + ids(e.faces) + ")";
+                if (e.into >= 0)
+                    s += ", absorbed by " + std::string(face) + " " + std::to_string(e.into) + ", which takes their coplanar points";
+                return s;
             },
             [&](const PointsMovedEvent& e) {
                 std::string n = plural(e.points.size(), "point", "points");

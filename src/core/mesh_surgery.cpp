@@ -166,7 +166,6 @@ bool QuickHull3D::Impl::merge(int f, int e, MergeReason reason, MergeRule rule, 
     add_area(f, gf.area_vector, g_rounded_off);
     gf.state = FaceState::Merged;
     gf.edge = kNone;
-    hand_over_coplanar(gf);
     lists.absorb(mesh.faces[f], gf);
     mesh.free_faces.push_back(g);
     mesh.faces[f].edge = f_after;
@@ -178,13 +177,6 @@ bool QuickHull3D::Impl::merge(int f, int e, MergeReason reason, MergeRule rule, 
     narrate.faces_merged(mesh, f, g_id, reason, rule, measured, eps, merge_also_absorbed, merge_removed);
     requeue_merged_vertices();
     return true;
-}
-
-// An absorbed face's coplanar points become the survivor's (ConflictLists::absorb): told so.
-void QuickHull3D::Impl::hand_over_coplanar(const Face& gone) {
-    if (!narrate.listening() || gone.coplanar == kNone) return;
-    const detail::PointList& list = lists[gone.coplanar];
-    narrate.coplanar_handed_over(std::span<const int>(list.begin(), list.size()));
 }
 
 // After a merge, a vertex of f whose two edges border the same face h has degree two.
@@ -240,7 +232,6 @@ void QuickHull3D::Impl::fix_degree_two(int f, int a, int b, int h) {
         add_area(f, hf.area_vector, {});  // h is a triangle
         hf.state = FaceState::Merged;
         hf.edge = kNone;
-        hand_over_coplanar(hf);
         lists.absorb(mesh.faces[f], hf);
         merge_also_absorbed.push_back(hf.id);
         mesh.free_faces.push_back(h);

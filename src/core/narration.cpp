@@ -97,9 +97,10 @@ void Narrator::tell_created(const HalfEdgeMesh& mesh, std::span<const int> slots
     listener_->on_event(ev);
 }
 
-void Narrator::tell_deleted(std::span<const int> ids) {
+void Narrator::tell_deleted(std::span<const int> ids, int into) {
     FacesDeletedEvent ev;
     ev.faces = ids;
+    ev.into = into;
     listener_->on_event(ev);
 }
 
@@ -293,7 +294,8 @@ void Narrator::tell_inverted(const HalfEdgeMesh& mesh, int face, const Vec3& ref
 
 // The decision, then what it did: the absorbed faces deleted; the survivor and the faces that
 // lost a vertex to it reshaped; the points of those refitted sorted against their new planes;
-// the absorbed faces' coplanar points now the survivor's; the vertices between them inside.
+// (the absorbed faces' coplanar points go to the survivor with their faces' deletion);
+// the vertices between them inside.
 void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, MergeRule rule,
                           double distance, double limit, std::span<const int> also_absorbed_ids,
                           std::span<const int> removed_vertices) {
@@ -310,7 +312,7 @@ void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, M
 
     ids_.assign(1, absorbed_id);
     ids_.insert(ids_.end(), also_absorbed_ids.begin(), also_absorbed_ids.end());
-    tell_deleted(ids_);
+    tell_deleted(ids_, survivor);  // their coplanar points are the survivor's (ConflictLists::absorb)
 
     // A face may lose several vertices, or lose one and then be absorbed: each live one once.
     reshaped_.insert(reshaped_.begin(), face);
@@ -328,10 +330,6 @@ void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, M
     listener_->on_event(changed);
 
     tell_moves();  // the points of faces refitted against their new planes
-    if (!handed_.empty()) {
-        ids_.assign(handed_.size(), survivor);
-        tell_moved(PointStatus::Coplanar, handed_, ids_);
-    }
     if (!removed_vertices.empty()) tell_moved(PointStatus::Interior, removed_vertices);
 }
 
@@ -421,7 +419,7 @@ void Narrator::tell_edge_merge(int survivor_id, const int (&polygon)[2], int abs
     ev.limit = tolerance;
     listener_->on_event(ev);
     const int gone[1] = {absorbed_id};
-    tell_deleted(gone);
+    tell_deleted(gone, survivor_id);
     const int face[1] = {survivor_id}, size[1] = {2};
     const Plane plane[1] = {edge_plane(points_[polygon[0]], points_[polygon[1]], dropped_axis_)};
     FacesChangedEvent changed;
@@ -430,11 +428,9 @@ void Narrator::tell_edge_merge(int survivor_id, const int (&polygon)[2], int abs
     changed.vertices = polygon;
     changed.planes = plane;
     listener_->on_event(changed);
-    // The absorbed edge's collinear points lie along the survivor now.
+    // The absorbed edge's collinear points lie along the survivor now (faces_deleted `into`).
     take_collinear(gone, collinear_out_);
     if (!collinear_out_.empty()) {
-        ids_.assign(collinear_out_.size(), survivor_id);
-        tell_moved(PointStatus::Coplanar, collinear_out_, ids_);
         const auto survivor = static_cast<std::size_t>(survivor_id);
         if (survivor >= collinear_.size()) collinear_.resize(survivor + 1);
         auto& kept = collinear_[survivor];  // the survivor's now

@@ -116,12 +116,9 @@ public:
                              int neighbor) {
         if (listener_) tell_inverted(mesh, face, reference, reference_distance, neighbor);
     }
-    // While a merge joins faces: a face that is absorbed hands its coplanar points to the
-    // survivor; a face beside it that loses a vertex (slot) has a new polygon and plane. Told
-    // with the merge.
-    void coplanar_handed_over(std::span<const int> points) {
-        if (listener_) handed_.insert(handed_.end(), points.begin(), points.end());
-    }
+    // While a merge joins faces: a face beside it that loses a vertex (slot) has a new polygon
+    // and plane. Told with the merge (whose absorbed faces hand their coplanar points to the
+    // survivor: faces_deleted `into` it).
     void face_lost_vertex(int slot) {
         if (listener_) reshaped_.push_back(slot);
     }
@@ -132,7 +129,7 @@ public:
                       std::span<const int> removed_vertices) {
         if (listener_)
             tell_merge(mesh, face, absorbed_id, reason, rule, distance, limit, also_absorbed_ids, removed_vertices);
-        handed_.clear(), reshaped_.clear();
+        reshaped_.clear();
     }
     void done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance) {
         if (listener_) tell_done(mesh, iterations, merges, repairs, tolerance);
@@ -175,7 +172,7 @@ private:
     void tell_search(const SimplexSearch& search);
     void tell_moved(PointStatus status, std::span<const int> points, std::span<const int> faces = {});
     void tell_created(const HalfEdgeMesh& mesh, std::span<const int> slots);
-    void tell_deleted(std::span<const int> ids);
+    void tell_deleted(std::span<const int> ids, int into = -1);
     void tell_edges_created(std::span<const int> ids, std::span<const int> vertices);
     void tell_dimension(const DimensionFacts& facts);
     void tell_fall_back(const DimensionFacts& facts, std::span<const int> hull_vertices);
@@ -219,7 +216,7 @@ private:
     void take_collinear(std::span<const int> edge_ids, std::vector<int>& out);
     std::vector<int> ids_, deleted_ids_, removed_, face_vertices_, sizes_, collinear_out_;
     std::vector<Plane> planes_;
-    std::vector<int> handed_, reshaped_;  // of the merge in progress
+    std::vector<int> reshaped_;  // of the merge in progress
     std::vector<HorizonEdge> horizon_;
     std::vector<int> vertex_stamp_;  // per point: marks the horizon, then each removed vertex once
     int stamp_ = 0;

@@ -132,7 +132,6 @@ struct QuickHull3D::Impl {
     void add_area(int f, const Vec3& part, const Vec3& part_rounded_off);
     void build_cone(int ep, Vec3 apex);
     bool merge(int f, int e, MergeReason reason, MergeRule rule, double measured);
-    void hand_over_coplanar(const Face& gone);
     bool remove_redundant_vertices(int f);
     void fix_degree_two(int f, int a, int b, int h);
     // Of two faces about to merge, the one whose plane a coplanar merge keeps and the other is

@@ -437,9 +437,12 @@ static inline int hse_faces_changed(hse_writer* w, size_t count, const int* face
     return hse__polygons(w, "faces_changed", "edges_changed", count, faces, sizes, vertices, planes);
 }
 
-static inline int hse_faces_deleted(hse_writer* w, size_t count, const int* faces) {
+/* Faces gone. into: -1, or the face of a merge that absorbed them, which then holds every point
+ * that was coplanar with them (one hand-over a face, not one a point). */
+static inline int hse_faces_deleted(hse_writer* w, size_t count, const int* faces, int into) {
     hse__begin(w, "faces_deleted", "edges_deleted");
     hse__ints(w, "faces", count, faces);
+    if (into >= 0) hse__int_field(w, "into", into);
     return hse__end(w);
 }
 

@@ -82,7 +82,7 @@ struct OldDiscarded {
 class Converter {
 public:
     Converter(std::span<const Vec3> points, EventLog& log)
-        : points_(points), log_(log), faces_of_(points.size()), coplanar_face_(points.size(), -1) {}
+        : points_(points), log_(log), faces_of_(points.size()) {}
 
     void convert(const OldDimension& e) {
         dropped_axis_ = e.dropped_axis;
@@ -134,15 +134,7 @@ public:
         log_.on_event(m);
         std::vector<int> gone{e.absorbed};
         gone.insert(gone.end(), e.also_absorbed.begin(), e.also_absorbed.end());
-        // The absorbed faces' coplanar points pass to the survivor.
-        std::vector<int> handed;
-        for (int g : gone) {
-            if (!face_ok(g)) continue;
-            for (int p : coplanar_of_[static_cast<std::size_t>(g)])
-                if (coplanar_face_[static_cast<std::size_t>(p)] == g) handed.push_back(p);
-            coplanar_of_[static_cast<std::size_t>(g)].clear();
-        }
-        deleted(gone);
+        deleted(gone, e.face);  // the absorbed faces' coplanar points pass to the survivor
         // The survivor's new polygon, and every live face that held a removed vertex without it.
         changed_.clear(), changed_sizes_.clear(), changed_vertices_.clear();
         set_polygon(e.face, e.polygon);
@@ -163,10 +155,6 @@ public:
         FacesChangedEvent c;
         c.faces = changed_, c.sizes = changed_sizes_, c.vertices = changed_vertices_, c.planes = changed_planes_;
         log_.on_event(c);
-        if (!handed.empty()) {
-            const std::vector<int> to(handed.size(), e.face);
-            moved(PointStatus::Coplanar, handed, to);
-        }
         if (!e.removed_vertices.empty()) moved(PointStatus::Interior, e.removed_vertices, {});
     }
     void convert(const OldInverted& e) {
@@ -195,23 +183,13 @@ private:
         log_.on_event(s);
     }
     void moved(PointStatus status, std::span<const int> points, std::span<const int> faces) {
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            if (!point_ok(points[i])) continue;
-            const auto p = static_cast<std::size_t>(points[i]);
-            coplanar_face_[p] = -1;
-            if (status == PointStatus::Coplanar && i < faces.size() && face_ok(faces[i])) {
-                coplanar_face_[p] = faces[i];
-                coplanar_of_[static_cast<std::size_t>(faces[i])].push_back(points[i]);
-            }
-        }
         PointsMovedEvent m;
         m.status = status, m.points = points, m.faces = faces;
         log_.on_event(m);
     }
     void set_polygon(int f, std::span<const int> polygon) {
         if (f < 0) return;
-        if (static_cast<std::size_t>(f) >= polygon_.size()) polygon_.resize(static_cast<std::size_t>(f) + 1),
-                                                             coplanar_of_.resize(polygon_.size());
+        if (static_cast<std::size_t>(f) >= polygon_.size()) polygon_.resize(static_cast<std::size_t>(f) + 1);
         auto& current = polygon_[static_cast<std::size_t>(f)];
         for (int v : current)
             if (point_ok(v)) std::erase(faces_of_[static_cast<std::size_t>(v)], f);
@@ -241,10 +219,11 @@ private:
         c.faces = faces, c.sizes = sizes, c.vertices = vertices, c.planes = planes;
         log_.on_event(c);
     }
-    void deleted(std::span<const int> faces) {
+    void deleted(std::span<const int> faces, int into = -1) {
         for (int f : faces) set_polygon(f, {});
         FacesDeletedEvent d;
         d.faces = faces;
+        d.into = into;
         log_.on_event(d);
     }
 
@@ -253,8 +232,6 @@ private:
     int dropped_axis_ = -1;
     std::vector<std::vector<int>> polygon_;      // by face id, as last set (empty: not live)
     std::vector<std::vector<int>> faces_of_;     // by point: the faces whose polygon holds it
-    std::vector<std::vector<int>> coplanar_of_;  // by face: points once made coplanar to it
-    std::vector<int> coplanar_face_;             // by point: its coplanar face now, or -1
     std::vector<int> changed_, changed_sizes_, changed_vertices_;
     std::vector<Plane> changed_planes_;
 };

@@ -51,6 +51,20 @@ void HullState::move_point(int point, PointStatus status, int face) {
     if (!point_ok(point)) return;
     status_[point] = status;
     assigned_[point] = face;
+    if (status == PointStatus::Coplanar && face >= 0) {
+        if (static_cast<std::size_t>(face) >= coplanar_of_.size()) coplanar_of_.resize(static_cast<std::size_t>(face) + 1);
+        coplanar_of_[static_cast<std::size_t>(face)].push_back(point);
+    }
+}
+
+// The list of `from` may hold points that have moved on since: only those still coplanar with
+// it go.
+void HullState::hand_over(int from, int to) {
+    if (from < 0 || to < 0 || static_cast<std::size_t>(from) >= coplanar_of_.size()) return;
+    std::vector<int> points = std::move(coplanar_of_[static_cast<std::size_t>(from)]);
+    coplanar_of_[static_cast<std::size_t>(from)] = {};
+    for (int p : points)
+        if (status_[p] == PointStatus::Coplanar && assigned_[p] == from) move_point(p, PointStatus::Coplanar, to);
 }
 
 void HullState::add_point(int point, Vec3 position) {

@@ -95,6 +95,22 @@ struct Replay::Impl {
 
     // The current state: the live faces as a bitset by face id, and as a list (unordered) with
     // each live face's index in it.
+    // Coplanar hand-overs (faces_deleted with `into`): face f was absorbed into alias_parent[f]
+    // at step alias_step[f] (kNever: not absorbed), and its coplanar points went with it. Steps
+    // grow towards the roots; alias_jump[f] is an ancestor reached in one hop (alias_jump_step[f]:
+    // the step of the last hand-over on the way), so following the aliases takes O(log depth).
+    static constexpr std::uint32_t kNever = 0xFFFFFFFFu;
+    std::vector<int> alias_parent, alias_jump;
+    std::vector<std::uint32_t> alias_step, alias_jump_step;
+    // The face a point recorded coplanar with f at step `since` is coplanar with at step k.
+    int resolve(int f, std::uint32_t since, std::uint32_t k) const {
+        if (f < 0 || static_cast<std::size_t>(f) >= alias_parent.size() || alias_step[f] <= since) return f;
+        while (alias_parent[f] >= 0 && alias_step[f] <= k)
+            f = alias_jump_step[f] <= k ? alias_jump[f] : alias_parent[f];
+        return f;
+    }
+    void build_alias_jumps(std::span<const int> absorbed_order);
+
     std::size_t step = 0;
     std::vector<std::uint64_t> live_bits;
     std::vector<int> live;
@@ -150,6 +166,33 @@ void Replay::Impl::toggle(int f) {
     word ^= bit;
 }
 
+// Jump pointers on the alias forest (skew-binary, as in Myers' "An applicative random-access
+// stack"). Parents are absorbed after their children, so reverse absorption order visits each
+// parent before its children. No hand-over: no arrays are kept.
+void Replay::Impl::build_alias_jumps(std::span<const int> absorbed_order) {
+    if (absorbed_order.empty()) {
+        alias_parent = {}, alias_step = {}, alias_jump = {}, alias_jump_step = {};
+        return;
+    }
+    const std::size_t faces = alias_parent.size();
+    alias_jump.assign(faces, -1);
+    alias_jump_step.assign(faces, kNever);
+    std::vector<int> depth(faces, 0);
+    for (std::size_t f = 0; f < faces; ++f) alias_jump[f] = static_cast<int>(f);
+    for (std::size_t i = absorbed_order.size(); i-- > 0;) {
+        const int x = absorbed_order[i], p = alias_parent[x];
+        depth[x] = depth[p] + 1;
+        const int jp = alias_jump[p], jjp = alias_jump[jp];
+        if (alias_parent[p] >= 0 && depth[p] - depth[jp] == depth[jp] - depth[jjp]) {
+            alias_jump[x] = jjp;
+            alias_jump_step[x] = alias_jump_step[jp];  // the last (largest) step on the way
+        } else {
+            alias_jump[x] = p;
+            alias_jump_step[x] = alias_step[x];
+        }
+    }
+}
+
 // Walks the events once, applying their mutations (apply_mutations) and recording what each
 // changes.
 void Replay::Impl::build() {
@@ -195,6 +238,9 @@ void Replay::Impl::build() {
 
     std::uint32_t at = 0;  // the step being recorded
     int iteration = 0;
+    alias_parent.assign(faces, -1);
+    alias_step.assign(faces, kNever);
+    std::vector<int> absorbed_order;  // faces handed over, in the order they were
     struct Sink {
         Impl& m;
         std::uint32_t& at;
@@ -205,6 +251,7 @@ void Replay::Impl::build() {
         std::vector<int>& assigned;
         std::vector<TmpRec>& recs;
         std::size_t& max_live;
+        std::vector<int>& absorbed_order;
         std::size_t n_input;
         bool face_ok(int f) const { return f >= 0 && static_cast<std::size_t>(f) < cur.size(); }
         bool point_ok(int p) const { return p >= 0 && static_cast<std::size_t>(p) < status.size(); }
@@ -234,8 +281,16 @@ void Replay::Impl::build() {
             m.ops.push_back(f);
             m.toggle(f);
         }
+        void hand_over(int from, int to) {
+            if (!face_ok(from) || !face_ok(to) || m.alias_parent[from] >= 0 || m.alias_parent[to] >= 0) return;
+            m.alias_parent[from] = to;
+            m.alias_step[from] = at;
+            absorbed_order.push_back(from);
+        }
         void move_point(int p, PointStatus s, int f) {
-            if (!point_ok(p) || (status[p] == s && assigned[p] == f)) return;
+            // A coplanar point's face may have moved on by a hand-over since, so the walk cannot
+            // tell a repeat: coplanar records are always kept.
+            if (!point_ok(p) || (status[p] == s && assigned[p] == f && s != PointStatus::Coplanar)) return;
             status[p] = s;
             assigned[p] = f;
             recs.push_back({static_cast<std::uint32_t>(p), at, f, s});
@@ -245,7 +300,7 @@ void Replay::Impl::build() {
             m.points.push_back(position);
         }
         void remove_point(int p) { move_point(p, PointStatus::Removed, -1); }
-    } sink{*this, at, iteration, cur, version_face, status, assigned, recs, max_live, n_input};
+    } sink{*this, at, iteration, cur, version_face, status, assigned, recs, max_live, absorbed_order, n_input};
     std::size_t made = 0;  // 1 + the largest face id made so far: the bitset words in use
 
     for (std::size_t i = 0; i < event_count; ++i) {
@@ -298,6 +353,8 @@ void Replay::Impl::build() {
         versions = std::move(grouped);
         version_planes = std::move(grouped_planes);
     }
+
+    build_alias_jumps(absorbed_order);
 
     // Point histories, grouped by point; a stable counting sort keeps each point's by step.
     changed.resize(recs.size());
@@ -505,7 +562,8 @@ Replay::Memory Replay::memory() const {
     const Impl& m = *impl_;
     auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
     Memory out;
-    out.point_history = bytes(m.hist) + bytes(m.hist_offset) + bytes(m.changed) + bytes(m.changed_offset);
+    out.point_history = bytes(m.hist) + bytes(m.hist_offset) + bytes(m.changed) + bytes(m.changed_offset) +
+                        bytes(m.alias_parent) + bytes(m.alias_jump) + bytes(m.alias_step) + bytes(m.alias_jump_step);
     out.face_changes = bytes(m.ops) + bytes(m.op_offset);
     out.polygons = bytes(m.arena) + bytes(m.versions) + bytes(m.version_planes) + bytes(m.version_begin) + bytes(m.face_created_step) +
                    bytes(m.face_created_iteration);
@@ -625,6 +683,7 @@ ReplayPoint Replay::State::point(int p) const {
     const auto* it = std::upper_bound(first, last, step, [](std::uint32_t s, const Impl::Rec& r) { return s < r.step; });
     if (it == first) return {};
     --it;
+    if (it->status == PointStatus::Coplanar) return {it->status, m.resolve(it->face, it->step, step)};
     return {it->status, it->face};
 }
 

@@ -94,6 +94,7 @@ private:
             j.unindex(f);
             j.state_.delete_face(f);
         }
+        void hand_over(int from, int to) { j.state_.hand_over(from, to); }
         void move_point(int p, PointStatus s, int f) {
             j.state_.move_point(p, s, f);
             j.moved_.push_back(p);

@@ -437,7 +437,7 @@ static int iteration(hull* h, int number) {
     count = horizon(h, &visible, apex, &edges);
     hse_horizon(&h->w, count, edges);
     for (i = 0; i < visible.size; ++i) h->faces[visible.at[i]].live = 0;
-    hse_faces_deleted(&h->w, visible.size, visible.at);
+    hse_faces_deleted(&h->w, visible.size, visible.at, -1);
     first = (int)h->face_count;
     for (i = 0; i < count; ++i) new_face(h, edges[i].tail, edges[i].head, apex);
     emit_created(h, first, (int)count);

@@ -90,7 +90,7 @@ void every_event(hse_writer& w) {
     const int also[] = {0};
     hse_merge(&w, 0, 1, 1, also, HSE_MERGE_INVERTED, HSE_RULE_REPAIR, INFINITY, 1e-9);
     hse_faces_changed(&w, 1, faces, sizes, vertices, planes);
-    hse_faces_deleted(&w, 1, faces + 1);
+    hse_faces_deleted(&w, 1, faces + 1, -1);
     const int added[] = {4};
     const double at[] = {2, 2, 2};
     hse_points_added(&w, 1, added, at);
@@ -151,7 +151,7 @@ TEST(Emit, TwoDimensionalRunsNameEdges) {
         const int faces[] = {0}, sizes[] = {2}, vertices[] = {0, 1};
         const double planes[] = {0, -1, 0, 2};
         hse_faces_created(&w, 1, faces, sizes, vertices, planes);
-        hse_faces_deleted(&w, 1, faces);
+        hse_faces_deleted(&w, 1, faces, -1);
     });
     EXPECT_NE(text.find("\"type\":\"edges_created\""), std::string::npos) << text;
     EXPECT_NE(text.find("\"type\":\"edges_deleted\""), std::string::npos) << text;

@@ -91,43 +91,43 @@ red_pixels() {
 }
 STATUS_REGION='1400x26+0+834'
 
-wait_title 'demo - step 12/70 horizon' && pass "opens the demo at step 12, the first horizon" ||
+wait_title 'demo - step 12/64 horizon' && pass "opens the demo at step 12, the first horizon" ||
     fail "the title is '$(title)', not the demo at step 12"
 shot step8
 
 key Right
-wait_title 'step 13/70 faces_deleted' && pass "Right steps on to step 13 (faces_deleted)" || fail "after Right the title is '$(title)'"
+wait_title 'step 13/64 faces_deleted' && pass "Right steps on to step 13 (faces_deleted)" || fail "after Right the title is '$(title)'"
 shot step9
 d=$(differ step8 step9)
 count_is "$d" -gt 500 && pass "stepping changes the view ($d pixels differ)" || fail "step 8 and 9 look the same ($d pixels differ)"
 
 key Left
-wait_title 'step 12/70 horizon' && pass "Left steps back to step 12" || fail "after Left the title is '$(title)'"
+wait_title 'step 12/64 horizon' && pass "Left steps back to step 12" || fail "after Left the title is '$(title)'"
 shot step8b
 d=$(differ step8 step8b)
 count_is "$d" -lt 200 && pass "stepping back gives step 8's picture again ($d pixels differ)" ||
     fail "step 8 drawn again differs in $d pixels"
 
 key Up
-wait_title 'step 18/70 stage \(iteration 2\)' && pass "Up jumps to the next iteration (step 18)" || fail "after Up the title is '$(title)'"
+wait_title 'step 18/64 stage \(iteration 2\)' && pass "Up jumps to the next iteration (step 18)" || fail "after Up the title is '$(title)'"
 key Down
-wait_title 'step 9/70 stage \(iteration 1\)' && pass "Down jumps back to the previous iteration start (step 9)" ||
+wait_title 'step 9/64 stage \(iteration 1\)' && pass "Down jumps back to the previous iteration start (step 9)" ||
     fail "after Down the title is '$(title)'"
 key Next
-wait_title 'step 10/70' && pass "PageDown steps on (a presenter's clicker)" || fail "after PageDown the title is '$(title)'"
+wait_title 'step 10/64' && pass "PageDown steps on (a presenter's clicker)" || fail "after PageDown the title is '$(title)'"
 key Prior
-wait_title 'step 9/70' && pass "PageUp steps back" || fail "after PageUp the title is '$(title)'"
+wait_title 'step 9/64' && pass "PageUp steps back" || fail "after PageUp the title is '$(title)'"
 key End
-wait_title 'step 70/70 done' && pass "End goes to the last step" || fail "after End the title is '$(title)'"
+wait_title 'step 64/64 done' && pass "End goes to the last step" || fail "after End the title is '$(title)'"
 key Home
-wait_title 'step 0/70' && pass "Home goes to step 0" || fail "after Home the title is '$(title)'"
+wait_title 'step 0/64' && pass "Home goes to step 0" || fail "after Home the title is '$(title)'"
 
 # Play from the start stops at the first merge (--break merge), step 25.
 key space
-wait_title 'step 25/70 merge \(coplanar\)$' && pass "play stops at the merge breakpoint (step 25)" ||
+wait_title 'step 25/64 merge \(coplanar\)$' && pass "play stops at the merge breakpoint (step 25)" ||
     fail "after play the title is '$(title)', not stopped at step 25"
 sleep 1
-title | grep -q 'step 25/70 merge (coplanar)$' && pass "and stays there, paused" || fail "play went on: '$(title)'"
+title | grep -q 'step 25/64 merge (coplanar)$' && pass "and stays there, paused" || fail "play went on: '$(title)'"
 shot merge16
 
 # A drag in the view orbits the camera: the picture changes, the step does not.
@@ -140,7 +140,7 @@ xdotool mouseup 1
 shot orbit
 d=$(differ merge16 orbit)
 count_is "$d" -gt 2000 && pass "a left drag orbits the view ($d pixels differ)" || fail "the drag changed $d pixels only"
-title | grep -q 'step 25/70' && pass "the drag leaves the step" || fail "the drag moved the step: '$(title)'"
+title | grep -q 'step 25/64' && pass "the drag leaves the step" || fail "the drag moved the step: '$(title)'"
 
 # The wheel zooms; a right drag pans.
 xdotool mousemove $cx $cy sleep 0.2 click 4 sleep 0.1 click 4 sleep 0.1 click 4
@@ -172,7 +172,7 @@ key ctrl+o
 sleep 0.5
 xdotool type --delay 20 "$OUT/bad.txt"
 key Return
-wait_title 'demo - step 25/70 merge \(coplanar\) \[error\]' && pass "a bad file shows an error and the demo stays" ||
+wait_title 'demo - step 25/64 merge \(coplanar\) \[error\]' && pass "a bad file shows an error and the demo stays" ||
     fail "after opening bad.txt the title is '$(title)'"
 grep -q "could not open bad.txt: .*bad.txt" "$OUT/viewer.err" && pass "the reader's message: $(grep 'could not open' "$OUT/viewer.err")" ||
     fail "no reader's message on standard error"

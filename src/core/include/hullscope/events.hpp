@@ -230,10 +230,17 @@ struct FacesChangedEvent {
     }
 };
 
+// Live faces gone. With `into` (a merge's survivor) they were absorbed by it, and every point
+// coplanar with one of them is coplanar with `into` from now on: one hand-over a face, however
+// many points it holds (a face on a flat side may hold thousands, absorbed again and again).
 struct FacesDeletedEvent {
     std::span<const int> faces;
+    int into = -1;
     static constexpr EventInfo info{EventTag::FacesDeleted, "faces_deleted", "edges_deleted", Layer::Mutation};
-    static constexpr auto fields() { return std::tuple{field("faces", &FacesDeletedEvent::faces, Ref::Face)}; }
+    static constexpr auto fields() {
+        return std::tuple{field("faces", &FacesDeletedEvent::faces, Ref::Face),
+                          field("into", &FacesDeletedEvent::into, Ref::FaceOrNone)};
+    }
 };
 
 // Points given a status: Assigned and Coplanar name a face each (faces[i] for points[i]); the
@@ -338,8 +345,8 @@ struct HorizonEvent {
 
 // `face` absorbs `absorbed` (and, when a vertex left between two faces takes a triangle with
 // it, also_absorbed): the test that decided it, with what it measured and its limit. The
-// mutations follow: the absorbed faces deleted, the survivor's (and neighbours') polygons and
-// planes changed, vertices that left the hull moved.
+// mutations follow: the absorbed faces deleted into `face`, the survivor's (and neighbours')
+// polygons and planes changed, vertices that left the hull moved.
 struct MergeEvent {
     int face = -1;
     int absorbed = -1;

@@ -37,6 +37,7 @@ public:
     void create_face(int face, std::span<const int> polygon, const Plane& plane);
     void change_face(int face, std::span<const int> polygon, const Plane& plane);
     void delete_face(int face);
+    void hand_over(int from, int to);
     void move_point(int point, PointStatus status, int face);
     void add_point(int point, Vec3 position);
     void remove_point(int point);
@@ -49,6 +50,7 @@ private:
     std::vector<PointStatus> status_;
     std::vector<int> assigned_;
     std::vector<Vec3> added_;  // by point id (input points: unused)
+    std::vector<std::vector<int>> coplanar_of_;  // by face: points made coplanar with it (some moved on since)
     bool done_ = false;
 };
 

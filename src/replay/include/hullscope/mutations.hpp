@@ -6,6 +6,7 @@
 //   void create_face(int face, std::span<const int> polygon, const Plane& plane);
 //   void change_face(int face, std::span<const int> polygon, const Plane& plane);
 //   void delete_face(int face);
+//   void hand_over(int from, int to);  // from's coplanar points are to's (before from's deletion)
 //   void move_point(int point, PointStatus status, int face);  // face -1 but for assigned, coplanar
 //   void add_point(int point, Vec3 position);
 //   void remove_point(int point);
@@ -37,7 +38,10 @@ template <class Sink> void apply_mutations(const Event& event, Sink& sink) {
                        each_polygon(e, [&](int f, std::span<const int> p, const Plane& pl) { sink.change_face(f, p, pl); });
                    },
                    [&](const FacesDeletedEvent& e) {
-                       for (int f : e.faces) sink.delete_face(f);
+                       for (int f : e.faces) {
+                           if (e.into >= 0 && f != e.into) sink.hand_over(f, e.into);
+                           sink.delete_face(f);
+                       }
                    },
                    [&](const PointsMovedEvent& e) {
                        const bool with_face = e.status == PointStatus::Assigned || e.status == PointStatus::Coplanar;

@@ -169,7 +169,9 @@ public:
         // Points whose status or face the current event changed, that is, the points that
         // differ between steps step() - 1 and step() (so a renderer can update only those:
         // after forward(), the list of the step reached; before back(), the list of the step
-        // about to be left); empty at step 0.
+        // about to be left); empty at step 0. The one exception: a faces_deleted `into` a face
+        // moves the deleted faces' coplanar points to it without listing them (their status
+        // stays; a hand-over is one record a face, not one a point).
         std::span<const int> changed_points() const;
 
     private:
