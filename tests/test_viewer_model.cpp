@@ -3,6 +3,8 @@
 // check compares with facts read independently from the replay's states.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -389,6 +391,31 @@ TEST(Inspect, PolygonArea) {
 }
 
 // The inspector's plane is the builder's, bit for bit: the one in the event that made the face.
+// At full precision the inspector's numbers are the doubles themselves: the extreme point's
+// distance in its history reads back to the event's bits.
+TEST(Inspect, FullPrecisionGivesTheExactDistance) {
+    Replay r = replay_of(gen::uniform_ball(300, 8));
+    std::size_t compared = 0;
+    for (const Event& e : r.events()) {
+        const auto* ep = std::get_if<ExtremePointEvent>(&e);
+        if (!ep || compared >= 5) continue;
+        const PointReport short_report = inspect_point(r, ep->point);
+        const PointReport full = inspect_point(r, ep->point, kFullPrecision);
+        const std::string prefix = "the extreme point, ";
+        auto distance_in = [&](const PointReport& report) -> std::string {
+            for (const HistoryEntry& h : report.history)
+                if (h.what.rfind(prefix, 0) == 0) return h.what.substr(prefix.size(), h.what.find(' ', prefix.size()) - prefix.size());
+            return "";
+        };
+        const std::string exact = distance_in(full), rounded = distance_in(short_report);
+        ASSERT_FALSE(exact.empty()) << "point " << ep->point;
+        EXPECT_EQ(std::strtod(exact.c_str(), nullptr), ep->distance) << exact;
+        EXPECT_LT(rounded.size(), exact.size()) << rounded << " against " << exact;  // 3 digits by default
+        ++compared;
+    }
+    EXPECT_EQ(compared, 5u);
+}
+
 TEST(Inspect, FacePlaneIsTheBuildersOwn) {
     Replay r = replay_of(gen::uniform_ball(400, 3));
     std::map<int, Plane> made;
