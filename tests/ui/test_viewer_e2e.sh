@@ -34,15 +34,23 @@ pass() { echo "ok: $*"; }
 printf '3\n8\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n' >"$OUT/cube8.txt"
 printf '3\n5\n0 0 0\n1 0 0\nnot a number\n' >"$OUT/bad.txt"
 
+# The window process's environment (env arguments before "$HS").
+VIEW_ENV=()
 if [ -n "${HULLSCOPE_SANITIZED:-}" ]; then
-    # Mesa's GLX driver leaves 112 bytes behind when GLFW unloads it at exit; once unloaded,
-    # LeakSanitizer cannot name the module, so it cannot be suppressed by name. Leaks stay
-    # checked everywhere else (ASan's other checks stay on here; the viewer's model is
-    # leak-checked by test_viewer_model).
-    export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
-    echo "note: leak detection off for the window process (Mesa's unloaded driver)"
+    # Mesa's DRI driver, unloaded when the display closes at exit, leaves its globals' memory
+    # behind, unreachable once it is gone (240 bytes in 3 blocks, of a module LeakSanitizer can no
+    # longer name). Loaded from the start (after ASan's runtime, which must come first), it stays,
+    # its memory stays reachable, and leaks are checked in the window process like everywhere.
+    asan=$(ldd "$HS" | awk '/libasan/ { print $3 }')
+    driver=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+    if [ -e "$asan" ] && [ -e "$driver" ]; then
+        VIEW_ENV=("LD_PRELOAD=$asan:$driver")
+    else
+        VIEW_ENV=("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
+        echo "note: leak detection off for the window process (no $driver to keep loaded)"
+    fi
 fi
-"$HS" view --step 12 --break merge --stats "$OUT/stats.json" >"$OUT/viewer.out" 2>"$OUT/viewer.err" &
+env "${VIEW_ENV[@]}" "$HS" view --step 12 --break merge --stats "$OUT/stats.json" >"$OUT/viewer.out" 2>"$OUT/viewer.err" &
 VIEWER=$!
 cleanup() { kill $VIEWER 2>/dev/null; wait $VIEWER 2>/dev/null; }
 trap cleanup EXIT
@@ -208,7 +216,7 @@ trap - EXIT
 
 # A bad file asked for on the command line: the window says why and stays until closed, and the
 # exit code says no run was shown.
-"$HS" view "$OUT/bad.txt" --quit-after 5 >"$OUT/viewer_bad.out" 2>"$OUT/viewer_bad.err" &
+env "${VIEW_ENV[@]}" "$HS" view "$OUT/bad.txt" --quit-after 5 >"$OUT/viewer_bad.out" 2>"$OUT/viewer_bad.err" &
 VIEWER=$!
 trap cleanup EXIT
 if ! wait_window; then
@@ -236,7 +244,7 @@ python3 -c 'import sys; l = open(sys.argv[1]).read().split("\n")
 print(l[0]); print(l[1]); [print(" ".join(repr(float(v) * 2.0 ** 63) for v in x.split())) for x in l[2:] if x.strip()]' \
     "$OUT/c300.txt" >"$OUT/c300_2e63.txt"
 for f in c300 c300_2e63; do
-    "$HS" view "$OUT/$f.txt" --quit-after 6 >"$OUT/viewer_$f.out" 2>"$OUT/viewer_$f.err" &
+    env "${VIEW_ENV[@]}" "$HS" view "$OUT/$f.txt" --quit-after 6 >"$OUT/viewer_$f.out" 2>"$OUT/viewer_$f.err" &
     VIEWER=$!
     trap cleanup EXIT
     if wait_window && wait_title "$f.txt - step"; then
