@@ -1,5 +1,6 @@
 #include "inspect.hpp"
 
+#include "hullscope/planes.hpp"
 #include "hullscope/text.hpp"
 
 #include <algorithm>
@@ -41,13 +42,7 @@ double polygon_area(std::span<const Vec3> points, std::span<const int> polygon) 
         if (v < 0 || static_cast<std::size_t>(v) >= points.size()) return 0;
     if (polygon.size() == 2) return length(at(polygon[1]) - at(polygon[0]));
     if (polygon.size() < 3) return 0;
-    // Newell's vector about the centroid: robust for polygons that are not quite planar.
-    Vec3 c{};
-    for (int v : polygon) c += at(v);
-    c = c * (1.0 / static_cast<double>(polygon.size()));
-    Vec3 n{};
-    for (std::size_t i = 0; i < polygon.size(); ++i) n += cross(at(polygon[i]) - c, at(polygon[(i + 1) % polygon.size()]) - c);
-    return length(n) / 2;
+    return length(polygon_area_vector(points, polygon)) / 2;
 }
 
 std::vector<int> stage_numbers(const Replay& replay) {

@@ -21,6 +21,17 @@ Vec3 triangle_area_vector(const Vec3& a, const Vec3& b, const Vec3& c) {
     return accurate_cross(edge[kNext[longest]], edge[kAfter[longest]]);
 }
 
+Vec3 polygon_area_vector(std::span<const Vec3> points, std::span<const int> polygon, Vec3* centroid) {
+    auto at = [&](std::size_t i) { return points[static_cast<std::size_t>(polygon[i])]; };
+    Vec3 c{};
+    for (std::size_t i = 0; i < polygon.size(); ++i) c += at(i);
+    c = c * (1.0 / static_cast<double>(polygon.size()));
+    Vec3 n{};
+    for (std::size_t i = 0; i < polygon.size(); ++i) n += cross(at(i) - c, at((i + 1) % polygon.size()) - c);
+    if (centroid) *centroid = c;
+    return n;
+}
+
 Plane triangle_plane(const Vec3& a, const Vec3& b, const Vec3& c) {
     const Vec3 n = triangle_area_vector(a, b, c);
     const double len = length(n);

@@ -20,11 +20,10 @@ Plane predicted_plane(std::span<const Vec3> points, std::span<const int> polygon
     if (polygon.size() == 2) return edge_plane(at(0), at(1), dropped_axis < 0 ? 2 : dropped_axis);
     if (polygon.size() == 3) return triangle_plane(at(0), at(1), at(2));
     if (polygon.size() < 2) return {};
+    for (int v : polygon)
+        if (v < 0 || static_cast<std::size_t>(v) >= points.size()) return {};
     Vec3 c{};
-    for (std::size_t i = 0; i < polygon.size(); ++i) c += at(i);
-    c = c * (1.0 / static_cast<double>(polygon.size()));
-    Vec3 n{};
-    for (std::size_t i = 0; i < polygon.size(); ++i) n += cross(at(i) - c, at((i + 1) % polygon.size()) - c);
+    const Vec3 n = polygon_area_vector(points, polygon, &c);
     const double len = length(n);
     const Vec3 normal = len > 0 ? n * (1.0 / len) : Vec3{};
     return {normal, dot(normal, c)};
@@ -33,17 +32,6 @@ Plane predicted_plane(std::span<const Vec3> points, std::span<const int> polygon
 namespace {
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-
-// Calls fn(polygon, i) for each face of an event with polygons (sizes, vertices).
-template <class T, class Fn> void each_polygon(const T& e, Fn&& fn) {
-    std::size_t offset = 0;
-    for (std::size_t i = 0; i < e.sizes.size(); ++i) {
-        const auto size = static_cast<std::size_t>(e.sizes[i] > 0 ? e.sizes[i] : 0);
-        const std::size_t n = offset + size <= e.vertices.size() ? size : 0;
-        fn(e.vertices.subspan(offset, n), i);
-        offset += n;
-    }
-}
 
 template <class T> constexpr bool has_polygons = requires(const T& e) { e.sizes; e.vertices; e.planes; };
 
@@ -76,7 +64,7 @@ void Encoder::event(Out& o, const Event& event) {
             } else if constexpr (std::is_same_v<V, std::span<const Plane>>) {
                 o.uvarint(value.size());
                 if constexpr (has_polygons<T>) {
-                    each_polygon(e, [&](std::span<const int> polygon, std::size_t i) {
+                    for_each_polygon(e, [&](std::size_t i, std::span<const int> polygon) {
                         const Plane guess = predicted_plane(points_, polygon, dropped_axis_);
                         const Plane& p = value[i];
                         o.uvarint(bits(p.normal.x) ^ bits(guess.normal.x));
@@ -168,7 +156,7 @@ void Decoder::event(In& in, EventLog& log) {
                     if (out.size() != e.sizes.size())
                         in.fail(start, in.where + "planes: " + std::to_string(out.size()) + " for " +
                                            std::to_string(e.sizes.size()) + " polygons");
-                    each_polygon(e, [&](std::span<const int> polygon, std::size_t i) {
+                    for_each_polygon(e, [&](std::size_t i, std::span<const int> polygon) {
                         const Plane guess = predicted_plane(points_, polygon, dropped_axis_);
                         auto read = [&](double predicted) {
                             return std::bit_cast<double>(in.uvarint(what.c_str()) ^ bits(predicted));

@@ -90,20 +90,6 @@ public:
         }
         bytes.push_back(static_cast<char>(z));
     }
-    // Each value as its difference from the one before (the first from 0): ids and indices in
-    // one event are mostly near each other (new faces are consecutive, orphans ascending).
-    void ints(std::span<const int> v) {
-        u32(static_cast<std::uint32_t>(v.size()));
-        std::int64_t prev = 0;
-        for (int x : v) {
-            varint(static_cast<std::int64_t>(x) - prev);
-            prev = x;
-        }
-    }
-    void doubles(std::span<const double> v) {
-        u32(static_cast<std::uint32_t>(v.size()));
-        for (double x : v) f64(x);
-    }
 };
 
 class In {

@@ -4,8 +4,6 @@
 #include "hullscope/trace_io.hpp"
 
 #include <algorithm>
-#include <array>
-#include <bit>
 #include <cerrno>
 #include <cstdint>
 #include <cmath>
@@ -18,7 +16,6 @@
 #include <optional>
 #include <stdexcept>
 #include <memory>
-#include <type_traits>
 
 #include <sys/stat.h>
 
@@ -45,12 +42,7 @@ using trace_bytes::crc32_update;
 
 namespace {
 
-
 constexpr std::size_t kMaxVersionLength = 255;
-
-}  // namespace
-
-namespace {
 
 // A regular file's size (0 for anything else, or when it cannot be told).
 std::size_t file_size(std::FILE* file) {

@@ -29,6 +29,19 @@ template <class Fn> bool with_event_type(std::size_t index, Fn&& fn) {
     return found;
 }
 
+// Calls fn(i, polygon) for each face i of an event with polygons (sizes and vertices), every i:
+// a polygon that would run past the vertices is given empty (readers check the shapes; the
+// trace codec must still visit every face, a consumer skips an empty one).
+template <class E, class Fn> void for_each_polygon(const E& e, Fn&& fn) {
+    std::size_t offset = 0;
+    for (std::size_t i = 0; i < e.sizes.size(); ++i) {
+        const auto size = static_cast<std::size_t>(e.sizes[i] > 0 ? e.sizes[i] : 0);
+        const std::size_t n = offset + size <= e.vertices.size() ? size : 0;
+        fn(i, e.vertices.subspan(offset, n));
+        offset += n;
+    }
+}
+
 template <class T> struct is_span : std::false_type {};
 template <class T> struct is_span<std::span<const T>> : std::true_type {
     using element = T;

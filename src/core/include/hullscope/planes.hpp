@@ -2,6 +2,8 @@
 // codec stores a face's plane as its difference from these) or compute them the same way.
 #pragma once
 
+#include <span>
+
 #include "hullscope/vec3.hpp"
 
 namespace hullscope {
@@ -10,6 +12,11 @@ namespace hullscope {
 // opposite the longest edge: the cross product of the two shorter edges loses the least
 // precision (accurate_cross).
 Vec3 triangle_area_vector(const Vec3& a, const Vec3& b, const Vec3& c);
+
+// Newell's vector of the polygon (twice its area along its normal), summed about its centroid,
+// which is written to *centroid: robust for polygons that are not quite planar. The indices
+// must be points.
+Vec3 polygon_area_vector(std::span<const Vec3> points, std::span<const int> polygon, Vec3* centroid = nullptr);
 
 // Triangle abc's plane as the 3-D builder makes it: the area vector times the reciprocal of its
 // length, through the centroid (a + b + c) / 3. A zero normal for a degenerate triangle.

@@ -14,21 +14,18 @@
 
 #include <span>
 
+#include "hullscope/event_fields.hpp"
 #include "hullscope/events.hpp"
 
 namespace hullscope {
 
 template <class Sink> void apply_mutations(const Event& event, Sink& sink) {
-    // Face i's polygon of an event with sizes and vertices (both already checked to agree by
-    // whoever read the stream; cut short rather than overrun if not).
+    // Each face's polygon and plane (their shapes checked by whoever read the stream; a face
+    // whose polygon does not fit is skipped).
     auto each_polygon = [](const auto& e, auto&& fn) {
-        std::size_t offset = 0;
-        for (std::size_t i = 0; i < e.faces.size() && i < e.sizes.size(); ++i) {
-            const auto size = static_cast<std::size_t>(e.sizes[i] > 0 ? e.sizes[i] : 0);
-            if (offset + size > e.vertices.size()) return;
-            fn(e.faces[i], e.vertices.subspan(offset, size), i < e.planes.size() ? e.planes[i] : Plane{});
-            offset += size;
-        }
+        for_each_polygon(e, [&](std::size_t i, std::span<const int> polygon) {
+            if (i < e.faces.size() && !polygon.empty()) fn(e.faces[i], polygon, i < e.planes.size() ? e.planes[i] : Plane{});
+        });
     };
     std::visit(Overloaded{
                    [&](const FacesCreatedEvent& e) {
