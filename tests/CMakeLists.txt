@@ -21,6 +21,7 @@ function(hullscope_test name)
 endfunction()
 
 hullscope_test(test_quickhull test_quickhull.cpp)      # builder, events, validator, replay
+hullscope_test(test_greedy test_greedy.cpp)            # greedy hulls of K vertices
 hullscope_test(test_shapes test_shapes.cpp)            # exact hulls of lattices, cubes, ...
 hullscope_test(test_qhull_compare test_qhull_compare.cpp)  # same extreme points as Qhull
 hullscope_test(test_flat test_flat.cpp)                # 2-D, coplanar, collinear, duplicates
@@ -53,6 +54,11 @@ add_executable(bench_hull bench_hull.cpp)
 target_link_libraries(bench_hull PRIVATE hullscope_core hullscope_gen hullscope_test_support)
 hullscope_warnings(bench_hull)
 add_test(NAME bench_smoke COMMAND bench_hull --quick)
+# Greedy hulls of K vertices against the full build and Jolt's vertex limit.
+add_executable(bench_greedy bench_greedy.cpp)
+target_link_libraries(bench_greedy PRIVATE hullscope_core hullscope_gen hullscope_test_support)
+hullscope_warnings(bench_greedy)
+add_test(NAME bench_greedy_smoke COMMAND bench_greedy --quick)
 # akuukka's quickhull and Jolt's ConvexHullBuilder beside the checkout (../shared/peers), for
 # the benchmark's other columns; without them it says so and leaves those columns out.
 set(HULLSCOPE_PEERS_DIR "${PROJECT_SOURCE_DIR}/../shared/peers" CACHE PATH "Other hull libraries, for bench_hull")
@@ -77,8 +83,10 @@ if(HULLSCOPE_HAVE_PEERS)
   add_library(hullscope_peer_hulls STATIC support/peer_hulls.cpp)
   target_link_libraries(hullscope_peer_hulls PUBLIC hullscope_core hullscope_peers)
   hullscope_warnings(hullscope_peer_hulls)
-  target_link_libraries(bench_hull PRIVATE hullscope_peer_hulls)
-  target_compile_definitions(bench_hull PRIVATE HULLSCOPE_HAVE_PEERS)
+  foreach(bench bench_hull bench_greedy)
+    target_link_libraries(${bench} PRIVATE hullscope_peer_hulls)
+    target_compile_definitions(${bench} PRIVATE HULLSCOPE_HAVE_PEERS)
+  endforeach()
 else()
   message(STATUS "bench_hull: no akuukka/Jolt in ${HULLSCOPE_PEERS_DIR}; their columns are left out")
 endif()

@@ -743,12 +743,17 @@ TEST(Trace, ErrorsNameTheProblem) {
     put_u32(v, 8, 99);
     EXPECT_NE(message_of(v).find("byte 8: unsupported trace format version 99"), std::string::npos) << message_of(v);
     put_u32(v, 8, 0);
-    EXPECT_NE(message_of(v).find("byte 8: unsupported trace format version 0 (this hullscope reads versions 1 to 3)"),
+    EXPECT_NE(message_of(v).find("byte 8: unsupported trace format version 0 (this hullscope reads versions 1 to 4)"),
               std::string::npos)
         << message_of(v);
+    // A vertex limit no hull can meet.
+    std::string limit = bytes;
+    put_u32(limit, 24, 3);
+    EXPECT_NE(message_of(limit).find("byte 24: vertex limit 3 (expected 0 for none, or 4 and more)"), std::string::npos)
+        << message_of(limit);
     // A point count far beyond the file: refused before allocating.
     std::string big = bytes;
-    const std::size_t count_at = 28 + hullscope_version().size();
+    const std::size_t count_at = 32 + hullscope_version().size();
     for (int i = 0; i < 8; ++i) big[count_at + i] = static_cast<char>(i == 7 ? 0x10 : 0);
     EXPECT_NE(message_of(big).find("byte " + std::to_string(count_at) + ": truncated"), std::string::npos)
         << message_of(big);

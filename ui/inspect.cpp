@@ -81,6 +81,7 @@ std::string point_event_text(const Event& e, int point, double tolerance, int* a
                     case PointStatus::Vertex: return std::string("a hull vertex");
                     case PointStatus::Unprocessed: return std::string("unprocessed again");
                     case PointStatus::Removed: return std::string("removed from the input");
+                    case PointStatus::Outside: return "left outside, above " + id(face, f) + ": the vertex limit is reached";
                 }
                 return std::string();
             },

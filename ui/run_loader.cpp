@@ -111,6 +111,7 @@ void RunLoader::work(RunRequest request) {
             set_stage("reading", -1);
             HullOptions options;
             options.tolerance = request.tolerance;
+            options.max_vertices = request.max_vertices;
             ProgressListener progress(progress_);
             auto building = [&](std::size_t points) {
                 set_stage("building", 0);

@@ -30,7 +30,8 @@ struct RunRequest {
     std::string kind = "cube";  // Generator: a name of gen::kinds()
     gen::Params params;
     double tolerance = 0;      // 0: derived from the data (a trace keeps its own unless rebuild)
-    bool rebuild = false;      // File holding a trace: build its points again with `tolerance`
+    int max_vertices = 0;      // > 0: a greedy hull of at most this many vertices
+    bool rebuild = false;      // File holding a trace: build its points again with these options
     std::size_t keep_step = 0; // the step to stand at when the run is ready (clamped)
 
     std::string name() const;  // "demo", the file's name, "gen sphere n=1000 seed=1"

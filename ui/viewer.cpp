@@ -53,7 +53,9 @@ nlohmann::ordered_json summary(std::vector<double> v) {
 // Panel sizes, in pixels.
 constexpr float kLeftWidth = 340, kRightWidth = 380, kTimelineHeight = 92, kStatusHeight = 26;
 
-constexpr const char* kStatusNames[] = {"unprocessed", "outside (assigned)", "coplanar", "interior", "vertex"};
+// By PointStatus; removed points (5) are never drawn.
+constexpr const char* kStatusNames[] = {"unprocessed", "outside (assigned)", "coplanar", "interior", "vertex", "",
+                                        "left outside (vertex limit)"};
 
 // A heading over a group of widgets (ImGui 1.86 has no SeparatorText).
 void section(const char* text) {
@@ -1212,7 +1214,9 @@ void Viewer::run_tab() {
 void Viewer::display_tab() {
     bool changed = false;
     section("points by status");
-    for (std::size_t i = 0; i < 5; ++i) changed |= ImGui::Checkbox(kStatusNames[i], &frame_options_.point_status[i]);
+    for (std::size_t i = 0; i < std::size(kStatusNames); ++i)
+        if (i != static_cast<std::size_t>(PointStatus::Removed))
+            changed |= ImGui::Checkbox(kStatusNames[i], &frame_options_.point_status[i]);
     section("the hull");
     changed |= ImGui::Checkbox("faces", &frame_options_.faces);
     ImGui::SameLine(120);

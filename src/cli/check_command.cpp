@@ -40,7 +40,8 @@ finding is said on standard error too, with its step.)";
 
 struct CheckCommand::Options {
     std::string input;
-    double eps = 0, factor = 4;
+    BuildSettings build;
+    double factor = 4;
 };
 
 CheckCommand::CheckCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
@@ -48,7 +49,7 @@ CheckCommand::CheckCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->footer(std::string(kCheckDetail) + "\n\n" + kExitCodesHelp);
     Options& o = *o_;
     sub_->add_option("RUN", o.input, "a JSON-lines stream, a trace or a point file; - for standard input")->required();
-    add_eps_option(sub_, o.eps, "tolerance for a point file (0: derived from the data)");
+    add_build_options(sub_, o.build, "tolerance for a point file (0: derived from the data)");
     add_real_option(sub_, "--factor", o.factor, "distances are judged against K times the tolerance (default 4)", 0)
         ->option_text("K");
 }
@@ -68,12 +69,12 @@ int CheckCommand::run() const {
         points = std::move(trace->points);
         log = &trace->log;
         options.tolerance = trace->options.tolerance;
-        if (o.eps > 0) {
-            std::cerr << "hullscope check: --eps applies to point files; a stream is judged as recorded\n";
+        if (o.build.any()) {
+            std::cerr << "hullscope check: --eps and --max-vertices apply to point files; a stream is judged as recorded\n";
             return kUsage;
         }
     } else {
-        BuildInput in = build_input(std::move(input), o.eps);
+        BuildInput in = build_input(std::move(input), o.build);
         QuickHull3D().build(in.points, in.options, &built);
         points = std::move(in.points);
     }

@@ -29,6 +29,14 @@ inline nlohmann::ordered_json hull_summary(const Hull& hull, std::size_t points,
             {"status", hull_status_name(hull.status)}};
     // Only when it happened: the tolerance is then not the one the data gives.
     if (hull.tolerance_raised_from > 0) line["tolerance_raised_from"] = hull.tolerance_raised_from;
+    // A greedy build says why it stopped and what it left out: points beyond the hull, and the
+    // farthest of them.
+    if (hull.stop == HullStop::VertexLimit) {
+        line["stop"] = hull_stop_name(hull.stop);
+        line["outside_points"] = hull.outside_points;
+        line["max_error"] = hull.max_error;
+        line["max_error_point"] = hull.max_error_point;
+    }
     return line;
 }
 

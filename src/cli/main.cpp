@@ -59,7 +59,7 @@ constexpr const char* kFooter = R"(Input: "-" reads standard input. The format i
 
 struct Options {
     std::string input;
-    double eps = 0;
+    cli::BuildSettings build;
     std::string out;
     bool check = false;
     int repeat = 1;
@@ -88,7 +88,7 @@ int no_hull(const Hull& hull) {
 }
 
 int run_hull(const Options& o) {
-    const cli::BuildInput in = cli::build_input(read_run_input(o.input), o.eps);
+    const cli::BuildInput in = cli::build_input(read_run_input(o.input), o.build);
     double ms = 0;
     Hull hull = timed_build(in.points, in.options, o.repeat, ms);
     auto line = cli::hull_summary(hull, in.points.size(), in.dimension, ms);
@@ -143,14 +143,14 @@ void print_stream(std::span<const Vec3> points, int input_dimension, const HullO
 int run_events(const Options& o) {
     RunInput input = read_run_input(o.input);
     if (const auto* trace = std::get_if<Trace>(&input)) {
-        if (o.eps != 0) {
-            std::cerr << "hullscope events: --eps applies to point files; a trace's events are as recorded\n";
+        if (o.build.any()) {
+            std::cerr << "hullscope events: --eps and --max-vertices apply to point files; a trace's events are as recorded\n";
             return kUsage;
         }
         print_stream(trace->points, trace->input_dimension, trace->options, trace->log);
         return kDone;
     }
-    const cli::BuildInput in = cli::build_input(std::move(input), o.eps);
+    const cli::BuildInput in = cli::build_input(std::move(input), o.build);
     EventLog log;
     Hull hull = QuickHull3D().build(in.points, in.options, &log);
     print_stream(in.points, in.dimension, in.options, log);
@@ -210,7 +210,8 @@ the visible faces, the horizon, merge tests, inverted faces) and the mutations
 that follow them (faces created, changed and deleted with their planes, points
 moved). The same input gives the same lines, byte for byte. `view`, `render`,
 `trace` and `check` read such a stream back. FILE may also be a trace or a
-stream: its events are printed as recorded, and --eps is refused.
+stream: its events are printed as recorded, and --eps and --max-vertices are
+refused.
 )";
 
 constexpr const char* kDemoDetail = R"(The points: a 5x5x5 lattice on [-1,1]^3, whose faces are full of coplanar
@@ -220,7 +221,7 @@ then the JSON line of `hull`.
 
 void add_file_and_eps(CLI::App* sub, Options& o) {
     sub->add_option("FILE", o.input, "point file, or - for standard input")->required();
-    cli::add_eps_option(sub, o.eps, "distance below which a point counts as on a plane;\n"
+    cli::add_build_options(sub, o.build, "distance below which a point counts as on a plane;\n"
                                     "0 (the default) derives it from the coordinates");
 }
 

@@ -309,7 +309,7 @@ int ReduceCommand::run() const {
     Plan p;
     if (const std::string problem = make_plan(o, p); !problem.empty()) return usage(problem);
 
-    const BuildInput in = build_input(read_run_input(o.input), o.eps);  // a ReadError: main says it, exit 3
+    const BuildInput in = build_input(read_run_input(o.input), BuildSettings{o.eps, 0});  // a ReadError: main says it, exit 3
     if (!point_write_format_holds(*p.format, in.dimension))
         return usage(std::string("a 2-D input is written in the qhull/rbox format, not ") +
                      point_write_format_name(*p.format) + " (which holds 3-D points)");

@@ -27,6 +27,7 @@
 #include "hullscope/replay.hpp"
 #include "hullscope/replay_scene.hpp"
 
+#include "build_input.hpp"
 #include "cli_checks.hpp"
 #include "exit_codes.hpp"
 
@@ -142,7 +143,7 @@ struct RenderCommand::Options {
     std::string compare, threshold = "0.2%", diff, caption_name;
     bool final_step = false, sheet = false, point_labels = false, face_labels = false, no_caption = false;
     std::size_t tiles = 16;
-    double eps = 0;
+    BuildSettings build;
 };
 
 RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
@@ -166,7 +167,7 @@ RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->add_option("--out", o.out, "the PNG to write (default shot.png)")->option_text("PNG");
     sub_->add_flag("--point-labels", o.point_labels, "label every point with its index");
     sub_->add_flag("--face-labels", o.face_labels, "label every face with its id");
-    add_eps_option(sub_, o.eps, "tolerance for a point file (0: derived from the data)");
+    add_build_options(sub_, o.build, "tolerance for a point file (0: derived from the data)");
     sub_->add_flag("--no-caption", o.no_caption, "no caption panel (the legend stays)");
     sub_->add_option("--caption-name", o.caption_name, "the input's name in the caption (default: the file's)")
         ->option_text("NAME");
@@ -199,7 +200,7 @@ int RenderCommand::run() const {
     }
 
     HullOptions options;
-    options.tolerance = o.eps;
+    o.build.apply(options);
     Replay replay(open_run(o.input, options));  // ReadError: exit 3, in main
     const std::size_t last = replay.step_count() - 1;
 

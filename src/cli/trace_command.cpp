@@ -63,7 +63,7 @@ int record_stream(const Trace& stream, const std::string& out) {
 struct TraceCommand::Options {
     std::string input;
     std::string out;
-    double eps = 0;
+    BuildSettings build;
 };
 
 TraceCommand::TraceCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
@@ -71,7 +71,7 @@ TraceCommand::TraceCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->footer(std::string(kTraceDetail) + "\n\n" + kExitCodesHelp);
     Options& o = *o_;
     sub_->add_option("FILE", o.input, "point file or trace, or - for standard input")->required();
-    add_eps_option(sub_, o.eps, "distance below which a point counts as on a plane;\n"
+    add_build_options(sub_, o.build, "distance below which a point counts as on a plane;\n"
                                 "0 (the default) derives it from the coordinates");
     sub_->add_option("--out", o.out, "the trace file to write")->required()->option_text("PATH");
 }
@@ -86,11 +86,12 @@ int TraceCommand::run() const {
     try {
         RunInput input = read_run_input(o.input);
         if (const auto* stream = std::get_if<Trace>(&input); stream && stream->from_stream) {
-            if (o.eps > 0) return usage_error("--eps applies to point files and traces; a stream is recorded as it is");
+            if (o.build.any())
+                return usage_error("--eps and --max-vertices apply to point files and traces; a stream is recorded as it is");
             return record_stream(*stream, o.out);
         }
         // A trace: its input and options, built again (re-recorded by this hullscope).
-        in = build_input(std::move(input), o.eps);
+        in = build_input(std::move(input), o.build);
     } catch (const ReadError& e) {
         std::cerr << "hullscope: " << e.what() << '\n';
         return kBadInput;

@@ -17,6 +17,7 @@
 #include "hullscope/events.hpp"
 #include "viewer.hpp"
 
+#include "build_input.hpp"
 #include "cli_checks.hpp"
 #include "exit_codes.hpp"
 
@@ -70,7 +71,8 @@ struct ViewCommand::Options {
     std::uint64_t seed = 1;
     long long step = -1;
     int samples = -1;
-    double eps = 0, speed = 20, quit_after = 0;
+    BuildSettings build;
+    double speed = 20, quit_after = 0;
     bool play = false;
 };
 
@@ -84,7 +86,7 @@ ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
                      static_cast<std::int64_t>(ui::kMaxGeneratedPoints))
         ->option_text("N");
     add_seed_option(sub_, "--seed", o.seed, "--gen: seed (default 1)")->option_text("S");
-    add_eps_option(sub_, o.eps, "tolerance (0: derived from the data)");
+    add_build_options(sub_, o.build, "tolerance (0: derived from the data)");
     add_whole_option(sub_, "--step", o.step, "the step to open at (default: the first horizon)", 0,
                      std::numeric_limits<std::int64_t>::max())
         ->option_text("K");
@@ -121,9 +123,10 @@ int ViewCommand::run() const {
             return usage("standard input is a terminal: pipe the points in (rbox 500 D3 | hullscope view -)");
         v.run.source = ui::RunRequest::Source::File;
         v.run.path = o.input;
-        v.run.rebuild = o.eps != 0;  // a trace keeps its tolerance unless --eps asks for another
+        v.run.rebuild = o.build.any();  // a trace keeps its options unless others are asked for
     }
-    v.run.tolerance = o.eps;
+    v.run.tolerance = o.build.eps;
+    v.run.max_vertices = o.build.max_vertices;
     if (o.step >= 0) v.step = static_cast<std::size_t>(o.step);
     for (const std::string& b : o.breaks) {
         const std::size_t colon = b.find(':');

@@ -4,6 +4,7 @@ add_library(hullscope_core
   events.cpp
   face_merging.cpp
   initial_simplex.cpp
+  greedy_stop.cpp
   lower_dimension.cpp
   mesh_surgery.cpp
   planes.cpp

@@ -17,7 +17,7 @@ template <> std::span<const std::string_view> enum_names<Fallback>() {
     return names;
 }
 template <> std::span<const std::string_view> enum_names<PointStatus>() {
-    static constexpr std::string_view names[] = {"unprocessed", "assigned", "coplanar", "interior", "vertex", "removed"};
+    static constexpr std::string_view names[] = {"unprocessed", "assigned", "coplanar", "interior", "vertex", "removed", "outside"};
     return names;
 }
 template <> std::span<const std::string_view> enum_names<MergeReason>() {
@@ -135,6 +135,7 @@ std::string describe_event(const Event& event, int dimension) {
                     case PointStatus::Vertex: return n + (e.points.size() == 1 ? " now a hull vertex" : " now hull vertices");
                     case PointStatus::Unprocessed: return n + " back to unprocessed";
                     case PointStatus::Removed: return n + " removed";
+                    case PointStatus::Outside: return n + " left outside: the vertex limit is reached";
                 }
                 return n + " moved";
             },

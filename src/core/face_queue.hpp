@@ -4,6 +4,10 @@
 // points cut away the most interior points. The rest, last in first out: the face just made is
 // next to the work just done, so the mesh stays hot in cache. Entries go stale when a face dies;
 // they are skipped by checking the id, because slots are reused.
+//
+// A greedy build (a vertex limit) serves every face from the heap, the farthest point over the
+// whole hull first. Its entries also go stale when a face's farthest point changes; every change
+// pushes the face again, so an entry whose distance is no longer the face's is skipped.
 #pragma once
 
 #include <algorithm>
@@ -21,9 +25,11 @@ class FaceQueue {
 public:
     static constexpr std::size_t kBigList = 256;
 
+    void set_greedy(bool greedy) { greedy_ = greedy; }
+
     // Face `slot` now has `points` outside points (its farthest_distance set).
     void push(int slot, const Face& f, std::size_t points) {
-        if (points >= kBigList) {
+        if (greedy_ || points >= kBigList) {
             big_.emplace_back(f.farthest_distance, -f.id, slot);
             std::push_heap(big_.begin(), big_.end());
         } else {
@@ -40,7 +46,8 @@ public:
         };
         while (!big_.empty()) {
             auto [distance, neg_id, slot] = big_.front();
-            if (has_points(slot, -neg_id)) return slot;
+            if (has_points(slot, -neg_id) && (!greedy_ || mesh.faces[slot].farthest_distance == distance))
+                return slot;
             std::pop_heap(big_.begin(), big_.end());
             big_.pop_back();
         }
@@ -60,6 +67,7 @@ public:
 private:
     std::vector<std::tuple<double, int, int>> big_;  // (farthest distance, -id, slot), a heap
     std::vector<std::pair<int, int>> small_;         // (slot, id), a stack
+    bool greedy_ = false;
 };
 
 }  // namespace hullscope::detail

@@ -108,6 +108,12 @@ HullStatus QuickHull3D::Impl::start(std::span<const Vec3> points, const HullOpti
     reset();
     pts = points;
     narrate.start(listener, points);
+    if (options.max_vertices != 0 && options.max_vertices < 4)
+        return refuse(HullStatus::Invalid, -1,
+                      "a hull has at least 4 vertices; max_vertices " + std::to_string(options.max_vertices) +
+                          " cannot be met (0 means no limit)");
+    max_vertices = options.max_vertices;
+    queue.set_greedy(max_vertices > 0);
     AxisExtremes axes;
     if (!accept_input(axes)) return status;
     eps = options.tolerance > 0 ? options.tolerance : tolerance_for_scale(axes.max_x, axes.max_y, axes.max_z);

@@ -333,7 +333,8 @@ void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, M
     if (!removed_vertices.empty()) tell_moved(PointStatus::Interior, removed_vertices);
 }
 
-void Narrator::tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance) {
+void Narrator::tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance,
+                         std::span<const int> outside, std::span<const int> outside_face_ids) {
     int faces = 0, half_edges = 0, vertices = 0;
     std::vector<char> seen(point_count_, 0);
     for (const HalfEdge& e : mesh.edges) {
@@ -343,6 +344,7 @@ void Narrator::tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, i
     }
     for (const Face& f : mesh.faces) faces += f.state == FaceState::Live;
     tell_stage(StageKind::Finish, iterations);
+    if (!outside.empty()) tell_moved(PointStatus::Outside, outside, outside_face_ids);
     DoneEvent ev;
     ev.iterations = iterations;
     ev.vertices = vertices;

@@ -131,8 +131,11 @@ public:
             tell_merge(mesh, face, absorbed_id, reason, rule, distance, limit, also_absorbed_ids, removed_vertices);
         reshaped_.clear();
     }
-    void done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance) {
-        if (listener_) tell_done(mesh, iterations, merges, repairs, tolerance);
+    // The run ended; outside: the points a vertex limit left outside, each above the face of
+    // the same place in outside_face_ids.
+    void done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance,
+              std::span<const int> outside = {}, std::span<const int> outside_face_ids = {}) {
+        if (listener_) tell_done(mesh, iterations, merges, repairs, tolerance, outside, outside_face_ids);
     }
 
     // ---- a 2-D run: faces are the polygon's directed edges, named by id ----------------------
@@ -189,7 +192,8 @@ private:
     void tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, MergeRule rule,
                     double distance, double limit, std::span<const int> also_absorbed_ids,
                     std::span<const int> removed_vertices);
-    void tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance);
+    void tell_done(const HalfEdgeMesh& mesh, int iterations, int merges, int repairs, double tolerance,
+                   std::span<const int> outside, std::span<const int> outside_face_ids);
     void tell_triangle(const int (&triangle)[3], const SimplexSearch& search, int dropped_axis);
     void tell_chain(std::span<const int> ids, std::span<const double> distances, const ChainEnd (&ends)[2]);
     void tell_edges(int apex, const int (&ids)[2], const int (&vertices)[4], std::span<const int> removed_vertices);

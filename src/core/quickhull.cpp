@@ -25,10 +25,19 @@ const char* hull_status_name(HullStatus status) {
     return "unknown";
 }
 
+const char* hull_stop_name(HullStop stop) {
+    return stop == HullStop::VertexLimit ? "vertex_limit" : "complete";
+}
+
 bool QuickHull3D::Impl::step() {
     if (finished) return false;
     const int start_face = queue.pick(mesh, lists);
     if (start_face == kNone) {
+        finish();
+        return false;
+    }
+    if (max_vertices > 0 && live_vertices() >= max_vertices) {
+        stop = HullStop::VertexLimit;
         finish();
         return false;
     }
@@ -154,7 +163,9 @@ bool QuickHull3D::Impl::horizon_is_simple() {
 
 void QuickHull3D::Impl::finish() {
     finished = true;
-    narrate.done(mesh, iteration, merges, repairs, eps);
+    std::vector<int> outside, outside_faces;
+    if (stop == HullStop::VertexLimit) measure_points_left_outside(outside, outside_faces);
+    narrate.done(mesh, iteration, merges, repairs, eps, outside, outside_faces);
 }
 
 void QuickHull3D::Impl::fail(const std::string& why) {
@@ -194,6 +205,10 @@ Hull QuickHull3D::Impl::make_hull(bool consume) {
     h.iterations = iteration;
     h.merges = merges;
     h.inverted_repairs = repairs;
+    h.stop = stop;
+    h.outside_points = outside_points;
+    h.max_error = max_error;
+    h.max_error_point = max_error_point;
     h.fallback = fallback;
     std::copy(std::begin(extents), std::end(extents), h.extents);
     h.dropped_axis = dropped_axis;

@@ -9,6 +9,7 @@
 //   face_merging.cpp       which new faces are merged, and why: inverted, concave, coplanar
 //   point_distribution.cpp which face's list each point goes to (the hottest loop)
 //   lower_dimension.cpp    coincident, collinear and coplanar inputs, and their messages
+//   greedy_stop.cpp        a greedy build's end: the points left outside and their distances
 //   narration.cpp          every event (Narrator)
 //
 // Structure follows the seed (Randy Gaul, "Convex Hull Generation with Quick Hull") and the
@@ -45,6 +46,13 @@ struct QuickHull3D::Impl {
     bool finished = false;
     int merges = 0, repairs = 0;
     detail::Narrator narrate;
+
+    // ---- a greedy build (greedy_stop.cpp) -------------------------------------------------
+    int max_vertices = 0;  // > 0: stop at this many vertices
+    HullStop stop = HullStop::Complete;
+    int outside_points = 0;  // left outside at a vertex limit, and the farthest of them
+    double max_error = 0;
+    int max_error_point = kNone;
 
     // ---- lower-dimensional inputs (lower_dimension.cpp) -----------------------------------
     // The hull's vertices (the polygon counter-clockwise seen from flat_normal), and what
@@ -120,6 +128,17 @@ struct QuickHull3D::Impl {
     bool horizon_is_simple();
     void finish();
     void fail(const std::string& why);
+    // The hull's vertices between iterations, by Euler's formula from the live slots.
+    int live_vertices() const {
+        const auto faces = static_cast<int>(mesh.faces.size() - mesh.free_faces.size());
+        const auto half_edges = static_cast<int>(mesh.edges.size() - mesh.free_edges.size());
+        return half_edges / 2 - faces + 2;
+    }
+
+    // greedy_stop.cpp
+    void measure_points_left_outside(std::vector<int>& points, std::vector<int>& face_ids);
+    double distance_to_hull(int face, Vec3 p, double floor);
+    double distance_to_polygon(int face, Vec3 p) const;
     void reset();
     Hull make_hull(bool consume);
     void release_working_memory();

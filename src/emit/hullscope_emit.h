@@ -91,7 +91,7 @@ typedef enum { HSE_STAGE_SETUP, HSE_STAGE_ITERATION, HSE_STAGE_FINISH, HSE_STAGE
 typedef enum { HSE_FALLBACK_NONE, HSE_FALLBACK_POLYGON, HSE_FALLBACK_SEGMENT, HSE_FALLBACK_POINT } hse_fallback;
 typedef enum {
     HSE_POINT_UNPROCESSED, HSE_POINT_ASSIGNED, HSE_POINT_COPLANAR,
-    HSE_POINT_INTERIOR, HSE_POINT_VERTEX, HSE_POINT_REMOVED
+    HSE_POINT_INTERIOR, HSE_POINT_VERTEX, HSE_POINT_REMOVED, HSE_POINT_OUTSIDE
 } hse_point_status;
 typedef enum { HSE_MERGE_COPLANAR, HSE_MERGE_CONCAVE, HSE_MERGE_INVERTED } hse_merge_reason;
 typedef enum { HSE_RULE_CENTROID, HSE_RULE_CORNER, HSE_RULE_REPAIR } hse_merge_rule;
@@ -99,7 +99,8 @@ typedef enum { HSE_RULE_CENTROID, HSE_RULE_CORNER, HSE_RULE_REPAIR } hse_merge_r
 static const char* const hse_stage_kind_names[] = {"setup", "iteration", "finish", "step"};
 static const char* const hse_fallback_names[] = {"none", "polygon", "segment", "point"};
 static const char* const hse_point_status_names[] = {"unprocessed", "assigned", "coplanar",
-                                                     "interior",    "vertex",   "removed"};
+                                                     "interior",    "vertex",   "removed",
+                                                     "outside"};
 static const char* const hse_merge_reason_names[] = {"coplanar", "concave", "inverted"};
 static const char* const hse_merge_rule_names[] = {"centroid", "corner", "repair"};
 

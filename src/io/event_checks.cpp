@@ -49,7 +49,7 @@ std::string shape(const Event& event) {
             [](const FacesCreatedEvent& e) { return polygon_shape(e); },
             [](const FacesChangedEvent& e) { return polygon_shape(e); },
             [](const PointsMovedEvent& e) -> std::string {
-                const bool with_face = e.status == PointStatus::Assigned || e.status == PointStatus::Coplanar;
+                const bool with_face = status_names_face(e.status);
                 if (with_face && e.faces.size() != e.points.size())
                     return count_mismatch("faces", e.faces.size(), "points", e.points.size());
                 if (!with_face && !e.faces.empty())

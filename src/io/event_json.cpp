@@ -218,11 +218,13 @@ json event_to_json(const Event& event, int dimension) {
 json stream_header_json(std::span<const Vec3> points, int input_dimension, const HullOptions& options) {
     json pts = json::array();
     for (const Vec3& p : points) pts.push_back(vec(p));
-    return {{"hullscope_stream", kStreamFormatVersion},
-            {"input_dimension", input_dimension},
-            {"tolerance", options.tolerance > 0 ? options.tolerance : 0.0},
-            {"writer", "hullscope " + std::string(hullscope_version())},
-            {"points", std::move(pts)}};
+    json header = {{"hullscope_stream", kStreamFormatVersion},
+                   {"input_dimension", input_dimension},
+                   {"tolerance", options.tolerance > 0 ? options.tolerance : 0.0}};
+    if (options.max_vertices > 0) header["max_vertices"] = options.max_vertices;
+    header["writer"] = "hullscope " + std::string(hullscope_version());
+    header["points"] = std::move(pts);
+    return header;
 }
 
 bool is_event_stream(std::string_view bytes) {
@@ -260,6 +262,9 @@ Trace parse_event_stream(std::string_view text, const std::string& source, const
                 t.options.tolerance = j.contains("tolerance") ? read_double(j["tolerance"], "tolerance") : 0;
                 if (!std::isfinite(t.options.tolerance) || t.options.tolerance < 0)
                     throw Bad{"tolerance must be a finite number >= 0"};
+                t.options.max_vertices = j.contains("max_vertices") ? read_int(j["max_vertices"], "max_vertices") : 0;
+                if (t.options.max_vertices != 0 && t.options.max_vertices < 4)
+                    throw Bad{"max_vertices must be 0 (no limit) or at least 4"};
                 if (j.contains("writer") && !j["writer"].is_string()) throw Bad{"writer must be a string"};
                 t.writer_version = j.value("writer", std::string());
                 if (j.contains("points")) {

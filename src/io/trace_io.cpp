@@ -75,6 +75,7 @@ void encode_head(Out& o, std::span<const Vec3> points, int input_dimension, cons
     o.u32(kTraceFormatVersion);
     o.u32(static_cast<std::uint32_t>(input_dimension));
     o.f64(options.tolerance > 0 ? options.tolerance : 0);
+    o.u32(static_cast<std::uint32_t>(std::max(options.max_vertices, 0)));
     std::string_view version = hullscope_version().substr(0, kMaxVersionLength);
     o.u32(static_cast<std::uint32_t>(version.size()));
     o.bytes.append(version);
@@ -212,8 +213,14 @@ Trace decode_trace(std::string_view bytes, const std::string& source) {
     t.options.tolerance = in.f64("tolerance option");
     if (!std::isfinite(t.options.tolerance) || t.options.tolerance < 0)
         in.fail(16, "the tolerance option is not a finite number >= 0");
+    if (version >= 4) {
+        const std::uint32_t limit = in.u32("vertex limit");
+        if (limit != 0 && (limit < 4 || limit > static_cast<std::uint32_t>(INT32_MAX)))
+            in.fail(24, "vertex limit " + std::to_string(limit) + " (expected 0 for none, or 4 and more)");
+        t.options.max_vertices = static_cast<int>(limit);
+    }
     const std::size_t length = in.count(1, "version string");
-    if (length > kMaxVersionLength) in.fail(24, "version string of " + std::to_string(length) + " bytes (at most 255)");
+    if (length > kMaxVersionLength) in.fail(version >= 4 ? 28 : 24, "version string of " + std::to_string(length) + " bytes (at most 255)");
     for (std::size_t i = 0; i < length; ++i) t.writer_version.push_back(static_cast<char>(in.u8("version string")));
 
     std::size_t at = in.pos();

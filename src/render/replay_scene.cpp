@@ -29,6 +29,7 @@ constexpr Rgba kMerged{255, 92, 214, 255};
 constexpr Rgba kRepaired{255, 140, 26, 255};
 constexpr Rgba kExtreme{255, 77, 109, 255};
 constexpr Rgba kOrphan{255, 150, 160, 255};
+constexpr Rgba kLeftOutside{255, 128, 0, 255};  // a greedy hull's points beyond its vertex limit
 constexpr Rgba kSelected{80, 255, 140, 255};
 
 constexpr std::array<Rgba, 5> kRamp{{{58, 98, 178, 255},
@@ -424,6 +425,10 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             sp.size_px = base + 2;
             break;
         case PointStatus::Removed: continue;  // out of the input (point_status hides it anyway)
+        case PointStatus::Outside:
+            sp.color = kLeftOutside;
+            sp.size_px = base + 1;
+            break;
         }
         scene.points.push_back(sp);
     }
@@ -559,6 +564,9 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
                 label += "  (1 in " + std::to_string(k_th) + " drawn)";
             overlay.legend.push_back({LegendEntry::Mark::Dot, k.color, label});
         }
+        if (const std::size_t left = of_status[static_cast<std::size_t>(PointStatus::Outside)]; left > 0)
+            overlay.legend.push_back({LegendEntry::Mark::Dot, kLeftOutside,
+                                      "left outside (vertex limit)  " + std::to_string(left)});
         if (orphans > 0)
             overlay.legend.push_back({LegendEntry::Mark::Dot, kOrphan,
                                       std::string(flat ? "outside a deleted edge  " : "outside a deleted face  ") +

@@ -162,6 +162,7 @@ private:
 
     // A finished run has no point waiting: none still outside a face or never looked at, and
     // every coplanar point lies on a live face. (Points above a face were judged stage by stage.)
+    // A point left outside (a vertex limit) lies above the face it is left outside of.
     bool judge_done() {
         for (std::size_t i = 0; i < positions_.size(); ++i) {
             const int p = static_cast<int>(i);
@@ -173,6 +174,14 @@ private:
             if (s == PointStatus::Unprocessed)
                 return found("unfinished", "the run is done but point " + std::to_string(p) + " was never processed",
                              -1, p);
+            if (s == PointStatus::Outside) {
+                const int f = state_.assigned_face(p);
+                const double d = live(f) ? state_.plane(f).distance(positions_[i]) : NAN;
+                if (!(d > 0))
+                    return found("outside", "point " + std::to_string(p) + " is left outside " + face_name(f) + " but " +
+                                                (live(f) ? "lies " + num(-d) + " below its plane" : "that face is not live"),
+                                 f, p);
+            }
             if (s == PointStatus::Coplanar && !live(state_.assigned_face(p)))
                 return found("unfinished", "the run is done but point " + std::to_string(p) + " is coplanar with " +
                                                face_name(state_.assigned_face(p)) + ", which is not live",

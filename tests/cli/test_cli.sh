@@ -523,14 +523,19 @@ run "trace cube8.xyz --out" 0 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/cube8.tr
         'len(lines) == 1 and last["status"] == "ok" and (last["vertices"], last["faces"], last["edges"]) == (8, 6, 12)
          and last["events"] > 3 and last["out"].endswith("cube8.trace") and last["ms"] >= 0
          and __import__("os").path.getsize(last["out"]) == last["bytes"]'
-python3 - "$TMP/cube8.trace" <<'EOF' && pass "cube8.trace: magic, version 3, 3-D, 12 points" || fail "cube8.trace: magic, version 3, 3-D, 12 points"
+python3 - "$TMP/cube8.trace" <<'EOF' && pass "cube8.trace: magic, version 4, 3-D, no vertex limit, 12 points" || fail "cube8.trace: magic, version 4, 3-D, no vertex limit, 12 points"
 import struct, sys
 b = open(sys.argv[1], "rb").read()
 assert b[:8] == b"HSTRACE\x1a", b[:8]
-assert struct.unpack_from("<II", b, 8) == (3, 3)
-n = struct.unpack_from("<I", b, 24)[0]
-assert struct.unpack_from("<Q", b, 28 + n)[0] == 12
+assert struct.unpack_from("<II", b, 8) == (4, 3)
+assert struct.unpack_from("<I", b, 24)[0] == 0
+n = struct.unpack_from("<I", b, 28)[0]
+assert struct.unpack_from("<Q", b, 32 + n)[0] == 12
 EOF
+# Version 3 (no vertex limit in the header) is still read.
+run "events of a format-3 trace" 0 "$HS" events "$DATA/cube8_format3.trace" &&
+    cmp -s "$TMP/out" <("$HS" events "$DATA/cube8.xyz") && pass "format-3 trace: the events of its points" ||
+    fail "format-3 trace: the events of its points"
 run "trace again" 0 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/cube8-again.trace"
 cmp -s "$TMP/cube8.trace" "$TMP/cube8-again.trace" && pass "trace: byte-identical twice" || fail "trace: byte-identical twice"
 run "trace - (stdin)" 0 "$HS" trace - --out "$TMP/stdin.trace" <"$DATA/cube8.xyz"
@@ -582,6 +587,50 @@ run "trace of a version-9 trace" 3 "$HS" trace "$TMP/v9.trace" --out "$TMP/x.tra
 [[ ! -e "$TMP/x.trace" ]] && pass "trace: nothing written for bad input" || fail "trace: nothing written for bad input"
 run "trace --out into a missing folder" 1 "$HS" trace "$DATA/cube8.xyz" --out "$TMP/no-such-dir/run.trace" &&
     expect "trace --out: the file named" '"no-such-dir/run.trace" in err'
+
+# ---- greedy hulls: --max-vertices K (issue 20) ----------------------------------------------
+
+"$HS" gen ball --n 3000 --seed 4 --out "$TMP/ball3k.txt" >/dev/null 2>&1
+run "hull --max-vertices 24" 0 "$HS" hull "$TMP/ball3k.txt" --max-vertices 24 &&
+    expect "greedy: 24 vertices, the stop, the points left out and the farthest of them" \
+        'last["vertices"] == 24 and last["stop"] == "vertex_limit" and last["outside_points"] > 0
+         and last["max_error"] > 0 and 0 <= last["max_error_point"] < 3000'
+run "hull --max-vertices 24 --check" 0 "$HS" hull "$TMP/ball3k.txt" --max-vertices 24 --check &&
+    expect "greedy --check: passed" 'last["check"] == "passed"'
+run "hull --max-vertices 100000: the full hull" 0 "$HS" hull "$TMP/ball3k.txt" --max-vertices 100000 &&
+    expect "a limit above the hull's size: complete, no stop key" '"stop" not in last and "outside_points" not in last'
+for k in 3 0 -1 x 4.5; do
+    run "hull --max-vertices $k" 2 "$HS" hull "$TMP/ball3k.txt" --max-vertices "$k" &&
+        expect "--max-vertices $k: a hull has at least 4 vertices" '"--max-vertices" in err and "at least 4 vertices" in err'
+done
+run "events --max-vertices 24" 0 "$HS" events "$TMP/ball3k.txt" --max-vertices 24 &&
+    expect "greedy stream: the limit in the header, points left outside before done" \
+        'json.loads(lines[0])["max_vertices"] == 24
+         and json.loads(lines[-2]).get("status") == "outside" and json.loads(lines[-1])["vertices"] == 24'
+cp "$TMP/out" "$TMP/greedy.jsonl"
+run "check of a greedy stream" 0 "$HS" check "$TMP/greedy.jsonl" && expect "greedy stream: passed" 'last["check"] == "passed"'
+# A point said to be left outside while it lies inside the hull is a finding.
+python3 - "$TMP/greedy.jsonl" "$TMP/greedy-bad.jsonl" <<'EOF'
+import json, sys
+lines = open(sys.argv[1]).read().splitlines()
+left = json.loads(lines[-2])
+inside = next(p for l in lines[1:] for e in [json.loads(l)] if e.get("status") == "interior" for p in e["points"])
+left["points"].append(inside)
+left["faces"].append(left["faces"][0])
+lines[-2] = json.dumps(left)
+open(sys.argv[2], "w").write("\n".join(lines) + "\n")
+EOF
+run "check: an interior point claimed left outside" 1 "$HS" check "$TMP/greedy-bad.jsonl" &&
+    expect "named: left outside but below its face" '"left outside" in err and "below its plane" in err'
+run "trace --max-vertices 24" 0 "$HS" trace "$TMP/ball3k.txt" --max-vertices 24 --out "$TMP/greedy.trace"
+run "hull of a greedy trace keeps its limit" 0 "$HS" hull "$TMP/greedy.trace" && expect "greedy trace: 24 vertices" 'last["vertices"] == 24'
+run "hull --max-vertices over a trace's" 0 "$HS" hull "$TMP/greedy.trace" --max-vertices 10 && expect "10 vertices" 'last["vertices"] == 10'
+run "events of a greedy trace" 0 "$HS" events "$TMP/greedy.trace" &&
+    cmp -s "$TMP/out" "$TMP/greedy.jsonl" && pass "greedy trace: the events of the greedy stream" ||
+    fail "greedy trace: the events of the greedy stream"
+run "events --max-vertices of a trace" 2 "$HS" events "$TMP/greedy.trace" --max-vertices 8 &&
+    expect "events --max-vertices on a trace: says why" '"--max-vertices" in err and "trace" in err'
+run "render --final of a greedy run" 0 "$HS" render "$TMP/ball3k.txt" --max-vertices 24 --final --out "$TMP/greedy.png"
 
 # ---- render: frames to PNG with no display (src/cli/render_command.cpp) --------------------------
 

@@ -56,4 +56,29 @@ PeerHull jolt_hull(const JoltPoints& points) {
     return result;
 }
 
+struct JoltGreedyHull::Builder {
+    JPH::ConvexHullBuilder builder;
+    explicit Builder(const JPH::ConvexHullBuilder::Positions& positions) : builder(positions) {}
+};
+
+JoltGreedyHull::JoltGreedyHull(const JoltPoints& points, int max_vertices)
+    : builder_(std::make_unique<Builder>(points.positions)) {
+    const char* error = nullptr;
+    const auto status = builder_->builder.Initialize(max_vertices, points.tolerance, error);
+    result.ok = status == JPH::ConvexHullBuilder::EResult::Success ||
+                status == JPH::ConvexHullBuilder::EResult::MaxVerticesReached;
+    result.vertices = static_cast<std::size_t>(builder_->builder.GetNumVerticesUsed());
+    if (!result.ok) result.message = error ? error : "failed";
+}
+
+JoltGreedyHull::~JoltGreedyHull() = default;
+
+double JoltGreedyHull::max_error() const {
+    JPH::ConvexHullBuilder::Face* face = nullptr;
+    float error = 0, coplanar = 0;
+    int point = -1;
+    builder_->builder.DetermineMaxError(face, error, point, coplanar);
+    return error;
+}
+
 }  // namespace hullscope::test

@@ -18,6 +18,7 @@ struct PeerHull {
     std::string message;  // when !ok
 };
 
+
 // akuukka/quickhull in double precision, reading the points in place (it does not merge
 // coplanar faces, so points on flat sides may count as vertices).
 PeerHull akuukka_hull(std::span<const Vec3> points);
@@ -31,5 +32,19 @@ struct JoltPointsDeleter {
 std::unique_ptr<JoltPoints, JoltPointsDeleter> jolt_points(std::span<const Vec3> points);
 // No vertex limit; the tolerance is 1e-5 of the largest coordinate magnitude.
 PeerHull jolt_hull(const JoltPoints& points);
+
+// The greedy hull Jolt keeps (its max_vertices limit), and its error as Jolt measures it
+// (DetermineMaxError: the largest distance of an input point outside the hull), apart so that
+// a caller can time the build alone.
+class JoltGreedyHull {
+public:
+    JoltGreedyHull(const JoltPoints& points, int max_vertices);
+    ~JoltGreedyHull();
+    PeerHull result;
+    double max_error() const;
+private:
+    struct Builder;
+    std::unique_ptr<Builder> builder_;
+};
 
 }  // namespace hullscope::test

@@ -61,8 +61,14 @@ enum class Fallback : std::uint8_t {
 
 // A point's status. Assigned: in a face's conflict list (outside it). Coplanar: within tolerance
 // of a face's plane, on the surface but not a vertex. Removed: taken out of the input by an edit.
-enum class PointStatus : std::uint8_t { Unprocessed, Assigned, Coplanar, Interior, Vertex, Removed };
-inline constexpr std::size_t kPointStatusCount = 6;
+// Outside: left outside the finished hull (a greedy build stopped at its vertex limit), above
+// the face given with it.
+enum class PointStatus : std::uint8_t { Unprocessed, Assigned, Coplanar, Interior, Vertex, Removed, Outside };
+inline constexpr std::size_t kPointStatusCount = 7;
+// The statuses a points_moved event gives with a face for each point.
+constexpr bool status_names_face(PointStatus s) {
+    return s == PointStatus::Assigned || s == PointStatus::Coplanar || s == PointStatus::Outside;
+}
 
 enum class MergeReason : std::uint8_t {
     Coplanar,  // the smaller face lies within tolerance of the larger's plane

@@ -37,6 +37,17 @@ struct HullOptions {
     double tolerance = 0;
     // 2 for a 2-D input (points read with z = 0): its 2-D hull is the run, not a fall-back.
     int input_dimension = 3;
+    // > 0: a greedy hull of at most this many vertices (at least 4). Each iteration then takes
+    // the point farthest above its face over the whole hull, and the run stops once the hull has
+    // max_vertices vertices; what is still outside is left outside (Hull::outside_points).
+    // 3-D runs only: a flat input's polygon is complete whatever the limit.
+    int max_vertices = 0;
+};
+
+// Why a build ended.
+enum class HullStop : std::uint8_t {
+    Complete,     // no point is outside the hull
+    VertexLimit,  // HullOptions::max_vertices reached, points left outside
 };
 
 enum class HullStatus : std::uint8_t {
@@ -80,6 +91,13 @@ struct Hull {
     int iterations = 0;
     int merges = 0;
     int inverted_repairs = 0;
+    HullStop stop = HullStop::Complete;
+    // A greedy hull's error: how many input points it leaves outside (more than the tolerance
+    // above a face), and the largest Euclidean distance of one of them to the hull, with its
+    // input index (-1 when none is outside).
+    int outside_points = 0;
+    double max_error = 0;
+    int max_error_point = -1;
     std::size_t edge_count() const { return edges.size() / 2; }
 };
 
@@ -119,5 +137,6 @@ private:
 double derived_tolerance(std::span<const Vec3> points);
 
 const char* hull_status_name(HullStatus status);
+const char* hull_stop_name(HullStop stop);  // "complete", "vertex_limit"
 
 }  // namespace hullscope

@@ -2,17 +2,18 @@
 // binary file, so that a run can be replayed, shown or attached to a bug report without
 // building it again. `hullscope trace FILE --out run.trace` writes one.
 //
-// Format, version 3 (versions 1 and 2 are still read, their events converted to version 3's
-// vocabulary: see trace_legacy.cpp). All numbers little-endian; u32 4 bytes, u64/f64 8 bytes
+// Format, version 4 (versions 1 and 2 are still read, their events converted to the present
+// vocabulary: see trace_legacy.cpp; version 3 is version 4 without the vertex limit). All numbers little-endian; u32 4 bytes, u64/f64 8 bytes
 // (IEEE 754).
 //
 //   offset  field
 //   0       magic, 8 bytes: "HSTRACE" then 0x1A
-//   8       u32 format version (3)
+//   8       u32 format version (4)
 //   12      u32 input dimension: 2 or 3 (2-D inputs are stored with z = 0)
 //   16      f64 tolerance option: 0 = derived from the data, else the --eps in force
-//   24      u32 length L (at most 255), then L bytes: the hullscope version that wrote it
-//   28+L    u64 point count n, then n points, each f64 x, y, z (finite)
+//   24      u32 vertex limit: 0 = none, else the --max-vertices of a greedy build (at least 4)
+//   28      u32 length L (at most 255), then L bytes: the hullscope version that wrote it
+//   32+L    u64 point count n, then n points, each f64 x, y, z (finite)
 //           u64 event count m, then m events, each as event_codec.hpp writes it: a u8 tag
 //           (events.hpp's EventTag) and its fields in the order of its field table
 //           u32 CRC-32 (IEEE, as zlib's crc32) of every byte before it; then the end of file.
@@ -41,7 +42,7 @@
 namespace hullscope {
 
 inline constexpr std::string_view kTraceMagic{"HSTRACE\x1a", 8};
-inline constexpr std::uint32_t kTraceFormatVersion = 3;  // written; 1 to 3 are read
+inline constexpr std::uint32_t kTraceFormatVersion = 4;  // written; 1 to 4 are read
 
 // The hullscope version compiled in ("0.1.0"), written into every trace.
 std::string_view hullscope_version();
@@ -49,7 +50,7 @@ std::string_view hullscope_version();
 struct Trace {
     std::vector<Vec3> points;
     int input_dimension = 3;
-    HullOptions options;         // tolerance as given (0 = derived)
+    HullOptions options;         // tolerance as given (0 = derived), vertex limit (0 = none)
     std::string writer_version;  // of the hullscope (or, for a stream, the program) that wrote it
     bool from_stream = false;    // read from a JSON-lines event stream, not a binary trace
     EventLog log;                // the events, spans owned by the log

@@ -25,7 +25,7 @@ struct FrameOptions {
     bool caption = true;         // the caption panel (title and lines); the legend stays
 
     // What to draw: the viewer's toggles. The defaults draw everything, as `render` does.
-    std::array<bool, kPointStatusCount> point_status{true, true, true, true, true, false};  // by PointStatus
+    std::array<bool, kPointStatusCount> point_status{true, true, true, true, true, false, true};  // by PointStatus
     bool faces = true;           // the filled faces
     bool edges = true;           // the faces' edges
     bool iteration = true;       // EP, the faces that see it, the horizon, the cone, merges, repairs

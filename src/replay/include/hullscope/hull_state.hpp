@@ -28,7 +28,7 @@ public:
 
     std::size_t point_count() const { return status_.size(); }
     PointStatus status(int point) const { return status_[point]; }
-    int assigned_face(int point) const { return assigned_[point]; }  // Assigned or Coplanar
+    int assigned_face(int point) const { return assigned_[point]; }  // Assigned, Coplanar or Outside
     // Points added by the stream (PointsAddedEvent), by id: empty for an input point.
     const std::vector<Vec3>& added_positions() const { return added_; }
     bool done() const { return done_; }

@@ -41,7 +41,7 @@ template <class Sink> void apply_mutations(const Event& event, Sink& sink) {
                        }
                    },
                    [&](const PointsMovedEvent& e) {
-                       const bool with_face = e.status == PointStatus::Assigned || e.status == PointStatus::Coplanar;
+                       const bool with_face = status_names_face(e.status);
                        for (std::size_t i = 0; i < e.points.size(); ++i)
                            sink.move_point(e.points[i], e.status, with_face && i < e.faces.size() ? e.faces[i] : -1);
                    },
