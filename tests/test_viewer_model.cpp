@@ -76,6 +76,29 @@ TEST(Timeline, IterationJumpsLandOnIterationStarts) {
 
 // Whenever a point's status changes between two steps, a breakpoint on it stops at the later
 // step; and it stops nowhere its status and face stay and it is not the extreme point.
+TEST(Timeline, TheOutsideCurveHasAPointAnIterationAndItsVertexCount) {
+    HullOptions greedy;
+    greedy.max_vertices = 30;
+    Replay r = replay_of(gen::uniform_ball(2000, 3), greedy);
+    const OutsideCurve c = outside_curve(r);
+    // The simplex's 4 vertices, one more an iteration (a ball has nothing to merge), 26 iterations.
+    ASSERT_EQ(c.distance.size(), 26u);
+    ASSERT_EQ(c.vertices.size(), c.distance.size());
+    for (std::size_t i = 0; i < c.vertices.size(); ++i) EXPECT_EQ(c.vertices[i], static_cast<int>(4 + i));
+    // Each step is that of an extreme point, with its distance.
+    for (std::size_t i = 0; i < c.steps.size(); ++i) {
+        const auto* ep = std::get_if<ExtremePointEvent>(&r.events()[c.steps[i] - 1]);
+        ASSERT_NE(ep, nullptr);
+        EXPECT_EQ(c.distance[i], static_cast<float>(ep->distance));
+    }
+    EXPECT_EQ(c.begun_by(0), 0u);
+    EXPECT_EQ(c.begun_by(c.steps[0] - 1), 0u);
+    EXPECT_EQ(c.begun_by(c.steps[0]), 1u);
+    EXPECT_EQ(c.begun_by(r.step_count() - 1), 26u);
+    // The greedy order: the first extreme point is the farthest of all.
+    EXPECT_EQ(*std::max_element(c.distance.begin(), c.distance.end()), c.distance.front());
+}
+
 TEST(Breakpoints, OnPointStopsWhereItsStatusChanges) {
     Replay r = replay_of(gen::uniform_ball(300, 5));
     const std::size_t last = r.step_count() - 1;

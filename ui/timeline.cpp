@@ -39,6 +39,32 @@ std::size_t previous_iteration_step(const Replay& replay, std::size_t step) {
     return 0;
 }
 
+OutsideCurve outside_curve(const Replay& replay) {
+    OutsideCurve curve;
+    std::size_t step = 0;
+    long vertices = 0;  // counted from the moves: points becoming vertices and leaving that status
+    std::vector<PointStatus> status(replay.points().size(), PointStatus::Unprocessed);
+    for (const Event& e : replay.events()) {
+        ++step;
+        if (const auto* m = std::get_if<PointsMovedEvent>(&e)) {
+            for (int p : m->points) {
+                if (p < 0 || static_cast<std::size_t>(p) >= status.size()) continue;
+                vertices += (m->status == PointStatus::Vertex) - (status[static_cast<std::size_t>(p)] == PointStatus::Vertex);
+                status[static_cast<std::size_t>(p)] = m->status;
+            }
+        } else if (const auto* x = std::get_if<ExtremePointEvent>(&e)) {
+            curve.distance.push_back(static_cast<float>(x->distance));
+            curve.vertices.push_back(static_cast<int>(vertices));
+            curve.steps.push_back(step);
+        }
+    }
+    return curve;
+}
+
+std::size_t OutsideCurve::begun_by(std::size_t step) const {
+    return static_cast<std::size_t>(std::upper_bound(steps.begin(), steps.end(), step) - steps.begin());
+}
+
 bool Breakpoints::empty() const {
     return std::none_of(types.begin(), types.end(), [](bool b) { return b; }) && points.empty() &&
            faces.empty() && iterations.empty() && !invalid;

@@ -22,6 +22,18 @@ namespace hullscope::ui {
 std::size_t next_iteration_step(const Replay& replay, std::size_t step);
 std::size_t previous_iteration_step(const Replay& replay, std::size_t step);
 
+// How far the farthest outside point lay above its face as each iteration began (its extreme
+// point's distance), against the hull's vertices then: a greedy run's error curve, from which a
+// vertex limit can be chosen by eye.
+struct OutsideCurve {
+    std::vector<float> distance;  // one an iteration, in order
+    std::vector<int> vertices;    // the hull's vertices when it began
+    std::vector<std::size_t> steps;  // the step its extreme point event leads to
+    // Iterations begun by `step` (the extreme point events at or before it).
+    std::size_t begun_by(std::size_t step) const;
+};
+OutsideCurve outside_curve(const Replay& replay);
+
 struct Breakpoints {
     std::array<bool, kEventTypeCount> types{};  // by Event alternative (event_infos())
     // Points and faces: at every event of their history in the inspector (point_event_text,

@@ -1,6 +1,7 @@
 #include "viewer.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -99,6 +100,7 @@ private:
     void inspector_tab();
     void breakpoints_tab();
     void run_tab();
+    void outside_plot();
     void display_tab();
     void camera_tab();
     void status_bar();
@@ -206,6 +208,7 @@ private:
     bool full_precision_ = false;  // the inspector's numbers at 17 significant digits
 
     RunRequest settings_;  // the Run tab's edits
+    OutsideCurve outside_curve_;  // of the run shown (the Run tab's plot)
     std::string camera_text_;
     std::string message_;  // the last error or notice, shown in the status bar and a banner
     bool message_is_error_ = false;
@@ -475,6 +478,7 @@ void Viewer::install(LoadedRun loaded) {
     ++run_serial_;
     scenes_ = std::make_unique<ReplayScene>(*run_->replay);
     Replay& replay = *run_->replay;
+    outside_curve_ = outside_curve(replay);
     frame_options_.source = run_->request.name();
     if (selected_point_ >= 0 && static_cast<std::size_t>(selected_point_) >= replay.points().size()) selected_point_ = -1;
     if (!same_source) selected_point_ = selected_face_ = -1;
@@ -1198,6 +1202,11 @@ void Viewer::run_tab() {
     changed |= ImGui::IsItemDeactivatedAfterEdit();
     ImGui::TextDisabled("0 derives it from the data");
     if (run_) ImGui::Text("this run: %s", number_text(run_->replay->state().tolerance()).c_str());
+    section("vertex limit");
+    int limit = settings_.max_vertices;
+    if (ImGui::InputInt("max vertices", &limit, 1, 10)) settings_.max_vertices = limit <= 0 ? 0 : std::max(limit, 4);
+    changed |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::TextDisabled("0: the whole hull; K >= 4: a greedy hull of K vertices");
     if (ImGui::Button("re-run", ImVec2(-1, 0)) || (changed && settings_.source != RunRequest::Source::File)) rerun();
     else if (changed && !settings_.path.empty()) rerun();
     ImGui::TextDisabled("a re-run keeps the current step where it still exists");
@@ -1208,7 +1217,27 @@ void Viewer::run_tab() {
         ImGui::Text("%zu points, %zu events, %d-D", r.points().size(), r.step_count() - 1, r.state().dimension());
         if (run_->from_trace) ImGui::TextDisabled("from a trace");
         ImGui::Text("opened in %s s", number_text(run_->seconds).c_str());
+        outside_plot();
     }
+}
+
+// The farthest outside point's distance at each iteration, the current one marked in the
+// overlay: where a greedy hull's error stops falling is a good vertex limit.
+void Viewer::outside_plot() {
+    const OutsideCurve& c = outside_curve_;
+    if (c.distance.empty()) return;
+    section("farthest outside point, by iteration");
+    const std::size_t now = c.begun_by(run_->replay->step());
+    std::string overlay;
+    if (now > 0)
+        overlay = "iteration " + std::to_string(now) + ", " + std::to_string(c.vertices[now - 1]) + " vertices: " +
+                  number_text(c.distance[now - 1]);
+    ImGui::PlotLines("##outside", c.distance.data(), static_cast<int>(c.distance.size()), 0, overlay.c_str(), 0.0f,
+                     FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 90));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("from %d to %d vertices; the height: the extreme point's distance above its face",
+                       c.vertices.front(), c.vertices.back() + 1);
+    ImGui::PopStyleColor();
 }
 
 void Viewer::display_tab() {
