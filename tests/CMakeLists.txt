@@ -22,6 +22,7 @@ endfunction()
 
 hullscope_test(test_quickhull test_quickhull.cpp)      # builder, events, validator, replay
 hullscope_test(test_greedy test_greedy.cpp)            # greedy hulls of K vertices
+hullscope_test(test_compact_hull test_compact_hull.cpp)  # the compact hull, queries, hull properties
 hullscope_test(test_shapes test_shapes.cpp)            # exact hulls of lattices, cubes, ...
 hullscope_test(test_qhull_compare test_qhull_compare.cpp)  # same extreme points as Qhull
 hullscope_test(test_flat test_flat.cpp)                # 2-D, coplanar, collinear, duplicates
@@ -59,6 +60,11 @@ add_executable(bench_greedy bench_greedy.cpp)
 target_link_libraries(bench_greedy PRIVATE hullscope_core hullscope_gen hullscope_test_support)
 hullscope_warnings(bench_greedy)
 add_test(NAME bench_greedy_smoke COMMAND bench_greedy --quick)
+# Point and ray queries on the compact hull against a Hull's faces.
+add_executable(bench_queries bench_queries.cpp)
+target_link_libraries(bench_queries PRIVATE hullscope_core hullscope_gen)
+hullscope_warnings(bench_queries)
+add_test(NAME bench_queries_smoke COMMAND bench_queries --quick)
 # akuukka's quickhull and Jolt's ConvexHullBuilder beside the checkout (../shared/peers), for
 # the benchmark's other columns; without them it says so and leaves those columns out.
 set(HULLSCOPE_PEERS_DIR "${PROJECT_SOURCE_DIR}/../shared/peers" CACHE PATH "Other hull libraries, for bench_hull")

@@ -23,6 +23,7 @@
 #include "hullscope/event_json.hpp"
 #include "hullscope/generators.hpp"
 #include "hullscope/hull_state.hpp"
+#include "hullscope/iterations.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"
 #include "hullscope/replay.hpp"
@@ -881,3 +882,31 @@ TEST(Replay, StepAfterEvent) {
     EXPECT_FALSE(step_after_event(log, "no_such_type", 1, &count));
     EXPECT_EQ(count, 0u);
 }
+
+TEST(Iterations, AGreedyRunsSheetIsItsHullAtEachDoublingOfVertices) {
+    HullOptions greedy;
+    greedy.max_vertices = 70;
+    const auto points = gen::uniform_ball(5000, 2);
+    EventLog log;
+    QuickHull3D().build(points, greedy, &log);
+    const auto starts = iteration_starts(log, points.size());
+    ASSERT_EQ(starts.size(), 66u);  // 4 vertices, then one an iteration
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+        EXPECT_EQ(starts[i].vertices, static_cast<int>(4 + i));
+        EXPECT_TRUE(std::holds_alternative<StageEvent>(log.events()[starts[i].step]));
+        EXPECT_TRUE(std::holds_alternative<ExtremePointEvent>(log.events()[starts[i].extreme_step - 1]));
+    }
+    const std::vector<std::size_t> steps = doubling_vertex_steps(log, points.size());
+    ASSERT_EQ(steps.size(), 5u);  // 8, 16, 32, 64 and the end
+    HullState state(points.size());
+    std::size_t k = 0;
+    std::vector<int> seen;
+    for (const Event& e : log.events()) {
+        state.apply(e);
+        ++k;
+        if (std::find(steps.begin(), steps.end(), k) != steps.end())
+            seen.push_back(static_cast<int>(state.vertices().size()));
+    }
+    EXPECT_EQ(seen, (std::vector<int>{8, 16, 32, 64, 70}));
+}
+

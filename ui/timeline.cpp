@@ -2,6 +2,8 @@
 
 #include "inspect.hpp"
 
+#include "hullscope/iterations.hpp"
+
 #include <algorithm>
 #include <cctype>
 
@@ -41,22 +43,10 @@ std::size_t previous_iteration_step(const Replay& replay, std::size_t step) {
 
 OutsideCurve outside_curve(const Replay& replay) {
     OutsideCurve curve;
-    std::size_t step = 0;
-    long vertices = 0;  // counted from the moves: points becoming vertices and leaving that status
-    std::vector<PointStatus> status(replay.points().size(), PointStatus::Unprocessed);
-    for (const Event& e : replay.events()) {
-        ++step;
-        if (const auto* m = std::get_if<PointsMovedEvent>(&e)) {
-            for (int p : m->points) {
-                if (p < 0 || static_cast<std::size_t>(p) >= status.size()) continue;
-                vertices += (m->status == PointStatus::Vertex) - (status[static_cast<std::size_t>(p)] == PointStatus::Vertex);
-                status[static_cast<std::size_t>(p)] = m->status;
-            }
-        } else if (const auto* x = std::get_if<ExtremePointEvent>(&e)) {
-            curve.distance.push_back(static_cast<float>(x->distance));
-            curve.vertices.push_back(static_cast<int>(vertices));
-            curve.steps.push_back(step);
-        }
+    for (const IterationStart& it : iteration_starts(replay.log(), replay.points().size())) {
+        curve.distance.push_back(static_cast<float>(it.distance));
+        curve.vertices.push_back(it.vertices);
+        curve.steps.push_back(it.extreme_step);
     }
     return curve;
 }

@@ -56,8 +56,6 @@ CheckCommand::CheckCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
 
 CheckCommand::~CheckCommand() = default;
 
-bool CheckCommand::parsed() const { return sub_->parsed(); }
-
 int CheckCommand::run() const {
     const Options& o = *o_;
     RunInput input = read_run_input(o.input);  // ReadError: exit 3, in main
@@ -69,10 +67,8 @@ int CheckCommand::run() const {
         points = std::move(trace->points);
         log = &trace->log;
         options.tolerance = trace->options.tolerance;
-        if (o.build.any()) {
-            std::cerr << "hullscope check: --eps and --max-vertices apply to point files; a stream is judged as recorded\n";
-            return kUsage;
-        }
+        if (o.build.any())
+            return usage_error("check", "--eps and --max-vertices apply to point files; a stream is judged as recorded");
     } else {
         BuildInput in = build_input(std::move(input), o.build);
         QuickHull3D().build(in.points, in.options, &built);

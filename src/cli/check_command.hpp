@@ -4,28 +4,22 @@
 
 #include <memory>
 
-namespace CLI {
-class App;
-}
+#include "command.hpp"
 
 namespace hullscope::cli {
 
-class CheckCommand {
+class CheckCommand : public Command {
 public:
     explicit CheckCommand(CLI::App& app);  // adds the `check` subcommand and its options to app
-    ~CheckCommand();
-    CheckCommand(const CheckCommand&) = delete;
-    CheckCommand& operator=(const CheckCommand&) = delete;
+    ~CheckCommand() override;
 
-    bool parsed() const;
     // After app.parse(): reads and judges the run, prints one JSON line; returns the exit code
     // (exit_codes.hpp: 1 when the stream contradicts itself, leaves the hull unsound or stops
     // before it is done), having said what and where on standard error.
-    int run() const;
+    int run() const override;
 
 private:
     struct Options;
-    CLI::App* sub_;
     std::unique_ptr<Options> o_;
 };
 

@@ -2,11 +2,14 @@
 // every --help; the README's table says the same).
 #pragma once
 
+#include <iostream>
+#include <string>
+
 namespace hullscope::cli {
 
 enum Exit : int {
     kDone = 0,       // done; also for inputs of lower dimension, which are answered
-    kFailed = 1,     // --check found a broken invariant, an output could not be written, no
+    kFailed = 1,     // --check or validate found a broken invariant, an output could not be written, no
                      // OpenGL could draw, `reduce` was interrupted, or an internal error
     kUsage = 2,      // bad usage: the message names the option or argument; also `reduce`
                      // given an input that does not fail
@@ -15,10 +18,16 @@ enum Exit : int {
     kNoDisplay = 5,  // `view` found no display to open a window on
 };
 
+// Bad usage said the one way: "hullscope COMMAND: MESSAGE" on standard error; returns kUsage.
+inline int usage_error(const char* command, const std::string& message) {
+    std::cerr << "hullscope " << command << ": " << message << '\n';
+    return kUsage;
+}
+
 constexpr const char* kExitCodesHelp = R"(Exit codes (the same for every command):
   0  done; also for coincident, collinear or coplanar input, whose lower-
      dimensional hull is written (one sentence on standard error says which)
-  1  failed: --check found a broken invariant, an output file or standard
+  1  failed: --check or `validate` found a broken invariant, an output file or standard
      output could not be written (the message gives the system's reason), no
      OpenGL 3.3 context could be made, `reduce` was interrupted (the smallest
      failing set so far is written) or its result passed when checked again,

@@ -103,10 +103,7 @@ void write_points(Writer& w, const std::string& header, const std::vector<Vec3>&
     }
 }
 
-int usage(const std::string& message) {
-    std::cerr << "hullscope gen: " << message << '\n';
-    return kUsage;
-}
+int usage(const std::string& message) { return usage_error("gen", message); }
 
 int cannot_write(const std::string& name, int err) {
     std::cerr << "hullscope gen: cannot write " << name << ": "
@@ -162,8 +159,6 @@ GenCommand::GenCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
 }
 
 GenCommand::~GenCommand() = default;
-
-bool GenCommand::parsed() const { return sub_->parsed(); }
 
 int GenCommand::run() const {
     const Options& o = *o_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <optional>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 #include "hullscope/event_json.hpp"
 #include "hullscope/events.hpp"
 #include "hullscope/catalogue.hpp"
+#include "hullscope/compact_hull.hpp"
 #include "hullscope/hull_io.hpp"
 #include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
@@ -26,6 +28,8 @@
 
 #include "build_input.hpp"
 #include "check_command.hpp"
+#include "query_command.hpp"
+#include "validate_command.hpp"
 #include "cli_checks.hpp"
 #include "exit_codes.hpp"
 #include "hull_summary.hpp"
@@ -62,6 +66,7 @@ struct Options {
     cli::BuildSettings build;
     std::string out;
     bool check = false;
+    bool compact = false;
     int repeat = 1;
 };
 
@@ -121,6 +126,17 @@ int run_hull(const Options& o) {
             line["check_findings"] = std::move(findings);
         }
     }
+    if (o.compact) {
+        // What a game would keep, beside the same hull with 32-bit indices.
+        if (hull.faces.empty()) {
+            std::cerr << "hullscope hull: --compact: the hull has no faces (a segment or a point)\n";
+        } else {
+            const CompactHull c = make_compact_hull(hull);
+            line["compact_bytes"] = c.bytes();
+            line["compact_index_bytes"] = c.index_bytes();
+            line["bytes_with_32_bit_indices"] = c.bytes_with_32_bit_indices();
+        }
+    }
     if (!o.out.empty()) write_hull_file(o.out, hull);
     std::cout << line.dump() << std::endl;
     return checked_ok ? kDone : kFailed;
@@ -143,10 +159,8 @@ void print_stream(std::span<const Vec3> points, int input_dimension, const HullO
 int run_events(const Options& o) {
     RunInput input = read_run_input(o.input);
     if (const auto* trace = std::get_if<Trace>(&input)) {
-        if (o.build.any()) {
-            std::cerr << "hullscope events: --eps and --max-vertices apply to point files; a trace's events are as recorded\n";
-            return kUsage;
-        }
+        if (o.build.any())
+            return cli::usage_error("events", "--eps and --max-vertices apply to point files; a trace's events are as recorded");
         print_stream(trace->points, trace->input_dimension, trace->options, trace->log);
         return kDone;
     }
@@ -191,7 +205,7 @@ int run_demo() {
 
 std::string check_out(const std::string& path) {
     if (hull_file_extension_known(path)) return "";
-    return "'" + path + "': the extension must be .off, .obj or .json";
+    return "'" + path + "': the extension must be .off, .obj, .json or .hull";
 }
 
 constexpr const char* kHullDetail = R"(Prints one JSON line:
@@ -199,7 +213,10 @@ constexpr const char* kHullDetail = R"(Prints one JSON line:
   0 to 3), vertices, faces, edges, merges, inverted_repairs, iterations,
   tolerance, ms (median build time, reading and writing excluded), status
   ("ok", or why there is no hull); with --check also "check": "passed" and
-  checked_iterations.
+  checked_iterations; with --max-vertices, when the limit stopped the build,
+  "stop": "vertex_limit", outside_points, max_error and max_error_point; with
+  --compact, compact_bytes, compact_index_bytes (1, 2 or 4) and
+  bytes_with_32_bit_indices.
 )";
 
 constexpr const char* kEventsDetail = R"(Prints the run as a JSON-lines event stream (README "Event stream"): a header
@@ -225,17 +242,20 @@ void add_file_and_eps(CLI::App* sub, Options& o) {
                                     "0 (the default) derives it from the coordinates");
 }
 
+// CLI11 would call an unknown subcommand an unexpected argument; say what was meant, naming
+// the subcommands the app has.
+bool known_subcommand(CLI::App& app, const std::string& name) {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), name) != names.end()) return true;
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+    std::cerr << "hullscope: unknown subcommand '" << name << "' (expected " << list << "; see hullscope --help)\n";
+    return false;
+}
+
 int run(int argc, char** argv) {
-    // CLI11 would call an unknown subcommand an unexpected argument; say what was meant.
-    if (argc > 1 && argv[1][0] != '-') {
-        std::string sub = argv[1];
-        if (sub != "hull" && sub != "events" && sub != "gen" && sub != "trace" && sub != "render" &&
-            sub != "view" && sub != "reduce" && sub != "check" && sub != "demo") {
-            std::cerr << "hullscope: unknown subcommand '" << sub
-                      << "' (expected view, hull, events, gen, trace, render, check, reduce or demo; see hullscope --help)\n";
-            return kUsage;
-        }
-    }
 
     CLI::App app{"hullscope: a step-through debugger for the QuickHull convex hull algorithm.\n"
                  "Without a subcommand it opens the viewer on the built-in demo (`view`).",
@@ -247,13 +267,16 @@ int run(int argc, char** argv) {
     CLI::App* hull = app.add_subcommand("hull", "Build the hull of FILE, print one JSON line of counts and time");
     hull->footer(std::string(kHullDetail) + "\n" + kFooter + "\n\n" + cli::kExitCodesHelp);
     add_file_and_eps(hull, o);
-    hull->add_option("--out", o.out, "also write the hull to PATH: .off, .obj or .json")
+    hull->add_option("--out", o.out, "also write the hull to PATH: .off, .obj, .json, or .hull (compact)")
         ->check(CLI::Validator(check_out, ""))
         ->option_text("PATH");
     hull->add_flag("--check", o.check,
                    "build step by step, validate every invariant after each\n"
                    "iteration and the finished hull against all points;\n"
                    "exit 1 on the first failure");
+    hull->add_flag("--compact", o.compact,
+                   "report the size of the compact hull (8-bit indices up to\n"
+                   "256 vertices, faces and half-edges) beside 32-bit indices");
     cli::add_whole_option(hull, "--repeat", o.repeat, "build N times, report the median time (default 1)", 1, 1000000)
         ->option_text("N");
 
@@ -261,15 +284,20 @@ int run(int argc, char** argv) {
     events->footer(std::string(kEventsDetail) + "\n" + kFooter + "\n\n" + cli::kExitCodesHelp);
     add_file_and_eps(events, o);
 
-    cli::GenCommand gen_command(app);  // hullscope gen: src/cli/gen_command.cpp
-    cli::TraceCommand trace_command(app);  // hullscope trace: src/cli/trace_command.cpp
-    cli::CheckCommand check_command(app);  // hullscope check: src/cli/check_command.cpp
-    cli::RenderCommand render_command(app);  // hullscope render: src/cli/render_command.cpp
-    cli::ViewCommand view_command(app);  // hullscope view: src/cli/view_command.cpp, ui/
-    cli::ReduceCommand reduce_command(app);  // hullscope reduce: src/cli/reduce_command.cpp, src/reduce/
+    // The other subcommands, each in src/cli/NAME_command.cpp (view also in ui/, reduce in src/reduce/).
+    const cli::ViewCommand view(app);
+    std::vector<std::unique_ptr<cli::Command>> commands;
+    commands.push_back(std::make_unique<cli::GenCommand>(app));
+    commands.push_back(std::make_unique<cli::TraceCommand>(app));
+    commands.push_back(std::make_unique<cli::CheckCommand>(app));
+    commands.push_back(std::make_unique<cli::RenderCommand>(app));
+    commands.push_back(std::make_unique<cli::QueryCommand>(app));
+    commands.push_back(std::make_unique<cli::ValidateCommand>(app));
+    commands.push_back(std::make_unique<cli::ReduceCommand>(app));
 
     CLI::App* demo = app.add_subcommand("demo", "Print the hull of the built-in demo point set");
     demo->footer(std::string(kDemoDetail) + "\n" + kFooter + "\n\n" + cli::kExitCodesHelp);
+    if (argc > 1 && argv[1][0] != '-' && !known_subcommand(app, argv[1])) return kUsage;
 
     try {
         app.parse(argc, argv);
@@ -281,13 +309,10 @@ int run(int argc, char** argv) {
     try {
         if (hull->parsed()) return run_hull(o);
         if (events->parsed()) return run_events(o);
-        if (gen_command.parsed()) return gen_command.run();
-        if (trace_command.parsed()) return trace_command.run();
-        if (check_command.parsed()) return check_command.run();
-        if (render_command.parsed()) return render_command.run();
-        if (reduce_command.parsed()) return reduce_command.run();
+        for (const auto& command : commands)
+            if (command->parsed()) return command->run();
         if (demo->parsed()) return run_demo();
-        return view_command.run();  // `view`, or no subcommand: the demo in the viewer
+        return view.run();  // `view`, or no subcommand: the demo in the viewer
     } catch (const ReadError& e) {
         std::cerr << "hullscope: " << e.what() << '\n';
         return kBadInput;

@@ -97,10 +97,7 @@ private:
     struct sigaction old_int_ {}, old_term_ {};
 };
 
-int usage(const std::string& message) {
-    std::cerr << "hullscope reduce: " << message << '\n';
-    return kUsage;
-}
+int usage(const std::string& message) { return usage_error("reduce", message); }
 
 std::string invariant_list() {
     std::string out;
@@ -150,8 +147,6 @@ ReduceCommand::ReduceCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
 }
 
 ReduceCommand::~ReduceCommand() = default;
-
-bool ReduceCommand::parsed() const { return sub_->parsed(); }
 
 namespace {
 

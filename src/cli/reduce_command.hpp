@@ -5,29 +5,23 @@
 
 #include <memory>
 
-namespace CLI {
-class App;
-}
+#include "command.hpp"
 
 namespace hullscope::cli {
 
-class ReduceCommand {
+class ReduceCommand : public Command {
 public:
     explicit ReduceCommand(CLI::App& app);  // adds the `reduce` subcommand and its options to app
-    ~ReduceCommand();
-    ReduceCommand(const ReduceCommand&) = delete;
-    ReduceCommand& operator=(const ReduceCommand&) = delete;
+    ~ReduceCommand() override;
 
-    bool parsed() const;  // `reduce` was given on the command line
     // After app.parse(): reads IN, checks that it fails, reduces it, writes MIN, prints one
     // JSON line; returns the exit code (0 done, 1 MIN not written or interrupted, 2 bad usage
     // or an input that does not fail, 3 unreadable input), having said why on standard error.
-    int run() const;
+    int run() const override;
 
     struct Options;  // the option values, in reduce_command.cpp
 
 private:
-    CLI::App* sub_;
     std::unique_ptr<Options> o_;
 };
 

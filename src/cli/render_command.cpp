@@ -21,6 +21,7 @@
 
 #include "hullscope/headless.hpp"
 #include "hullscope/image.hpp"
+#include "hullscope/iterations.hpp"
 #include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/renderer.hpp"
@@ -51,7 +52,9 @@ TYPE (1 is the first), e.g. horizon:1, merge:3, inverted_face:1, done:1.
 --steps A:B writes one PNG a step, OUT with the step number before its
 extension (shot.png: shot-0012.png, ...). --sheet draws a contact sheet: up to
 --tiles frames (default 16) spread evenly over the run (or over A:B), in one
-image of --size.
+image of --size; of a greedy run (--max-vertices, or a trace or stream that
+records one) and without --steps, the hull at 8, 16, 32, ... vertices and the
+last, to choose K by eye.
 
 --camera is a JSON object over the default framing of the points' bounding
 box, any of: {"yaw": -60, "pitch": 25, "distance": 4, "target": [0,0,0],
@@ -87,10 +90,7 @@ std::string base_name(const std::string& path) {
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-int usage(const std::string& message) {
-    std::cerr << "hullscope render: " << message << '\n';
-    return kUsage;
-}
+int usage(const std::string& message) { return usage_error("render", message); }
 
 // --threshold: "0.2%", or a fraction ("0.002"), from 0 to 100%.
 std::string check_threshold(const std::string& text, double* share = nullptr) {
@@ -181,8 +181,6 @@ RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
 
 RenderCommand::~RenderCommand() = default;
 
-bool RenderCommand::parsed() const { return sub_->parsed(); }
-
 int RenderCommand::run() const {
     const Options& o = *o_;
     const std::optional<Size> size = parse_size(o.size, 16, 16);
@@ -201,7 +199,9 @@ int RenderCommand::run() const {
 
     HullOptions options;
     o.build.apply(options);
-    Replay replay(open_run(o.input, options));  // ReadError: exit 3, in main
+    Run run = open_run(o.input, options);  // ReadError: exit 3, in main
+    const bool greedy = run.options.max_vertices > 0;
+    Replay replay(std::move(run));
     const std::size_t last = replay.step_count() - 1;
 
     // Which steps.
@@ -231,6 +231,8 @@ int RenderCommand::run() const {
             return usage("--steps must be A:B with A <= B, not '" + o.steps + "'");
         if (b > last) return usage("--steps " + o.steps + " goes past the last step, " + std::to_string(last));
         for (std::size_t k = a; k <= b; ++k) chosen.push_back(k);
+    } else if (o.sheet && greedy) {
+        chosen = doubling_vertex_steps(replay.log(), replay.points().size());
     } else if (o.sheet) {
         for (std::size_t k = 0; k <= last; ++k) chosen.push_back(k);
     } else {

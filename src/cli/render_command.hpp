@@ -3,28 +3,22 @@
 
 #include <memory>
 
-namespace CLI {
-class App;
-}
+#include "command.hpp"
 
 namespace hullscope::cli {
 
-class RenderCommand {
+class RenderCommand : public Command {
 public:
     explicit RenderCommand(CLI::App& app);  // adds the `render` subcommand and its options to app
-    ~RenderCommand();
-    RenderCommand(const RenderCommand&) = delete;
-    RenderCommand& operator=(const RenderCommand&) = delete;
+    ~RenderCommand() override;
 
-    bool parsed() const;  // `render` was given on the command line
     // After app.parse(): opens the run, renders, writes the PNGs, prints one JSON line a file;
     // returns the exit code (exit_codes.hpp; 1 also when --compare finds the picture differs
     // from its golden), having said why on standard error.
-    int run() const;
+    int run() const override;
 
 private:
     struct Options;
-    CLI::App* sub_;
     std::unique_ptr<Options> o_;
 };
 

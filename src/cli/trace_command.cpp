@@ -37,10 +37,6 @@ Prints one JSON line: the counts of `hull`, then events (their number), bytes
 (the trace's size), ms (build time, the trace written as the build goes) and
 out.)";
 
-int usage_error(const std::string& message) {
-    std::cerr << "hullscope trace: " << message << '\n';
-    return kUsage;
-}
 
 // A JSON-lines stream, another program's run as it told it: written to the trace as recorded.
 int record_stream(const Trace& stream, const std::string& out) {
@@ -78,8 +74,6 @@ TraceCommand::TraceCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
 
 TraceCommand::~TraceCommand() = default;
 
-bool TraceCommand::parsed() const { return sub_->parsed(); }
-
 int TraceCommand::run() const {
     const Options& o = *o_;
     BuildInput in;
@@ -87,7 +81,7 @@ int TraceCommand::run() const {
         RunInput input = read_run_input(o.input);
         if (const auto* stream = std::get_if<Trace>(&input); stream && stream->from_stream) {
             if (o.build.any())
-                return usage_error("--eps and --max-vertices apply to point files and traces; a stream is recorded as it is");
+                return usage_error("trace", "--eps and --max-vertices apply to point files and traces; a stream is recorded as it is");
             return record_stream(*stream, o.out);
         }
         // A trace: its input and options, built again (re-recorded by this hullscope).

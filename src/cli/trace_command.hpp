@@ -4,29 +4,23 @@
 
 #include <memory>
 
-namespace CLI {
-class App;
-}
+#include "command.hpp"
 
 namespace hullscope::cli {
 
-class TraceCommand {
+class TraceCommand : public Command {
 public:
     explicit TraceCommand(CLI::App& app);  // adds the `trace` subcommand and its options to app
-    ~TraceCommand();
-    TraceCommand(const TraceCommand&) = delete;
-    TraceCommand& operator=(const TraceCommand&) = delete;
+    ~TraceCommand() override;
 
-    bool parsed() const;  // `trace` was given on the command line
     // After app.parse(): reads FILE, builds, writes the trace, prints one JSON line; returns the
     // exit code (0 done, 1 the trace could not be written, 3 unreadable input, 4 no hull: the
     // trace is still written, so that a failed run can be replayed), having said why on
     // standard error.
-    int run() const;
+    int run() const override;
 
 private:
     struct Options;
-    CLI::App* sub_;
     std::unique_ptr<Options> o_;
 };
 

@@ -57,10 +57,7 @@ it says so and exits with code 5: `hullscope render` draws any step to a PNG
 with none.)";
 
 
-int usage(const std::string& message) {
-    std::cerr << "hullscope view: " << message << '\n';
-    return kUsage;
-}
+int usage(const std::string& message) { return usage_error("view", message); }
 
 }  // namespace
 
@@ -105,8 +102,6 @@ ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
 }
 
 ViewCommand::~ViewCommand() = default;
-
-bool ViewCommand::parsed() const { return sub_->parsed(); }
 
 int ViewCommand::run() const {
     const Options& o = *o_;

@@ -4,27 +4,21 @@
 
 #include <memory>
 
-namespace CLI {
-class App;
-}
+#include "command.hpp"
 
 namespace hullscope::cli {
 
-class ViewCommand {
+class ViewCommand : public Command {
 public:
     explicit ViewCommand(CLI::App& app);  // adds the `view` subcommand and its options to app
-    ~ViewCommand();
-    ViewCommand(const ViewCommand&) = delete;
-    ViewCommand& operator=(const ViewCommand&) = delete;
+    ~ViewCommand() override;
 
-    bool parsed() const;  // `view` was given on the command line
     // After app.parse() (or with none, for the demo): opens the window and runs until it is
     // closed; returns the exit code (0 closed, 1 failed, 2 bad usage, 5 no display).
-    int run() const;
+    int run() const override;
 
 private:
     struct Options;
-    CLI::App* sub_;
     std::unique_ptr<Options> o_;
 };
 

@@ -1,10 +1,13 @@
 add_library(hullscope_core
   big_memory.cpp
+  compact_hull.cpp
   conflict_lists.cpp
   events.cpp
   face_merging.cpp
   initial_simplex.cpp
   greedy_stop.cpp
+  hull_properties.cpp
+  hull_queries.cpp
   lower_dimension.cpp
   mesh_surgery.cpp
   planes.cpp

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hullscope/compact_hull_io.hpp"
 #include "hullscope/output_file.hpp"
 
 namespace hullscope {
@@ -94,7 +95,7 @@ nlohmann::json hull_to_json(const Hull& hull) {
 
 bool hull_file_extension_known(const std::string& path) {
     std::string ext = lowercase_extension(path);
-    return ext == ".off" || ext == ".obj" || ext == ".json";
+    return ext == ".off" || ext == ".obj" || ext == ".json" || ext == ".hull";
 }
 
 void write_hull_file(const std::string& path, const Hull& hull) {
@@ -102,7 +103,11 @@ void write_hull_file(const std::string& path, const Hull& hull) {
     if (!hull_file_extension_known(path))
         throw std::runtime_error("cannot write '" + path + "': unknown extension" +
                                  (ext.empty() ? std::string() : " '" + ext + "'") +
-                                 " (use .off, .obj or .json)");
+                                 " (use .off, .obj, .json or .hull)");
+    if (ext == ".hull") {
+        write_compact_hull(path, make_compact_hull(hull));  // std::invalid_argument: no faces
+        return;
+    }
     OutputFile file(path);
     std::ostream& out = file.out();
     if (ext == ".off")

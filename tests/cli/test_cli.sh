@@ -631,6 +631,60 @@ run "events of a greedy trace" 0 "$HS" events "$TMP/greedy.trace" &&
 run "events --max-vertices of a trace" 2 "$HS" events "$TMP/greedy.trace" --max-vertices 8 &&
     expect "events --max-vertices on a trace: says why" '"--max-vertices" in err and "trace" in err'
 run "render --final of a greedy run" 0 "$HS" render "$TMP/ball3k.txt" --max-vertices 24 --final --out "$TMP/greedy.png"
+run "render --sheet of a greedy run: its hulls at 8, 16 and 24 vertices" 0 \
+    "$HS" render "$TMP/greedy.trace" --sheet --out "$TMP/greedy-sheet.png" && expect "the sheet ends at done" 'last["event"] == "done"'
+
+# ---- the compact hull, queries and the seed's properties (issue 20) --------------------------
+
+run "hull --compact --out x.hull" 0 "$HS" hull "$TMP/ball3k.txt" --max-vertices 40 --compact --out "$TMP/g40.hull" &&
+    expect "--compact: 8-bit indices, smaller than 32-bit, and the file written" \
+        'last["compact_index_bytes"] == 1 and last["compact_bytes"] < last["bytes_with_32_bit_indices"]
+         and __import__("os").path.getsize("'"$TMP/g40.hull"'") == last["compact_bytes"] + 40'
+run "query a .hull: a point inside, one outside, a ray through, one past" 0 \
+    "$HS" query "$TMP/g40.hull" --point 0,0,0 --point 2,0,0 --ray -3,0,0,1,0,0 --ray 3,3,3,1,0,0 &&
+    expect "query answers in order" \
+        '[json.loads(l).get("side", json.loads(l).get("hit")) for l in lines] == ["inside", "outside", True, False]
+         and json.loads(lines[2])["enter"] < 3 < json.loads(lines[2])["exit"] and json.loads(lines[2])["enter_point"][0] < 0'
+cp "$TMP/out" "$TMP/answers-compact"
+run "query the points it came from, built again, --compact" 0 \
+    "$HS" query "$TMP/ball3k.txt" --max-vertices 40 --compact --point 0,0,0 --point 2,0,0 --ray -3,0,0,1,0,0 --ray 3,3,3,1,0,0
+cmp -s "$TMP/out" "$TMP/answers-compact" && pass "query: the same answers from the file and the build" ||
+    fail "query: the same answers from the file and the build"
+printf '0 0 0\n2 0 0\n' >"$TMP/qpoints.txt"
+printf '# rays\n-3 0 0 1 0 0\n3,3,3,1,0,0\n' >"$TMP/qrays.txt"
+run "query --points --rays" 0 "$HS" query "$TMP/g40.hull" --points "$TMP/qpoints.txt" --rays "$TMP/qrays.txt"
+cmp -s "$TMP/out" "$TMP/answers-compact" && pass "query files: the same answers" || fail "query files: the same answers"
+printf '1 2 3 4 5\n' >"$TMP/badrays.txt"
+run "query --rays, five numbers" 3 "$HS" query "$TMP/g40.hull" --rays "$TMP/badrays.txt" &&
+    expect "a bad ray line: file:line" '"badrays.txt:1: a ray is six numbers" in err and out == ""'
+run "query --point 1,2" 2 "$HS" query "$TMP/g40.hull" --point 1,2 && expect "names --point" '"--point must be three" in err'
+run "query --ray nan" 2 "$HS" query "$TMP/g40.hull" --ray 0,0,0,nan,0,0
+run "query without a question" 2 "$HS" query "$TMP/g40.hull" && expect "says what to give" '"--point" in err and "--rays" in err'
+head -c 100 "$TMP/g40.hull" >"$TMP/cut.hull"
+run "query a truncated .hull" 3 "$HS" query "$TMP/cut.hull" --point 0,0,0 &&
+    expect "truncated .hull: byte offset" '"cut.hull: byte " in err and "truncated" in err'
+run "query a segment: no faces" 4 "$HS" query <(printf '0 0 0\n1 1 1\n2 2 2\n') --point 0,0,0 &&
+    expect "a segment: no faces, said" '"no faces" in err and "segment" in err'
+run "validate a .hull" 0 "$HS" validate "$TMP/g40.hull" &&
+    expect "validate: passed, every property" 'last["validate"] == "passed" and last["source"] == "compact" and last["rays"] == 1000'
+"$HS" hull "$TMP/ball3k.txt" --out "$TMP/ball.off" >/dev/null 2>&1
+run "validate an OFF hull" 0 "$HS" validate "$TMP/ball.off" --rays 300 &&
+    expect "validate OFF: its polygons" 'last["source"] == "polygons" and last["rays"] == 300'
+python3 - "$TMP/ball.off" "$TMP/flipped.off" <<'EOF'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+nv = int(lines[1].split()[0])
+face = lines[2 + nv].split()
+lines[2 + nv] = " ".join([face[0]] + face[1:][::-1])
+open(sys.argv[2], "w").write("\n".join(lines) + "\n")
+EOF
+run "validate an OFF with a face turned inside out" 1 "$HS" validate "$TMP/flipped.off" &&
+    expect "named: not closed, the normal inwards" \
+        'last["validate"] == "failed" and {"closed", "outward"} <= {f["property"] for f in last["findings"]} and "face 0" in err'
+run "validate --help" 0 "$HS" validate --help && expect "validate --help: the properties" 'all(w in out for w in ["closed", "behind", "rays", "outward", "apart"])'
+run "hull --out x.hull of a segment" 1 "$HS" hull <(printf '0 0 0\n1 1 1\n2 2 2\n') --out "$TMP/seg.hull" &&
+    expect "no faces: said" '"no faces" in err'
+[[ ! -e "$TMP/seg.hull" ]] && pass "no .hull left for a segment" || fail "no .hull left for a segment"
 
 # ---- render: frames to PNG with no display (src/cli/render_command.cpp) --------------------------
 
