@@ -26,6 +26,7 @@
 
 #include "inspect.hpp"
 #include "run_loader.hpp"
+#include "query_tool.hpp"
 #include "timeline.hpp"
 #include "view_control.hpp"
 
@@ -97,6 +98,42 @@ TEST(Timeline, TheOutsideCurveHasAPointAnIterationAndItsVertexCount) {
     EXPECT_EQ(c.begun_by(r.step_count() - 1), 26u);
     // The greedy order: the first extreme point is the farthest of all.
     EXPECT_EQ(*std::max_element(c.distance.begin(), c.distance.end()), c.distance.front());
+}
+
+TEST(QueryTool, AnswersFromTheHullAtTheCurrentStep) {
+    Replay r = replay_of(gen::uniform_ball(2000, 4));
+    r.seek(r.step_count() - 1);
+    const Replay::State& s = r.state();
+    QueryInput point;
+    point.point = {0, 0, 0};
+    const QueryAnswer inside = answer_query(s, point, s.tolerance(), 10);
+    ASSERT_TRUE(inside.asked);
+    EXPECT_EQ(inside.point.side, PointSide::Inside);
+    EXPECT_TRUE(s.face_live(inside.point.face)) << "the face is named by its event id";
+    ASSERT_EQ(inside.planes.size(), s.faces().size());
+    EXPECT_EQ(inside.planes.front().face, inside.point.face);
+    EXPECT_EQ(inside.planes.front().value, inside.point.distance);
+    EXPECT_TRUE(std::is_sorted(inside.planes.begin(), inside.planes.end(),
+                               [](const PlaneReading& a, const PlaneReading& b) { return a.value > b.value; }));
+    ASSERT_EQ(inside.marks.points.size(), 1u);
+
+    QueryInput ray;
+    ray.ray = true;
+    ray.origin = {-3, 0.1, 0.05};
+    ray.direction = {1, 0, 0};
+    const QueryAnswer through = answer_query(s, ray, s.tolerance(), 10);
+    ASSERT_TRUE(through.ray.hit);
+    EXPECT_TRUE(s.face_live(through.ray.enter_face));
+    EXPECT_TRUE(s.face_live(through.ray.exit_face));
+    EXPECT_LT(through.ray.enter, 3);
+    EXPECT_GT(through.ray.exit, 3);
+    EXPECT_EQ(through.marks.points.size(), 2u);  // where it enters and where it leaves
+    ray.direction = {-1, 0, 0};
+    EXPECT_FALSE(answer_query(s, ray, s.tolerance(), 10).ray.hit);
+
+    // Before the simplex there is nothing to ask.
+    r.seek(1);
+    EXPECT_FALSE(answer_query(r.state(), point, 0, 10).asked);
 }
 
 TEST(Breakpoints, OnPointStopsWhereItsStatusChanges) {

@@ -26,6 +26,7 @@
 #include "hullscope/text.hpp"
 
 #include "file_dialog.hpp"
+#include "query_tool.hpp"
 #include "glfw_loader.h"
 #include "inspect.hpp"
 #include "timeline.hpp"
@@ -57,6 +58,13 @@ constexpr float kLeftWidth = 340, kRightWidth = 380, kTimelineHeight = 92, kStat
 // By PointStatus; removed points (5) are never drawn.
 constexpr const char* kStatusNames[] = {"unprocessed", "outside (assigned)", "coplanar", "interior", "vertex", "",
                                         "left outside (vertex limit)"};
+
+// A line of help in the disabled colour, wrapped to the panel.
+void hint(const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+}
 
 // A heading over a group of widgets (ImGui 1.86 has no SeparatorText).
 void section(const char* text) {
@@ -100,6 +108,10 @@ private:
     void inspector_tab();
     void breakpoints_tab();
     void run_tab();
+    void query_tab();
+    void refresh_query();
+    void set_query_from_click(glm::vec2 px, glm::vec2 size);
+    glm::dvec3 at_target_depth(glm::vec2 px, glm::vec2 size) const;
     void outside_plot();
     void display_tab();
     void camera_tab();
@@ -209,6 +221,15 @@ private:
 
     RunRequest settings_;  // the Run tab's edits
     OutsideCurve outside_curve_;  // of the run shown (the Run tab's plot)
+    // The Query tab: while it is open a click in the view asks about the point or the ray
+    // under the cursor, and the answer is drawn; recomputed when the step or the question changes.
+    bool query_open_ = false;
+    QueryInput query_input_;
+    QueryAnswer query_answer_;
+    std::size_t query_step_ = static_cast<std::size_t>(-1);
+    std::size_t query_serial_ = static_cast<std::size_t>(-1);
+    bool query_changed_ = true;
+    std::optional<glm::vec2> ray_drag_from_;  // Shift+drag in the view, ray mode: where it began
     std::string camera_text_;
     std::string message_;  // the last error or notice, shown in the status bar and a banner
     bool message_is_error_ = false;
@@ -665,6 +686,20 @@ void Viewer::view_input() {
     for (int b = 0; b < 3; ++b)
         if (over && ImGui::IsMouseClicked(b)) dragging_ = true;
     if (over && ImGui::IsMouseClicked(0)) double_clicked_ = ImGui::IsMouseDoubleClicked(0);
+    // The query tool's ray, dragged out on the view: from the press to the cursor, at the
+    // target's depth; the camera stays.
+    if (over && query_open_ && query_input_.ray && io.KeyShift && ImGui::IsMouseClicked(0)) ray_drag_from_ = px;
+    if (ray_drag_from_) {
+        const glm::dvec3 a = at_target_depth(*ray_drag_from_, size), b = at_target_depth(px, size);
+        if (b != a) {
+            const glm::dvec3 d = glm::normalize(b - a);
+            query_input_.origin = {a.x, a.y, a.z};
+            query_input_.direction = {d.x, d.y, d.z};
+            query_changed_ = true;
+        }
+        if (!ImGui::IsMouseDown(0)) ray_drag_from_.reset(), dragging_ = false;
+        return;
+    }
     if (dragging_) {
         const glm::vec2 d(io.MouseDelta.x, io.MouseDelta.y);
         if (d != glm::vec2(0)) {
@@ -680,8 +715,9 @@ void Viewer::view_input() {
                 const std::vector<char> none;
                 const std::vector<char>& pickable = shown_frame_ ? shown_frame_->drawn_points : none;
                 const std::span<const Vec3> points = run_->replay->points();
-                const int p = pick_point(points, camera_, px, size, 8.0f, pickable);
-                if (p >= 0) select(p, -1);
+                const int p = query_open_ ? -1 : pick_point(points, camera_, px, size, 8.0f, pickable);
+                if (query_open_) set_query_from_click(px, size);
+                else if (p >= 0) select(p, -1);
                 else select(-1, pick_face(run_->replay->state(), points, camera_, px, size));
                 // The second click of a double click: look at what it picked.
                 if (double_clicked_) focus_selection();
@@ -907,7 +943,12 @@ void Viewer::side_panel() {
     if (ImGui::BeginTabItem("Run")) run_tab(), ImGui::EndTabItem();
     if (ImGui::BeginTabItem("Display")) display_tab(), ImGui::EndTabItem();
     if (ImGui::BeginTabItem("Camera")) camera_tab(), ImGui::EndTabItem();
+    const bool was_open = query_open_;
+    query_open_ = ImGui::BeginTabItem("Query");
+    if (query_open_) query_tab(), ImGui::EndTabItem();
+    if (was_open != query_open_) query_changed_ = true;
     ImGui::EndTabBar();
+    refresh_query();
 }
 
 void Viewer::inspector_tab() {
@@ -1234,10 +1275,101 @@ void Viewer::outside_plot() {
                   number_text(c.distance[now - 1]);
     ImGui::PlotLines("##outside", c.distance.data(), static_cast<int>(c.distance.size()), 0, overlay.c_str(), 0.0f,
                      FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 90));
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-    ImGui::TextWrapped("from %d to %d vertices; the height: the extreme point's distance above its face",
-                       c.vertices.front(), c.vertices.back() + 1);
-    ImGui::PopStyleColor();
+    hint(("from " + std::to_string(c.vertices.front()) + " to " + std::to_string(c.vertices.back() + 1) +
+          " vertices; the height: the extreme point's distance above its face").c_str());
+}
+
+// ---- the query tool (ui/query_tool.hpp) -------------------------------------------------------
+
+void Viewer::query_tab() {
+    section("ask the hull at this step");
+    int ray = query_input_.ray ? 1 : 0;
+    query_changed_ |= ImGui::RadioButton("a point", &ray, 0);
+    ImGui::SameLine();
+    query_changed_ |= ImGui::RadioButton("a ray", &ray, 1);
+    query_input_.ray = ray == 1;
+    auto vec = [&](const char* label, Vec3& v) {
+        double xyz[3] = {v.x, v.y, v.z};
+        ImGui::SetNextItemWidth(-60);
+        if (ImGui::InputScalarN(label, ImGuiDataType_Double, xyz, 3, nullptr, nullptr, "%.6g")) {
+            if (std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2])) v = {xyz[0], xyz[1], xyz[2]};
+            query_changed_ = true;
+        }
+    };
+    if (query_input_.ray) {
+        vec("origin", query_input_.origin);
+        vec("direction", query_input_.direction);
+    } else {
+        vec("point", query_input_.point);
+    }
+    hint(query_input_.ray ? "or click the view: the ray from the eye through the cursor; or Shift+drag: "
+                            "a ray from where the drag starts towards the cursor, at the target's depth"
+                          : "or click the view: the point under the cursor at the target's depth");
+    section("the answer");
+    for (const std::string& line : query_answer_.lines) ImGui::TextWrapped("%s", line.c_str());
+    if (!query_answer_.asked || query_answer_.planes.empty()) return;
+    section(query_input_.ray ? "where it crosses each plane (t), in order" : "each plane's signed distance, largest first");
+    const double tolerance = run_ ? run_->replay->state().tolerance() : 0;
+    if (ImGui::BeginTable("planes", 3, ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg, ImVec2(0, 220))) {
+        ImGui::TableSetupColumn("face");
+        ImGui::TableSetupColumn(query_input_.ray ? "t" : "distance");
+        ImGui::TableSetupColumn(query_input_.ray ? "" : "in tolerances");
+        ImGui::TableSetupScrollFreeze(0, 1);
+        ImGui::TableHeadersRow();
+        ImGuiListClipper clipper;
+        clipper.Begin(static_cast<int>(query_answer_.planes.size()));
+        while (clipper.Step())
+            for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+                const PlaneReading& r = query_answer_.planes[static_cast<std::size_t>(i)];
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::Text("%d", r.face);
+                ImGui::TableNextColumn();
+                ImGui::Text("%s", number_text(r.value, 6).c_str());
+                ImGui::TableNextColumn();
+                if (query_input_.ray) ImGui::TextDisabled("%s", r.going_in ? "going in" : "coming out");
+                else if (tolerance > 0) ImGui::TextDisabled("%s", number_text(r.value / tolerance, 3).c_str());
+            }
+        ImGui::EndTable();
+    }
+}
+
+// The answer for the question and the step now, and the marks the view draws while the tab is open.
+void Viewer::refresh_query() {
+    if (!run_) return;
+    const std::size_t step = run_->replay->step();
+    if (query_open_ && (query_changed_ || step != query_step_ || run_serial_ != query_serial_)) {
+        const Sphere& b = scenes_->bounds();
+        const Vec3 centre{b.centre.x, b.centre.y, b.centre.z};
+        const double reach = length(query_input_.origin - centre) + 2 * b.radius;
+        query_answer_ = answer_query(run_->replay->state(), query_input_, run_->replay->state().tolerance(), reach);
+        query_step_ = step, query_serial_ = run_serial_;
+        frame_options_.extra = query_answer_.marks;
+        frame_dirty_ = true;
+    } else if (!query_open_ && !frame_options_.extra.empty()) {
+        frame_options_.extra = {};
+        frame_dirty_ = true;
+    }
+    query_changed_ = false;
+}
+
+// The point under the cursor at the depth of the camera's target: of the ray through the
+// pixel, the point nearest the target (r.base), taken from the target's side.
+glm::dvec3 Viewer::at_target_depth(glm::vec2 px, glm::vec2 size) const {
+    const Ray r = pick_ray(camera_, px, size);
+    return r.base + (r.from_base + r.direction * glm::dot(-r.from_base, r.direction));
+}
+
+void Viewer::set_query_from_click(glm::vec2 px, glm::vec2 size) {
+    if (query_input_.ray) {
+        const Ray r = pick_ray(camera_, px, size);
+        query_input_.origin = {r.origin().x, r.origin().y, r.origin().z};
+        query_input_.direction = {r.direction.x, r.direction.y, r.direction.z};
+    } else {
+        const glm::dvec3 p = at_target_depth(px, size);
+        query_input_.point = {p.x, p.y, p.z};
+    }
+    query_changed_ = true;
 }
 
 void Viewer::display_tab() {

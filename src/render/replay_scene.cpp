@@ -174,6 +174,7 @@ public:
     // In units from the origin, in double.
     glm::dvec3 of(int p) const { return offset(points_[static_cast<std::size_t>(p)] - origin_); }
     glm::dvec3 offset(Vec3 from_origin) const { return glm::dvec3(from_origin.x, from_origin.y, from_origin.z) * inv_unit_; }
+    glm::dvec3 at(Vec3 position) const { return offset(position - origin_); }
     // As float; a point far outside any view it may be drawn in is held where float can still
     // square it (GL leaves it out all the same).
     static glm::vec3 narrow(glm::dvec3 v) { return glm::vec3(glm::clamp(v, glm::dvec3(-1e18), glm::dvec3(1e18))); }
@@ -521,6 +522,16 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         overlay.labels.push_back({at(options.selected_point), std::to_string(options.selected_point), kSelected, true});
         marks.push_back({LegendEntry::Mark::Ring, kSelected, "selected point"});
     }
+
+    // What the caller marked.
+    for (const ExtraMarks::Line& l : options.extra.lines)
+        segment(scene.top_segments, local.at(l.from), local.at(l.to), 2.5f * scale, l.color);
+    for (const ExtraMarks::Point& p : options.extra.points) {
+        const glm::vec3 u = Local::narrow(local.at(p.at));
+        scene.top_points.push_back({u, 12.0f * scale, p.color});
+        if (!p.label.empty()) overlay.labels.push_back({u, p.label, p.color, true});
+    }
+    marks.insert(marks.end(), options.extra.legend.begin(), options.extra.legend.end());
 
     // Optional labels.
     if (options.point_labels)

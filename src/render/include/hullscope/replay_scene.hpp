@@ -17,6 +17,24 @@
 
 namespace hullscope {
 
+// Marks a caller computed, in the input's coordinates (the viewer's query tool): points ringed
+// and labelled, segments drawn over everything, and the legend's lines for them.
+struct ExtraMarks {
+    struct Point {
+        Vec3 at;
+        std::string label;
+        Rgba color;
+    };
+    struct Line {
+        Vec3 from, to;
+        Rgba color;
+    };
+    std::vector<Point> points;
+    std::vector<Line> lines;
+    std::vector<LegendEntry> legend;
+    bool empty() const { return points.empty() && lines.empty(); }
+};
+
 struct FrameOptions {
     bool point_labels = false;   // every point's index (best below a few hundred points)
     bool face_labels = false;    // every live face's id at its centroid
@@ -38,6 +56,7 @@ struct FrameOptions {
     // every k-th is drawn and the legend says "1 in k drawn". The viewer lowers it while the
     // view moves: point sprites are the largest part of a software rasteriser's work.
     std::size_t point_budget = 150000;
+    ExtraMarks extra;
 };
 
 // The point budget of the viewer's frame while the view moves (a drag, play, a step key). On
