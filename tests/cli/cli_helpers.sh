@@ -1,12 +1,16 @@
-# What the command-line tests share (sourced by test_cli.sh and test_reduce.sh, with their
-# arguments): HS and DATA from the command line, TMP a scratch folder removed at exit, and the
-# helpers below. Each script ends with: echo "$passed passed, $failed failed".
-if [[ $# -ne 2 ]]; then
-    echo "usage: $0 HULLSCOPE DATA_DIR" >&2
-    exit 2
+# What the shell tests share (sourced by test_cli.sh and test_reduce.sh with their arguments,
+# HULLSCOPE and DATA_DIR; by tests/naive_hull/test_naive_hull.sh with
+# HULLSCOPE_HELPERS_NO_ARGS=1, which reads its own): HS and DATA from the command line, TMP a
+# scratch folder removed at exit, and the helpers below. Each script ends with:
+# echo "$passed passed, $failed failed".
+if [[ -z "${HULLSCOPE_HELPERS_NO_ARGS:-}" ]]; then
+    if [[ $# -ne 2 ]]; then
+        echo "usage: $0 HULLSCOPE DATA_DIR" >&2
+        exit 2
+    fi
+    HS=$1
+    DATA=$2
 fi
-HS=$1
-DATA=$2
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/hullscope_$(basename "$0" .sh).XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 

@@ -16,25 +16,10 @@ fi
 HS=$(realpath "$1")
 NAIVE=$(realpath "$2")
 SCHEMA=$(realpath "$3")
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/hullscope_naive_hull.XXXXXX")
-trap 'rm -rf "$TMP"' EXIT
+# pass, fail and run (stdout in $TMP/out, stderr in $TMP/err), shared with the CLI tests; the
+# work happens in TMP, so out and err are the files of the last run.
+HULLSCOPE_HELPERS_NO_ARGS=1 source "$(dirname "$(realpath "$0")")/../cli/cli_helpers.sh"
 cd "$TMP" || exit 1
-
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); echo "ok   $1"; }
-fail() { failed=$((failed + 1)); echo "FAIL $1"; shift; for line in "$@"; do echo "     $line"; done; }
-
-# run NAME EXPECTED_EXIT CMD...: stdout in out, stderr in err.
-run() {
-    local name=$1 want=$2
-    shift 2
-    "$@" >out 2>err
-    local got=$?
-    if [[ $got -eq $want ]]; then pass "$name (exit $got)"; return 0; fi
-    fail "$name: exit $got, expected $want" "command: $*" "stderr: $(head -c 400 err)"
-    return 1
-}
 
 # A field of the JSON line in FILE: json_get FILE 'python expression of j'.
 json_get() { python3 -c 'import json, sys; j = json.loads(open(sys.argv[1]).read().splitlines()[-1]); print(eval(sys.argv[2]))' "$1" "$2"; }
