@@ -270,6 +270,15 @@ TEST(Properties, BrokenHullsAreNamed) {
     EXPECT_NE(sunk.find("behind"), std::string::npos) << sunk;
 }
 
+TEST(Properties, AFlatHullIsCheckedAsAPolygon) {
+    const Hull flat = QuickHull3D().build(gen::uniform_disc(300, 2), {0, 2});
+    ASSERT_EQ(flat.faces.size(), 2u);
+    const PropertyReport r = check_hull_properties(flat);
+    EXPECT_TRUE(r.flat);
+    EXPECT_TRUE(r.ok()) << properties_failed(r);
+    EXPECT_EQ(r.rays, 0u);
+}
+
 TEST(PolygonMesh, BadFilesNameTheLine) {
     auto message = [](const std::string& text, bool obj) {
         try {

@@ -28,7 +28,8 @@ and --max-vertices. Checks the properties the seed lists, on the hull alone:
   outward  every face's normal points away from the centre of mass
   apart    neighbouring normals point away from each other (a convex edge)
 The limit is --factor times the tolerance: the build's, a .hull file's, or for
-a polygon file the one a build of its vertices would derive.
+a polygon file the one a build of its vertices would derive. A flat hull (a
+polygon as two faces back to back) is checked for closed and behind only.
 
 Prints one JSON line: "validate" ("passed" or "failed"), the source kind
 (built, compact or polygons), vertices, faces, edges, rays, limit, and the
@@ -80,6 +81,7 @@ int ValidateCommand::run() const {
                                    {"faces", source.hull.faces.size()},
                                    {"edges", source.hull.edges.size() / 2},
                                    {"rays", report.rays},
+                                   {"flat", report.flat},
                                    {"limit", options.limit}};
     nlohmann::ordered_json findings = nlohmann::ordered_json::array();
     for (const PropertyFinding& f : report.findings) {

@@ -45,6 +45,9 @@ public:
     PropertyReport run() {
         const bool closed_ok = closed();
         behind();
+        report_.flat = h_.faces.size() == 2 &&
+                       dot(h_.faces[0].plane.normal, h_.faces[1].plane.normal) < -1 + 1e-12;
+        if (report_.flat) return std::move(report_);
         outward();
         if (closed_ok) apart(), rays();
         return std::move(report_);

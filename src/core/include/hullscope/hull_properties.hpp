@@ -30,6 +30,9 @@ struct PropertyFinding {
 struct PropertyReport {
     std::vector<PropertyFinding> findings;  // at most max_findings
     std::size_t rays = 0;                   // rays shot
+    // A flat hull (a polygon as two faces back to back): only closed and behind apply; it has
+    // no inside for rays, nor a centre off its plane.
+    bool flat = false;
     bool ok() const { return findings.empty(); }
 };
 
