@@ -85,16 +85,22 @@ void Narrator::tell_moved(PointStatus status, std::span<const int> points, std::
 }
 
 // The faces (mesh slots) as they are now: polygons and the planes the builder gave them.
-void Narrator::tell_created(const HalfEdgeMesh& mesh, std::span<const int> slots) {
+template <class PolygonEvent>
+void Narrator::tell_polygons(std::span<const int> ids, std::span<const int> sizes, std::span<const int> vertices,
+                             std::span<const Plane> planes) {
+    PolygonEvent ev;
+    ev.faces = ids;
+    ev.sizes = sizes;
+    ev.vertices = vertices;
+    ev.planes = planes;
+    listener_->on_event(ev);
+}
+
+template <class PolygonEvent> void Narrator::tell_polygons(const HalfEdgeMesh& mesh, std::span<const int> slots) {
     to_ids(mesh, slots, ids_);
     face_vertices_.clear(), sizes_.clear(), planes_.clear();
     append_faces(mesh, slots, face_vertices_, sizes_, planes_);
-    FacesCreatedEvent ev;
-    ev.faces = ids_;
-    ev.sizes = sizes_;
-    ev.vertices = face_vertices_;
-    ev.planes = planes_;
-    listener_->on_event(ev);
+    tell_polygons<PolygonEvent>(ids_, sizes_, face_vertices_, planes_);
 }
 
 void Narrator::tell_deleted(std::span<const int> ids, int into) {
@@ -110,12 +116,7 @@ void Narrator::tell_edges_created(std::span<const int> ids, std::span<const int>
     planes_.clear();
     for (std::size_t i = 0; i < ids.size(); ++i)
         planes_.push_back(edge_plane(points_[vertices[2 * i]], points_[vertices[2 * i + 1]], dropped_axis_));
-    FacesCreatedEvent ev;
-    ev.faces = ids;
-    ev.sizes = sizes_;
-    ev.vertices = vertices;
-    ev.planes = planes_;
-    listener_->on_event(ev);
+    tell_polygons<FacesCreatedEvent>(ids, sizes_, vertices, planes_);
 }
 
 // ---- every run -------------------------------------------------------------------------------
@@ -220,7 +221,7 @@ void Narrator::tell_moves() {
 // ---- a 3-D run -------------------------------------------------------------------------------
 
 void Narrator::tell_simplex(const HalfEdgeMesh& mesh, std::span<const int> faces, const SimplexSearch& search) {
-    tell_created(mesh, faces);
+    tell_polygons<FacesCreatedEvent>(mesh, faces);
     tell_moved(PointStatus::Vertex, search.extremes.first(std::min<std::size_t>(4, search.extremes.size())));
 }
 
@@ -275,7 +276,7 @@ void Narrator::note_inside_horizon(const HalfEdgeMesh& mesh, std::span<const int
 // inside. The visible faces' points are sorted (and told) after the merges.
 void Narrator::tell_cone(const HalfEdgeMesh& mesh, std::span<const int> faces, int apex) {
     tell_deleted(deleted_ids_);
-    tell_created(mesh, faces);
+    tell_polygons<FacesCreatedEvent>(mesh, faces);
     const int vertex[1] = {apex};
     tell_moved(PointStatus::Vertex, vertex);
     if (!removed_.empty()) tell_moved(PointStatus::Interior, removed_);
@@ -319,15 +320,7 @@ void Narrator::tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, M
     std::sort(reshaped_.begin() + 1, reshaped_.end());
     reshaped_.erase(std::unique(reshaped_.begin() + 1, reshaped_.end()), reshaped_.end());
     std::erase_if(reshaped_, [&](int f) { return mesh.faces[f].state != FaceState::Live; });
-    to_ids(mesh, reshaped_, ids_);
-    face_vertices_.clear(), sizes_.clear(), planes_.clear();
-    append_faces(mesh, reshaped_, face_vertices_, sizes_, planes_);
-    FacesChangedEvent changed;
-    changed.faces = ids_;
-    changed.sizes = sizes_;
-    changed.vertices = face_vertices_;
-    changed.planes = planes_;
-    listener_->on_event(changed);
+    tell_polygons<FacesChangedEvent>(mesh, reshaped_);
 
     tell_moves();  // the points of faces refitted against their new planes
     if (!removed_vertices.empty()) tell_moved(PointStatus::Interior, removed_vertices);
@@ -424,12 +417,7 @@ void Narrator::tell_edge_merge(int survivor_id, const int (&polygon)[2], int abs
     tell_deleted(gone, survivor_id);
     const int face[1] = {survivor_id}, size[1] = {2};
     const Plane plane[1] = {edge_plane(points_[polygon[0]], points_[polygon[1]], dropped_axis_)};
-    FacesChangedEvent changed;
-    changed.faces = face;
-    changed.sizes = size;
-    changed.vertices = polygon;
-    changed.planes = plane;
-    listener_->on_event(changed);
+    tell_polygons<FacesChangedEvent>(face, size, polygon, plane);
     // The absorbed edge's collinear points lie along the survivor now (faces_deleted `into`).
     take_collinear(gone, collinear_out_);
     if (!collinear_out_.empty()) {

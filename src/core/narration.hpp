@@ -174,7 +174,11 @@ private:
     void tell_stage(StageKind kind, int number);
     void tell_search(const SimplexSearch& search);
     void tell_moved(PointStatus status, std::span<const int> points, std::span<const int> faces = {});
-    void tell_created(const HalfEdgeMesh& mesh, std::span<const int> slots);
+    // A polygon event (faces_created, faces_changed): of mesh slots, or of ids and polygons given.
+    template <class PolygonEvent> void tell_polygons(const HalfEdgeMesh& mesh, std::span<const int> slots);
+    template <class PolygonEvent>
+    void tell_polygons(std::span<const int> ids, std::span<const int> sizes, std::span<const int> vertices,
+                       std::span<const Plane> planes);
     void tell_deleted(std::span<const int> ids, int into = -1);
     void tell_edges_created(std::span<const int> ids, std::span<const int> vertices);
     void tell_dimension(const DimensionFacts& facts);
