@@ -171,7 +171,7 @@ viewer() {
     fi
     local step=$((LATTICE_STEP - 1))
     # One window at the broken step; the title names the step shown.
-    xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp" bash -c '
+    xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp -noreset" bash -c '
         "$1" view "$2" --step "$3" --quit-after 20 --stats stats.json >viewer.out 2>viewer.err &
         viewer=$!
         for _ in $(seq 1 150); do

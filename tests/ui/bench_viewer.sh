@@ -12,7 +12,7 @@ set -eu
 HS=$(realpath "$1"); FILE=$(realpath "$2"); OUT=${3:-/tmp/hullscope-bench-viewer}
 mkdir -p "$OUT"; OUT=$(realpath "$OUT")
 if [ -z "${HULLSCOPE_BENCH_INNER:-}" ]; then
-    HULLSCOPE_BENCH_INNER=1 exec xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp" "$0" "$@"
+    HULLSCOPE_BENCH_INNER=1 exec xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp -noreset" "$0" "$@"
 fi
 steps=$("$HS" trace "$FILE" --out "$OUT/run.trace" | python3 -c 'import json,sys; print(json.loads(sys.stdin.read())["events"])')
 "$HS" view "$OUT/run.trace" --step $((steps / 2)) ${VIEW_ARGS:-} --stats "$OUT/stats.json" 2>"$OUT/viewer.err" &

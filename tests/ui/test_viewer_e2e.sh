@@ -22,8 +22,10 @@ for tool in xvfb-run xdotool import compare; do
 done
 
 if [ -z "${HULLSCOPE_E2E_INNER:-}" ]; then
-    # Re-run this script inside a virtual X server of a fixed size.
-    HULLSCOPE_E2E_INNER=1 exec xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp" "$0" "$@"
+    # Re-run this script inside a virtual X server of a fixed size. -noreset: Xvfb otherwise
+    # resets when its last client goes, and a viewer started in that moment finds no display
+    # (it happened once in CI, after Escape closed the window).
+    HULLSCOPE_E2E_INNER=1 exec xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp -noreset" "$0" "$@"
 fi
 
 failures=0
