@@ -16,12 +16,32 @@ void QuickHull3D::Impl::measure_points_left_outside(std::vector<int>& points, st
     outside_points = 0;
     max_error = 0;
     max_error_point = kNone;
+    // Most points lie over their own face's polygon, where the distance is the plane's: tested
+    // against each edge's inward normal in the face's plane, made once a face.
+    struct EdgeLine {
+        Vec3 from, inward;
+    };
+    std::vector<EdgeLine> lines;
     for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
         const Face& face = mesh.faces[f];
         if (face.state != FaceState::Live || face.edge == kNone || face.conflict == kNone) continue;
+        lines.clear();
+        int e = face.edge;
+        do {
+            const Vec3 a = pts[mesh.tail(e)];
+            lines.push_back({a, cross(face.plane.normal, pts[mesh.head(e)] - a)});
+            e = mesh.edges[e].next;
+        } while (e != face.edge);
         for (int p : lists[face.conflict]) {
             ++outside_points;
-            const double d = distance_to_hull(f, pts[p], max_error);
+            const Vec3 x = pts[p];
+            bool over = true;
+            for (const EdgeLine& line : lines)
+                if (dot(x - line.from, line.inward) < 0) {
+                    over = false;
+                    break;
+                }
+            const double d = over ? face.plane.distance(x) : distance_to_hull(f, x, max_error);
             // Ties go to the lower index, so the error names the same point whatever the order.
             if (d > max_error || (d == max_error && max_error_point != kNone && p < max_error_point)) {
                 max_error = d;
