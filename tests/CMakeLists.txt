@@ -62,7 +62,7 @@ hullscope_warnings(bench_greedy)
 add_test(NAME bench_greedy_smoke COMMAND bench_greedy --quick)
 # Point and ray queries on the compact hull against a Hull's faces.
 add_executable(bench_queries bench_queries.cpp)
-target_link_libraries(bench_queries PRIVATE hullscope_core hullscope_gen)
+target_link_libraries(bench_queries PRIVATE hullscope_core hullscope_gen hullscope_test_support)
 hullscope_warnings(bench_queries)
 add_test(NAME bench_queries_smoke COMMAND bench_queries --quick)
 # akuukka's quickhull and Jolt's ConvexHullBuilder beside the checkout (../shared/peers), for

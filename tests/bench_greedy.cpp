@@ -22,6 +22,7 @@
 
 #include "hullscope/generators.hpp"
 #include "hullscope/quickhull.hpp"
+#include "bench_timing.hpp"
 #if defined(HULLSCOPE_HAVE_PEERS)
 #include "peer_hulls.hpp"
 #endif
@@ -30,19 +31,8 @@ using namespace hullscope;
 
 namespace {
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const std::size_t m = v.size();
-    return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
-}
-
-template <class F> double time_ms(F&& f) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    const auto t1 = std::chrono::steady_clock::now();
-    return std::chrono::duration<double, std::milli>(t1 - t0).count();
-}
+using test::median;
+using test::time_ms;
 
 struct Row {
     int k = 0;

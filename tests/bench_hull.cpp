@@ -39,6 +39,7 @@
 #include "hullscope/events.hpp"
 #include "hullscope/generators.hpp"
 #include "hullscope/quickhull.hpp"
+#include "bench_timing.hpp"
 #include "hullscope/qhull_reference.hpp"
 #if defined(HULLSCOPE_HAVE_PEERS)
 #include "peer_hulls.hpp"
@@ -81,19 +82,8 @@ constexpr bool kPeers = false;
 // The libraries measured. "points" builds nothing: the harness and the points alone.
 const char* const kLibraries[] = {"points", "hullscope", "qhull", "akuukka", "jolt"};
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    const std::size_t m = v.size();
-    return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
-}
-
-template <class F> double time_ms(F&& f) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    const auto t1 = std::chrono::steady_clock::now();
-    return std::chrono::duration<double, std::milli>(t1 - t0).count();
-}
+using test::median;
+using test::time_ms;
 
 // This process's peak resident memory in KiB (VmHWM), 0 where /proc cannot tell.
 long peak_kib() {

@@ -18,21 +18,15 @@
 #include "hullscope/hull_queries.hpp"
 #include "hullscope/quickhull.hpp"
 
+#include "bench_timing.hpp"
+
 using namespace hullscope;
 
 namespace {
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t m = v.size();
-    return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
-}
+using test::median;
 
-template <class F> double seconds(F&& f) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+template <class F> double seconds(F&& f) { return test::time_ms(f) / 1000; }
 
 }  // namespace
 
@@ -52,7 +46,6 @@ int main(int argc, char** argv) {
         const Hull hull = QuickHull3D().build(gen::uniform_ball(100'000, 1), o);
         const CompactHull compact = make_compact_hull(hull);
         std::vector<double> ph, pc, rh, rc;
-        long long checksum = 0;  // the answers, so that nothing is optimised away and both agree
         for (int r = 0; r < rounds; ++r) {
             long long a = 0, b = 0;
             ph.push_back(n / seconds([&] { for (const Vec3& p : points) a += query_point(hull, p, hull.tolerance).face; }));
@@ -66,16 +59,15 @@ int main(int argc, char** argv) {
                 for (std::size_t i = 0; i < n; ++i)
                     b += query_ray(compact.planes(), starts[i] * 3.0, aims[i] * 0.5 - starts[i] * 3.0).exit_face;
             }));
+            // The answers' sum: used, so that nothing is optimised away, and the same on both.
             if (a != b) {
                 std::printf("the compact hull answered differently\n");
                 return 1;
             }
-            checksum += a;
         }
         std::printf("%8zu %6zu %8zu %8zu | %12.3g %12.3g %6.2f | %12.3g %12.3g %6.2f\n", hull.vertices.size(),
                     hull.faces.size(), compact.bytes(), compact.bytes_with_32_bit_indices(), median(ph), median(pc),
                     median(pc) / median(ph), median(rh), median(rc), median(rc) / median(rh));
-        if (checksum == 42) std::printf(" ");
     }
     return 0;
 }
