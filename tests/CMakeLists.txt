@@ -38,6 +38,7 @@ hullscope_test(test_reduce test_reduce.cpp)            # ddmin and the point-set
 target_link_libraries(test_reduce PRIVATE hullscope_reduce)
 hullscope_test(test_reduce_predicates test_reduce_predicates.cpp)  # what "still fails" means to reduce
 target_link_libraries(test_reduce_predicates PRIVATE hullscope_reduce_predicates)
+hullscope_test(test_run_diff test_run_diff.cpp)      # two runs compared step by step
 hullscope_test(test_gen test_gen.cpp)                  # the generators behind `hullscope gen`
 hullscope_test(test_farthest_plane test_farthest_plane.cpp)  # the core's SSE2 plane test
 target_include_directories(test_farthest_plane PRIVATE ${PROJECT_SOURCE_DIR}/src/core)

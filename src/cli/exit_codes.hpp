@@ -9,8 +9,9 @@ namespace hullscope::cli {
 
 enum Exit : int {
     kDone = 0,       // done; also for inputs of lower dimension, which are answered
-    kFailed = 1,     // --check or validate found a broken invariant, an output could not be written, no
-                     // OpenGL could draw, `reduce` was interrupted, or an internal error
+    kFailed = 1,     // --check or validate found a broken invariant, `diff` found the runs differ, an
+                     // output could not be written, no OpenGL could draw, `reduce` was interrupted,
+                     // or an internal error
     kUsage = 2,      // bad usage: the message names the option or argument; also `reduce`
                      // given an input that does not fail
     kBadInput = 3,   // the input cannot be read or is malformed (file:line or byte offset)
@@ -27,7 +28,8 @@ inline int usage_error(const char* command, const std::string& message) {
 constexpr const char* kExitCodesHelp = R"(Exit codes (the same for every command):
   0  done; also for coincident, collinear or coplanar input, whose lower-
      dimensional hull is written (one sentence on standard error says which)
-  1  failed: --check or `validate` found a broken invariant, an output file or standard
+  1  failed: --check or `validate` found a broken invariant, `diff` found the
+     runs differ (a divergence or other final vertices), an output file or standard
      output could not be written (the message gives the system's reason), no
      OpenGL 3.3 context could be made, `reduce` was interrupted (the smallest
      failing set so far is written) or its result passed when checked again,

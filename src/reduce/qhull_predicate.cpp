@@ -77,20 +77,13 @@ std::vector<VertexDifference> vertex_differences(std::span<const Vec3> points, s
     return out;
 }
 
-VerticesDifferFromQhull::VerticesDifferFromQhull(HullOptions options) : options_(options) {}
-
-bool VerticesDifferFromQhull::fails(std::span<const Vec3> points) {
-    const Hull hull = builder_.build(points, options_);
-    if (hull.status != HullStatus::Ok) {
-        finding_ = std::string("hullscope built no hull (status ") + hull_status_name(hull.status) +
-                   "): nothing to compare";
-        return false;
-    }
-    if (hull.dimension < 2) {
-        finding_ = std::string("hullscope's hull is a ") + std::string(enum_name(hull.fallback)) + ": nothing to compare";
-        return false;
-    }
-    const double limit = ValidationLimits{}.factor * hull.tolerance;
+QhullComparison compare_with_qhull(std::span<const Vec3> points, const Hull& hull) {
+    QhullComparison c;
+    c.dimension = hull.dimension;
+    c.ours = hull.vertices.size();
+    if (hull.status != HullStatus::Ok || hull.dimension < 2) return c;
+    c.compared = true;
+    c.limit = ValidationLimits{}.factor * hull.tolerance;
     std::vector<Vec3> compared;
     std::vector<Plane> ours;
     QhullResult qhull;
@@ -107,26 +100,46 @@ bool VerticesDifferFromQhull::fails(std::span<const Vec3> points) {
         ours = edge_lines(corners);
         qhull = qhull_hull_2d(compared);
     }
-    const std::string dims = hull.dimension == 3 ? "3-D" : "2-D";
-    if (!qhull.ok) {
-        std::string message = qhull.message.substr(0, qhull.message.find('\n'));
-        finding_ = "hullscope built a " + dims + " hull, Qhull none (exit " + std::to_string(qhull.exit_code) +
-                   (message.empty() ? ")" : "): " + message);
-        return true;
-    }
-    const auto differences = vertex_differences(compared, hull.vertices, ours, qhull.vertices, qhull.planes, limit);
-    if (differences.empty()) {
-        finding_ = "the " + dims + " hulls have the same vertices within " + number(limit) + " (" +
-                   std::to_string(hull.vertices.size()) + " hullscope, " + std::to_string(qhull.vertices.size()) +
-                   " Qhull)";
+    c.qhull_ok = qhull.ok;
+    c.qhull_exit = qhull.exit_code;
+    c.qhull_message = qhull.message.substr(0, qhull.message.find('\n'));
+    if (!qhull.ok) return c;
+    c.theirs = qhull.vertices.size();
+    c.differences = vertex_differences(compared, hull.vertices, ours, qhull.vertices, qhull.planes, c.limit);
+    return c;
+}
+
+VerticesDifferFromQhull::VerticesDifferFromQhull(HullOptions options) : options_(options) {}
+
+bool VerticesDifferFromQhull::fails(std::span<const Vec3> points) {
+    const Hull hull = builder_.build(points, options_);
+    if (hull.status != HullStatus::Ok) {
+        finding_ = std::string("hullscope built no hull (status ") + hull_status_name(hull.status) +
+                   "): nothing to compare";
         return false;
     }
-    const VertexDifference& d = differences.front();
-    finding_ = std::to_string(differences.size()) + " vertices differ (" + std::to_string(hull.vertices.size()) +
-               " hullscope, " + std::to_string(qhull.vertices.size()) + " Qhull); point " + std::to_string(d.point) +
+    if (hull.dimension < 2) {
+        finding_ = std::string("hullscope's hull is a ") + std::string(enum_name(hull.fallback)) + ": nothing to compare";
+        return false;
+    }
+    const QhullComparison c = compare_with_qhull(points, hull);
+    const std::string dims = hull.dimension == 3 ? "3-D" : "2-D";
+    if (!c.qhull_ok) {
+        finding_ = "hullscope built a " + dims + " hull, Qhull none (exit " + std::to_string(c.qhull_exit) +
+                   (c.qhull_message.empty() ? ")" : "): " + c.qhull_message);
+        return true;
+    }
+    if (c.differences.empty()) {
+        finding_ = "the " + dims + " hulls have the same vertices within " + number(c.limit) + " (" +
+                   std::to_string(c.ours) + " hullscope, " + std::to_string(c.theirs) + " Qhull)";
+        return false;
+    }
+    const VertexDifference& d = c.differences.front();
+    finding_ = std::to_string(c.differences.size()) + " vertices differ (" + std::to_string(c.ours) +
+               " hullscope, " + std::to_string(c.theirs) + " Qhull); point " + std::to_string(d.point) +
                " is a vertex of " + (d.hullscope_only ? "hullscope's" : "Qhull's") + " " + dims + " hull only, " +
                number(std::fabs(d.distance)) + (d.distance > 0 ? " outside " : " inside ") +
-               (d.hullscope_only ? "Qhull's" : "hullscope's") + " (limit " + number(limit) + ")";
+               (d.hullscope_only ? "Qhull's" : "hullscope's") + " (limit " + number(c.limit) + ")";
     return true;
 }
 

@@ -744,6 +744,7 @@ Run open_run(const std::string& path, const OpenOptions& options) {
         Run run;
         run.source = path;
         run.from_trace = true;
+        run.from_stream = t.from_stream;
         run.points = std::move(t.points);
         run.input_dimension = t.input_dimension;
         run.options = t.options;

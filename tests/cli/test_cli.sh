@@ -686,6 +686,67 @@ run "hull --out x.hull of a segment" 1 "$HS" hull <(printf '0 0 0\n1 1 1\n2 2 2\
     expect "no faces: said" '"no faces" in err'
 [[ ! -e "$TMP/seg.hull" ]] && pass "no .hull left for a segment" || fail "no .hull left for a segment"
 
+# ---- diff: two runs compared step by step (issue 17) ----------------------------------------
+
+"$HS" gen lattice -n 512 --out "$TMP/lat.txt" >/dev/null 2>&1
+run "diff A alone: built again, the same run" 0 "$HS" diff "$TMP/ball3k.txt" --json &&
+    expect "diff: agree, every event compared" \
+        'last["agree"] and last["divergence"] is None and last["compared_events"] == last["a"]["events"] == last["b"]["events"]
+         and last["hulls"]["same"]'
+run "diff a point file and its own trace" 0 "$HS" trace "$TMP/ball3k.txt" --out "$TMP/ball3k.trace"
+run "diff FILE TRACE" 0 "$HS" diff "$TMP/ball3k.txt" "$TMP/ball3k.trace" && expect "diff FILE TRACE: in words" '"The runs agree" in out'
+run "diff a shuffled lattice: parts at the simplex" 1 "$HS" diff "$TMP/lat.txt" --order shuffle 7 --json &&
+    expect "diff --order shuffle: the step, what, the same hull" \
+        'not last["agree"] and last["divergence"]["what"] == "simplex_search" and last["divergence"]["step_a"] == 2
+         and last["hulls"]["same"] and last["a"]["vertices"] == 8'
+run "diff --order shuffle, in words" 1 "$HS" diff "$TMP/lat.txt" --order shuffle 7 &&
+    expect "diff in words: the step and the same hull" \
+        '"The runs part at step 2 of A (setup)" in out and "The final hulls have the same 8 vertices" in out'
+run "diff --max-vertices 20" 1 "$HS" diff "$TMP/ball3k.txt" --max-vertices 20 --json &&
+    expect "diff greedy: another extreme point, vertices of A only, outside" \
+        'last["divergence"]["what"] == "extreme_point" and last["b"]["vertices"] == 20 and last["hulls"]["only_in_a"]
+         and all(v["distance"] > 0 for v in last["hulls"]["only_in_a"]) and not last["hulls"]["only_in_b"]'
+run "diff --scale 1000 --offset 1e3" 0 "$HS" diff "$TMP/ball3k.txt" --scale 1000 --offset 1e3
+run "diff --vs-qhull" 0 "$HS" diff "$TMP/ball3k.txt" --vs-qhull --json &&
+    expect "diff --vs-qhull: the same vertices as Qhull" \
+        'last["agree"] and last["vertices_hullscope"] == last["vertices_qhull"] > 50 and last["only_in_qhull"] == []'
+python3 - "$TMP/ball3k.txt" "$TMP/ball3k-moved.txt" <<'EOF2'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+lines[2 + 10] = "5 0 0"  # point 10, after the qhull-style header
+open(sys.argv[2], "w").write("\n".join(lines) + "\n")
+EOF2
+run "diff two files, one point moved out" 1 "$HS" diff "$TMP/ball3k.txt" "$TMP/ball3k-moved.txt" --json &&
+    expect "diff: the moved point is B's only, far outside A's hull" \
+        'last["unmapped_points"] == 1 and [v["point"] for v in last["hulls"]["only_in_b"]] == [10]
+         and last["hulls"]["only_in_b"][0]["point_a"] == -1 and last["hulls"]["only_in_b"][0]["distance"] > 3.9'
+"$HS" events "$TMP/ball3k.txt" >"$TMP/ball3k.jsonl" 2>/dev/null
+python3 - "$TMP/ball3k.jsonl" "$TMP/mine.jsonl" <<'EOF2'
+import json, sys
+out = []
+for line in open(sys.argv[1]):
+    j = json.loads(line)
+    if "hullscope_stream" in j:
+        j["writer"] = "mine 0.1"
+    elif j.get("type") in ("simplex_search", "extreme_point", "visible_faces", "horizon", "points_moved"):
+        continue
+    out.append(json.dumps(j))
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+EOF2
+run "diff against another program's sparser stream" 0 "$HS" diff "$TMP/ball3k.txt" "$TMP/mine.jsonl" &&
+    expect "diff: the types it lacks left out, named" \
+        '"Left out, used by one run only: " in out and "extreme_point" in out and "The runs agree" in out
+         and "The final hulls have the same" in out'
+run "diff A B with --order" 2 "$HS" diff "$TMP/ball3k.txt" "$TMP/ball3k.trace" --order reverse &&
+    expect "diff: changes make B from A" '"give A alone" in err'
+run "diff --order sideways" 2 "$HS" diff "$TMP/ball3k.txt" --order sideways && expect "names --order" '"--order takes" in err'
+run "diff --order shuffle x" 2 "$HS" diff "$TMP/ball3k.txt" --order shuffle x && expect "names the seed" '"seed" in err'
+run "diff --scale 0" 2 "$HS" diff "$TMP/ball3k.txt" --scale 0
+run "diff --vs-qhull --eps" 2 "$HS" diff "$TMP/ball3k.txt" --vs-qhull --eps 1e-9
+run "diff a missing file" 3 "$HS" diff "$TMP/nothing.txt" && expect "diff: the file named" '"nothing.txt" in err'
+run "diff --help" 0 "$HS" diff --help && expect "diff --help: the changes and exit codes" \
+    'all(w in out for w in ["--order", "--scale", "--vs-qhull", "diff(1)", "Exit codes"])'
+
 # ---- render: frames to PNG with no display (src/cli/render_command.cpp) --------------------------
 
 png_ok() { python3 -c 'import sys; d = open(sys.argv[1], "rb").read(24); sys.exit(0 if d[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(d[16:20], "big") == int(sys.argv[2]) and int.from_bytes(d[20:24], "big") == int(sys.argv[3]) else 1)' "$@"; }

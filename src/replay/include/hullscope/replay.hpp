@@ -45,10 +45,12 @@ namespace hullscope {
 struct Run {
     std::string source;               // the path opened ("-" for standard input)
     bool from_trace = false;          // read from a trace file (else built from a point file)
+    bool from_stream = false;         // the trace was a JSON-lines event stream (any program's)
     std::vector<Vec3> points;         // the input points, index = point id in the events
     int input_dimension = 3;          // the input's declared dimension: 3, or 2 (read with z = 0)
     HullOptions options;              // as the run was made (tolerance 0 = derived from the data)
-    std::string writer_version;       // hullscope version that wrote the trace ("" if built)
+    std::string writer_version;       // hullscope version that wrote the trace, a stream's writer
+                                      // ("" if built)
     EventLog log;                     // the events, in order
 };
 

@@ -28,13 +28,29 @@ std::vector<VertexDifference> vertex_differences(std::span<const Vec3> points, s
                                                  std::span<const Plane> our_planes, std::span<const int> theirs,
                                                  std::span<const Plane> their_planes, double limit);
 
-// Fails when the hulls differ. The limit is the validator's: 4 times hullscope's tolerance
-// (derived from the candidate, or the --eps given). By the dimension hullscope finds:
+// hullscope's hull of the points against Qhull's, by the dimension hullscope found:
 //  - 3: Qhull's 3-D hull; when Qhull finds none (flat for its own roundoff), they differ;
 //  - 2 (a 2-D input, or coplanar points): Qhull's 2-D hull of the points projected as
 //    hullscope projected them, against hullscope's polygon, edge lines for planes;
-//  - 1 or 0 (collinear, coincident): nothing to compare, they do not differ;
-//  - no hull at all (status not ok): not a difference of vertices (--status finds that).
+//  - 1 or 0 (collinear, coincident), or no hull at all: nothing compared.
+// Vertices of one hull only within the limit (the validator's: 4 times hullscope's tolerance)
+// of the other's planes are not differences: there the two merely merged differently.
+struct QhullComparison {
+    int dimension = 0;           // hullscope's hull's
+    bool compared = false;       // a 3-D or 2-D hull was compared
+    bool qhull_ok = true;        // Qhull built a hull (else its exit code and first line)
+    int qhull_exit = 0;
+    std::string qhull_message;
+    std::size_t ours = 0, theirs = 0;  // vertices: hullscope's, Qhull's
+    double limit = 0;
+    std::vector<VertexDifference> differences;  // point: the input's index
+    bool agree() const { return !compared || (qhull_ok && differences.empty()); }
+};
+QhullComparison compare_with_qhull(std::span<const Vec3> points, const Hull& hull);
+
+// Fails when the hulls differ (compare_with_qhull), hullscope's built with the options (the
+// tolerance derived from the candidate, or the --eps given). A lower-dimensional hull does not
+// differ, and no hull at all is not a difference of vertices (--status finds that).
 class VerticesDifferFromQhull : public Predicate {
 public:
     explicit VerticesDifferFromQhull(HullOptions options);

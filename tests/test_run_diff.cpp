@@ -1,0 +1,292 @@
+// Two runs compared (run_diff.hpp): a run against itself, the same points shuffled, renumbered
+// faces, another tolerance, a point moved out, another program's sparser stream, and the map of
+// points by position.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "hullscope/generators.hpp"
+#include "hullscope/quickhull.hpp"
+#include "hullscope/run_diff.hpp"
+
+using namespace hullscope;
+
+namespace {
+
+EventLog build(std::span<const Vec3> points, double tolerance = 0) {
+    HullOptions options;
+    options.tolerance = tolerance;
+    EventLog log;
+    QuickHull3D().build(points, options, &log);
+    return log;
+}
+
+// The step the first event of type T leads to (0: none).
+template <class T> std::size_t first_step_of(const EventLog& log) {
+    const auto events = log.events();
+    for (std::size_t i = 0; i < events.size(); ++i)
+        if (std::holds_alternative<T>(events[i])) return i + 1;
+    return 0;
+}
+
+// The same events with every face id moved by `shift`: what another program's numbering looks
+// like. Spans are rebuilt in local vectors; the log copies them.
+EventLog renumber_faces(const EventLog& in, int shift) {
+    EventLog out;
+    const auto moved = [shift](std::span<const int> ids) {
+        std::vector<int> v(ids.begin(), ids.end());
+        for (int& f : v)
+            if (f >= 0) f += shift;
+        return v;
+    };
+    const auto one = [shift](int f) { return f >= 0 ? f + shift : f; };
+    for (const Event& event : in.events()) {
+        std::visit(Overloaded{
+                       [&](FacesCreatedEvent e) {
+                           const auto faces = moved(e.faces);
+                           e.faces = faces;
+                           out.on_event(e);
+                       },
+                       [&](FacesChangedEvent e) {
+                           const auto faces = moved(e.faces);
+                           e.faces = faces;
+                           out.on_event(e);
+                       },
+                       [&](FacesDeletedEvent e) {
+                           const auto faces = moved(e.faces);
+                           e.faces = faces;
+                           e.into = one(e.into);
+                           out.on_event(e);
+                       },
+                       [&](PointsMovedEvent e) {
+                           const auto faces = moved(e.faces);
+                           e.faces = faces;
+                           out.on_event(e);
+                       },
+                       [&](ExtremePointEvent e) {
+                           e.face = one(e.face);
+                           out.on_event(e);
+                       },
+                       [&](VisibleFacesEvent e) {
+                           const auto faces = moved(e.faces);
+                           e.faces = faces;
+                           out.on_event(e);
+                       },
+                       [&](HorizonEvent e) {
+                           std::vector<HorizonEdge> edges(e.edges.begin(), e.edges.end());
+                           for (HorizonEdge& h : edges) h.inside = one(h.inside), h.outside = one(h.outside);
+                           e.edges = edges;
+                           out.on_event(e);
+                       },
+                       [&](MergeEvent e) {
+                           const auto also = moved(e.also_absorbed);
+                           e.face = one(e.face), e.absorbed = one(e.absorbed), e.also_absorbed = also;
+                           out.on_event(e);
+                       },
+                       [&](InvertedFaceEvent e) {
+                           e.face = one(e.face), e.neighbor = one(e.neighbor);
+                           out.on_event(e);
+                       },
+                       [&](const auto& e) { out.on_event(e); },
+                   },
+                   event);
+    }
+    return out;
+}
+
+TEST(RunDiff, ARunAgreesWithItself) {
+    const auto points = gen::uniform_ball(3000, 5);
+    const EventLog a = build(points), b = build(points);
+    const RunDiff d = diff_runs({points, &a}, {points, &b});
+    EXPECT_TRUE(d.agree());
+    EXPECT_FALSE(d.divergence.has_value());
+    EXPECT_EQ(d.compared, a.size());
+    EXPECT_EQ(d.vertices_a, d.vertices_b);
+    EXPECT_GT(d.vertices_a, 50u);
+}
+
+// Another program's face ids: the faces are matched by their polygons, so nothing differs; and
+// when one event is changed after the renumbering, the comparison finds that one.
+TEST(RunDiff, FacesAreMatchedByPolygonNotById) {
+    const auto points = gen::uniform_cube(2000, 9);
+    const EventLog a = build(points);
+    const EventLog b = renumber_faces(a, 1000);
+    const RunDiff d = diff_runs({points, &a}, {points, &b});
+    EXPECT_TRUE(d.agree()) << (d.divergence ? d.divergence->detail : "");
+    EXPECT_EQ(d.compared, a.size());
+
+    // The same renumbering, but the 5th extreme point names the wrong face.
+    EventLog wrong;
+    int seen = 0;
+    std::size_t wrong_step = 0;
+    for (const Event& event : b.events()) {
+        if (const auto* ep = std::get_if<ExtremePointEvent>(&event); ep && ++seen == 5) {
+            ExtremePointEvent e = *ep;
+            e.face += 1;
+            wrong.on_event(e);
+            wrong_step = wrong.size();
+        } else {
+            wrong.on_event(event);
+        }
+    }
+    const RunDiff w = diff_runs({points, &a}, {points, &wrong});
+    ASSERT_TRUE(w.divergence.has_value());
+    EXPECT_EQ(w.divergence->what, "extreme_point");
+    EXPECT_EQ(w.divergence->step_a, wrong_step);
+    EXPECT_EQ(w.divergence->step_b, wrong_step);
+    EXPECT_TRUE(w.same_hull());
+}
+
+// Points in another order: a generic input makes the same decisions (they depend on positions,
+// not ids), so the runs agree through the permutation; a lattice, whose farthest pair is a tie,
+// parts at the simplex search and still ends with the same hull.
+TEST(RunDiff, ShuffledPointsAreComparedThroughThePermutation) {
+    const auto shuffled = [](const std::vector<Vec3>& points, std::vector<int>& order) {
+        order.resize(points.size());
+        std::iota(order.begin(), order.end(), 0);
+        gen::Rng rng(7);
+        for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+        std::vector<Vec3> out;
+        for (int i : order) out.push_back(points[static_cast<std::size_t>(i)]);
+        return out;
+    };
+    {
+        const auto points = gen::uniform_ball(2000, 3);
+        std::vector<int> order;
+        const auto other = shuffled(points, order);
+        const EventLog a = build(points), b = build(other);
+        DiffOptions options;
+        options.b_to_a = order;
+        const RunDiff d = diff_runs({points, &a}, {other, &b}, options);
+        EXPECT_TRUE(d.agree()) << (d.divergence ? d.divergence->detail : "");
+        // Without the permutation the ids mean other points: they part at once.
+        const RunDiff blind = diff_runs({points, &a}, {other, &b});
+        ASSERT_TRUE(blind.divergence.has_value());
+        EXPECT_LE(blind.divergence->step_a, 3u);
+    }
+    {
+        const auto points = gen::lattice(8);
+        std::vector<int> order;
+        const auto other = shuffled(points, order);
+        const EventLog a = build(points), b = build(other);
+        DiffOptions options;
+        options.b_to_a = order;
+        const RunDiff d = diff_runs({points, &a}, {other, &b}, options);
+        ASSERT_TRUE(d.divergence.has_value());
+        EXPECT_EQ(d.divergence->what, "simplex_search");
+        EXPECT_EQ(d.divergence->step_a, first_step_of<SimplexSearchEvent>(a));
+        EXPECT_TRUE(d.same_hull());
+        EXPECT_EQ(d.vertices_a, 8u);
+        EXPECT_FALSE(d.agree());
+    }
+}
+
+// A thin shell with a tolerance that makes its faces coplanar: the runs part at the larger
+// tolerance's first merge, a merge on one side only.
+TEST(RunDiff, AnotherToleranceDivergesAtItsFirstMerge) {
+    std::vector<Vec3> points;
+    gen::Rng rng(11);
+    for (const Vec3& p : gen::on_sphere(400, 4)) points.push_back(p * (1 + 1e-7 * rng.uniform11()));
+    const EventLog a = build(points), b = build(points, 1e-4);
+    ASSERT_EQ(first_step_of<MergeEvent>(a), 0u) << "the derived tolerance merges nothing here";
+    const std::size_t merge_step = first_step_of<MergeEvent>(b);
+    ASSERT_GT(merge_step, 0u);
+    const RunDiff d = diff_runs({points, &a}, {points, &b});
+    ASSERT_TRUE(d.divergence.has_value());
+    EXPECT_EQ(d.divergence->what, "event");
+    EXPECT_EQ(d.divergence->type_b, "merge");
+    EXPECT_EQ(d.divergence->step_b, merge_step);
+    EXPECT_NE(d.divergence->detail.find("a merge on one side only"), std::string::npos) << d.divergence->detail;
+    EXPECT_EQ(d.compared, merge_step - 1);
+}
+
+// One point pushed out of the ball: B's hull has it as a vertex, outside A's hull by about
+// what it was pushed, and A's vertices it hides are inside B's.
+TEST(RunDiff, TheFinalHullsDifferByTheMovedPoint) {
+    auto points = gen::uniform_ball(1500, 21);
+    auto moved = points;
+    moved[100] = Vec3{3, 0, 0};
+    const EventLog a = build(points), b = build(moved);
+    DiffOptions options;
+    options.b_to_a.assign(points.size(), 0);
+    std::iota(options.b_to_a.begin(), options.b_to_a.end(), 0);
+    options.b_to_a[100] = -1;  // not A's point 100 any more
+    const RunDiff d = diff_runs({points, &a}, {moved, &b}, options);
+    ASSERT_TRUE(d.divergence.has_value());
+    EXPECT_FALSE(d.same_hull());
+    EXPECT_EQ(d.unmapped_points, 1u);
+    ASSERT_EQ(d.only_in_b.size(), 1u);
+    EXPECT_EQ(d.only_in_b[0].point, 100);
+    EXPECT_EQ(d.only_in_b[0].point_a, -1);
+    EXPECT_GT(d.only_in_b[0].distance, 1.9);
+    EXPECT_LT(d.only_in_b[0].distance, 2.0);
+    EXPECT_FALSE(d.only_in_b[0].within_tolerance);
+    ASSERT_FALSE(d.only_in_a.empty());
+    for (const HullVertexDifference& v : d.only_in_a) EXPECT_LT(v.distance, 0) << "A's vertex " << v.point;
+}
+
+// B scaled and moved: its planes are brought back into A's frame, so the hull is the same; a
+// wrong frame makes every vertex differ, far outside.
+TEST(RunDiff, AScaledRunIsMeasuredInAsFrame) {
+    const auto points = gen::uniform_ball(1500, 8);
+    std::vector<Vec3> other;
+    const Vec3 offset{1e3, 1e3, 1e3};
+    for (const Vec3& p : points) other.push_back(p * 1000.0 + offset);
+    const EventLog a = build(points), b = build(other);
+    DiffOptions options;
+    options.scale = 1000;
+    options.offset = offset;
+    const RunDiff d = diff_runs({points, &a}, {other, &b}, options);
+    EXPECT_TRUE(d.same_hull());
+    EXPECT_FALSE(d.divergence.has_value()) << d.divergence->detail;
+
+    DiffOptions wrong = options;
+    wrong.b_to_a.assign(points.size(), -1);  // no point of B known in A: positions compared
+    const RunDiff w = diff_runs({points, &a}, {other, &b}, wrong);
+    // Moved back, B's vertices are A's but for rounding: most not bit for bit the same positions,
+    // each within tolerance of A's planes (and A's of B's planes, brought back).
+    EXPECT_FALSE(w.only_in_b.empty());
+    for (const auto& v : w.only_in_b) EXPECT_TRUE(v.within_tolerance) << v.point << " " << v.distance;
+    for (const auto& v : w.only_in_a) EXPECT_TRUE(v.within_tolerance) << v.point << " " << v.distance;
+    wrong.scale = 1;
+    wrong.offset = {};
+    const RunDiff far = diff_runs({points, &a}, {other, &b}, wrong);
+    EXPECT_EQ(far.only_in_b.size(), far.vertices_b);
+    for (const auto& v : far.only_in_b) EXPECT_GT(v.distance, 100);
+}
+
+// Another program that says less (no decisions, no points_moved): of two programs, only the
+// types both use are compared; of one program, a type one run lacks is a difference.
+TEST(RunDiff, TypesOneProgramDoesNotSpeakAreLeftOut) {
+    const auto points = gen::gaussian(1000, 2);
+    const EventLog a = build(points);
+    EventLog sparse;
+    for (const Event& e : a.events())
+        if (event_info(e).layer != Layer::Decision && !std::holds_alternative<PointsMovedEvent>(e)) sparse.on_event(e);
+    DiffOptions two_programs;
+    two_programs.same_program = false;
+    const RunDiff d = diff_runs({points, &a}, {points, &sparse}, two_programs);
+    EXPECT_TRUE(d.agree()) << (d.divergence ? d.divergence->detail : "");
+    EXPECT_EQ(d.compared, sparse.size());
+    EXPECT_TRUE(d.only_types_b.empty());
+    EXPECT_NE(std::find(d.only_types_a.begin(), d.only_types_a.end(), "extreme_point"), d.only_types_a.end());
+    EXPECT_NE(std::find(d.only_types_a.begin(), d.only_types_a.end(), "points_moved"), d.only_types_a.end());
+    EXPECT_TRUE(d.same_hull()) << "the vertices come from the live polygons, not from points_moved";
+
+    const RunDiff one = diff_runs({points, &a}, {points, &sparse});
+    ASSERT_TRUE(one.divergence.has_value());
+    EXPECT_EQ(one.divergence->what, "event");
+}
+
+TEST(RunDiff, PointsAreMappedByPosition) {
+    const std::vector<Vec3> a = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const std::vector<Vec3> b = {{0, 0, 1}, {1, 0, 0}, {2, 2, 2}, {0, 0, 0}, {1, 0, 0}};
+    const std::vector<int> map = map_points_by_position(a, b);
+    EXPECT_EQ(map, (std::vector<int>{4, 1, -1, 0, 2}));  // duplicates paired in id order
+}
+
+}  // namespace
