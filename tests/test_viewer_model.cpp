@@ -19,7 +19,10 @@
 #include "hullscope/camera.hpp"
 #include "hullscope/catalogue.hpp"
 #include "hullscope/generators.hpp"
+#include "hullscope/hull_properties.hpp"
+#include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
+#include "hullscope/polygon_mesh_io.hpp"
 #include "hullscope/replay_scene.hpp"
 #include "hullscope/text.hpp"
 #include "hullscope/trace_io.hpp"
@@ -27,6 +30,7 @@
 #include "inspect.hpp"
 #include "run_loader.hpp"
 #include "query_tool.hpp"
+#include "run_export.hpp"
 #include "timeline.hpp"
 #include "view_control.hpp"
 
@@ -98,6 +102,127 @@ TEST(Timeline, TheOutsideCurveHasAPointAnIterationAndItsVertexCount) {
     EXPECT_EQ(c.begun_by(r.step_count() - 1), 26u);
     // The greedy order: the first extreme point is the farthest of all.
     EXPECT_EQ(*std::max_element(c.distance.begin(), c.distance.end()), c.distance.front());
+}
+
+// A scratch folder of the test's own, removed with it.
+struct ScratchDir {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("hullscope-export-" + std::to_string(::getpid()));
+    ScratchDir() { std::filesystem::create_directories(path); }
+    ~ScratchDir() { std::filesystem::remove_all(path); }
+    std::string operator/(const char* name) const { return (path / name).string(); }
+};
+
+// The points chosen: all; a face's conflict list as the replay's own statuses say; those near a
+// face's plane by an independent distance, growing with k.
+TEST(RunExport, ChosenPoints) {
+    const auto points = gen::uniform_ball(2000, 6);
+    Replay r = replay_of(points);
+    EXPECT_EQ(chosen_points(r, PointChoice::All).size(), points.size());
+    r.seek(r.step_count() / 3);
+    // At a stage every assigned point's face is live (mid-iteration, the visible faces' points
+    // wait for the cone).
+    while (r.state().event_type() != "stage") r.forward();
+    const Replay::State& s = r.state();
+    ASSERT_GT(s.face_count(), 0u);
+    std::size_t with_outside = 0;
+    for (int f : s.live_face_ids()) {
+        const std::vector<int> outside = chosen_points(r, PointChoice::Outside, f);
+        for (int p : outside) {
+            ASSERT_EQ(s.point(p).status, PointStatus::Assigned);
+            ASSERT_EQ(s.point(p).face, f);
+            EXPECT_GT(s.face_by_id(f).plane.distance(points[static_cast<std::size_t>(p)]), 0);
+        }
+        with_outside += !outside.empty();
+    }
+    EXPECT_GT(with_outside, 0u);
+    std::size_t assigned = 0;
+    for (std::size_t p = 0; p < points.size(); ++p) assigned += s.point(static_cast<int>(p)).status == PointStatus::Assigned;
+    std::size_t listed = 0;
+    for (int f : s.live_face_ids()) listed += chosen_points(r, PointChoice::Outside, f).size();
+    EXPECT_EQ(listed, assigned) << "every assigned point is in exactly one face's outside set";
+    EXPECT_TRUE(chosen_points(r, PointChoice::Outside, 1 << 20).empty());
+
+    const int face = s.live_face_ids()[0];
+    const Plane plane = s.face_by_id(face).plane;
+    const double tol = s.tolerance();
+    for (double k : {1.0, 1e12, 1e14}) {
+        std::vector<int> expected;
+        for (std::size_t p = 0; p < points.size(); ++p)
+            if (std::fabs(dot(plane.normal, points[p]) - plane.offset) <= k * tol) expected.push_back(static_cast<int>(p));
+        EXPECT_EQ(chosen_points(r, PointChoice::Near, face, k), expected) << "k = " << k;
+    }
+    EXPECT_GE(chosen_points(r, PointChoice::Near, face, 1).size(), 3u) << "its own vertices";
+    EXPECT_GT(chosen_points(r, PointChoice::Near, face, 1e14).size(), chosen_points(r, PointChoice::Near, face, 1).size());
+}
+
+// The hull at a step, written as OFF and read back by the polygon reader, has every seed
+// property; at the end it is the build's hull.
+TEST(RunExport, TheHullAtAStepIsAHull) {
+    const ScratchDir dir;
+    const auto points = gen::uniform_cube(1500, 2);
+    Replay r = replay_of(points);
+    for (std::size_t step : {r.step_count() / 4, r.step_count() / 2, r.step_count() - 1}) {
+        r.seek(step);
+        // The state between a cone's deletion and its creation has a hole: stand at a stage.
+        while (r.state().event_type() != "stage" && r.step() + 1 < r.step_count()) r.forward();
+        const Hull hull = hull_at_step(r);
+        ASSERT_EQ(hull.faces.size(), r.state().face_count());
+        const PropertyReport report = check_hull_properties(hull);
+        EXPECT_TRUE(report.ok()) << "step " << r.step() << ": " << report.findings.front().detail;
+        save_hull(dir / "step.off", r);
+        const PolygonMesh mesh = read_polygon_mesh(dir / "step.off");
+        EXPECT_EQ(mesh.faces.size(), hull.faces.size());
+        EXPECT_EQ(mesh.positions, hull.positions);
+    }
+    const Hull built = QuickHull3D().build(points);
+    EXPECT_EQ(hull_at_step(r).vertices, built.vertices);
+    r.seek(0);
+    EXPECT_THROW(save_hull(dir / "none.off", r), std::runtime_error);
+    EXPECT_FALSE(std::filesystem::exists(dir / "none.off"));
+}
+
+// A 2-D run's polygon, chained from its edges, front and back.
+TEST(RunExport, AFlatRunsHullIsItsPolygon) {
+    HullOptions options;
+    options.input_dimension = 2;
+    Replay r = replay_of(gen::uniform_disc(300, 4), options);
+    r.seek(r.step_count() - 1);
+    const Hull hull = hull_at_step(r);
+    ASSERT_EQ(hull.faces.size(), 2u);
+    EXPECT_EQ(hull.faces[0].vertices.size(), r.state().face_count());
+    EXPECT_EQ(hull.faces[0].vertices.size(), hull.vertices.size());
+    EXPECT_EQ(hull.faces[0].plane.normal.z, -hull.faces[1].plane.normal.z);
+}
+
+// Points saved with their ids read back as the same points; the run saved as a trace replays
+// into the same events.
+TEST(RunExport, PointsAndTraceReadBack) {
+    const ScratchDir dir;
+    const auto points = gen::gaussian(800, 3);
+    Replay r = replay_of(points);
+    r.seek(r.step_count() / 2);
+    const int face = r.state().live_face_ids()[0];
+    std::vector<int> ids = chosen_points(r, PointChoice::Near, face, 1e13);
+    ASSERT_GE(ids.size(), 3u);
+    for (const char* name : {"near.txt", "near.off", "near.ply"}) {
+        save_points(dir / name, r, ids, 3);
+        const PointSet back = read_points(dir / name);
+        ASSERT_EQ(back.points.size(), ids.size()) << name;
+        for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_EQ(back.points[i], points[static_cast<std::size_t>(ids[i])]) << name;
+    }
+    std::ifstream text(dir / "near.txt");
+    const std::string content((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
+    EXPECT_NE(content.find("# id " + std::to_string(ids[1])), std::string::npos);
+
+    HullOptions options;
+    options.input_dimension = 3;
+    save_trace(dir / "run.trace", r, options);
+    Trace trace = read_trace(dir / "run.trace");
+    EXPECT_EQ(trace.points, points);
+    ASSERT_EQ(trace.log.size(), r.log().size());
+    EXPECT_EQ(encode_trace(trace.points, 3, trace.options, trace.log), encode_trace(points, 3, options, r.log()));
+    EXPECT_THROW(save_trace(dir / "missing/run.trace", r, options), WriteError);
 }
 
 TEST(QueryTool, AnswersFromTheHullAtTheCurrentStep) {

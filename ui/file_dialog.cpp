@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <system_error>
+#include <utility>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -12,6 +13,20 @@ namespace hullscope::ui {
 namespace fs = std::filesystem;
 
 void FileDialog::open() {
+    saving_ = false;
+    title_ = "Open a point file or trace";
+    path_.clear();
+    show();
+}
+
+void FileDialog::save(std::string title, std::string name) {
+    saving_ = true;
+    title_ = std::move(title);
+    path_ = std::move(name);
+    show();
+}
+
+void FileDialog::show() {
     opening_ = true;
     focus_ = true;
     std::error_code ec;
@@ -45,8 +60,10 @@ void FileDialog::list(const std::string& folder) {
 }
 
 std::optional<std::string> FileDialog::draw() {
+    // One id whatever the title, so that a title of its own does not make another popup.
+    const std::string id = title_ + "###file dialog";
     if (opening_) {
-        ImGui::OpenPopup("Open a point file or trace");
+        ImGui::OpenPopup(id.c_str());
         opening_ = false;
         shown_ = true;
     }
@@ -54,13 +71,13 @@ std::optional<std::string> FileDialog::draw() {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->Size.x * 0.5f, vp->Size.y * 0.45f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(640, 440), ImGuiCond_Appearing);
-    if (!ImGui::BeginPopupModal("Open a point file or trace", &shown_)) return chosen;
+    if (!ImGui::BeginPopupModal(id.c_str(), &shown_)) return chosen;
     ImGui::TextDisabled("%s", folder_.c_str());
     if (focus_) ImGui::SetKeyboardFocusHere(), focus_ = false;
     ImGui::SetNextItemWidth(-80);
     const bool enter = ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    const bool button = ImGui::Button("Open", ImVec2(-1, 0));
+    const bool button = ImGui::Button(saving_ ? "Save" : "Open", ImVec2(-1, 0));
     if ((enter || button) && !path_.empty()) {
         fs::path p(path_);
         if (p.is_relative()) p = fs::path(folder_) / p;
@@ -89,7 +106,8 @@ std::optional<std::string> FileDialog::draw() {
             }
             const bool again = path_ == e.name;  // the double-click's first click was on this entry
             path_ = e.name;
-            if (ImGui::IsMouseDoubleClicked(0) && again && ImGui::GetFrameCount() > listed_frame_ + 1) {
+            // Saving, a click only takes the name: writing over a file wants the Save button.
+            if (!saving_ && ImGui::IsMouseDoubleClicked(0) && again && ImGui::GetFrameCount() > listed_frame_ + 1) {
                 chosen = (fs::path(folder_) / e.name).string();
                 shown_ = false;
                 ImGui::CloseCurrentPopup();

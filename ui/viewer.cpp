@@ -1,6 +1,7 @@
 #include "viewer.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cfloat>
 #include <chrono>
 #include <cmath>
@@ -27,6 +28,7 @@
 
 #include "file_dialog.hpp"
 #include "query_tool.hpp"
+#include "run_export.hpp"
 #include "glfw_loader.h"
 #include "inspect.hpp"
 #include "timeline.hpp"
@@ -121,6 +123,15 @@ private:
     void keys();
     void draw_view();
     void screenshot();
+    // Saving (run_export.hpp): the dialog asks where, then save_to writes what was asked.
+    enum class Saving { Trace, Points, Hull };
+    Saving saving_ = Saving::Trace;
+    std::vector<int> saving_points_;  // Saving::Points: the ids, and what they are, for the notice
+    std::string saving_what_;
+    double near_tolerances_ = 1;      // the face inspector's "within k tolerances of its plane"
+    void ask_save(Saving what, std::vector<int> points = {}, std::string what_text = {});
+    void save_to(const std::string& path);
+    std::string file_stem() const;
     void update_title();
     void font_filter();
     int font_filter_ = 0;  // the font texture's filter now (0: ImGui's own, linear)
@@ -646,6 +657,8 @@ void Viewer::keys() {
     for (const KeyPress& k : presses) {
         const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
         if (ctrl && k.key == GLFW_KEY_O) file_dialog_.open();
+        if (ctrl && k.key == GLFW_KEY_S && run_) ask_save(Saving::Trace);
+        if (ctrl && k.key == GLFW_KEY_E && run_) ask_save(Saving::Hull);
         if (k.key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window_, GLFW_TRUE);
         if (!run_ || ctrl) continue;
         const Replay& replay = *run_->replay;
@@ -759,7 +772,10 @@ void Viewer::panels() {
     ImGui::End();
     ImGui::PopStyleVar();
     progress_overlay();
-    if (std::optional<std::string> path = file_dialog_.draw()) open_path(*path);
+    if (std::optional<std::string> path = file_dialog_.draw()) {
+        if (file_dialog_.saving()) save_to(*path);
+        else open_path(*path);
+    }
 }
 
 void Viewer::menu_bar() {
@@ -771,6 +787,11 @@ void Viewer::menu_bar() {
             loader_.start(r);
         }
         if (ImGui::MenuItem("Screenshot", nullptr, false, run_.has_value())) screenshot();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Save the run as a trace...", "Ctrl+S", false, run_.has_value())) ask_save(Saving::Trace);
+        if (ImGui::MenuItem("Save the points...", nullptr, false, run_.has_value()))
+            ask_save(Saving::Points, chosen_points(*run_->replay, PointChoice::All), "all the points");
+        if (ImGui::MenuItem("Save the hull at this step...", "Ctrl+E", false, run_.has_value())) ask_save(Saving::Hull);
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Esc")) glfwSetWindowShouldClose(window_, GLFW_TRUE);
         ImGui::EndMenu();
@@ -794,7 +815,9 @@ void Viewer::menu_bar() {
             "Up / Down  next / previous iteration\n"
             "Home / End the first / last step\n"
             "F          focus on the selection (again, or none: fit the view)\n"
-            "Ctrl+O     open a file (or drop one on the window)\n\n"
+            "Ctrl+O     open a file (or drop one on the window)\n"
+            "Ctrl+S     save the run as a trace\n"
+            "Ctrl+E     save the hull at this step (.off, .obj, .json, .hull)\n\n"
             "Left drag: orbit   right or middle drag: pan   wheel: zoom at the cursor\n"
             "Click a point or a face to inspect it; double-click to focus on it.");
         ImGui::EndMenu();
@@ -1110,6 +1133,20 @@ void Viewer::inspector_tab() {
         when("made", r.created_step);
         const std::string ended = r.absorbed_by >= 0 ? "merged into face " + std::to_string(r.absorbed_by) : "deleted";
         when(ended.c_str(), r.deleted_step);
+        if (r.live && ImGui::SmallButton("save its outside points..."))
+            ask_save(Saving::Points, chosen_points(replay, PointChoice::Outside, r.face),
+                     "the points outside face " + std::to_string(r.face));
+        if (!r.polygon.empty()) {
+            const std::string label = "save the points within k tolerances of its plane...";
+            if (ImGui::SmallButton(label.c_str()))
+                ask_save(Saving::Points, chosen_points(replay, PointChoice::Near, r.face, near_tolerances_),
+                         "the points within " + number_text(near_tolerances_, 3) + " tolerances of face " +
+                             std::to_string(r.face) + "'s plane");
+            ImGui::SameLine();
+            ImGui::SetNextItemWidth(70);
+            ImGui::InputDouble("k##near", &near_tolerances_, 0, 0, "%g");
+            if (!(near_tolerances_ >= 0) || !std::isfinite(near_tolerances_)) near_tolerances_ = 1;
+        }
         if (r.live) {
             ImGui::Text("conflict list: %zu points, %zu coplanar", r.conflict.size(), r.coplanar);
             if (!r.conflict.empty() && ImGui::TreeNode("conflict points")) {
@@ -1634,6 +1671,60 @@ void Viewer::screenshot() {
     if (write_png(name, image, &error)) notify(std::string("wrote ") + name, false);
     else notify(error, true);
     view_dirty_ = true;
+}
+
+// A name to offer for a file made from the run: its input's name without the extension, or
+// the demo's or generator's, with anything but letters, digits, '.', '-' and '_' made '_'.
+std::string Viewer::file_stem() const {
+    std::string name = run_->request.name();
+    if (run_->request.source == RunRequest::Source::File) name = std::filesystem::path(name).stem().string();
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+    return name.empty() ? std::string("run") : name;
+}
+
+void Viewer::ask_save(Saving what, std::vector<int> points, std::string what_text) {
+    if (!run_) return;
+    saving_ = what;
+    saving_points_ = std::move(points);
+    saving_what_ = std::move(what_text);
+    const std::string stem = file_stem(), step = std::to_string(run_->replay->step());
+    switch (what) {
+        case Saving::Trace: file_dialog_.save("Save the run as a trace", stem + ".trace"); break;
+        case Saving::Points:
+            file_dialog_.save("Save " + saving_what_ + " (" + std::to_string(saving_points_.size()) +
+                                  "): .txt, .off, .obj or .ply",
+                              stem + "-points.txt");
+            break;
+        case Saving::Hull: file_dialog_.save("Save the hull at step " + step + ": .off, .obj, .json or .hull", stem + "-step" + step + ".off"); break;
+    }
+}
+
+void Viewer::save_to(const std::string& path) {
+    if (!run_) return;
+    const Replay& replay = *run_->replay;
+    try {
+        switch (saving_) {
+            case Saving::Trace:
+                save_trace(path, replay, run_->options);
+                notify("wrote " + path + ": the run's " + std::to_string(replay.points().size()) + " points and " +
+                           std::to_string(replay.log().size()) + " events",
+                       false);
+                break;
+            case Saving::Points:
+                save_points(path, replay, saving_points_, run_->options.input_dimension);
+                notify("wrote " + path + ": " + saving_what_ + " (" + std::to_string(saving_points_.size()) + ")", false);
+                break;
+            case Saving::Hull:
+                save_hull(path, replay);
+                notify("wrote " + path + ": the hull at step " + std::to_string(replay.step()) + " (" +
+                           std::to_string(replay.state().face_count()) + " faces)",
+                       false);
+                break;
+        }
+    } catch (const std::exception& e) {
+        notify(e.what(), true);
+    }
 }
 
 // At a framebuffer scale of 1 the font's texels land on pixels one to one (no oversampling,

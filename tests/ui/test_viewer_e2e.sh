@@ -118,6 +118,33 @@ d=$(differ step8 step8b)
 count_is "$d" -lt 200 && pass "stepping back gives step 8's picture again ($d pixels differ)" ||
     fail "step 8 drawn again differs in $d pixels"
 
+# Saving: Ctrl+S the run as a trace, Ctrl+E the hull at this step, each where the dialog is told.
+save_as() {  # KEY PATH: opens the save dialog, replaces the offered name with PATH, saves
+    key "$1"
+    sleep 0.6
+    key ctrl+a
+    xdotool type --delay 15 "$2"
+    key Return
+    for _ in $(seq 1 50); do [ -s "$2" ] && return 0; sleep 0.1; done
+    return 1
+}
+if save_as ctrl+s "$OUT/saved.trace"; then
+    n=$("$HS" events "$OUT/saved.trace" 2>/dev/null | grep -c '"type"')
+    "$HS" check "$OUT/saved.trace" >/dev/null 2>&1 && [ "$n" -eq 64 ] &&
+        pass "Ctrl+S saves the run as a trace: $n events, and check passes it" ||
+        fail "the saved trace has $n events or fails check"
+else
+    fail "Ctrl+S wrote no trace"
+fi
+if save_as ctrl+e "$OUT/step12.off"; then
+    "$HS" validate "$OUT/step12.off" >"$OUT/validate.out" 2>&1 &&
+        pass "Ctrl+E saves the hull at step 12, and validate passes it: $(head -c 120 "$OUT/validate.out")" ||
+        fail "the hull saved at step 12 fails validate: $(head -c 300 "$OUT/validate.out")"
+else
+    fail "Ctrl+E wrote no hull"
+fi
+title | grep -q 'step 12/64 horizon' && pass "saving leaves the step where it was" || fail "after saving the title is '$(title)'"
+
 key Up
 wait_title 'step 18/64 stage \(iteration 2\)' && pass "Up jumps to the next iteration (step 18)" || fail "after Up the title is '$(title)'"
 key Down
