@@ -22,6 +22,7 @@
 #include "hullscope/hull_properties.hpp"
 #include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
+#include "hullscope/reduce/predicates.hpp"
 #include "hullscope/polygon_mesh_io.hpp"
 #include "hullscope/replay_scene.hpp"
 #include "hullscope/text.hpp"
@@ -30,6 +31,7 @@
 #include "inspect.hpp"
 #include "run_loader.hpp"
 #include "query_tool.hpp"
+#include "input_reducer.hpp"
 #include "run_export.hpp"
 #include "timeline.hpp"
 #include "view_control.hpp"
@@ -223,6 +225,75 @@ TEST(RunExport, PointsAndTraceReadBack) {
     ASSERT_EQ(trace.log.size(), r.log().size());
     EXPECT_EQ(encode_trace(trace.points, 3, trace.options, trace.log), encode_trace(points, 3, options, r.log()));
     EXPECT_THROW(save_trace(dir / "missing/run.trace", r, options), WriteError);
+}
+
+// Waits for the reducer to finish (at most a minute: a broken one fails, it does not hang).
+std::optional<ReduceOutcome> wait_for(InputReducer& reducer) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    std::optional<ReduceOutcome> out;
+    while (!(out = reducer.take()) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return out;
+}
+
+// The fuzzer's open case reduced in the background: the same smallest set as reduce() gives in
+// the foreground with the same predicate, what it still shows said, and a run that does not
+// fail refused.
+TEST(InputReducer, ReducesAsReduceDoes) {
+    const PointSet input = read_points(std::string(HULLSCOPE_TEST_DATA) + "/open/needle_duplicates_1e17.txt");
+    ReduceRequest request;
+    request.points = input.points;
+    InputReducer reducer;
+    reducer.start(request);
+    EXPECT_TRUE(reducer.busy() || reducer.progress().points == input.points.size());
+    const std::optional<ReduceOutcome> out = wait_for(reducer);
+    ASSERT_TRUE(out.has_value());
+    ASSERT_TRUE(out->error.empty()) << out->error;
+    EXPECT_FALSE(out->cancelled);
+    EXPECT_FALSE(reducer.busy());
+    EXPECT_EQ(out->input_points, input.points.size());
+    EXPECT_NE(out->finding.find("outside"), std::string::npos) << out->finding;
+
+    reduce::MadePredicate made = reduce::make_predicate({}, {}, 3);
+    reduce::Candidate whole;
+    whole.points = input.points;
+    for (std::size_t i = 0; i < whole.points.size(); ++i) whole.ids.push_back(i);
+    const reduce::ReduceResult direct =
+        reduce::reduce(whole, [&](std::span<const Vec3> p) { return made.predicate->fails(p); });
+    EXPECT_EQ(out->smallest.ids, direct.smallest.ids);
+    EXPECT_EQ(out->smallest.points, direct.smallest.points);
+    EXPECT_EQ(out->runs, direct.runs);
+    EXPECT_LT(out->smallest.points.size(), input.points.size());
+
+    request.points = gen::uniform_ball(500, 3);
+    reducer.start(request);
+    const std::optional<ReduceOutcome> passing = wait_for(reducer);
+    ASSERT_TRUE(passing.has_value());
+    EXPECT_NE(passing->error.find("does not fail"), std::string::npos) << passing->error;
+    EXPECT_TRUE(passing->smallest.points.empty());
+}
+
+// A slow predicate (a command that always fails, after a pause) cancelled: the smallest set
+// found so far comes back, marked cancelled, soon.
+TEST(InputReducer, CancelGivesTheSmallestSoFar) {
+    ReduceRequest request;
+    request.points = gen::uniform_cube(200, 1);
+    request.predicate.kind = reduce::PredicateChoice::Kind::Test;
+    request.predicate.command = "sleep 0.02; exit 1 # {}";
+    InputReducer reducer;
+    reducer.start(request);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (reducer.progress().runs < 3 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_TRUE(reducer.busy());
+    reducer.cancel();
+    const std::optional<ReduceOutcome> out = wait_for(reducer);
+    ASSERT_TRUE(out.has_value());
+    EXPECT_TRUE(out->cancelled);
+    EXPECT_TRUE(out->error.empty()) << out->error;
+    EXPECT_FALSE(out->smallest.points.empty());
+    EXPECT_LT(out->smallest.points.size(), request.points.size()) << "ddmin's first halves fail too";
+    EXPECT_EQ(out->smallest.points.size(), out->smallest.ids.size());
 }
 
 TEST(QueryTool, AnswersFromTheHullAtTheCurrentStep) {

@@ -5,10 +5,11 @@ find_package(Threads REQUIRED)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 add_library(hullscope_viewer_model STATIC timeline.cpp inspect.cpp view_control.cpp run_loader.cpp query_tool.cpp
-            run_export.cpp)
+            run_export.cpp input_reducer.cpp)
 target_include_directories(hullscope_viewer_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hullscope_viewer_model
-  PUBLIC hullscope_core hullscope_gen hullscope_io hullscope_replay hullscope_render Threads::Threads)
+  PUBLIC hullscope_core hullscope_gen hullscope_io hullscope_replay hullscope_render hullscope_reduce_predicates
+         Threads::Threads)
 hullscope_warnings(hullscope_viewer_model)
 
 # GLFW is not linked: glfw_api.cpp opens it when the window opens, so that the commands that

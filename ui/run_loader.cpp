@@ -40,6 +40,7 @@ private:
 std::string RunRequest::name() const {
     switch (source) {
         case Source::Demo: return "demo";
+        case Source::Points: return label;
         case Source::File: return path == "-" ? std::string("standard input") : std::filesystem::path(path).filename().string();
         case Source::Generator: {
             std::string s = "gen " + kind;
@@ -124,6 +125,8 @@ void RunLoader::work(RunRequest request) {
             Run run;
             if (request.source == RunRequest::Source::Demo) {
                 run = build(gen::demo_points(), 3, "demo");
+            } else if (request.source == RunRequest::Source::Points) {
+                run = build(request.points, request.dimension, request.label);
             } else if (request.source == RunRequest::Source::Generator) {
                 const gen::Kind* kind = gen::find_kind(request.kind);
                 if (!kind) throw std::runtime_error("unknown generator '" + request.kind + "'");

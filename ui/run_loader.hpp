@@ -25,8 +25,11 @@ namespace hullscope::ui {
 inline constexpr int kMaxGeneratedPoints = 10'000'000;
 
 struct RunRequest {
-    enum class Source { Demo, File, Generator } source = Source::Demo;
+    enum class Source { Demo, File, Generator, Points } source = Source::Demo;
     std::string path;          // File: a point file or trace; "-" standard input (read once, kept)
+    std::vector<Vec3> points;  // Points: held here (a reduced input), of `dimension`, named `label`
+    int dimension = 3;
+    std::string label;
     std::string kind = "cube";  // Generator: a name of gen::kinds()
     gen::Params params;
     double tolerance = 0;      // 0: derived from the data (a trace keeps its own unless rebuild)

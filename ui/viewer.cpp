@@ -28,6 +28,7 @@
 
 #include "file_dialog.hpp"
 #include "query_tool.hpp"
+#include "input_reducer.hpp"
 #include "run_export.hpp"
 #include "glfw_loader.h"
 #include "inspect.hpp"
@@ -94,6 +95,13 @@ public:
 private:
     // --- the run ---
     void poll_loader();
+    // "Reduce this input" (the Run tab): the predicate chosen, the reduction in the background.
+    InputReducer reducer_;
+    reduce::PredicateChoice reduce_choice_;
+    std::string reducing_name_;  // the run being reduced, for the result's name
+    std::string reduce_summary_;  // what the last reduction found, shown while its run is
+    void reduce_section();
+    void poll_reducer();
     void install(LoadedRun run);
     void seek(std::size_t step);
     void step_by(int delta);
@@ -394,7 +402,7 @@ ViewerResult Viewer::run() {
         bool quit_planned = false;
         while (!glfwWindowShouldClose(window_)) {
             // Sleep while nothing moves; wake for input, play, a build under way, or a message.
-            const bool busy = player_.playing() || loader_.busy() || checker_.busy() || !checker_applied_ ||
+            const bool busy = player_.playing() || loader_.busy() || checker_.busy() || reducer_.busy() || !checker_applied_ ||
                               frame_dirty_ || view_dirty_ || refine_pending_ || !still_calls_.empty() ||
                               options_.quit_after > 0;
             begin_input_frame();
@@ -410,6 +418,7 @@ ViewerResult Viewer::run() {
             }
             for (std::string path : std::exchange(dropped_, {})) open_path(path);
             poll_loader();
+            poll_reducer();
             refresh_checker();
 
             ImGui_ImplOpenGL3_NewFrame();
@@ -503,7 +512,8 @@ void Viewer::poll_loader() {
 
 void Viewer::install(LoadedRun loaded) {
     const bool same_source = run_ && run_->request.source == loaded.request.source &&
-                             run_->request.path == loaded.request.path && run_->request.kind == loaded.request.kind;
+                             run_->request.path == loaded.request.path && run_->request.kind == loaded.request.kind &&
+                             run_->request.label == loaded.request.label;
     const bool first = !run_;
     run_ = std::move(loaded);
     first_error_.clear();
@@ -1216,9 +1226,10 @@ void Viewer::breakpoints_tab() {
 void Viewer::run_tab() {
     section("input");
     int source = static_cast<int>(settings_.source);
-    const char* sources[] = {"the demo", "a file", "a generator"};
+    // The fourth, a reduced input's points, only while one is shown: it is made by a reduction.
+    const char* sources[] = {"the demo", "a file", "a generator", "the reduced points"};
     ImGui::SetNextItemWidth(-1);
-    bool changed = ImGui::Combo("##source", &source, sources, 3);
+    bool changed = ImGui::Combo("##source", &source, sources, settings_.source == RunRequest::Source::Points ? 4 : 3);
     settings_.source = static_cast<RunRequest::Source>(source);
     if (settings_.source == RunRequest::Source::File) {
         ImGui::SetNextItemWidth(-70);
@@ -1296,7 +1307,94 @@ void Viewer::run_tab() {
         if (run_->from_trace) ImGui::TextDisabled("from a trace");
         ImGui::Text("opened in %s s", number_text(run_->seconds).c_str());
         outside_plot();
+        reduce_section();
     }
+}
+
+// The run's points shrunk to a small set that still fails, as `hullscope reduce` does, then
+// opened in place of the run.
+void Viewer::reduce_section() {
+    section("reduce this input");
+    ImGui::TextWrapped("shrink the points to a small set that still fails, as `hullscope reduce` does, and open it");
+    if (run_->request.source == RunRequest::Source::Points && !reduce_summary_.empty())
+        ImGui::TextWrapped("this run: %s", reduce_summary_.c_str());
+    using Kind = reduce::PredicateChoice::Kind;
+    const char* kinds[] = {"hullscope's check finds a broken invariant", "the build's status is failed",
+                           "the vertices differ from Qhull's", "a command fails on the points"};
+    int kind = static_cast<int>(reduce_choice_.kind);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::Combo("##predicate", &kind, kinds, 4)) reduce_choice_.kind = static_cast<Kind>(kind);
+    if (reduce_choice_.kind == Kind::Invalid) {
+        const std::string shown = reduce_choice_.invariant.empty() ? "any invariant" : reduce_choice_.invariant;
+        if (ImGui::BeginCombo("invariant", shown.c_str())) {
+            if (ImGui::Selectable("any invariant", reduce_choice_.invariant.empty())) reduce_choice_.invariant.clear();
+            for (std::string_view name : kInvariantNames)
+                if (ImGui::Selectable(std::string(name).c_str(), reduce_choice_.invariant == name))
+                    reduce_choice_.invariant = std::string(name);
+            ImGui::EndCombo();
+        }
+    } else if (reduce_choice_.kind == Kind::Test) {
+        ImGui::SetNextItemWidth(-1);
+        ImGui::InputTextWithHint("##command", "my_hull {}   ({}: the candidate file)", &reduce_choice_.command);
+        ImGui::SetNextItemWidth(100);
+        ImGui::InputDouble("timeout (s)", &reduce_choice_.timeout_s, 0, 0, "%g");
+        if (!(reduce_choice_.timeout_s > 0) || !std::isfinite(reduce_choice_.timeout_s)) reduce_choice_.timeout_s = 30;
+    }
+    if (reducer_.busy()) {
+        const reduce::Progress p = reducer_.progress();
+        const std::string text = std::to_string(p.points) + " points still fail (" + reduce::stage_name(p.stage) +
+                                 ", round " + std::to_string(p.round) + ", " + std::to_string(p.runs) + " runs)";
+        const float fraction = p.steps > 0 ? static_cast<float>(p.step) / static_cast<float>(p.steps) : 0.0f;
+        ImGui::ProgressBar(fraction, ImVec2(-1, 0), text.c_str());
+        if (ImGui::Button("cancel (open the smallest so far)", ImVec2(-1, 0))) reducer_.cancel();
+        return;
+    }
+    const bool needs_command = reduce_choice_.kind == Kind::Test && reduce_choice_.command.find("{}") == std::string::npos;
+    if (needs_command) ImGui::TextDisabled("the command must hold {}, where the candidate file's path goes");
+    ImGui::BeginDisabled(needs_command);
+    if (ImGui::Button("reduce", ImVec2(-1, 0))) {
+        const Replay& replay = *run_->replay;
+        ReduceRequest request;
+        request.predicate = reduce_choice_;
+        request.points.assign(replay.points().begin(), replay.points().end());
+        request.dimension = run_->options.input_dimension;
+        request.options = run_->options;
+        reducing_name_ = run_->request.name();
+        reducer_.start(std::move(request));
+    }
+    ImGui::EndDisabled();
+}
+
+void Viewer::poll_reducer() {
+    std::optional<ReduceOutcome> done = reducer_.take();
+    if (!done) return;
+    if (!done->error.empty()) {
+        notify("reduce " + reducing_name_ + ": " + done->error, true);
+        return;
+    }
+    const std::size_t kept = done->smallest.points.size();
+    if (kept == 0) {
+        notify("reduce " + reducing_name_ + ": cancelled before a smaller set was found", false);
+        return;
+    }
+    std::string ids;
+    for (std::size_t i = 0; i < kept && i < 12; ++i) {
+        if (i) ids += ' ';
+        ids += std::to_string(done->smallest.ids[i]);
+    }
+    if (kept > 12) ids += " ...";
+    reduce_summary_ = std::to_string(kept) + " of " + std::to_string(done->input_points) +
+                      " points still fail (input ids " + ids + ") after " + std::to_string(done->runs) + " runs in " +
+                      number_text(done->seconds) + " s" + (done->cancelled ? ", cancelled" : "") +
+                      (done->finding.empty() ? "" : ": " + done->finding);
+    RunRequest r = settings_;
+    r.source = RunRequest::Source::Points;
+    r.points = std::move(done->smallest.points);
+    r.dimension = run_ ? run_->options.input_dimension : 3;
+    r.label = "reduced " + reducing_name_ + " (" + std::to_string(kept) + " of " + std::to_string(done->input_points) +
+              " points)";
+    r.keep_step = 0;
+    loader_.start(std::move(r));
 }
 
 // The farthest outside point's distance at each iteration, the current one marked in the

@@ -17,9 +17,7 @@
 #include "hullscope/output_file.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/point_writer.hpp"
-#include "hullscope/reduce/command_predicate.hpp"
-#include "hullscope/reduce/hull_predicates.hpp"
-#include "hullscope/reduce/qhull_predicate.hpp"
+#include "hullscope/reduce/predicates.hpp"
 #include "hullscope/reduce/reduce.hpp"
 #include "hullscope/trace_io.hpp"
 #include "hullscope/validate.hpp"
@@ -150,47 +148,19 @@ ReduceCommand::~ReduceCommand() = default;
 
 namespace {
 
-// What run() works with, once the options are checked.
+// What run() works with, once the options are checked: the predicate's kind and status (its
+// invariant, command and timeout come from the options as they are), and the output format.
 struct Plan {
-    enum class Kind { Invalid, Status, Qhull, Test } kind = Kind::Invalid;
-    HullStatus status = HullStatus::Failed;
+    reduce::PredicateChoice choice;
     std::optional<PointWriteFormat> format;  // chosen; the input may still refuse it (2-D)
 };
 
-const char* kind_name(Plan::Kind kind) {
-    switch (kind) {
-        case Plan::Kind::Invalid: return "invalid";
-        case Plan::Kind::Status: return "status";
-        case Plan::Kind::Qhull: return "vertices-differ-from-qhull";
-        case Plan::Kind::Test: return "test";
-    }
-    return "invalid";
-}
-
-// A predicate and, for --test, the command behind it (for its runs' details).
-struct Chosen {
-    std::unique_ptr<reduce::Predicate> predicate;
-    reduce::CommandFails* command = nullptr;
-};
-
-Chosen make_predicate(const Plan& plan, const std::string& invariant, const std::string& test, double timeout_s,
-                      const BuildInput& in) {
-    Chosen c;
-    switch (plan.kind) {
-        case Plan::Kind::Invalid:
-            c.predicate = std::make_unique<reduce::InvalidHull>(in.options, invariant, &InterruptGuard::interrupted);
-            break;
-        case Plan::Kind::Status: c.predicate = std::make_unique<reduce::BuildStatusIs>(in.options, plan.status); break;
-        case Plan::Kind::Qhull: c.predicate = std::make_unique<reduce::VerticesDifferFromQhull>(in.options); break;
-        case Plan::Kind::Test: {
-            auto command = std::make_unique<reduce::CommandFails>(reduce::CommandOptions{
-                test, *plan.format, in.dimension, timeout_s, &InterruptGuard::interrupted});
-            c.command = command.get();
-            c.predicate = std::move(command);
-            break;
-        }
-    }
-    return c;
+reduce::MadePredicate make_predicate(Plan plan, const ReduceCommand::Options& o, const BuildInput& in) {
+    plan.choice.invariant = o.invalid;
+    plan.choice.command = o.test;
+    plan.choice.format = *plan.format;
+    plan.choice.timeout_s = o.timeout_s;
+    return reduce::make_predicate(plan.choice, in.options, in.dimension, &InterruptGuard::interrupted);
 }
 
 // The options, checked before anything is read; "" when they are fine, else the message.
@@ -204,7 +174,8 @@ std::string make_plan(const ReduceCommand::Options& o, Plan& plan) {
                     : "");
     if (invalid + by_status + o.qhull + by_test != 1)
         return "give one predicate: --invalid, --status, --vertices-differ-from-qhull or --test";
-    plan.kind = invalid ? Plan::Kind::Invalid : by_status ? Plan::Kind::Status : o.qhull ? Plan::Kind::Qhull : Plan::Kind::Test;
+    using Kind = reduce::PredicateChoice::Kind;
+    plan.choice.kind = invalid ? Kind::Invalid : by_status ? Kind::Status : o.qhull ? Kind::Qhull : Kind::Test;
     if (invalid && !o.invalid.empty() &&
         std::find(kInvariantNames.begin(), kInvariantNames.end(), o.invalid) == kInvariantNames.end())
         return "--invalid: unknown invariant '" + o.invalid + "'; the invariants are " + invariant_list();
@@ -213,7 +184,7 @@ std::string make_plan(const ReduceCommand::Options& o, Plan& plan) {
         const auto it = std::find_if(std::begin(statuses), std::end(statuses),
                                      [&](HullStatus s) { return o.status == hull_status_name(s); });
         if (it == std::end(statuses)) return "--status: unknown status '" + o.status + "' (failed or invalid)";
-        plan.status = *it;
+        plan.choice.status = *it;
     }
     if (by_test && o.test.find("{}") == std::string::npos)
         return "--test: the command must hold {}, where the candidate file's path goes";
@@ -234,7 +205,7 @@ std::string make_plan(const ReduceCommand::Options& o, Plan& plan) {
 
 // The input must fail, or there is nothing to reduce: kDone when it does, else the exit code,
 // having said why.
-int check_input_fails(const Chosen& chosen, std::span<const Vec3> points, double timeout_s) {
+int check_input_fails(const reduce::MadePredicate& chosen, std::span<const Vec3> points, double timeout_s) {
     reduce::Predicate& predicate = *chosen.predicate;
     const reduce::CommandFails* command = chosen.command;
     bool fails = false;
@@ -261,7 +232,7 @@ int check_input_fails(const Chosen& chosen, std::span<const Vec3> points, double
 
 // The summary line on standard output and the closing sentence on standard error; the exit
 // code.
-int report(const ReduceCommand::Options& o, const Plan& p, const Chosen& chosen, const BuildInput& in,
+int report(const ReduceCommand::Options& o, const Plan& p, const reduce::MadePredicate& chosen, const BuildInput& in,
            const reduce::ReduceResult& result, std::size_t runs, double seconds, bool min_fails) {
     const reduce::Candidate& smallest = result.smallest;
     const reduce::Predicate& predicate = *chosen.predicate;
@@ -274,7 +245,7 @@ int report(const ReduceCommand::Options& o, const Plan& p, const Chosen& chosen,
                                    {"runs", runs},
                                    {"cached", result.cached},
                                    {"seconds", seconds},
-                                   {"predicate", kind_name(p.kind)}};
+                                   {"predicate", reduce::predicate_kind_name(p.choice.kind)}};
     if (chosen.command) line["timeouts"] = chosen.command->timeouts();
     if (result.interrupted) line["interrupted"] = true;
     line["ids"] = smallest.ids;
@@ -317,7 +288,7 @@ int ReduceCommand::run() const {
     }
 
     InterruptGuard guard;
-    const Chosen chosen = make_predicate(p, o.invalid, o.test, o.timeout_s, in);
+    const reduce::MadePredicate chosen = make_predicate(p, o, in);
     reduce::Predicate& predicate = *chosen.predicate;
     const auto t0 = std::chrono::steady_clock::now();
     if (const int refused = check_input_fails(chosen, in.points, o.timeout_s); refused != kDone) return refused;

@@ -5,7 +5,8 @@ target_link_libraries(hullscope_reduce PUBLIC hullscope_core)
 hullscope_warnings(hullscope_reduce)
 
 # What "still fails" means: hullscope's own build, Qhull as an oracle, a command of the user's.
-add_library(hullscope_reduce_predicates STATIC hull_predicates.cpp qhull_predicate.cpp command_predicate.cpp)
+add_library(hullscope_reduce_predicates STATIC hull_predicates.cpp qhull_predicate.cpp command_predicate.cpp
+            predicates.cpp)
 target_link_libraries(hullscope_reduce_predicates PUBLIC hullscope_reduce hullscope_core hullscope_io
                       PRIVATE hullscope_qhull)
 hullscope_warnings(hullscope_reduce_predicates)

@@ -6,7 +6,8 @@
 # that a click in the view fills the inspector and F focuses on it, that a cube scaled by 2^63 is
 # the cube's picture, that a bad file shows its error on screen
 # while the run shown stays, and that a bad file on the command line leaves its message in the
-# window and exits 3 when closed.
+# window and exits 3 when closed; that Ctrl+S and Ctrl+E save a trace and a hull that check and
+# validate pass; that "Reduce this input" opens the reduced points.
 #
 #   test_viewer_e2e.sh HULLSCOPE OUT_DIR
 #
@@ -291,6 +292,31 @@ BELOW_CAPTION='660x620+345+110'  # the view less the caption's lines (the name, 
 d=$(compare -metric AE -fuzz 8% "$OUT/view_c300.png[$BELOW_CAPTION]" "$OUT/view_c300_2e63.png[$BELOW_CAPTION]" null: 2>&1 | cut -d' ' -f1)
 [ -n "$d" ] && [ "$d" -lt 100 ] && pass "the cube scaled by 2^63 is the cube's picture ($d pixels differ)" ||
     fail "the cube scaled by 2^63 differs from the cube in ${d:-?} pixels"
+
+# "Reduce this input" (the Run tab): the fuzzer's open case shrunk in the background to the six
+# points `hullscope reduce` finds, and opened in its place.
+NEEDLE=$(realpath "$(dirname "$0")/../data/open/needle_duplicates_1e17.txt")
+env "${VIEW_ENV[@]}" "$HS" view "$NEEDLE" --quit-after 40 >"$OUT/viewer_reduce.out" 2>"$OUT/viewer_reduce.err" &
+VIEWER=$!
+trap cleanup EXIT
+if wait_window && wait_title 'needle_duplicates_1e17.txt - step'; then
+    xdotool windowfocus --sync "$WID" 2>/dev/null || true
+    eval "$(xdotool getwindowgeometry --shell "$WID")"
+    xdotool mousemove $((X + 1194)) $((Y + 39)) click 1  # the Run tab
+    sleep 0.8
+    xdotool mousemove $((X + 1208)) $((Y + 696)) click 1  # its "reduce" button
+    wait_title 'reduced needle_duplicates_1e17.txt \(6 of 71 points\)' &&
+        pass "Reduce this input opens the 6 points that still fail" ||
+        fail "after reduce the title is '$(title)'"
+    shot reduced
+    xdotool key --window "$WID" Escape
+else
+    fail "no window for the needle case"
+fi
+wait $VIEWER
+rc=$?
+[ $rc -eq 0 ] && pass "the reducing viewer: exit 0" || fail "the reducing viewer exited with $rc: $(head -c 300 "$OUT/viewer_reduce.err")"
+trap - EXIT
 
 if [ $failures -gt 0 ]; then
     echo "$failures check(s) failed; screenshots and the viewer's log are in $OUT"
