@@ -101,10 +101,14 @@ EventLog renumber_faces(const EventLog& in, int shift) {
 TEST(RunDiff, ARunAgreesWithItself) {
     const auto points = gen::uniform_ball(3000, 5);
     const EventLog a = build(points), b = build(points);
-    const RunDiff d = diff_runs({points, &a}, {points, &b});
+    DiffOptions options;
+    options.align = true;
+    const RunDiff d = diff_runs({points, &a}, {points, &b}, options);
     EXPECT_TRUE(d.agree());
     EXPECT_FALSE(d.divergence.has_value());
     EXPECT_EQ(d.compared, a.size());
+    ASSERT_EQ(d.b_step_at.size(), a.size() + 1);
+    for (std::size_t k = 0; k < d.b_step_at.size(); ++k) ASSERT_EQ(d.b_step_at[k], k);
     EXPECT_EQ(d.vertices_a, d.vertices_b);
     EXPECT_GT(d.vertices_a, 50u);
 }
@@ -136,6 +140,14 @@ TEST(RunDiff, FacesAreMatchedByPolygonNotById) {
     const RunDiff w = diff_runs({points, &a}, {points, &wrong});
     ASSERT_TRUE(w.divergence.has_value());
     EXPECT_EQ(w.divergence->what, "extreme_point");
+    // The same point, another face: only the faces are marked, each in its own run's ids.
+    const auto& ep_a = std::get<ExtremePointEvent>(a.events()[wrong_step - 1]);
+    const auto& ep_b = std::get<ExtremePointEvent>(wrong.events()[wrong_step - 1]);
+    EXPECT_TRUE(w.divergence->points_a.empty());
+    EXPECT_TRUE(w.divergence->points_b.empty());
+    EXPECT_EQ(w.divergence->faces_a, std::vector<int>{ep_a.face});
+    EXPECT_EQ(w.divergence->faces_b, std::vector<int>{ep_b.face});
+    EXPECT_GE(ep_b.face, 1000);
     EXPECT_EQ(w.divergence->step_a, wrong_step);
     EXPECT_EQ(w.divergence->step_b, wrong_step);
     EXPECT_TRUE(w.same_hull());
@@ -195,10 +207,20 @@ TEST(RunDiff, AnotherToleranceDivergesAtItsFirstMerge) {
     ASSERT_EQ(first_step_of<MergeEvent>(a), 0u) << "the derived tolerance merges nothing here";
     const std::size_t merge_step = first_step_of<MergeEvent>(b);
     ASSERT_GT(merge_step, 0u);
-    const RunDiff d = diff_runs({points, &a}, {points, &b});
+    DiffOptions options;
+    options.align = true;
+    const RunDiff d = diff_runs({points, &a}, {points, &b}, options);
     ASSERT_TRUE(d.divergence.has_value());
     EXPECT_EQ(d.divergence->what, "event");
     EXPECT_EQ(d.divergence->type_b, "merge");
+    const auto& merge = std::get<MergeEvent>(b.events()[merge_step - 1]);
+    EXPECT_NE(std::find(d.divergence->faces_b.begin(), d.divergence->faces_b.end(), merge.face), d.divergence->faces_b.end());
+    EXPECT_NE(std::find(d.divergence->faces_b.begin(), d.divergence->faces_b.end(), merge.absorbed),
+              d.divergence->faces_b.end());
+    // Stepped together: in step up to the divergence, then one step at a time.
+    ASSERT_EQ(d.b_step_at.size(), a.size() + 1);
+    for (std::size_t k = 0; k < merge_step; ++k) ASSERT_EQ(d.b_step_at[k], k);
+    for (std::size_t k = merge_step; k < d.b_step_at.size(); ++k) ASSERT_EQ(d.b_step_at[k], std::min(k, b.size()));
     EXPECT_EQ(d.divergence->step_b, merge_step);
     EXPECT_NE(d.divergence->detail.find("a merge on one side only"), std::string::npos) << d.divergence->detail;
     EXPECT_EQ(d.compared, merge_step - 1);
@@ -269,9 +291,17 @@ TEST(RunDiff, TypesOneProgramDoesNotSpeakAreLeftOut) {
         if (event_info(e).layer != Layer::Decision && !std::holds_alternative<PointsMovedEvent>(e)) sparse.on_event(e);
     DiffOptions two_programs;
     two_programs.same_program = false;
+    two_programs.align = true;
     const RunDiff d = diff_runs({points, &a}, {points, &sparse}, two_programs);
     EXPECT_TRUE(d.agree()) << (d.divergence ? d.divergence->detail : "");
     EXPECT_EQ(d.compared, sparse.size());
+    // A's events that B lacks stand with B's last paired step: B never runs ahead of A.
+    ASSERT_EQ(d.b_step_at.size(), a.size() + 1);
+    EXPECT_EQ(d.b_step_at.back(), sparse.size());
+    for (std::size_t k = 1; k < d.b_step_at.size(); ++k) {
+        ASSERT_GE(d.b_step_at[k], d.b_step_at[k - 1]);
+        ASSERT_LE(d.b_step_at[k], k);
+    }
     EXPECT_TRUE(d.only_types_b.empty());
     EXPECT_NE(std::find(d.only_types_a.begin(), d.only_types_a.end(), "extreme_point"), d.only_types_a.end());
     EXPECT_NE(std::find(d.only_types_a.begin(), d.only_types_a.end(), "points_moved"), d.only_types_a.end());

@@ -156,6 +156,7 @@ void RunLoader::work(RunRequest request) {
             set_stage("indexing", -1);
             out.options = run.options;
             out.from_trace = run.from_trace;
+            if (run.from_stream) out.program = run.writer_version.substr(0, run.writer_version.find(' '));
             out.replay = std::make_unique<Replay>(std::move(run));
         } catch (const std::bad_alloc&) {
             out.error = "out of memory";

@@ -46,6 +46,7 @@ struct LoadedRun {
     std::unique_ptr<Replay> replay;
     HullOptions options;              // as the run was made
     bool from_trace = false;
+    std::string program = "hullscope";  // what made it: a stream's writer (its first word), else hullscope
     double seconds = 0;               // wall time to read, build and index
 };
 

@@ -24,6 +24,7 @@
 #include "hullscope/overlay.hpp"
 #include "hullscope/renderer.hpp"
 #include "hullscope/replay_scene.hpp"
+#include "hullscope/run_diff.hpp"
 #include "hullscope/text.hpp"
 
 #include "file_dialog.hpp"
@@ -102,6 +103,24 @@ private:
     std::string reduce_summary_;  // what the last reduction found, shown while its run is
     void reduce_section();
     void poll_reducer();
+    // Comparing (File > Compare with, view --compare): a second run drawn beside the first with
+    // the same camera, its step following the first's by the diff's alignment, the first
+    // divergence marked in both and stopped at by play.
+    RunLoader other_loader_;
+    std::optional<LoadedRun> other_;
+    std::unique_ptr<ReplayScene> other_scenes_;
+    std::optional<RunDiff> diff_;
+    std::optional<OffscreenTarget> other_target_;
+    Viewport other_view_;
+    bool other_dirty_ = true, choosing_compare_ = false;
+    void start_compare(const std::string& path);
+    void stop_compare();
+    void poll_compare();
+    void compute_diff();
+    void follow_other();
+    void draw_other_view(bool moving, int h);
+    ExtraMarks divergence_marks(bool b) const;
+    void compare_section();
     void install(LoadedRun run);
     void seek(std::size_t step);
     void step_by(int delta);
@@ -396,13 +415,14 @@ ViewerResult Viewer::run() {
         player_.set_speed(options_.speed);
         settings_ = options_.run;
         loader_.start(options_.run);
+        if (!options_.compare_path.empty()) start_compare(options_.compare_path);
 
         const Clock::time_point started = Clock::now();
         Clock::time_point last = started;
         bool quit_planned = false;
         while (!glfwWindowShouldClose(window_)) {
             // Sleep while nothing moves; wake for input, play, a build under way, or a message.
-            const bool busy = player_.playing() || loader_.busy() || checker_.busy() || reducer_.busy() || !checker_applied_ ||
+            const bool busy = player_.playing() || loader_.busy() || checker_.busy() || reducer_.busy() || other_loader_.busy() || !checker_applied_ ||
                               frame_dirty_ || view_dirty_ || refine_pending_ || !still_calls_.empty() ||
                               options_.quit_after > 0;
             begin_input_frame();
@@ -419,6 +439,8 @@ ViewerResult Viewer::run() {
             for (std::string path : std::exchange(dropped_, {})) open_path(path);
             poll_loader();
             poll_reducer();
+            poll_compare();
+            follow_other();
             refresh_checker();
 
             ImGui_ImplOpenGL3_NewFrame();
@@ -482,6 +504,7 @@ ViewerResult Viewer::run() {
     }
     shown_target_ = nullptr;
     shown_frame_ = nullptr;
+    other_target_.reset();  // GL objects: before the context goes
     for (auto& t : still_targets_) t.reset();
     moving_target_.reset();
     still_calls_.clear();
@@ -508,6 +531,7 @@ void Viewer::poll_loader() {
         return;
     }
     install(std::move(*loaded));
+    if (other_) compute_diff();
 }
 
 void Viewer::install(LoadedRun loaded) {
@@ -614,6 +638,12 @@ void Viewer::play_frame(double seconds) {
         }
         waiting_for_check_ = false;
         seek(replay.step() + 1);
+        if (diff_ && diff_->divergence && replay.step() == diff_->divergence->step_a) {
+            player_.pause();
+            stop_reason_ = "the runs part here (" + diff_->divergence->what + ")";
+            notify("stopped at step " + std::to_string(replay.step()) + ": " + diff_->divergence->detail, false);
+            return;
+        }
         if (std::string why = breaks_.hit(replay, replay.step()); !why.empty()) {
             player_.pause();
             stop_reason_ = "breakpoint: " + why;
@@ -624,12 +654,14 @@ void Viewer::play_frame(double seconds) {
     }
 }
 
-void Viewer::open_path(const std::string& path) {
+RunRequest file_request(const std::string& path) {
     RunRequest r;
     r.source = RunRequest::Source::File;
     r.path = path;
-    loader_.start(r);
+    return r;
 }
+
+void Viewer::open_path(const std::string& path) { loader_.start(file_request(path)); }
 
 void Viewer::rerun() {
     RunRequest r = settings_;
@@ -666,7 +698,7 @@ void Viewer::keys() {
     if (io.WantTextInput || file_dialog_.shown()) return;  // typing, not commanding
     for (const KeyPress& k : presses) {
         const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
-        if (ctrl && k.key == GLFW_KEY_O) file_dialog_.open();
+        if (ctrl && k.key == GLFW_KEY_O) choosing_compare_ = false, file_dialog_.open();
         if (ctrl && k.key == GLFW_KEY_S && run_) ask_save(Saving::Trace);
         if (ctrl && k.key == GLFW_KEY_E && run_) ask_save(Saving::Hull);
         if (k.key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window_, GLFW_TRUE);
@@ -759,6 +791,12 @@ void Viewer::panels() {
     menu_bar();
     view_ = {kLeftWidth, menu_h, std::max(64.0f, vp->Size.x - kLeftWidth - kRightWidth),
              std::max(64.0f, vp->Size.y - menu_h - kTimelineHeight - kStatusHeight)};
+    const float centre_w = view_.w;  // the timeline's, under both views when comparing
+    if (other_) {
+        const float half = std::floor((view_.w - 4) / 2);
+        other_view_ = {view_.x + half + 4, view_.y, view_.w - half - 4, view_.h};
+        view_.w = half;
+    }
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoBackground;  // the window is cleared to it
@@ -771,7 +809,7 @@ void Viewer::panels() {
     if (ImGui::Begin("##side", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) side_panel();
     ImGui::End();
     ImGui::SetNextWindowPos(ImVec2(kLeftWidth, vp->Size.y - kStatusHeight - kTimelineHeight));
-    ImGui::SetNextWindowSize(ImVec2(view_.w, kTimelineHeight));
+    ImGui::SetNextWindowSize(ImVec2(centre_w, kTimelineHeight));
     if (ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) timeline_panel();
     ImGui::End();
     ImGui::SetNextWindowPos(ImVec2(0, vp->Size.y - kStatusHeight));
@@ -784,6 +822,7 @@ void Viewer::panels() {
     progress_overlay();
     if (std::optional<std::string> path = file_dialog_.draw()) {
         if (file_dialog_.saving()) save_to(*path);
+        else if (choosing_compare_) start_compare(*path);
         else open_path(*path);
     }
 }
@@ -791,7 +830,10 @@ void Viewer::panels() {
 void Viewer::menu_bar() {
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
-        if (ImGui::MenuItem("Open...", "Ctrl+O")) file_dialog_.open();
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) choosing_compare_ = false, file_dialog_.open();
+        if (ImGui::MenuItem("Compare with a run...", nullptr, false, run_.has_value()))
+            choosing_compare_ = true, file_dialog_.open();
+        if (ImGui::MenuItem("Stop comparing", nullptr, false, other_.has_value())) stop_compare();
         if (ImGui::MenuItem("Open the demo")) {
             RunRequest r;
             loader_.start(r);
@@ -1308,6 +1350,7 @@ void Viewer::run_tab() {
         ImGui::Text("opened in %s s", number_text(run_->seconds).c_str());
         outside_plot();
         reduce_section();
+        compare_section();
     }
 }
 
@@ -1667,6 +1710,10 @@ void Viewer::draw_view() {
         o.selected_point = selected_point_;
         o.selected_face = selected_face_;
         if (moving) o.point_budget = kMovingPointBudget;
+        const ExtraMarks marks = divergence_marks(false);
+        o.extra.points.insert(o.extra.points.end(), marks.points.begin(), marks.points.end());
+        o.extra.lines.insert(o.extra.lines.end(), marks.lines.begin(), marks.lines.end());
+        o.extra.legend.insert(o.extra.legend.end(), marks.legend.begin(), marks.legend.end());
         (moving ? moving_frame_ : frame_) = scenes_->build(o, scenes_->space(camera_));
         vertex_count_ = (moving ? moving_frame_ : frame_).vertex_count;
         (moving ? moving_stale_ : full_stale_) = false;
@@ -1674,6 +1721,7 @@ void Viewer::draw_view() {
         scene_ms_.push_back(frame_build_ms_);
         view_dirty_ = true;
     }
+    if (view_dirty_) other_dirty_ = true;  // the camera moved or the step changed: B follows
     const bool first_shown = shown_target_ && still_targets_[0] && shown_target_ == &*still_targets_[0];
     const int back = first_shown ? 1 : 0;
     std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_targets_[back];
@@ -1712,6 +1760,150 @@ void Viewer::draw_view() {
     int fh = 0;
     glfwGetFramebufferSize(window_, nullptr, &fh);
     shown_target_->present(0, static_cast<int>(view_.x * scale.x), fh - static_cast<int>(view_.y * scale.y) - h);
+    if (other_ && other_scenes_) draw_other_view(moving, h);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Comparing two runs
+
+void Viewer::start_compare(const std::string& path) { other_loader_.start(file_request(path)); }
+
+void Viewer::stop_compare() {
+    other_.reset();
+    other_scenes_.reset();
+    other_target_.reset();
+    diff_.reset();
+    frame_dirty_ = true;
+}
+
+void Viewer::poll_compare() {
+    std::optional<LoadedRun> loaded = other_loader_.take();
+    if (!loaded) return;
+    if (!loaded->error.empty()) {
+        notify("could not open " + loaded->request.name() + " to compare: " + loaded->error, true);
+        std::cerr << "hullscope view: " << message_ << '\n';
+        return;
+    }
+    other_ = std::move(loaded);
+    other_scenes_ = std::make_unique<ReplayScene>(*other_->replay);
+    other_dirty_ = true;
+    compute_diff();
+}
+
+// The diff of the two runs (run_diff.hpp), B's points matched to A's by position; said in the
+// status bar.
+void Viewer::compute_diff() {
+    if (!run_ || !other_) return;
+    DiffOptions options;
+    options.align = true;
+    options.b_to_a = map_points_by_position(run_->replay->points(), other_->replay->points());
+    options.same_program = run_->program == other_->program;
+    diff_ = diff_runs({run_->replay->points(), &run_->replay->log()}, {other_->replay->points(), &other_->replay->log()},
+                      options);
+    const std::string b = other_->request.name();
+    if (const auto& d = diff_->divergence)
+        notify("compared with " + b + ": the runs part at step " + std::to_string(d->step_a) + " (" + d->what +
+                   "): " + d->detail,
+               false);
+    else
+        notify("compared with " + b + ": the runs agree, " + std::to_string(diff_->compared) + " events alike", false);
+    frame_dirty_ = true;
+    follow_other();
+}
+
+// B stands at the step aligned with A's.
+void Viewer::follow_other() {
+    if (!run_ || !other_ || !diff_) return;
+    Replay& b = *other_->replay;
+    const std::size_t a = run_->replay->step();
+    const std::size_t want =
+        std::min(a < diff_->b_step_at.size() ? diff_->b_step_at[a] : b.step_count() - 1, b.step_count() - 1);
+    if (b.step() == want) return;
+    b.seek(want);
+    other_dirty_ = true;
+}
+
+// What differs at the divergence, in one run's view: its points ringed and labelled, its faces
+// outlined; nothing at another step.
+ExtraMarks Viewer::divergence_marks(bool b) const {
+    ExtraMarks marks;
+    if (!diff_ || !diff_->divergence || !run_ || !other_) return marks;
+    const Divergence& d = *diff_->divergence;
+    const Replay& r = b ? *other_->replay : *run_->replay;
+    if (r.step() != (b ? d.step_b : d.step_a)) return marks;
+    const Rgba colour{255, 64, 220, 255};  // magenta: no status, face or decision has it
+    const std::span<const Vec3> points = r.points();
+    for (int p : b ? d.points_b : d.points_a)
+        if (p >= 0 && static_cast<std::size_t>(p) < points.size())
+            marks.points.push_back({points[static_cast<std::size_t>(p)], "differs", colour});
+    for (int f : b ? d.faces_b : d.faces_a) {
+        std::vector<int> polygon;
+        if (r.state().face_live(f)) {
+            const std::span<const int> live = r.state().face_by_id(f).polygon;
+            polygon.assign(live.begin(), live.end());
+        } else if (const std::vector<ReplayFace> versions = r.face_versions(f); !versions.empty()) {
+            polygon.assign(versions.back().polygon.begin(), versions.back().polygon.end());
+        }
+        for (std::size_t i = 0; i < polygon.size(); ++i) {
+            const auto u = static_cast<std::size_t>(polygon[i]), v = static_cast<std::size_t>(polygon[(i + 1) % polygon.size()]);
+            if (u < points.size() && v < points.size()) marks.lines.push_back({points[u], points[v], colour});
+        }
+    }
+    if (!marks.empty())
+        marks.legend.push_back({LegendEntry::Mark::Line, colour, std::string("differs from ") + (b ? "the left" : "the right")});
+    return marks;
+}
+
+void Viewer::draw_other_view(bool moving, int h) {
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    const int w = static_cast<int>(other_view_.w * scale.x);
+    if (w < 16 || h < 16) return;
+    if (!other_target_ || other_target_->width() != w || other_target_->height() != h)
+        other_target_.emplace(gl_, w, h, 0), other_dirty_ = true;
+    if (other_dirty_) {
+        FrameOptions o = frame_options_;
+        o.source = other_->request.name();
+        o.selected_point = o.selected_face = -1;
+        o.extra = divergence_marks(true);
+        if (moving) o.point_budget = kMovingPointBudget;
+        const Frame frame = other_scenes_->build(o, other_scenes_->space(camera_));
+        other_target_->bind();
+        renderer_->draw(frame.scene, camera_, w, h);
+        draw_overlay(frame, w, h);
+        other_target_->resolve();
+        other_dirty_ = moving;  // drawn in full once the motion stops
+    }
+    int fh = 0;
+    glfwGetFramebufferSize(window_, nullptr, &fh);
+    other_target_->present(0, static_cast<int>(other_view_.x * scale.x), fh - static_cast<int>(other_view_.y * scale.y) - h);
+}
+
+// The Run tab's account of the comparison, and its controls.
+void Viewer::compare_section() {
+    section("compared with");
+    if (other_loader_.busy()) ImGui::TextDisabled("opening the run to compare with...");
+    if (!other_ || !diff_) {
+        ImGui::TextDisabled("no run: File > Compare with a run..., or view --compare FILE");
+        return;
+    }
+    const RunDiff& d = *diff_;
+    ImGui::TextWrapped("%s (right): %zu points, %zu events", other_->request.name().c_str(),
+                       other_->replay->points().size(), d.events_b);
+    if (d.divergence) {
+        ImGui::TextWrapped("the runs part at step %zu (step %zu on the right), after %zu events alike: %s: %s",
+                           d.divergence->step_a, d.divergence->step_b, d.compared, d.divergence->what.c_str(),
+                           d.divergence->detail.c_str());
+        if (ImGui::Button("go to where they part")) player_.pause(), seek(d.divergence->step_a);
+        ImGui::SameLine();
+    } else {
+        ImGui::TextWrapped("the runs agree: %zu events alike", d.compared);
+    }
+    if (ImGui::Button("stop comparing")) stop_compare();
+    const std::string hulls = d.same_hull() ? "the final hulls have the same " + std::to_string(d.vertices_a) + " vertices"
+                                            : "the final hulls differ: " + std::to_string(d.only_in_a.size()) +
+                                                  " vertices of this run only, " + std::to_string(d.only_in_b.size()) +
+                                                  " of the other's only";
+    ImGui::TextWrapped("%s", hulls.c_str());
 }
 
 void Viewer::draw_overlay(const Frame& frame, int w, int h) {
@@ -1847,6 +2039,7 @@ void Viewer::update_title() {
              std::to_string(run_->replay->step_count() - 1);
         if (const Event* e = s.event()) t += " " + event_label(*e, s.dimension());
         if (player_.playing()) t += " [playing]";
+        if (other_) t += " | vs " + other_->request.name() + " step " + std::to_string(other_->replay->step());
     }
     if (loader_.busy()) t += " [loading]";
     if ((message_is_error_ && message_shown()) || !first_error_.empty()) t += " [error]";

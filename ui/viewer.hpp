@@ -14,6 +14,7 @@ namespace hullscope::ui {
 
 struct ViewerOptions {
     RunRequest run;                          // what to open first (the demo by default)
+    std::string compare_path;                // a run to show beside it, compared step by step
     std::optional<std::size_t> step;         // where to stand (default: the first horizon)
     Breakpoints breaks;                      // set when the window opens
     std::string camera_json;                 // over the framing of the points

@@ -62,7 +62,7 @@ int usage(const std::string& message) { return usage_error("view", message); }
 }  // namespace
 
 struct ViewCommand::Options {
-    std::string input, gen, size = "1400x860", camera, stats;
+    std::string input, gen, size = "1400x860", camera, stats, compare;
     std::vector<std::string> breaks;
     std::size_t n = 1000;
     std::uint64_t seed = 1;
@@ -79,6 +79,8 @@ ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     Options& o = *o_;
     sub_->add_option("FILE", o.input, "point file, trace file, or - for standard input (default: the demo)");
     sub_->add_option("--gen", o.gen, "open a generated point set of KIND instead")->option_text("KIND");
+    sub_->add_option("--compare", o.compare, "show the run of FILE beside it, compared step by step (as `hullscope diff`)")
+        ->option_text("FILE");
     add_whole_option(sub_, "--n", o.n, "--gen: number of points (default 1000)", 1,
                      static_cast<std::int64_t>(ui::kMaxGeneratedPoints))
         ->option_text("N");
@@ -153,6 +155,7 @@ int ViewCommand::run() const {
     const std::optional<Size> size = parse_size(o.size, 640, 400);
     if (!size) return usage("--size must be WxH, at least 640x400 and at most 8192x8192, not '" + o.size + "'");
     v.width = size->w, v.height = size->h;
+    v.compare_path = o.compare;
     v.play = o.play;
     v.speed = o.speed;
     v.stats_path = o.stats;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <tuple>
@@ -408,6 +409,84 @@ void compare_hulls(const DiffRun& a, const DiffRun& b, const DiffOptions& option
     one_sided(hb.vertices, b_at, a_sorted, ha.planes, true, out.only_in_b);
 }
 
+// The points and faces an event names, in its own run's ids (what a viewer marks).
+struct Elements {
+    std::vector<int> points, faces;
+};
+Elements elements(const Event& event) {
+    Elements el;
+    const auto add = [](std::vector<int>& to, auto&& ids) { to.insert(to.end(), ids.begin(), ids.end()); };
+    std::visit(Overloaded{
+                   [&](const SimplexSearchEvent& e) { add(el.points, e.points); },
+                   [&](const ExtremePointEvent& e) { el.points = {e.point}, el.faces = {e.face}; },
+                   [&](const VisibleFacesEvent& e) { add(el.faces, e.faces); },
+                   [&](const HorizonEvent& e) {
+                       for (const HorizonEdge& h : e.edges) el.points.push_back(h.tail), el.points.push_back(h.head);
+                   },
+                   [&](const MergeEvent& e) {
+                       el.faces = {e.face, e.absorbed};
+                       add(el.faces, e.also_absorbed);
+                   },
+                   [&](const InvertedFaceEvent& e) { el.faces = {e.face, e.neighbor}; },
+                   [&](const FacesCreatedEvent& e) { add(el.faces, e.faces); },
+                   [&](const FacesChangedEvent& e) { add(el.faces, e.faces); },
+                   [&](const FacesDeletedEvent& e) { add(el.faces, e.faces); },
+                   [&](const PointsMovedEvent& e) { add(el.points, e.points); },
+                   [&](const PointsRemovedEvent& e) { add(el.points, e.points); },
+                   [](const auto&) {},
+               },
+               event);
+    for (auto* v : {&el.points, &el.faces}) {
+        std::erase_if(*v, [](int id) { return id < 0; });
+        std::sort(v->begin(), v->end());
+        v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+    return el;
+}
+
+// The ids of `own` (one run's, sorted) whose counterparts `other` (in A's ids, sorted) lacks.
+std::vector<int> unmatched(const std::vector<int>& own, const std::vector<int>& other, const std::function<int(int)>& to_a) {
+    std::vector<int> out;
+    for (int id : own)
+        if (!std::binary_search(other.begin(), other.end(), to_a(id))) out.push_back(id);
+    return out;
+}
+
+// What the two events at the divergence name that the other does not, in each run's ids. Faces
+// made are compared by their polygons (B's new faces have no counterpart yet).
+void mark_differences(const Event* a, const Event* b, const Matcher& m, Divergence& d) {
+    if (!a || !b || a->index() != b->index()) {
+        if (a) d.points_a = elements(*a).points, d.faces_a = elements(*a).faces;
+        if (b) d.points_b = elements(*b).points, d.faces_b = elements(*b).faces;
+        return;
+    }
+    if (const auto* ca = std::get_if<FacesCreatedEvent>(a)) {
+        const auto pa = polygons(*ca, nullptr), pb = polygons(std::get<FacesCreatedEvent>(*b), &m);
+        const auto has = [](const auto& list, const std::vector<int>& polygon) {
+            return std::any_of(list.begin(), list.end(), [&](const auto& x) { return x.first == polygon; });
+        };
+        for (const auto& [polygon, face] : pa)
+            if (!has(pb, polygon)) d.faces_a.push_back(face);
+        for (const auto& [polygon, face] : pb)
+            if (!has(pa, polygon)) d.faces_b.push_back(face);
+        return;
+    }
+    const Elements ea = elements(*a), eb = elements(*b);
+    const auto mapped = [](const std::vector<int>& ids, const std::function<int(int)>& to_a) {
+        std::vector<int> out;
+        for (int id : ids) out.push_back(to_a(id));
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    const std::function<int(int)> same = [](int id) { return id; };
+    const std::function<int(int)> point = [&](int id) { return m.point(id); };
+    const std::function<int(int)> face = [&](int id) { return m.face(id); };
+    d.points_a = unmatched(ea.points, mapped(eb.points, point), same);
+    d.faces_a = unmatched(ea.faces, mapped(eb.faces, face), same);
+    d.points_b = unmatched(eb.points, ea.points, point);
+    d.faces_b = unmatched(eb.faces, ea.faces, face);
+}
+
 std::string type_name(const Event* e, int dimension) {
     return e ? std::string(event_type_name(*e, dimension)) : std::string();
 }
@@ -452,6 +531,15 @@ RunDiff diff_runs(const DiffRun& a, const DiffRun& b, const DiffOptions& options
     Matcher matcher(options.b_to_a);
     EventComparer compare(matcher);
     Cursor ca{a.log->events(), compared}, cb{b.log->events(), compared};
+    // The alignment: A's steps up to `aligned_a` are paired with B's steps (b_step_at).
+    std::size_t aligned_a = 0, aligned_b = 0;
+    if (options.align) out.b_step_at.assign(out.events_a + 1, 0);
+    const auto align_to = [&](std::size_t step_a, std::size_t step_b) {
+        if (!options.align) return;
+        for (std::size_t k = aligned_a + 1; k < step_a && k <= out.events_a; ++k) out.b_step_at[k] = aligned_b;
+        if (step_a <= out.events_a) out.b_step_at[step_a] = step_b;
+        aligned_a = step_a, aligned_b = step_b;
+    };
     while (true) {
         const Event* ea = ca.take();
         const Event* eb = cb.take();
@@ -473,6 +561,7 @@ RunDiff diff_runs(const DiffRun& a, const DiffRun& b, const DiffOptions& options
                                  std::to_string(d.step_b)
                            : "B ends at step " + std::to_string(d.step_b) + "; A goes on with " + d.type_a +
                                  " at step " + std::to_string(d.step_a);
+            mark_differences(ea, eb, matcher, d);
             out.divergence = std::move(d);
             break;
         }
@@ -482,17 +571,24 @@ RunDiff diff_runs(const DiffRun& a, const DiffRun& b, const DiffOptions& options
             d.detail = merge_a != merge_b ? std::string("a merge on one side only: ") : std::string();
             d.detail += "A goes on with " + d.type_a + " (" + describe_event(*ea, dimension) + "), B with " + d.type_b +
                         " (" + describe_event(*eb, dimension) + ")";
+            mark_differences(ea, eb, matcher, d);
             out.divergence = std::move(d);
             break;
         }
         if (Verdict v = std::visit(compare, *ea, *eb)) {
             d.what = v->what;
             d.detail = v->detail;
+            mark_differences(ea, eb, matcher, d);
             out.divergence = std::move(d);
             break;
         }
         ++out.compared;
+        align_to(ca.step(), cb.step());
     }
+    // Past the last pair (the divergence, or the end): one step at a time, B's clamped.
+    if (options.align)
+        for (std::size_t k = aligned_a + 1; k <= out.events_a; ++k)
+            out.b_step_at[k] = std::min(out.events_b, aligned_b + (k - aligned_a));
     compare_hulls(a, b, options, out);
     return out;
 }

@@ -7,7 +7,8 @@
 # the cube's picture, that a bad file shows its error on screen
 # while the run shown stays, and that a bad file on the command line leaves its message in the
 # window and exits 3 when closed; that Ctrl+S and Ctrl+E save a trace and a hull that check and
-# validate pass; that "Reduce this input" opens the reduced points.
+# validate pass; that "Reduce this input" opens the reduced points; that two runs compared side
+# by side stop together where they part, marked in both.
 #
 #   test_viewer_e2e.sh HULLSCOPE OUT_DIR
 #
@@ -293,6 +294,45 @@ d=$(compare -metric AE -fuzz 8% "$OUT/view_c300.png[$BELOW_CAPTION]" "$OUT/view_
 [ -n "$d" ] && [ "$d" -lt 100 ] && pass "the cube scaled by 2^63 is the cube's picture ($d pixels differ)" ||
     fail "the cube scaled by 2^63 differs from the cube in ${d:-?} pixels"
 
+# Two runs side by side (view --compare): a thin shell, and its trace with a tolerance that
+# merges. Play stops where `hullscope diff` says they part, both views stand there, and the
+# differing elements are marked in magenta in both.
+"$HS" gen shell -n 400 --width 1e-7 --seed 3 --out "$OUT/shell.txt" >/dev/null 2>&1
+"$HS" trace "$OUT/shell.txt" --eps 1e-4 --out "$OUT/shell_eps.trace" >/dev/null 2>&1
+part=$("$HS" diff "$OUT/shell.txt" "$OUT/shell_eps.trace" --json 2>/dev/null |
+    python3 -c 'import json,sys; d=json.load(sys.stdin)["divergence"]; print(d["step_a"], d["step_b"])')
+read -r part_a part_b <<<"$part"
+magenta() {  # SHOT REGION: pixels of the divergence marks' colour (rgb 255 64 220)
+    convert "$OUT/$1.png[$2]" -fuzz 10% -fill black +opaque 'rgb(255,64,220)' -fill white -opaque 'rgb(255,64,220)' \
+        -format '%[fx:round(mean*w*h)]' info: 2>/dev/null
+}
+env "${VIEW_ENV[@]}" "$HS" view "$OUT/shell.txt" --compare "$OUT/shell_eps.trace" --speed 2000 --quit-after 40 \
+    >"$OUT/viewer_compare.out" 2>"$OUT/viewer_compare.err" &
+VIEWER=$!
+trap cleanup EXIT
+if [ -n "$part_a" ] && wait_window && wait_title 'shell.txt - step .* \| vs shell_eps.trace step'; then
+    pass "view --compare: both runs open, the title names the other and its step"
+    xdotool windowfocus --sync "$WID" 2>/dev/null || true
+    key Home
+    key space
+    wait_title "step $part_a/[0-9]+ .*\| vs shell_eps.trace step $part_b\$" &&
+        pass "play stops where diff says the runs part (step $part_a, the other at $part_b)" ||
+        fail "play did not stop at step $part_a: the title is '$(title)'"
+    shot compare
+    left=$(magenta compare '330x700+345+30')
+    right=$(magenta compare '330x700+684+30')
+    count_is "$left" -gt 20 && count_is "$right" -gt 20 &&
+        pass "what differs is marked in both views ($left and $right pixels)" ||
+        fail "the divergence marks: $left pixels on the left, $right on the right"
+    key Escape
+else
+    fail "no compared window (diff said '$part'): $(head -c 300 "$OUT/viewer_compare.err")"
+fi
+wait $VIEWER
+rc=$?
+[ $rc -eq 0 ] && pass "the comparing viewer: exit 0" || fail "the comparing viewer exited with $rc: $(head -c 300 "$OUT/viewer_compare.err")"
+trap - EXIT
+
 # "Reduce this input" (the Run tab): the fuzzer's open case shrunk in the background to the six
 # points `hullscope reduce` finds, and opened in its place.
 NEEDLE=$(realpath "$(dirname "$0")/../data/open/needle_duplicates_1e17.txt")
@@ -304,7 +344,8 @@ if wait_window && wait_title 'needle_duplicates_1e17.txt - step'; then
     eval "$(xdotool getwindowgeometry --shell "$WID")"
     xdotool mousemove $((X + 1194)) $((Y + 39)) click 1  # the Run tab
     sleep 0.8
-    xdotool mousemove $((X + 1208)) $((Y + 696)) click 1  # its "reduce" button
+    # Its "reduce" button, where the tab lays it out for this run at this window size.
+    xdotool mousemove $((X + 1208)) $((Y + 696)) click 1
     wait_title 'reduced needle_duplicates_1e17.txt \(6 of 71 points\)' &&
         pass "Reduce this input opens the 6 points that still fail" ||
         fail "after reduce the title is '$(title)'"

@@ -49,6 +49,8 @@ struct DiffOptions {
     double factor = 4;
     // Both runs come from one program (hullscope's builds and traces): compare every type.
     bool same_program = true;
+    // Fill RunDiff::b_step_at, so that a viewer can step both runs together.
+    bool align = false;
 };
 
 // The first pair of compared events that differ, or where one run ends before the other.
@@ -62,6 +64,9 @@ struct Divergence {
                                          // "horizon", "merge", "faces_created", ..., "event"
                                          // (two types), "end" (one run ended first)
     std::string detail;                  // one sentence, in A's ids
+    // What differs, in each run's own ids, for a viewer to mark: the points and faces of A's
+    // event that B's lacks, and of B's that A's lacks (of two types: all of each event's).
+    std::vector<int> points_a, faces_a, points_b, faces_b;
 };
 
 // A vertex of one final hull whose position is no vertex of the other.
@@ -85,6 +90,10 @@ struct RunDiff {
     std::size_t vertices_a = 0, vertices_b = 0;
     std::vector<HullVertexDifference> only_in_a, only_in_b;
     double limit = 0;  // what within_tolerance was judged against, in A's units
+    // With DiffOptions::align: for each step of A (0 .. events_a), the step of B that goes with
+    // it: the step of the event paired with A's last compared event; past the divergence, both
+    // go on one step at a time (B's clamped at its last).
+    std::vector<std::size_t> b_step_at;
 
     bool same_hull() const { return only_in_a.empty() && only_in_b.empty(); }
     bool agree() const { return !divergence && same_hull(); }
