@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <string>
 #include <variant>
@@ -244,11 +245,52 @@ TEST(RunDiff, TheFinalHullsDifferByTheMovedPoint) {
     ASSERT_EQ(d.only_in_b.size(), 1u);
     EXPECT_EQ(d.only_in_b[0].point, 100);
     EXPECT_EQ(d.only_in_b[0].point_a, -1);
-    EXPECT_GT(d.only_in_b[0].distance, 1.9);
-    EXPECT_LT(d.only_in_b[0].distance, 2.0);
+    EXPECT_GE(d.only_in_b[0].distance, 2.0) << "A's hull reaches no farther than x = 1";
+    EXPECT_LT(d.only_in_b[0].distance, 2.1);
     EXPECT_FALSE(d.only_in_b[0].within_tolerance);
     ASSERT_FALSE(d.only_in_a.empty());
     for (const HullVertexDifference& v : d.only_in_a) EXPECT_LT(v.distance, 0) << "A's vertex " << v.point;
+}
+
+// The distance to the other hull is Euclidean: a point off a cube's corner is sqrt(3) from it
+// along the diagonal (its planes say 1), one off a face's middle 1, one inside minus the
+// distance to the nearest face.
+TEST(RunDiff, DistancesToTheOtherHullAreEuclidean) {
+    std::vector<Vec3> cube;
+    for (int i = 0; i < 8; ++i) cube.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
+    const EventLog a = build(cube);
+    const auto with = [&](Vec3 extra) {
+        std::vector<Vec3> points = cube;
+        points.push_back(extra);
+        return points;
+    };
+    struct Case {
+        Vec3 extra;
+        double distance;
+    };
+    for (const Case& c : {Case{{2, 2, 2}, std::sqrt(3.0)}, Case{{0, 0, 3}, 2.0}, Case{{2, 0.5, 0}, 1.0}}) {
+        const auto points = with(c.extra);
+        const EventLog b = build(points);
+        DiffOptions options;
+        options.b_to_a = {0, 1, 2, 3, 4, 5, 6, 7, -1};
+        const RunDiff d = diff_runs({cube, &a}, {points, &b}, options);
+        ASSERT_EQ(d.only_in_b.size(), 1u);
+        EXPECT_NEAR(d.only_in_b[0].distance, c.distance, 1e-12);
+        // A's corners the new point hides are inside B's hull.
+        for (const auto& v : d.only_in_a) EXPECT_LE(v.distance, 0);
+    }
+    // The other way: B is the cube, A has the point; A's point is the one outside.
+    const auto points = with({2, 2, 2});
+    const EventLog big = build(points);
+    DiffOptions options;
+    options.b_to_a = {0, 1, 2, 3, 4, 5, 6, 7};
+    const RunDiff d = diff_runs({points, &big}, {cube, &a}, options);
+    ASSERT_EQ(d.only_in_a.size(), 1u);
+    EXPECT_EQ(d.only_in_a[0].point, 8);
+    EXPECT_NEAR(d.only_in_a[0].distance, std::sqrt(3.0), 1e-12);
+    ASSERT_EQ(d.only_in_b.size(), 1u);  // the corner (1, 1, 1), which the point hides
+    EXPECT_EQ(d.only_in_b[0].point, 7);
+    EXPECT_LT(d.only_in_b[0].distance, 0);
 }
 
 // B scaled and moved: its planes are brought back into A's frame, so the hull is the same; a

@@ -32,9 +32,10 @@ namespace {
 constexpr const char* kDiffDetail = R"(Compares two runs event by event and names the first step where they part and
 what differs there (another extreme point, another visible set, another
 horizon or cone, a merge on one side only), then their final hulls: the
-vertices of one that are no vertex of the other, each with its distance above
-the other hull's planes (> 0 outside it; within 4 tolerances it is marked
-within_tolerance: the two merely merged differently there).
+vertices of one that are no vertex of the other, each with its distance to
+the other hull (> 0 outside it, the Euclidean distance to its surface; < 0
+inside; within 4 tolerances it is marked within_tolerance: the two merely
+merged differently there).
 
 A and B are point files (built now), traces, or JSON-lines event streams from
 any program (your own QuickHull, README "Event stream"). B's points are

@@ -345,6 +345,7 @@ struct Cursor {
 struct FinalHull {
     std::vector<int> vertices;
     std::vector<Plane> planes;
+    std::vector<std::vector<int>> polygons;  // beside planes
 };
 FinalHull final_hull(const DiffRun& run) {
     HullState state(run.points.size());
@@ -354,6 +355,7 @@ FinalHull final_hull(const DiffRun& run) {
     FinalHull h;
     for (int f : state.live_faces()) {
         h.planes.push_back(state.plane(f));
+        h.polygons.push_back(state.polygon(f));
         h.vertices.insert(h.vertices.end(), state.polygon(f).begin(), state.polygon(f).end());
     }
     std::sort(h.vertices.begin(), h.vertices.end());
@@ -362,10 +364,44 @@ FinalHull final_hull(const DiffRun& run) {
     return h;
 }
 
-double max_distance(std::span<const Plane> planes, Vec3 p) {
-    double d = -INFINITY;
-    for (const Plane& plane : planes) d = std::max(d, plane.distance(p));
-    return d;
+// A face of a final hull in A's frame: its corners and plane (an edge of a 2-D run: 2 corners).
+struct Face {
+    std::vector<Vec3> corners;
+    Plane plane;
+};
+
+double segment_distance(Vec3 p, Vec3 a, Vec3 b) {
+    const Vec3 ab = b - a;
+    const double len2 = dot(ab, ab);
+    const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return length(p - (a + ab * t));
+}
+
+// The Euclidean distance from p to a face: to its plane when p projects inside the polygon, else
+// to the nearest of its edges.
+double face_distance(const Face& f, Vec3 p) {
+    const std::size_t m = f.corners.size();
+    if (m == 2) return segment_distance(p, f.corners[0], f.corners[1]);
+    bool inside = true;
+    double nearest = INFINITY;
+    for (std::size_t i = 0; i < m; ++i) {
+        const Vec3 a = f.corners[i], b = f.corners[(i + 1) % m];
+        inside = inside && dot(cross(b - a, p - a), f.plane.normal) >= 0;
+        nearest = std::min(nearest, segment_distance(p, a, b));
+    }
+    return inside ? std::fabs(f.plane.distance(p)) : nearest;
+}
+
+// The signed distance from p to a convex hull: outside, the Euclidean distance (the nearest
+// point lies on a face p is above); inside, minus the distance to the nearest face's plane.
+double hull_distance(const std::vector<Face>& faces, Vec3 p) {
+    double above = -INFINITY, outside = INFINITY;
+    for (const Face& f : faces) {
+        const double d = f.plane.distance(p);
+        above = std::max(above, d);
+        if (d > 0) outside = std::min(outside, face_distance(f, p));
+    }
+    return above > 0 ? outside : above;
 }
 
 bool position_less(Vec3 a, Vec3 b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); }
@@ -382,8 +418,18 @@ void compare_hulls(const DiffRun& a, const DiffRun& b, const DiffOptions& option
         if (pa >= 0 && static_cast<std::size_t>(pa) < a.points.size()) return a.points[static_cast<std::size_t>(pa)];
         return (b.points[static_cast<std::size_t>(p)] - options.offset) * (1.0 / options.scale);
     };
-    std::vector<Plane> b_planes;
-    for (const Plane& p : hb.planes) b_planes.push_back({p.normal, (p.offset - dot(p.normal, options.offset)) / options.scale});
+    std::vector<Face> a_faces, b_faces;
+    for (std::size_t f = 0; f < ha.planes.size(); ++f) {
+        Face face{{}, ha.planes[f]};
+        for (int v : ha.polygons[f]) face.corners.push_back(a.points[static_cast<std::size_t>(v)]);
+        a_faces.push_back(std::move(face));
+    }
+    for (std::size_t f = 0; f < hb.planes.size(); ++f) {
+        const Plane& p = hb.planes[f];
+        Face face{{}, {p.normal, (p.offset - dot(p.normal, options.offset)) / options.scale}};
+        for (int v : hb.polygons[f]) face.corners.push_back(b_position(v));
+        b_faces.push_back(std::move(face));
+    }
     std::vector<Vec3> a_at, b_at;
     for (int v : ha.vertices) a_at.push_back(a.points[static_cast<std::size_t>(v)]);
     for (int v : hb.vertices) b_at.push_back(b_position(v));
@@ -392,7 +438,7 @@ void compare_hulls(const DiffRun& a, const DiffRun& b, const DiffOptions& option
     std::sort(b_sorted.begin(), b_sorted.end(), position_less);
     out.limit = options.factor * std::max(run_tolerance(*a.log), run_tolerance(*b.log) / options.scale);
     const auto one_sided = [&](const std::vector<int>& vertices, const std::vector<Vec3>& at,
-                               const std::vector<Vec3>& other_sorted, std::span<const Plane> other_planes, bool is_b,
+                               const std::vector<Vec3>& other_sorted, const std::vector<Face>& other_faces, bool is_b,
                                std::vector<HullVertexDifference>& diffs) {
         for (std::size_t i = 0; i < vertices.size(); ++i) {
             if (std::binary_search(other_sorted.begin(), other_sorted.end(), at[i], position_less)) continue;
@@ -400,13 +446,13 @@ void compare_hulls(const DiffRun& a, const DiffRun& b, const DiffOptions& option
             d.point = vertices[i];
             d.point_a = is_b ? m.point(vertices[i]) : vertices[i];
             if (d.point_a == kUnmapped) d.point_a = -1;
-            d.distance = max_distance(other_planes, at[i]);
+            d.distance = hull_distance(other_faces, at[i]);
             d.within_tolerance = std::fabs(d.distance) <= out.limit;
             diffs.push_back(d);
         }
     };
-    one_sided(ha.vertices, a_at, b_sorted, b_planes, false, out.only_in_a);
-    one_sided(hb.vertices, b_at, a_sorted, ha.planes, true, out.only_in_b);
+    one_sided(ha.vertices, a_at, b_sorted, b_faces, false, out.only_in_a);
+    one_sided(hb.vertices, b_at, a_sorted, a_faces, true, out.only_in_b);
 }
 
 // The points and faces an event names, in its own run's ids (what a viewer marks).

@@ -73,9 +73,9 @@ struct Divergence {
 struct HullVertexDifference {
     int point = -1;        // in its own run's ids
     int point_a = -1;      // the same point in A's ids (-1: B's point has none)
-    double distance = 0;   // above the other hull's planes, in A's units: > 0 outside it
-                           // (a lower bound of the distance), <= 0 inside (minus the distance
-                           // to its nearest face)
+    double distance = 0;   // to the other hull, signed, in A's units: > 0 outside it (the
+                           // Euclidean distance to its surface), <= 0 inside (minus the
+                           // distance to its nearest face's plane)
     bool within_tolerance = false;
 };
 
