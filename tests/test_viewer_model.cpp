@@ -60,6 +60,36 @@ Snapshot snapshot(const Replay& r) {
     return s;
 }
 
+// Steps at a lecture's pace: decisions pass over every mutation and stage, both ways, and
+// stop at the ends; events are one at a time; iterations are the iteration jumps.
+TEST(Timeline, GranularityStepsOverBookkeeping) {
+    Replay r = replay_of(gen::demo_points());
+    const std::size_t last = r.step_count() - 1;
+    const auto events = r.events();
+    const auto is_decision = [&](std::size_t k) {
+        return event_info(events[k - 1]).layer == Layer::Decision || std::holds_alternative<DoneEvent>(events[k - 1]);
+    };
+    std::size_t visited = 0;
+    for (std::size_t k = 0; k < last; k = step_by_granularity(r, k, Granularity::Decisions, +1)) {
+        const std::size_t next = step_by_granularity(r, k, Granularity::Decisions, +1);
+        ASSERT_GT(next, k);
+        ASSERT_TRUE(is_decision(next)) << next;
+        for (std::size_t between = k + 1; between < next; ++between) ASSERT_FALSE(is_decision(between)) << between;
+        EXPECT_EQ(step_by_granularity(r, next, Granularity::Decisions, -1), k == 0 || is_decision(k) ? k : 0);
+        ++visited;
+    }
+    EXPECT_GT(visited, 10u);
+    EXPECT_EQ(step_by_granularity(r, last, Granularity::Decisions, +1), last);
+    EXPECT_EQ(step_by_granularity(r, 0, Granularity::Decisions, -1), 0u);
+    EXPECT_EQ(step_by_granularity(r, 7, Granularity::Events, +1), 8u);
+    EXPECT_EQ(step_by_granularity(r, 0, Granularity::Events, -1), 0u);
+    EXPECT_EQ(step_by_granularity(r, last, Granularity::Events, +1), last);
+    for (std::size_t k : {std::size_t(0), std::size_t(12), last})
+        EXPECT_EQ(step_by_granularity(r, k, Granularity::Iterations, +1), next_iteration_step(r, k));
+    EXPECT_EQ(granularity_named("decisions"), Granularity::Decisions);
+    EXPECT_FALSE(granularity_named("decision").has_value());
+}
+
 TEST(Timeline, IterationJumpsLandOnIterationStarts) {
     Replay r = replay_of(gen::demo_points());
     const std::size_t last = r.step_count() - 1;

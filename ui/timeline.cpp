@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 
 namespace hullscope::ui {
 
@@ -38,6 +39,32 @@ std::size_t previous_iteration_step(const Replay& replay, std::size_t step) {
     const EventLog::Events events = replay.events();
     for (std::size_t k = std::min(step, events.size()); k-- > 1;)  // steps k < step
         if (starts_iteration(events[k - 1])) return k;
+    return 0;
+}
+
+std::optional<Granularity> granularity_named(std::string_view name) {
+    for (std::size_t i = 0; i < std::size(kGranularityNames); ++i)
+        if (name == kGranularityNames[i]) return static_cast<Granularity>(i);
+    return std::nullopt;
+}
+
+std::size_t step_by_granularity(const Replay& replay, std::size_t step, Granularity g, int direction) {
+    if (g == Granularity::Iterations)
+        return direction > 0 ? next_iteration_step(replay, step) : previous_iteration_step(replay, step);
+    const std::size_t last = replay.step_count() - 1;
+    if (g == Granularity::Events) return direction > 0 ? std::min(step + 1, last) : step - (step > 0);
+    const EventLog::Events events = replay.events();
+    const auto decision = [&](std::size_t k) {  // step k >= 1, led to by event k - 1
+        const Event& e = events[k - 1];
+        return event_info(e).layer == Layer::Decision || std::holds_alternative<DoneEvent>(e);
+    };
+    if (direction > 0) {
+        for (std::size_t k = step + 1; k <= last; ++k)
+            if (decision(k)) return k;
+        return last;
+    }
+    for (std::size_t k = std::min(step, last + 1); k-- > 1;)
+        if (decision(k)) return k;
     return 0;
 }
 

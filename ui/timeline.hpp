@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -21,6 +22,20 @@ namespace hullscope::ui {
 // at a start.
 std::size_t next_iteration_step(const Replay& replay, std::size_t step);
 std::size_t previous_iteration_step(const Replay& replay, std::size_t step);
+
+// How far a step on (a key, a clicker, a tick of play) goes: a lecture wants the algorithm's
+// decisions, not its bookkeeping.
+enum class Granularity {
+    Events,      // every event
+    Decisions,   // the decisions only: the simplex search, each extreme point, visible set,
+                 // horizon, merge and inverted face, and the end (mutations are passed over)
+    Iterations,  // the start of each iteration
+};
+inline constexpr const char* kGranularityNames[] = {"events", "decisions", "iterations"};
+std::optional<Granularity> granularity_named(std::string_view name);
+// The step `direction` (+1 or -1) units of `g` from `step`: the next (previous) step whose
+// event is of the granularity; the last step (0) when none is left that way.
+std::size_t step_by_granularity(const Replay& replay, std::size_t step, Granularity g, int direction);
 
 // How far the farthest outside point lay above its face as each iteration began (its extreme
 // point's distance), against the hull's vertices then: a greedy run's error curve, from which a

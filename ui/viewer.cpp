@@ -226,6 +226,10 @@ private:
     bool fit_pending_ = false, camera_option_applied_ = false;
 
     Player player_;
+    Granularity granularity_ = Granularity::Events;
+    // Ctrl+Q with a run loaded asks first (Enter quits, Esc stays); Esc alone never quits.
+    bool quit_asked_ = false;
+    void quit_dialog();
     Breakpoints breaks_;
     // What the background check found broken, at the step it stands for: shown in the
     // Breakpoints tab and, at that step, the inspector; its face and point are selected.
@@ -412,6 +416,7 @@ ViewerResult Viewer::run() {
         ImGui_ImplOpenGL3_CreateDeviceObjects();  // the font texture, for font_filter()
 
         breaks_ = options_.breaks;
+        granularity_ = options_.granularity;
         player_.set_speed(options_.speed);
         settings_ = options_.run;
         loader_.start(options_.run);
@@ -607,11 +612,10 @@ void Viewer::seek(std::size_t step) {
     scroll_to_current_ = follow_;
 }
 
+// One unit of the granularity on or back.
 void Viewer::step_by(int delta) {
     if (!run_) return;
-    const std::size_t now = run_->replay->step();
-    if (delta < 0 && now == 0) return;
-    seek(delta < 0 ? now - 1 : now + 1);
+    seek(step_by_granularity(*run_->replay, run_->replay->step(), granularity_, delta < 0 ? -1 : +1));
 }
 
 void Viewer::start_play() {
@@ -637,7 +641,13 @@ void Viewer::play_frame(double seconds) {
             return;
         }
         waiting_for_check_ = false;
-        seek(replay.step() + 1);
+        // One unit of the granularity, but no farther than a breakpoint or the divergence on
+        // the way.
+        const std::size_t from = replay.step();
+        std::size_t to = step_by_granularity(replay, from, granularity_, +1);
+        if (const auto hit = breaks_.next_hit(replay, from, to)) to = std::min(to, *hit);
+        if (diff_ && diff_->divergence && diff_->divergence->step_a > from) to = std::min(to, diff_->divergence->step_a);
+        seek(to);
         if (diff_ && diff_->divergence && replay.step() == diff_->divergence->step_a) {
             player_.pause();
             stop_reason_ = "the runs part here (" + diff_->divergence->what + ")";
@@ -695,13 +705,25 @@ bool Viewer::focus_selection() {
 void Viewer::keys() {
     const std::vector<KeyPress> presses = std::exchange(key_queue_, {});
     ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || file_dialog_.shown()) return;  // typing, not commanding
+    if (file_dialog_.shown()) return;  // its own keys
     for (const KeyPress& k : presses) {
         const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
+        if (quit_asked_) {  // the question's keys only
+            if (k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+            if (k.key == GLFW_KEY_ESCAPE || k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER) quit_asked_ = false;
+            continue;
+        }
+        if (ctrl && k.key == GLFW_KEY_Q) {
+            if (run_) quit_asked_ = true;
+            else glfwSetWindowShouldClose(window_, GLFW_TRUE);
+            continue;
+        }
+        // Typing in a field: only a presenter's clicker (PageUp, PageDown) still steps.
+        const bool clicker = k.key == GLFW_KEY_PAGE_UP || k.key == GLFW_KEY_PAGE_DOWN;
+        if (io.WantTextInput && !clicker) continue;
         if (ctrl && k.key == GLFW_KEY_O) choosing_compare_ = false, file_dialog_.open();
         if (ctrl && k.key == GLFW_KEY_S && run_) ask_save(Saving::Trace);
         if (ctrl && k.key == GLFW_KEY_E && run_) ask_save(Saving::Hull);
-        if (k.key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window_, GLFW_TRUE);
         if (!run_ || ctrl) continue;
         const Replay& replay = *run_->replay;
         const std::size_t before = replay.step();
@@ -714,6 +736,10 @@ void Viewer::keys() {
             case GLFW_KEY_PAGE_DOWN: player_.pause(), step_by(+1); break;
             case GLFW_KEY_LEFT:
             case GLFW_KEY_PAGE_UP: player_.pause(), step_by(-1); break;
+            case GLFW_KEY_G:  // the next granularity: events, decisions, iterations
+                granularity_ = static_cast<Granularity>((static_cast<int>(granularity_) + 1) % 3);
+                notify(std::string("stepping by ") + kGranularityNames[static_cast<int>(granularity_)], false);
+                break;
             case GLFW_KEY_UP: player_.pause(), seek(next_iteration_step(replay, replay.step())); break;
             case GLFW_KEY_DOWN: player_.pause(), seek(previous_iteration_step(replay, replay.step())); break;
             case GLFW_KEY_HOME: player_.pause(), seek(0); break;
@@ -820,6 +846,7 @@ void Viewer::panels() {
     ImGui::End();
     ImGui::PopStyleVar();
     progress_overlay();
+    quit_dialog();
     if (std::optional<std::string> path = file_dialog_.draw()) {
         if (file_dialog_.saving()) save_to(*path);
         else if (choosing_compare_) start_compare(*path);
@@ -845,7 +872,10 @@ void Viewer::menu_bar() {
             ask_save(Saving::Points, chosen_points(*run_->replay, PointChoice::All), "all the points");
         if (ImGui::MenuItem("Save the hull at this step...", "Ctrl+E", false, run_.has_value())) ask_save(Saving::Hull);
         ImGui::Separator();
-        if (ImGui::MenuItem("Quit", "Esc")) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) {
+            if (run_) quit_asked_ = true;
+            else glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        }
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -862,14 +892,16 @@ void Viewer::menu_bar() {
     if (ImGui::BeginMenu("Help")) {
         ImGui::TextUnformatted(
             "Space      play / pause (stops at breakpoints)\n"
-            "Right, PageDown   one step on\n"
+            "Right, PageDown   one step on (PageDown also while typing: a clicker)\n"
             "Left, PageUp      one step back\n"
+            "G          step by events / decisions / iterations\n"
             "Up / Down  next / previous iteration\n"
             "Home / End the first / last step\n"
             "F          focus on the selection (again, or none: fit the view)\n"
             "Ctrl+O     open a file (or drop one on the window)\n"
             "Ctrl+S     save the run as a trace\n"
-            "Ctrl+E     save the hull at this step (.off, .obj, .json, .hull)\n\n"
+            "Ctrl+E     save the hull at this step (.off, .obj, .json, .hull)\n"
+            "Ctrl+Q     quit (asks when a run is shown; Esc only closes dialogs)\n\n"
             "Left drag: orbit   right or middle drag: pan   wheel: zoom at the cursor\n"
             "Click a point or a face to inspect it; double-click to focus on it.");
         ImGui::EndMenu();
@@ -907,7 +939,14 @@ void Viewer::timeline_panel() {
     if (button(">", "one step on (Right)")) player_.pause(), step_by(+1);
     if (button(">>", "the next iteration (Up)")) player_.pause(), seek(next_iteration_step(replay, replay.step()));
     if (button(">|", "the last step (End)")) player_.pause(), seek(last);
-    ImGui::SetNextItemWidth(150);
+    ImGui::SetNextItemWidth(96);
+    int g = static_cast<int>(granularity_);
+    if (ImGui::Combo("##granularity", &g, kGranularityNames, 3)) granularity_ = static_cast<Granularity>(g);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("how far a step on goes (keys, clicker, play): every event, the decisions only, or "
+                          "whole iterations (G)");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120);
     float speed = static_cast<float>(player_.speed());
     if (ImGui::SliderFloat("steps/s", &speed, 0.25f, 2000.0f, "%.3g", ImGuiSliderFlags_Logarithmic))
         player_.set_speed(speed);
@@ -1761,6 +1800,18 @@ void Viewer::draw_view() {
     glfwGetFramebufferSize(window_, nullptr, &fh);
     shown_target_->present(0, static_cast<int>(view_.x * scale.x), fh - static_cast<int>(view_.y * scale.y) - h);
     if (other_ && other_scenes_) draw_other_view(moving, h);
+}
+
+// Quit? (Ctrl+Q with a run shown): Enter or the button quits, Esc or Cancel stays.
+void Viewer::quit_dialog() {
+    if (quit_asked_ && !ImGui::IsPopupOpen("Quit hullscope?")) ImGui::OpenPopup("Quit hullscope?");
+    if (!ImGui::BeginPopupModal("Quit hullscope?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("Close the window? The run shown is kept only if saved (File > Save the run as a trace).");
+    if (ImGui::Button("Quit (Enter)")) glfwSetWindowShouldClose(window_, GLFW_TRUE), quit_asked_ = false;
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel (Esc)")) quit_asked_ = false;
+    if (!quit_asked_) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -21,6 +21,7 @@ struct ViewerOptions {
     int width = 1400, height = 860;          // the window
     bool play = false;                       // start playing
     double speed = 20;                       // steps a second
+    Granularity granularity = Granularity::Events;  // how far a step on goes (keys, clicker, play)
     std::string stats_path;                  // write frame-time statistics (JSON) there on exit
     double quit_after = 0;                   // seconds; 0 runs until the window is closed
     int samples = -1;                        // of the still 3-D view; -1: 4, or 0 on a software rasteriser

@@ -31,9 +31,13 @@ trace from `hullscope trace`, or - for standard input), or on the built-in demo
 opens a generated point set instead (see `hullscope gen --list`).
 
 Keys: Space play/pause (stops at breakpoints), Right/PageDown one step on,
-Left/PageUp one step back, Up/Down next/previous iteration, Home/End the first
-and last step, F focus on the selection (again, or with none: fit), Ctrl+O
-open a file (files also open when dropped on the window), Esc quit. Mouse:
+Left/PageUp one step back (by --granularity: every event, the decisions only,
+or whole iterations; G changes it; PageUp/PageDown also while typing, for a
+clicker), Up/Down next/previous iteration, Home/End the first and last step,
+F focus on the selection (again, or with none: fit), Ctrl+O open a file (files
+also open when dropped on the window), Ctrl+S save the run as a trace, Ctrl+E
+save the hull at this step, Ctrl+Q quit (asking, with a run shown; Esc never
+quits). --compare FILE shows another run beside it, stepping together. Mouse:
 left drag orbits, right or middle drag pans, the wheel zooms toward the
 cursor, a click inspects the point or face under it, a double click focuses
 on it.
@@ -62,7 +66,7 @@ int usage(const std::string& message) { return usage_error("view", message); }
 }  // namespace
 
 struct ViewCommand::Options {
-    std::string input, gen, size = "1400x860", camera, stats, compare;
+    std::string input, gen, size = "1400x860", camera, stats, compare, granularity = "events";
     std::vector<std::string> breaks;
     std::size_t n = 1000;
     std::uint64_t seed = 1;
@@ -94,6 +98,10 @@ ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->add_option("--camera", o.camera, "the camera, as JSON (see `hullscope render --help`)")->option_text("JSON");
     sub_->add_option("--size", o.size, "the window's size (default 1400x860)")->option_text("WxH");
     sub_->add_flag("--play", o.play, "start playing");
+    sub_->add_option("--granularity", o.granularity,
+                     "how far a step on goes (keys, a clicker, play): events (every one),\n"
+                     "decisions (the algorithm's decisions only) or iterations (default events)")
+        ->option_text("G");
     add_real_option(sub_, "--speed", o.speed, "play speed in steps a second (default 20)", 0.25, 10000)
         ->option_text("S");
     add_whole_option(sub_, "--samples", o.samples,
@@ -156,6 +164,9 @@ int ViewCommand::run() const {
     if (!size) return usage("--size must be WxH, at least 640x400 and at most 8192x8192, not '" + o.size + "'");
     v.width = size->w, v.height = size->h;
     v.compare_path = o.compare;
+    const std::optional<ui::Granularity> granularity = ui::granularity_named(o.granularity);
+    if (!granularity) return usage("--granularity must be events, decisions or iterations, not '" + o.granularity + "'");
+    v.granularity = *granularity;
     v.play = o.play;
     v.speed = o.speed;
     v.stats_path = o.stats;

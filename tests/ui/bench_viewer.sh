@@ -34,6 +34,8 @@ sleep 1
 # Steps, half a second apart (the still picture is redrawn in between).
 for i in $(seq 1 12); do xdotool key Right; sleep 0.5; done
 sleep 0.5
-xdotool key Escape
+xdotool key ctrl+q
+sleep 0.5
+xdotool key Return  # Ctrl+Q asks with a run shown
 wait $pid
 cat "$OUT/stats.json"

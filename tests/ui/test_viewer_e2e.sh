@@ -228,14 +228,21 @@ key Return
 wait_title 'cube8.txt - step [0-9]+/[0-9]+' && pass "Ctrl+O opens cube8.txt" || fail "after opening cube8.txt the title is '$(title)'"
 shot cube8
 
+# A presenter's clicker sends Esc: it never quits. Ctrl+Q asks, with a run shown; Enter quits.
 key Escape
+sleep 1
+kill -0 $VIEWER 2>/dev/null && pass "Esc does not quit" || fail "Esc closed the window"
+key ctrl+q
+sleep 1
+kill -0 $VIEWER 2>/dev/null && pass "Ctrl+Q with a run shown asks first" || fail "Ctrl+Q quit without asking"
+key Return
 for _ in $(seq 1 50); do kill -0 $VIEWER 2>/dev/null || break; sleep 0.1; done
 if kill -0 $VIEWER 2>/dev/null; then
-    fail "Escape did not close the window"
+    fail "Ctrl+Q, Enter did not close the window"
 else
     wait $VIEWER
     rc=$?
-    [ $rc -eq 0 ] && pass "Escape closes the window, exit 0" || fail "the viewer exited with $rc"
+    [ $rc -eq 0 ] && pass "Ctrl+Q, Enter closes the window, exit 0" || fail "the viewer exited with $rc"
 fi
 [ -s "$OUT/stats.json" ] && pass "frame statistics written: $(tr -d '\n ' <"$OUT/stats.json" | cut -c1-200)" ||
     fail "no --stats file"
@@ -294,6 +301,41 @@ d=$(compare -metric AE -fuzz 8% "$OUT/view_c300.png[$BELOW_CAPTION]" "$OUT/view_
 [ -n "$d" ] && [ "$d" -lt 100 ] && pass "the cube scaled by 2^63 is the cube's picture ($d pixels differ)" ||
     fail "the cube scaled by 2^63 differs from the cube in ${d:-?} pixels"
 
+quit_viewer() { key ctrl+q; sleep 0.5; key Return; }
+# A click at window coordinates X Y, in steps ImGui 1.86 sees apart: it reads the mouse once a
+# frame, so a move, a press and a release in one frame would be no click on the place moved to.
+click_at() {
+    eval "$(xdotool getwindowgeometry --shell "$WID")"
+    xdotool mousemove $((X + $1)) $((Y + $2)) sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.2
+}
+
+# The clicker at the lecture's pace (--granularity decisions): PageDown passes over the
+# bookkeeping (faces deleted and made, points moved, the next stage) to the next decision, and
+# still steps while a text field (the event list's search) has the keyboard.
+env "${VIEW_ENV[@]}" "$HS" view --step 12 --granularity decisions --quit-after 30 >"$OUT/viewer_clicker.out" \
+    2>"$OUT/viewer_clicker.err" &
+VIEWER=$!
+trap cleanup EXIT
+if wait_window && wait_title 'demo - step 12/64 horizon'; then
+    xdotool windowfocus --sync "$WID" 2>/dev/null || true
+    key Next
+    wait_title 'step 19/64 extreme_point' && pass "decisions: PageDown from the horizon (12) to the next extreme point (19)" ||
+        fail "decisions: after PageDown the title is '$(title)'"
+    click_at 170 60  # the event list's search field
+    key Next
+    wait_title 'step 20/64 visible_faces' && pass "PageDown steps while a text field has the keyboard" ||
+        fail "PageDown in a text field: the title is '$(title)'"
+    key Prior
+    wait_title 'step 19/64 extreme_point' && pass "PageUp too" || fail "PageUp in a text field: the title is '$(title)'"
+    quit_viewer
+else
+    fail "no window for the clicker"
+fi
+wait $VIEWER
+rc=$?
+[ $rc -eq 0 ] && pass "the clicker's viewer: exit 0" || fail "the clicker's viewer exited with $rc"
+trap - EXIT
+
 # Two runs side by side (view --compare): a thin shell, and its trace with a tolerance that
 # merges. Play stops where `hullscope diff` says they part, both views stand there, and the
 # differing elements are marked in magenta in both.
@@ -324,7 +366,7 @@ if [ -n "$part_a" ] && wait_window && wait_title 'shell.txt - step .* \| vs shel
     count_is "$left" -gt 20 && count_is "$right" -gt 20 &&
         pass "what differs is marked in both views ($left and $right pixels)" ||
         fail "the divergence marks: $left pixels on the left, $right on the right"
-    key Escape
+    quit_viewer
 else
     fail "no compared window (diff said '$part'): $(head -c 300 "$OUT/viewer_compare.err")"
 fi
@@ -341,16 +383,14 @@ VIEWER=$!
 trap cleanup EXIT
 if wait_window && wait_title 'needle_duplicates_1e17.txt - step'; then
     xdotool windowfocus --sync "$WID" 2>/dev/null || true
-    eval "$(xdotool getwindowgeometry --shell "$WID")"
-    xdotool mousemove $((X + 1194)) $((Y + 39)) click 1  # the Run tab
-    sleep 0.8
-    # Its "reduce" button, where the tab lays it out for this run at this window size.
-    xdotool mousemove $((X + 1208)) $((Y + 696)) click 1
+    click_at 1194 39  # the Run tab
+    sleep 0.5
+    click_at 1208 696  # its "reduce" button, where the tab lays it out for this run at this size
     wait_title 'reduced needle_duplicates_1e17.txt \(6 of 71 points\)' &&
         pass "Reduce this input opens the 6 points that still fail" ||
         fail "after reduce the title is '$(title)'"
     shot reduced
-    xdotool key --window "$WID" Escape
+    quit_viewer
 else
     fail "no window for the needle case"
 fi
