@@ -47,6 +47,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+find_package(GIF 5 REQUIRED)  # giflib: render --animate
 add_subdirectory(src/render)
 # The interactive viewer: GLFW + Dear ImGui around the renderer.
 add_subdirectory(ui)

@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "hullscope/gif_animation.hpp"
 #include "hullscope/headless.hpp"
 #include "hullscope/image.hpp"
 #include "hullscope/iterations.hpp"
@@ -54,7 +55,9 @@ extension (shot.png: shot-0012.png, ...). --sheet draws a contact sheet: up to
 --tiles frames (default 16) spread evenly over the run (or over A:B), in one
 image of --size; of a greedy run (--max-vertices, or a trace or stream that
 records one) and without --steps, the hull at 8, 16, 32, ... vertices and the
-last, to choose K by eye.
+last, to choose K by eye. --animate OUT.gif writes the steps of --steps A:B as
+one looping animated GIF instead, --fps frames a second (default 4), each
+frame the renderer's own reduced to 256 colours.
 
 --camera is a JSON object over the default framing of the points' bounding
 box, any of: {"yaw": -60, "pitch": 25, "distance": 4, "target": [0,0,0],
@@ -140,7 +143,8 @@ bool matches_golden(const Image& image, const std::string& golden_path, const st
 
 struct RenderCommand::Options {
     std::string input, step, event, steps, size = "1280x720", camera, out = "shot.png";
-    std::string compare, threshold = "0.2%", diff, caption_name;
+    std::string compare, threshold = "0.2%", diff, caption_name, animate;
+    double fps = 4;
     bool final_step = false, sheet = false, point_labels = false, face_labels = false, no_caption = false;
     std::size_t tiles = 16;
     BuildSettings build;
@@ -161,6 +165,8 @@ RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     event->excludes(fin)->excludes(steps);
     fin->excludes(steps);
     sub_->add_flag("--sheet", o.sheet, "one contact sheet of many steps (see --tiles)");
+    sub_->add_option("--animate", o.animate, "the steps of --steps A:B as one animated GIF")->option_text("GIF");
+    add_real_option(sub_, "--fps", o.fps, "--animate: frames a second (default 4)", 0.5, 50)->option_text("F");
     add_whole_option(sub_, "--tiles", o.tiles, "frames on a contact sheet (default 16)", 1, 256)->option_text("N");
     sub_->add_option("--size", o.size, "image size in pixels (default 1280x720)")->option_text("WxH");
     sub_->add_option("--camera", o.camera, "JSON over the default camera (see below)")->option_text("JSON");
@@ -189,6 +195,9 @@ int RenderCommand::run() const {
     if (o.sheet && !o.event.empty()) return usage("--sheet takes --steps A:B or the whole run, not --event");
     if (!o.compare.empty() && !o.sheet && !o.steps.empty())
         return usage("--compare takes one picture: --step, --event, --final or --sheet, not --steps");
+    if (!o.animate.empty() && (o.steps.empty() || o.sheet || !o.compare.empty()))
+        return usage("--animate takes --steps A:B (and no --sheet or --compare)");
+    if (o.animate.empty() && sub_->count("--fps") > 0) return usage("--fps goes with --animate GIF");
     if (o.compare.empty() && (!o.diff.empty() || sub_->count("--threshold") > 0))
         return usage("--diff and --threshold go with --compare GOLDEN.png");
     if (!o.event.empty()) {
@@ -324,6 +333,31 @@ int RenderCommand::run() const {
 
     Camera camera;
     if (std::string e = camera_for(size->w, size->h, camera); !e.empty()) return usage(e);
+    if (!o.animate.empty()) {
+        // Frame by frame into the file, none kept; the file appears only when whole.
+        GifAnimation animation(o.animate, size->w, size->h, o.fps);  // WriteError: exit 1, in main
+        const auto t0 = Clock::now();
+        const double c0 = cpu_now();
+        double encode_ms = 0;
+        for (std::size_t k : chosen) {
+            replay.seek(k);
+            Frame frame = scenes.build(frame_options, scenes.space(camera));
+            const Image image = renderer->render(frame.scene, frame.overlay, camera, size->w, size->h);
+            const auto e0 = Clock::now();
+            animation.add(image);
+            encode_ms += ms_since(e0);
+        }
+        const std::size_t bytes = animation.finish();
+        const double ms = ms_since(t0), cpu = cpu_now() - c0;
+        nlohmann::ordered_json line = {{"out", o.animate},        {"frames", chosen.size()}, {"first_step", chosen.front()},
+                                       {"last_step", chosen.back()}, {"fps", o.fps},       {"width", size->w},
+                                       {"height", size->h},       {"bytes", bytes},
+                                       {"ms", std::round(ms * 100) / 100},
+                                       {"encode_ms", std::round(encode_ms * 100) / 100},
+                                       {"cpu_ms", std::round(cpu * 100) / 100}};
+        std::cout << line.dump() << std::endl;
+        return kDone;
+    }
     const bool many = !o.steps.empty();
     for (std::size_t k : chosen) {
         replay.seek(k);

@@ -51,6 +51,7 @@ add_library(hullscope_render
   runtime_library.cpp
   osmesa_context.cpp
   image.cpp
+  gif_animation.cpp
   camera.cpp
   renderer.cpp
   overlay.cpp
@@ -65,7 +66,7 @@ target_include_directories(hullscope_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_include_directories(hullscope_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(hullscope_render
   PUBLIC hullscope_core hullscope_replay glm::glm hullscope_imgui_gl3
-  PRIVATE PkgConfig::LIBPNG nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::LIBPNG GIF::GIF nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # LeakSanitizer reads every thread's dynamic TLS when it checks for leaks at exit, and with
 # libOSMesa opened at run time it crashed there, on a slot not yet set (Mesa and LLVM keep
 # much in thread-locals), in test_render under ctest. Sanitizer builds therefore load it at

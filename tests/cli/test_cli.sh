@@ -455,9 +455,10 @@ write_cmd() {
     trace) echo "$HS" trace "$TMP/w.txt" --out "$2" ;;
     png) echo "$HS" render "$TMP/w.trace" --size 900x900 --out "$2" ;;
     sheet) echo "$HS" render "$TMP/w.trace" --sheet --tiles 4 --size 900x900 --out "$2" ;;
+    gif) echo "$HS" render "$TMP/w.trace" --steps 0:6 --animate "$2" --size 900x900 ;;
     esac
 }
-ext_of() { case $1 in off | obj | json | trace | png) echo "$1" ;; gen) echo txt ;; sheet) echo png ;; esac; }
+ext_of() { case $1 in off | obj | json | trace | png | gif) echo "$1" ;; gen) echo txt ;; sheet) echo png ;; esac; }
 # no_partial NAME DIR: nothing under DIR but what was there before (no target, no temporary).
 no_partial() {
     local left
@@ -465,7 +466,7 @@ no_partial() {
     [[ -z "$left" ]] && pass "$1: no file left" || fail "$1: no file left" "found: $left"
 }
 mkdir -p "$TMP/limit" "$TMP/keep"
-for kind in off obj json gen trace png sheet; do
+for kind in off obj json gen trace png sheet gif; do
     ext=$(ext_of $kind)
     # A file-size limit (the kernel refuses writes past 16 KiB) stands in for a full disk anywhere.
     run "$kind: write past a 16 KiB limit" 1 bash -c 'trap "" XFSZ; ulimit -f 16; exec "$@"' _ $(write_cmd $kind "$TMP/limit/out.$ext") &&
@@ -496,7 +497,7 @@ for kind in off obj json gen trace png sheet; do
 done
 # A real full filesystem where one can be mounted (root, and a kernel that lets us).
 if mkdir -p "$TMP/full" && mount -t tmpfs -o size=64k tmpfs "$TMP/full" 2>/dev/null; then
-    for kind in obj gen trace png; do
+    for kind in obj gen trace png gif; do
         ext=$(ext_of $kind)
         run "$kind: a full 64 KiB tmpfs" 1 $(write_cmd $kind "$TMP/full/out.$ext") &&
             expect "$kind on a full tmpfs: the reason" '"No space left on device" in err'
@@ -782,6 +783,29 @@ run "render --step with --event" 2 "$HS" render "$DATA/cube8.xyz" --step 1 --eve
 run "render of a missing file" 3 "$HS" render "$TMP/no-such-file.xyz" --out "$TMP/x.png"
 run "render --out into a missing folder" 1 "$HS" render "$DATA/cube8.xyz" --size 64x64 --out "$TMP/no-such-dir/x.png" &&
     expect "render --out: the file named" '"no-such-dir/x.png" in err'
+
+# ---- render --animate: a step range as one animated GIF (issue 16) ----------------------------
+"$HS" trace "$DATA/cube8.txt" --out "$TMP/cube8.trace" >/dev/null 2>&1
+run "render --steps 8:17 --animate" 0 "$HS" render "$TMP/cube8.trace" --steps 8:17 --animate "$TMP/a.gif" --fps 5 --size 320x200 &&
+    expect "--animate: ten frames, their steps, the size, the bytes" \
+        'last["frames"] == 10 and last["first_step"] == 8 and last["last_step"] == 17 and last["width"] == 320
+         and last["bytes"] == __import__("os").path.getsize("'"$TMP/a.gif"'") and len(lines) == 1'
+head -c 6 "$TMP/a.gif" | grep -q GIF89a && pass "--animate: a GIF89a file" || fail "--animate: a GIF89a file"
+if command -v identify >/dev/null; then
+    frames=$(identify -format '%T %wx%h\n' "$TMP/a.gif" 2>/dev/null | sort | uniq -c | tr -s ' ')
+    [[ "$frames" == " 10 20 320x200" ]] && pass "--animate: 10 frames of 320x200, 20 hundredths of a second each" ||
+        fail "--animate: the frames are '$frames'"
+    run "render --step 12, the same frame as a PNG" 0 "$HS" render "$TMP/cube8.trace" --step 12 --size 320x200 --out "$TMP/a12.png"
+    convert "$TMP/a.gif[4]" "$TMP/a12-from-gif.png" 2>/dev/null
+    d=$(compare -metric AE -fuzz 12% "$TMP/a12.png" "$TMP/a12-from-gif.png" null: 2>&1 | cut -d' ' -f1)
+    [[ "$d" =~ ^[0-9]+$ ]] && ((d < 640)) && pass "--animate: frame 5 is step 12's picture within 256 colours ($d of 64000 pixels)" ||
+        fail "--animate: frame 5 differs from step 12's picture in '$d' pixels"
+fi
+run "render --animate without --steps" 2 "$HS" render "$TMP/cube8.trace" --animate "$TMP/b.gif" &&
+    expect "--animate needs --steps: said" '"--animate takes --steps A:B" in err'
+run "render --fps 0" 2 "$HS" render "$TMP/cube8.trace" --steps 0:3 --animate "$TMP/b.gif" --fps 0
+run "render --fps without --animate" 2 "$HS" render "$TMP/cube8.trace" --steps 0:3 --fps 4
+[[ ! -e "$TMP/b.gif" ]] && pass "--animate refused: no file" || fail "--animate refused: no file"
 
 # ---- render at extreme scales and cameras (issue 14): never a crash, bad cameras refused -------
 
