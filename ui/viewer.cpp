@@ -18,6 +18,7 @@
 #include <imgui_stdlib.h>
 #include <nlohmann/json.hpp>
 
+#include "hullscope/gif_animation.hpp"
 #include "hullscope/gl_api.hpp"
 #include "hullscope/imgui_gl.hpp"
 #include "hullscope/output_file.hpp"
@@ -149,9 +150,15 @@ private:
     void view_input();
     void keys();
     void draw_view();
-    void screenshot();
     // Saving (run_export.hpp): the dialog asks where, then save_to writes what was asked.
-    enum class Saving { Trace, Points, Hull };
+    enum class Saving { Trace, Points, Hull, Screenshot, Animation };
+    // Pictures out (the Display tab, File > Screenshot): at the size chosen, the animation of
+    // the steps chosen at its frame rate.
+    int export_size_ = 0;  // kExportSizes: as render, the view's, 1920x1080
+    int animate_from_ = 0, animate_to_ = 0;
+    double animate_fps_ = 4;
+    std::pair<int, int> export_pixels() const;
+    Image picture(int w, int h);
     Saving saving_ = Saving::Trace;
     std::vector<int> saving_points_;  // Saving::Points: the ids, and what they are, for the notice
     std::string saving_what_;
@@ -865,7 +872,7 @@ void Viewer::menu_bar() {
             RunRequest r;
             loader_.start(r);
         }
-        if (ImGui::MenuItem("Screenshot", nullptr, false, run_.has_value())) screenshot();
+        if (ImGui::MenuItem("Screenshot...", nullptr, false, run_.has_value())) ask_save(Saving::Screenshot);
         ImGui::Separator();
         if (ImGui::MenuItem("Save the run as a trace...", "Ctrl+S", false, run_.has_value())) ask_save(Saving::Trace);
         if (ImGui::MenuItem("Save the points...", nullptr, false, run_.has_value()))
@@ -1616,8 +1623,29 @@ void Viewer::display_tab() {
         ImGui::TextDisabled("(%zu labels: slow and crowded)", run_->replay->points().size());
     if (ImGui::Checkbox("caption and legend", &show_overlay_)) view_dirty_ = true;
     if (changed) frame_dirty_ = true;
-    ImGui::Separator();
-    if (ImGui::Button("screenshot (what `hullscope render` writes)", ImVec2(-1, 0)) && run_) screenshot();
+    section("export");
+    const char* sizes[] = {"1280x720, as `hullscope render`", "the view's size", "1920x1080"};
+    ImGui::SetNextItemWidth(-1);
+    ImGui::Combo("##export size", &export_size_, sizes, 3);
+    ImGui::BeginDisabled(!run_);
+    if (ImGui::Button("screenshot (PNG)...", ImVec2(-1, 0))) ask_save(Saving::Screenshot);
+    if (run_) {
+        const int last = static_cast<int>(run_->replay->step_count() - 1);
+        if (animate_to_ <= 0 || animate_to_ > last) animate_from_ = static_cast<int>(run_->replay->step()),
+                                                    animate_to_ = std::min(last, animate_from_ + 99);
+        int range[2] = {animate_from_, animate_to_};
+        ImGui::SetNextItemWidth(160);
+        if (ImGui::InputInt2("steps", range)) {
+            animate_from_ = std::clamp(range[0], 0, last);
+            animate_to_ = std::clamp(range[1], animate_from_, last);
+        }
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(60);
+        ImGui::InputDouble("fps", &animate_fps_, 0, 0, "%g");
+        animate_fps_ = std::isfinite(animate_fps_) ? std::clamp(animate_fps_, 0.5, 50.0) : 4;
+    }
+    if (ImGui::Button("animation of those steps (GIF)...", ImVec2(-1, 0))) ask_save(Saving::Animation);
+    ImGui::EndDisabled();
 }
 
 void Viewer::camera_tab() {
@@ -1986,32 +2014,27 @@ void Viewer::draw_still_parts(const Frame& frame, OffscreenTarget& target, int w
     view_draw_ms_ = ms_between(t0, Clock::now());
 }
 
-void Viewer::screenshot() {
-    if (!run_) return;
-    // The frame `hullscope render` draws: 1280x720, caption and legend, this camera.
-    constexpr int w = 1280, h = 720;
-    if (full_stale_ || frame_dirty_ || !frame_space_serves(frame_.scene.space, camera_)) {
-        FrameOptions o = frame_options_;
-        o.selected_point = selected_point_, o.selected_face = selected_face_;
-        frame_ = scenes_->build(o, scenes_->space(camera_));
-        full_stale_ = false;
+// The size a picture is exported at: render's 1280x720, the view's, or 1920x1080.
+std::pair<int, int> Viewer::export_pixels() const {
+    if (export_size_ == 1) {
+        const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+        return {std::max(16, static_cast<int>(view_.w * scale.x)), std::max(16, static_cast<int>(view_.h * scale.y))};
     }
+    return export_size_ == 2 ? std::pair{1920, 1080} : std::pair{1280, 720};
+}
+
+// The current step as `hullscope render` draws it at w x h: this camera, these toggles, the
+// caption and legend.
+Image Viewer::picture(int w, int h) {
+    FrameOptions o = frame_options_;
+    o.selected_point = selected_point_, o.selected_face = selected_face_;
+    const Frame frame = scenes_->build(o, scenes_->space(camera_));
     OffscreenTarget target(gl_, w, h);
     target.bind();
-    Camera camera = camera_;
-    renderer_->draw(frame_.scene, camera, w, h);
-    overlay_->draw(frame_.overlay, camera, w, h);
-    const Image image = target.read();
-    // A name of its own: a second shot of the same step does not overwrite the first.
-    char name[160];
-    std::snprintf(name, sizeof name, "hullscope-step%05zu.png", run_->replay->step());
-    std::error_code ec;  // an unreadable directory: the first name, and write_png says why
-    for (int k = 2; std::filesystem::exists(name, ec) && k < 10000; ++k)
-        std::snprintf(name, sizeof name, "hullscope-step%05zu-%d.png", run_->replay->step(), k);
-    std::string error;
-    if (write_png(name, image, &error)) notify(std::string("wrote ") + name, false);
-    else notify(error, true);
-    view_dirty_ = true;
+    renderer_->draw(frame.scene, camera_, w, h);
+    overlay_->draw(frame.overlay, camera_, w, h);
+    view_dirty_ = true;  // the window's framebuffer is bound again at the next draw
+    return target.read();
 }
 
 // A name to offer for a file made from the run: its input's name without the extension, or
@@ -2038,6 +2061,20 @@ void Viewer::ask_save(Saving what, std::vector<int> points, std::string what_tex
                               stem + "-points.txt");
             break;
         case Saving::Hull: file_dialog_.save("Save the hull at step " + step + ": .off, .obj, .json or .hull", stem + "-step" + step + ".off"); break;
+        case Saving::Screenshot: {
+            const auto [w, h] = export_pixels();
+            file_dialog_.save("Save the picture of step " + step + " (" + std::to_string(w) + "x" + std::to_string(h) + ", PNG)",
+                              stem + "-step" + step + ".png");
+            break;
+        }
+        case Saving::Animation: {
+            const auto [w, h] = export_pixels();
+            file_dialog_.save("Save steps " + std::to_string(animate_from_) + " to " + std::to_string(animate_to_) + " (" +
+                                  std::to_string(w) + "x" + std::to_string(h) + ", " + number_text(animate_fps_, 3) +
+                                  " fps, GIF)",
+                              stem + "-steps" + std::to_string(animate_from_) + "-" + std::to_string(animate_to_) + ".gif");
+            break;
+        }
     }
 }
 
@@ -2056,6 +2093,41 @@ void Viewer::save_to(const std::string& path) {
                 save_points(path, replay, saving_points_, run_->options.input_dimension);
                 notify("wrote " + path + ": " + saving_what_ + " (" + std::to_string(saving_points_.size()) + ")", false);
                 break;
+            case Saving::Screenshot: {
+                const auto [w, h] = export_pixels();
+                std::string error;
+                if (!write_png(path, picture(w, h), &error)) throw WriteError(error);
+                notify("wrote " + path + ": step " + std::to_string(replay.step()) + " at " + std::to_string(w) + "x" +
+                           std::to_string(h),
+                       false);
+                break;
+            }
+            case Saving::Animation: {
+                // Frame by frame, the replay moved through the steps and back where it stood.
+                const auto [w, h] = export_pixels();
+                Replay& moving = *run_->replay;
+                const std::size_t stood = moving.step();
+                const auto t0 = Clock::now();
+                GifAnimation animation(path, w, h, animate_fps_);
+                try {
+                    for (int k = animate_from_; k <= animate_to_; ++k) {
+                        moving.seek(static_cast<std::size_t>(k));
+                        animation.add(picture(w, h));
+                    }
+                } catch (...) {
+                    moving.seek(stood);
+                    frame_dirty_ = true;
+                    throw;
+                }
+                moving.seek(stood);
+                frame_dirty_ = true;
+                const std::size_t bytes = animation.finish();
+                notify("wrote " + path + ": " + std::to_string(animation.frames()) + " frames at " + std::to_string(w) +
+                           "x" + std::to_string(h) + ", " + std::to_string(bytes / 1024) + " KiB, in " +
+                           number_text(ms_between(t0, Clock::now()) / 1000, 3) + " s",
+                       false);
+                break;
+            }
             case Saving::Hull:
                 save_hull(path, replay);
                 notify("wrote " + path + ": the hull at step " + std::to_string(replay.step()) + " (" +

@@ -336,6 +336,48 @@ rc=$?
 [ $rc -eq 0 ] && pass "the clicker's viewer: exit 0" || fail "the clicker's viewer exited with $rc"
 trap - EXIT
 
+# Pictures out (the Display tab): a screenshot at render's size, and steps 12 to 64 (the range
+# it offers from the step shown) as an animated GIF, each to the file the save dialog is told.
+save_by_click() {  # X Y PATH SECONDS: the button at X Y opens the save dialog; waits for PATH
+    click_at "$1" "$2"
+    sleep 0.6
+    key ctrl+a
+    xdotool type --delay 15 "$3"
+    key Return
+    for _ in $(seq 1 $(($4 * 10))); do [ -s "$3" ] && return 0; sleep 0.1; done
+    return 1
+}
+env "${VIEW_ENV[@]}" "$HS" view --step 12 --quit-after 90 >"$OUT/viewer_export.out" 2>"$OUT/viewer_export.err" &
+VIEWER=$!
+trap cleanup EXIT
+if wait_window && wait_title 'demo - step 12/64 horizon'; then
+    xdotool windowfocus --sync "$WID" 2>/dev/null || true
+    click_at 1243 39  # the Display tab
+    sleep 0.5
+    if save_by_click 1208 522 "$OUT/picture.png" 10; then
+        size=$(identify -format '%wx%h' "$OUT/picture.png" 2>/dev/null)
+        [ "$size" = 1280x720 ] && pass "the screenshot button writes the chosen file at 1280x720" ||
+            fail "the screenshot is '$size'"
+    else
+        fail "the screenshot button wrote no file"
+    fi
+    if save_by_click 1208 572 "$OUT/steps.gif" 60; then
+        frames=$(identify -format '%wx%h\n' "$OUT/steps.gif" 2>/dev/null | sort | uniq -c | tr -s ' ')
+        [ "$frames" = " 53 1280x720" ] && pass "the animation button writes steps 12 to 64, 53 frames of 1280x720" ||
+            fail "the animation's frames: '$frames'"
+        title | grep -q 'step 12/64 horizon' && pass "and the view stands where it stood" || fail "after the animation the title is '$(title)'"
+    else
+        fail "the animation button wrote no file"
+    fi
+    quit_viewer
+else
+    fail "no window for the exports"
+fi
+wait $VIEWER
+rc=$?
+[ $rc -eq 0 ] && pass "the exporting viewer: exit 0" || fail "the exporting viewer exited with $rc: $(head -c 300 "$OUT/viewer_export.err")"
+trap - EXIT
+
 # Two runs side by side (view --compare): a thin shell, and its trace with a tolerance that
 # merges. Play stops where `hullscope diff` says they part, both views stand there, and the
 # differing elements are marked in magenta in both.
