@@ -302,6 +302,21 @@ d=$(compare -metric AE -fuzz 8% "$OUT/view_c300.png[$BELOW_CAPTION]" "$OUT/view_
     fail "the cube scaled by 2^63 differs from the cube in ${d:-?} pixels"
 
 quit_viewer() { key ctrl+q; sleep 0.5; key Return; }
+# start_viewer NAME ARGS...: `view ARGS` in the background, its output in $OUT/viewer_NAME.*
+start_viewer() {
+    local name=$1
+    shift
+    env "${VIEW_ENV[@]}" "$HS" view "$@" >"$OUT/viewer_$name.out" 2>"$OUT/viewer_$name.err" &
+    VIEWER=$!
+    trap cleanup EXIT
+}
+# end_viewer NAME: waits for it, which must exit 0.
+end_viewer() {
+    wait $VIEWER
+    local rc=$?
+    [ $rc -eq 0 ] && pass "the $1 viewer: exit 0" || fail "the $1 viewer exited with $rc: $(head -c 300 "$OUT/viewer_$1.err")"
+    trap - EXIT
+}
 # A click at window coordinates X Y, in steps ImGui 1.86 sees apart: it reads the mouse once a
 # frame, so a move, a press and a release in one frame would be no click on the place moved to.
 click_at() {
@@ -312,10 +327,7 @@ click_at() {
 # The clicker at the lecture's pace (--granularity decisions): PageDown passes over the
 # bookkeeping (faces deleted and made, points moved, the next stage) to the next decision, and
 # still steps while a text field (the event list's search) has the keyboard.
-env "${VIEW_ENV[@]}" "$HS" view --step 12 --granularity decisions --quit-after 30 >"$OUT/viewer_clicker.out" \
-    2>"$OUT/viewer_clicker.err" &
-VIEWER=$!
-trap cleanup EXIT
+start_viewer clicker --step 12 --granularity decisions --quit-after 30
 if wait_window && wait_title 'demo - step 12/64 horizon'; then
     xdotool windowfocus --sync "$WID" 2>/dev/null || true
     key Next
@@ -331,10 +343,7 @@ if wait_window && wait_title 'demo - step 12/64 horizon'; then
 else
     fail "no window for the clicker"
 fi
-wait $VIEWER
-rc=$?
-[ $rc -eq 0 ] && pass "the clicker's viewer: exit 0" || fail "the clicker's viewer exited with $rc"
-trap - EXIT
+end_viewer clicker
 
 # Pictures out (the Display tab): a screenshot at render's size, and steps 12 to 64 (the range
 # it offers from the step shown) as an animated GIF, each to the file the save dialog is told.
@@ -347,9 +356,7 @@ save_by_click() {  # X Y PATH SECONDS: the button at X Y opens the save dialog; 
     for _ in $(seq 1 $(($4 * 10))); do [ -s "$3" ] && return 0; sleep 0.1; done
     return 1
 }
-env "${VIEW_ENV[@]}" "$HS" view --step 12 --quit-after 90 >"$OUT/viewer_export.out" 2>"$OUT/viewer_export.err" &
-VIEWER=$!
-trap cleanup EXIT
+start_viewer export --step 12 --quit-after 90
 if wait_window && wait_title 'demo - step 12/64 horizon'; then
     xdotool windowfocus --sync "$WID" 2>/dev/null || true
     click_at 1243 39  # the Display tab
@@ -373,10 +380,7 @@ if wait_window && wait_title 'demo - step 12/64 horizon'; then
 else
     fail "no window for the exports"
 fi
-wait $VIEWER
-rc=$?
-[ $rc -eq 0 ] && pass "the exporting viewer: exit 0" || fail "the exporting viewer exited with $rc: $(head -c 300 "$OUT/viewer_export.err")"
-trap - EXIT
+end_viewer export
 
 # Two runs side by side (view --compare): a thin shell, and its trace with a tolerance that
 # merges. Play stops where `hullscope diff` says they part, both views stand there, and the
@@ -390,10 +394,7 @@ magenta() {  # SHOT REGION: pixels of the divergence marks' colour (rgb 255 64 2
     convert "$OUT/$1.png[$2]" -fuzz 10% -fill black +opaque 'rgb(255,64,220)' -fill white -opaque 'rgb(255,64,220)' \
         -format '%[fx:round(mean*w*h)]' info: 2>/dev/null
 }
-env "${VIEW_ENV[@]}" "$HS" view "$OUT/shell.txt" --compare "$OUT/shell_eps.trace" --speed 2000 --quit-after 40 \
-    >"$OUT/viewer_compare.out" 2>"$OUT/viewer_compare.err" &
-VIEWER=$!
-trap cleanup EXIT
+start_viewer compare "$OUT/shell.txt" --compare "$OUT/shell_eps.trace" --speed 2000 --quit-after 40
 if [ -n "$part_a" ] && wait_window && wait_title 'shell.txt - step .* \| vs shell_eps.trace step'; then
     pass "view --compare: both runs open, the title names the other and its step"
     xdotool windowfocus --sync "$WID" 2>/dev/null || true
@@ -412,17 +413,12 @@ if [ -n "$part_a" ] && wait_window && wait_title 'shell.txt - step .* \| vs shel
 else
     fail "no compared window (diff said '$part'): $(head -c 300 "$OUT/viewer_compare.err")"
 fi
-wait $VIEWER
-rc=$?
-[ $rc -eq 0 ] && pass "the comparing viewer: exit 0" || fail "the comparing viewer exited with $rc: $(head -c 300 "$OUT/viewer_compare.err")"
-trap - EXIT
+end_viewer compare
 
 # "Reduce this input" (the Run tab): the fuzzer's open case shrunk in the background to the six
 # points `hullscope reduce` finds, and opened in its place.
 NEEDLE=$(realpath "$(dirname "$0")/../data/open/needle_duplicates_1e17.txt")
-env "${VIEW_ENV[@]}" "$HS" view "$NEEDLE" --quit-after 40 >"$OUT/viewer_reduce.out" 2>"$OUT/viewer_reduce.err" &
-VIEWER=$!
-trap cleanup EXIT
+start_viewer reduce "$NEEDLE" --quit-after 40
 if wait_window && wait_title 'needle_duplicates_1e17.txt - step'; then
     xdotool windowfocus --sync "$WID" 2>/dev/null || true
     click_at 1194 39  # the Run tab
@@ -436,10 +432,7 @@ if wait_window && wait_title 'needle_duplicates_1e17.txt - step'; then
 else
     fail "no window for the needle case"
 fi
-wait $VIEWER
-rc=$?
-[ $rc -eq 0 ] && pass "the reducing viewer: exit 0" || fail "the reducing viewer exited with $rc: $(head -c 300 "$OUT/viewer_reduce.err")"
-trap - EXIT
+end_viewer reduce
 
 if [ $failures -gt 0 ]; then
     echo "$failures check(s) failed; screenshots and the viewer's log are in $OUT"
