@@ -121,12 +121,15 @@ count_is "$d" -lt 200 && pass "stepping back gives step 8's picture again ($d pi
     fail "step 8 drawn again differs in $d pixels"
 
 # Saving: Ctrl+S the run as a trace, Ctrl+E the hull at this step, each where the dialog is told.
+# A key held across frames: ImGui 1.86 reads the keys once a frame, so a press and a release in
+# one frame (a slow one, under the sanitizers) would be lost to a text field.
+press() { xdotool keydown --clearmodifiers "$1" sleep 0.25 keyup "$1"; }
 save_as() {  # KEY PATH: opens the save dialog, replaces the offered name with PATH, saves
     key "$1"
     sleep 0.6
-    key ctrl+a
+    press ctrl+a
     xdotool type --delay 15 "$2"
-    key Return
+    press Return
     for _ in $(seq 1 50); do [ -s "$2" ] && return 0; sleep 0.1; done
     return 1
 }
@@ -350,9 +353,9 @@ end_viewer clicker
 save_by_click() {  # X Y PATH SECONDS: the button at X Y opens the save dialog; waits for PATH
     click_at "$1" "$2"
     sleep 0.6
-    key ctrl+a
+    press ctrl+a
     xdotool type --delay 15 "$3"
-    key Return
+    press Return
     for _ in $(seq 1 $(($4 * 10))); do [ -s "$3" ] && return 0; sleep 0.1; done
     return 1
 }
