@@ -198,7 +198,8 @@ count_is "$d" -gt 2000 && pass "a right drag pans the view ($d pixels differ)" |
 
 # A click in the view picks what is under it, and the inspector (the right panel) shows it.
 SIDE_REGION='370x500+1025+200'
-xdotool mousemove $cx $cy sleep 0.3 click 1
+# Pressed and released a frame or more apart: ImGui 1.86 reads the mouse once a frame.
+xdotool mousemove $cx $cy sleep 0.3 mousedown 1 sleep 0.15 mouseup 1
 shot picked
 d=$(pixels_differ pan picked "$SIDE_REGION")
 count_is "$d" -gt 500 && pass "a click in the view fills the inspector ($d pixels of the panel differ)" ||
@@ -213,7 +214,7 @@ d=$(differ picked focused)
 key ctrl+o
 sleep 0.5
 xdotool type --delay 20 "$OUT/bad.txt"
-key Return
+press Return
 wait_title 'demo - step 25/64 merge \(coplanar\) \[error\]' && pass "a bad file shows an error and the demo stays" ||
     fail "after opening bad.txt the title is '$(title)'"
 grep -q "could not open bad.txt: .*bad.txt" "$OUT/viewer.err" && pass "the reader's message: $(grep 'could not open' "$OUT/viewer.err")" ||
@@ -227,7 +228,7 @@ count_is "$r0" -ge 0 && count_is "$r1" -gt $((r0 + 200)) && pass "the error is o
 key ctrl+o
 sleep 0.5
 xdotool type --delay 20 "$OUT/cube8.txt"
-key Return
+press Return
 wait_title 'cube8.txt - step [0-9]+/[0-9]+' && pass "Ctrl+O opens cube8.txt" || fail "after opening cube8.txt the title is '$(title)'"
 shot cube8
 
