@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -45,56 +46,28 @@ EventLog renumber_faces(const EventLog& in, int shift) {
         return v;
     };
     const auto one = [shift](int f) { return f >= 0 ? f + shift : f; };
+    // Every face id an event carries, in the fields that carry them.
     for (const Event& event : in.events()) {
-        std::visit(Overloaded{
-                       [&](FacesCreatedEvent e) {
-                           const auto faces = moved(e.faces);
-                           e.faces = faces;
-                           out.on_event(e);
-                       },
-                       [&](FacesChangedEvent e) {
-                           const auto faces = moved(e.faces);
-                           e.faces = faces;
-                           out.on_event(e);
-                       },
-                       [&](FacesDeletedEvent e) {
-                           const auto faces = moved(e.faces);
-                           e.faces = faces;
-                           e.into = one(e.into);
-                           out.on_event(e);
-                       },
-                       [&](PointsMovedEvent e) {
-                           const auto faces = moved(e.faces);
-                           e.faces = faces;
-                           out.on_event(e);
-                       },
-                       [&](ExtremePointEvent e) {
-                           e.face = one(e.face);
-                           out.on_event(e);
-                       },
-                       [&](VisibleFacesEvent e) {
-                           const auto faces = moved(e.faces);
-                           e.faces = faces;
-                           out.on_event(e);
-                       },
-                       [&](HorizonEvent e) {
-                           std::vector<HorizonEdge> edges(e.edges.begin(), e.edges.end());
-                           for (HorizonEdge& h : edges) h.inside = one(h.inside), h.outside = one(h.outside);
-                           e.edges = edges;
-                           out.on_event(e);
-                       },
-                       [&](MergeEvent e) {
-                           const auto also = moved(e.also_absorbed);
-                           e.face = one(e.face), e.absorbed = one(e.absorbed), e.also_absorbed = also;
-                           out.on_event(e);
-                       },
-                       [&](InvertedFaceEvent e) {
-                           e.face = one(e.face), e.neighbor = one(e.neighbor);
-                           out.on_event(e);
-                       },
-                       [&](const auto& e) { out.on_event(e); },
-                   },
-                   event);
+        std::visit(
+            [&](auto e) {
+                std::vector<int> faces, also;
+                std::vector<HorizonEdge> edges;
+                using E = decltype(e);
+                if constexpr (requires { requires std::is_same_v<decltype(E::faces), std::span<const int>>; })
+                    faces = moved(e.faces), e.faces = faces;
+                if constexpr (requires { e.face; }) e.face = one(e.face);
+                if constexpr (requires { e.into; }) e.into = one(e.into);
+                if constexpr (requires { e.absorbed; }) e.absorbed = one(e.absorbed);
+                if constexpr (requires { e.also_absorbed; }) also = moved(e.also_absorbed), e.also_absorbed = also;
+                if constexpr (requires { e.neighbor; }) e.neighbor = one(e.neighbor);
+                if constexpr (requires { requires std::is_same_v<decltype(E::edges), std::span<const HorizonEdge>>; }) {
+                    edges.assign(e.edges.begin(), e.edges.end());
+                    for (HorizonEdge& h : edges) h.inside = one(h.inside), h.outside = one(h.outside);
+                    e.edges = edges;
+                }
+                out.on_event(e);
+            },
+            event);
     }
     return out;
 }

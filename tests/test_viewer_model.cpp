@@ -275,7 +275,6 @@ TEST(InputReducer, ReducesAsReduceDoes) {
     request.points = input.points;
     InputReducer reducer;
     reducer.start(request);
-    EXPECT_TRUE(reducer.busy() || reducer.progress().points == input.points.size());
     const std::optional<ReduceOutcome> out = wait_for(reducer);
     ASSERT_TRUE(out.has_value());
     ASSERT_TRUE(out->error.empty()) << out->error;
@@ -294,6 +293,9 @@ TEST(InputReducer, ReducesAsReduceDoes) {
     EXPECT_EQ(out->smallest.points, direct.smallest.points);
     EXPECT_EQ(out->runs, direct.runs);
     EXPECT_LT(out->smallest.points.size(), input.points.size());
+    // The progress shown last is where it ended: that set, after those runs.
+    EXPECT_EQ(reducer.progress().points, out->smallest.points.size());
+    EXPECT_EQ(reducer.progress().runs, out->runs);
 
     request.points = gen::uniform_ball(500, 3);
     reducer.start(request);

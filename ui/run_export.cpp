@@ -14,17 +14,6 @@ namespace hullscope::ui {
 
 namespace {
 
-// The face's plane now, or the last one it had (a face deleted, or not made yet: its first).
-std::optional<Plane> face_plane(const Replay& replay, int face) {
-    const Replay::State& s = replay.state();
-    if (s.face_live(face)) return s.face_by_id(face).plane;
-    const std::vector<ReplayFace> versions = replay.face_versions(face);
-    if (versions.empty()) return std::nullopt;
-    const auto at = std::find_if(versions.rbegin(), versions.rend(),
-                                 [&](const ReplayFace& v) { return v.polygon_step <= s.step(); });
-    return at != versions.rend() ? at->plane : versions.front().plane;
-}
-
 // A 2-D run's live edges chained into its polygon (counter-clockwise from the run's normal),
 // or nothing when they do not close into one loop at this step (between a deletion and the
 // edges that replace it).
@@ -47,6 +36,16 @@ std::optional<std::vector<int>> edge_loop(const std::vector<ReplayFace>& edges) 
 
 }  // namespace
 
+std::optional<ReplayFace> face_at_step(const Replay& replay, int face) {
+    const Replay::State& s = replay.state();
+    if (s.face_live(face)) return s.face_by_id(face);
+    const std::vector<ReplayFace> versions = replay.face_versions(face);
+    if (versions.empty()) return std::nullopt;
+    const auto at = std::find_if(versions.rbegin(), versions.rend(),
+                                 [&](const ReplayFace& v) { return v.polygon_step <= s.step(); });
+    return at != versions.rend() ? *at : versions.front();
+}
+
 std::vector<int> chosen_points(const Replay& replay, PointChoice choice, int face, double k) {
     const std::span<const Vec3> points = replay.points();
     std::vector<int> ids;
@@ -64,11 +63,12 @@ std::vector<int> chosen_points(const Replay& replay, PointChoice choice, int fac
             if ((status[i] == PointStatus::Assigned || status[i] == PointStatus::Outside) && faces[i] == face) ids.push_back(static_cast<int>(i));
         return ids;
     }
-    const std::optional<Plane> plane = face_plane(replay, face);
-    if (!plane) return ids;
+    const std::optional<ReplayFace> f = face_at_step(replay, face);
+    if (!f) return ids;
+    const Plane plane = f->plane;
     const double limit = k * s.tolerance();
     for (std::size_t i = 0; i < points.size(); ++i)
-        if (std::fabs(plane->distance(points[i])) <= limit) ids.push_back(static_cast<int>(i));
+        if (std::fabs(plane.distance(points[i])) <= limit) ids.push_back(static_cast<int>(i));
     return ids;
 }
 

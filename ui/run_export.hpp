@@ -3,6 +3,7 @@
 // as a mesh. The model of the File menu's and the inspector's Save entries; no window.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,6 +19,11 @@ enum class PointChoice {
               // left outside above it)
     Near,     // the points within k tolerances of the face's plane, either side
 };
+
+// Face `face` at the current step: live, its polygon now; else the last version set by now (a
+// deleted face as it was), or its first (a face not made yet); nothing for an id the run never
+// made. The polygon's span lasts until the replay moves.
+std::optional<ReplayFace> face_at_step(const Replay& replay, int face);
 
 // The ids of the points chosen at the replay's current step, ascending. `face` and `k` serve
 // Outside and Near (a face not live now has no outside set; Near uses its last plane).

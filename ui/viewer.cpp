@@ -97,6 +97,7 @@ public:
 private:
     // --- the run ---
     void poll_loader();
+    void said_unopened(const LoadedRun& loaded, const char* purpose);
     // "Reduce this input" (the Run tab): the predicate chosen, the reduction in the background.
     InputReducer reducer_;
     reduce::PredicateChoice reduce_choice_;
@@ -154,7 +155,7 @@ private:
     enum class Saving { Trace, Points, Hull, Screenshot, Animation };
     // Pictures out (the Display tab, File > Screenshot): at the size chosen, the animation of
     // the steps chosen at its frame rate.
-    int export_size_ = 0;  // kExportSizes: as render, the view's, 1920x1080
+    int export_size_ = 0;  // 0: render's 1280x720, 1: the view's size, 2: 1920x1080
     int animate_from_ = 0, animate_to_ = 0;
     double animate_fps_ = 4;
     std::pair<int, int> export_pixels() const;
@@ -532,13 +533,18 @@ ViewerResult Viewer::run() {
 // ---------------------------------------------------------------------------------------------
 // The run
 
+// A run that could not be made, said in the window and on standard error.
+void Viewer::said_unopened(const LoadedRun& loaded, const char* purpose) {
+    notify("could not open " + loaded.request.name() + purpose + ": " + loaded.error, true);
+    std::cerr << "hullscope view: " << message_ << '\n';
+}
+
 void Viewer::poll_loader() {
     std::optional<LoadedRun> loaded = loader_.take();
     if (!loaded) return;
     if (!loaded->error.empty()) {
         // The run shown stays as it was.
-        notify("could not open " + loaded->request.name() + ": " + loaded->error, true);
-        std::cerr << "hullscope view: " << message_ << '\n';
+        said_unopened(*loaded, "");
         if (!run_) first_error_ = message_;
         return;
     }
@@ -1858,11 +1864,7 @@ void Viewer::stop_compare() {
 void Viewer::poll_compare() {
     std::optional<LoadedRun> loaded = other_loader_.take();
     if (!loaded) return;
-    if (!loaded->error.empty()) {
-        notify("could not open " + loaded->request.name() + " to compare: " + loaded->error, true);
-        std::cerr << "hullscope view: " << message_ << '\n';
-        return;
-    }
+    if (!loaded->error.empty()) return said_unopened(*loaded, " to compare");
     other_ = std::move(loaded);
     other_scenes_ = std::make_unique<ReplayScene>(*other_->replay);
     other_dirty_ = true;
@@ -1916,13 +1918,8 @@ ExtraMarks Viewer::divergence_marks(bool b) const {
         if (p >= 0 && static_cast<std::size_t>(p) < points.size())
             marks.points.push_back({points[static_cast<std::size_t>(p)], "differs", colour});
     for (int f : b ? d.faces_b : d.faces_a) {
-        std::vector<int> polygon;
-        if (r.state().face_live(f)) {
-            const std::span<const int> live = r.state().face_by_id(f).polygon;
-            polygon.assign(live.begin(), live.end());
-        } else if (const std::vector<ReplayFace> versions = r.face_versions(f); !versions.empty()) {
-            polygon.assign(versions.back().polygon.begin(), versions.back().polygon.end());
-        }
+        const std::optional<ReplayFace> face = face_at_step(r, f);
+        const std::span<const int> polygon = face ? face->polygon : std::span<const int>();
         for (std::size_t i = 0; i < polygon.size(); ++i) {
             const auto u = static_cast<std::size_t>(polygon[i]), v = static_cast<std::size_t>(polygon[(i + 1) % polygon.size()]);
             if (u < points.size() && v < points.size()) marks.lines.push_back({points[u], points[v], colour});

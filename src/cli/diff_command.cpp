@@ -18,6 +18,7 @@
 #include "hullscope/replay.hpp"
 #include "hullscope/reduce/qhull_predicate.hpp"
 #include "hullscope/run_diff.hpp"
+#include "hullscope/text.hpp"
 #include "hullscope/trace_io.hpp"
 
 #include "build_input.hpp"
@@ -60,16 +61,6 @@ as diff(1) does.)";
 std::string program(const Run& run) {
     return run.from_stream ? run.writer_version.substr(0, run.writer_version.find(' ')) : "hullscope";
 }
-
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
-
-std::string events(std::size_t n) { return std::to_string(n) + (n == 1 ? " event" : " events"); }
-
-std::size_t final_vertices(const RunDiff& d, bool b) { return b ? d.vertices_b : d.vertices_a; }
 
 nlohmann::ordered_json side_json(const Run& s, std::size_t events, std::size_t vertices) {
     return {{"source", s.source}, {"points", s.points.size()}, {"events", events}, {"vertices", vertices}};
@@ -115,7 +106,7 @@ nlohmann::ordered_json diff_json(const Run& a, const Run& b, const RunDiff& d) {
 void print_diff(std::ostream& out, const Run& a, const Run& b, const RunDiff& d) {
     const auto side = [&](const char* name, const Run& s, bool is_b) {
         out << name << ": " << s.source << ": " << s.points.size() << " points, " << (is_b ? d.events_b : d.events_a)
-            << " events, " << final_vertices(d, is_b) << " vertices\n";
+            << " events, " << (is_b ? d.vertices_b : d.vertices_a) << " vertices\n";
     };
     side("A", a, false);
     side("B", b, true);
@@ -131,17 +122,17 @@ void print_diff(std::ostream& out, const Run& a, const Run& b, const RunDiff& d)
     if (d.unmapped_points) out << d.unmapped_points << " points of B are at no position of A (shown as ?)\n";
     if (const auto& v = d.divergence) {
         out << "The runs part at step " << v->step_a << " of A (" << v->stage_name_a << ") and step " << v->step_b
-            << " of B (" << v->stage_name_b << "), after " << events(d.compared) << " alike: " << v->what << ": "
+            << " of B (" << v->stage_name_b << "), after " << plural(d.compared, "event", "events") << " alike: " << v->what << ": "
             << v->detail << '\n';
     } else {
-        out << "The runs agree: " << events(d.compared) << " alike\n";
+        out << "The runs agree: " << plural(d.compared, "event", "events") << " alike\n";
     }
     if (d.same_hull()) {
         out << "The final hulls have the same " << d.vertices_a << " vertices\n";
         return;
     }
     out << "The final hulls differ: " << d.only_in_a.size() << " vertices of A only, " << d.only_in_b.size()
-        << " of B only (within tolerance: within " << number(d.limit) << " of the other hull)\n";
+        << " of B only (within tolerance: within " << number_text(d.limit) << " of the other hull)\n";
     const auto list = [&](const std::vector<HullVertexDifference>& diffs, const char* name, const char* other,
                           bool is_b) {
         const std::size_t shown = std::min<std::size_t>(diffs.size(), 20);
@@ -149,7 +140,7 @@ void print_diff(std::ostream& out, const Run& a, const Run& b, const RunDiff& d)
             const HullVertexDifference& v = diffs[i];
             out << "  " << name << "'s point " << v.point;
             if (is_b && v.point_a != v.point) out << " (A's " << (v.point_a >= 0 ? std::to_string(v.point_a) : "none") << ")";
-            out << ": " << number(std::fabs(v.distance)) << (v.distance > 0 ? " outside " : " inside ") << other
+            out << ": " << number_text(std::fabs(v.distance)) << (v.distance > 0 ? " outside " : " inside ") << other
                 << "'s hull" << (v.within_tolerance ? " (within tolerance)" : "") << '\n';
         }
         if (diffs.size() > shown) out << "  and " << diffs.size() - shown << " more (--json lists them all)\n";
@@ -187,15 +178,15 @@ void print_qhull(std::ostream& out, const Run& a, const reduce::QhullComparison&
     }
     if (c.differences.empty()) {
         out << "hullscope and Qhull agree: " << c.ours << " and " << c.theirs << " vertices, none farther than "
-            << number(c.limit) << " from the other hull\n";
+            << number_text(c.limit) << " from the other hull\n";
         return;
     }
     out << "hullscope and Qhull differ: " << c.ours << " and " << c.theirs << " vertices, " << c.differences.size()
-        << " of one only farther than " << number(c.limit) << " from the other hull\n";
+        << " of one only farther than " << number_text(c.limit) << " from the other hull\n";
     for (std::size_t i = 0; i < std::min<std::size_t>(c.differences.size(), 20); ++i) {
         const auto& v = c.differences[i];
         out << "  point " << v.point << ": a vertex of " << (v.hullscope_only ? "hullscope's" : "Qhull's")
-            << " hull only, " << number(std::fabs(v.distance)) << (v.distance > 0 ? " outside " : " inside ")
+            << " hull only, " << number_text(std::fabs(v.distance)) << (v.distance > 0 ? " outside " : " inside ")
             << (v.hullscope_only ? "Qhull's" : "hullscope's") << '\n';
     }
 }
@@ -289,12 +280,12 @@ int DiffCommand::run() const {
         std::vector<Vec3> points;
         points.reserve(order.size());
         for (int i : order) points.push_back(a.points[static_cast<std::size_t>(i)] * o.scale + offset);
-        if (o.scale != 1) how += ", scaled by " + number(o.scale);
-        if (o.offset != 0) how += ", moved by " + number(o.offset);
+        if (o.scale != 1) how += ", scaled by " + number_text(o.scale);
+        if (o.offset != 0) how += ", moved by " + number_text(o.offset);
         HullOptions b_options = a.options;
         b_options.tolerance *= o.scale;  // an explicit tolerance goes with the points (0 stays derived)
         o.build.apply(b_options);
-        if (o.build.eps > 0) how += ", --eps " + number(o.build.eps);
+        if (o.build.eps > 0) how += ", --eps " + number_text(o.build.eps);
         if (o.build.max_vertices > 0) how += ", --max-vertices " + std::to_string(o.build.max_vertices);
         b = build_run(std::move(points), a.input_dimension, o.a + " (" + how + ")", b_options);
         options.b_to_a = std::move(order);

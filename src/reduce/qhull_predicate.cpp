@@ -5,13 +5,12 @@
 #include <cstdio>
 
 #include "hullscope/qhull_reference.hpp"
+#include "hullscope/text.hpp"
 #include "hullscope/validate.hpp"
 
 namespace hullscope::reduce {
 
 namespace {
-
-bool position_less(Vec3 a, Vec3 b) { return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z; }
 
 std::vector<Vec3> sorted_positions(std::span<const Vec3> points, std::span<const int> vertices) {
     std::vector<Vec3> out;
@@ -31,12 +30,6 @@ void one_sided(std::span<const Vec3> points, std::span<const int> one, std::span
         const double d = max_plane_distance(other_planes, p);
         if (std::fabs(d) > limit) out.push_back({static_cast<std::size_t>(v), hullscope_only, d});
     }
-}
-
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
 }
 
 // The points on the two axes other than `axis`, in hullscope's order (x, y of the result).
@@ -130,7 +123,7 @@ bool VerticesDifferFromQhull::fails(std::span<const Vec3> points) {
         return true;
     }
     if (c.differences.empty()) {
-        finding_ = "the " + dims + " hulls have the same vertices within " + number(c.limit) + " (" +
+        finding_ = "the " + dims + " hulls have the same vertices within " + number_text(c.limit) + " (" +
                    std::to_string(c.ours) + " hullscope, " + std::to_string(c.theirs) + " Qhull)";
         return false;
     }
@@ -138,8 +131,8 @@ bool VerticesDifferFromQhull::fails(std::span<const Vec3> points) {
     finding_ = std::to_string(c.differences.size()) + " vertices differ (" + std::to_string(c.ours) +
                " hullscope, " + std::to_string(c.theirs) + " Qhull); point " + std::to_string(d.point) +
                " is a vertex of " + (d.hullscope_only ? "hullscope's" : "Qhull's") + " " + dims + " hull only, " +
-               number(std::fabs(d.distance)) + (d.distance > 0 ? " outside " : " inside ") +
-               (d.hullscope_only ? "Qhull's" : "hullscope's") + " (limit " + number(c.limit) + ")";
+               number_text(std::fabs(d.distance)) + (d.distance > 0 ? " outside " : " inside ") +
+               (d.hullscope_only ? "Qhull's" : "hullscope's") + " (limit " + number_text(c.limit) + ")";
     return true;
 }
 

@@ -13,6 +13,7 @@
 
 #include "hullscope/event_fields.hpp"
 #include "hullscope/hull_state.hpp"
+#include "hullscope/text.hpp"
 
 namespace hullscope {
 
@@ -20,12 +21,6 @@ namespace {
 
 // A point or face of B with no counterpart in A: never equal to an id of A, nor to -1 (none).
 constexpr int kUnmapped = -2;
-
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-}
 
 // "3, 7, 9" (at most eight, then "and N more").
 std::string id_list(std::span<const int> ids) {
@@ -37,10 +32,6 @@ std::string id_list(std::span<const int> ids) {
     }
     if (ids.size() > shown) out += " and " + std::to_string(ids.size() - shown) + " more";
     return out.empty() ? "none" : out;
-}
-
-std::string count(std::size_t n, const char* one) {
-    return std::to_string(n) + " " + one + (n == 1 ? "" : "s");
 }
 
 // A polygon in A's ids with its smallest id first, the cyclic order kept (an edge of a 2-D run
@@ -171,9 +162,9 @@ public:
     Verdict operator()(const ExtremePointEvent& a, const ExtremePointEvent& b) const {
         if (a.point == m_.point(b.point) && a.face == m_.face(b.face)) return {};
         return Finding{"extreme_point", "another extreme point: A takes point " + std::to_string(a.point) +
-                                            " above face " + std::to_string(a.face) + " (" + number(a.distance) +
+                                            " above face " + std::to_string(a.face) + " (" + number_text(a.distance) +
                                             "), B takes point " + id_text(m_.point(b.point)) + " above face " +
-                                            id_text(m_.face(b.face)) + " (" + number(b.distance) + ")"};
+                                            id_text(m_.face(b.face)) + " (" + number_text(b.distance) + ")"};
     }
     Verdict operator()(const VisibleFacesEvent& a, const VisibleFacesEvent& b) const {
         const auto sa = sorted(a.faces), sb = sorted(m_.faces(b.faces));
@@ -188,7 +179,7 @@ public:
         std::sort(ea.begin(), ea.end());
         std::sort(eb.begin(), eb.end());
         if (ea == eb) return {};
-        std::string detail = "another horizon: " + count(ea.size(), "edge") + " in A, " + std::to_string(eb.size()) +
+        std::string detail = "another horizon: " + plural(ea.size(), "edge", "edges") + " in A, " + std::to_string(eb.size()) +
                              " in B";
         const auto only_a = missing_from(ea, eb), only_b = missing_from(eb, ea);
         if (!only_a.empty())
@@ -225,7 +216,7 @@ public:
             for (std::size_t i = 0; i < pa.size(); ++i) m_.pair_faces(pa[i].second, pb[i].second);
             return {};
         }
-        std::string detail = "another cone: A makes " + count(pa.size(), "face") + ", B " + std::to_string(pb.size());
+        std::string detail = "another cone: A makes " + plural(pa.size(), "face", "faces") + ", B " + std::to_string(pb.size());
         const auto by_polygon = [](const auto& x, const auto& y) { return x.first < y.first; };
         std::vector<std::pair<std::vector<int>, int>> only_a, only_b;
         std::set_difference(pa.begin(), pa.end(), pb.begin(), pb.end(), std::back_inserter(only_a), by_polygon);
@@ -279,7 +270,7 @@ public:
         const auto pa = pairs(a, false), pb = pairs(b, true);
         if (pa == pb) return {};
         const std::string status(enum_name(a.status));
-        std::string detail = count(pa.size(), "point") + " made " + status + " in A, " + std::to_string(pb.size()) +
+        std::string detail = plural(pa.size(), "point", "points") + " made " + status + " in A, " + std::to_string(pb.size()) +
                              " in B";
         const auto only_a = missing_from(pa, pb), only_b = missing_from(pb, pa);
         const auto where = [&](const std::pair<int, int>& x) {
@@ -291,7 +282,7 @@ public:
     }
     Verdict operator()(const PointsAddedEvent& a, const PointsAddedEvent& b) const {
         if (a.positions.size() == b.positions.size()) return {};
-        return Finding{"points_added", "A adds " + count(a.positions.size(), "point") + ", B " +
+        return Finding{"points_added", "A adds " + plural(a.positions.size(), "point", "points") + ", B " +
                                            std::to_string(b.positions.size())};
     }
     Verdict operator()(const PointsRemovedEvent& a, const PointsRemovedEvent& b) const {
@@ -404,7 +395,6 @@ double hull_distance(const std::vector<Face>& faces, Vec3 p) {
     return above > 0 ? outside : above;
 }
 
-bool position_less(Vec3 a, Vec3 b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); }
 
 void compare_hulls(const DiffRun& a, const DiffRun& b, const DiffOptions& options, RunDiff& out) {
     const FinalHull ha = final_hull(a), hb = final_hull(b);
