@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -25,6 +26,7 @@
 #include "hullscope/renderer.hpp"
 #include "hullscope/replay.hpp"
 #include "hullscope/replay_scene.hpp"
+#include "hullscope/text.hpp"
 
 namespace hullscope {
 namespace {
@@ -64,8 +66,10 @@ struct Shot {
     int dimension = 3;
 };
 
-// The input's points mapped to p * scale + offset, with the run's own events: what a trace of
-// the transformed input holds.
+// The input's points mapped to p * scale + offset, with the run's own events (their one
+// position, the inverted-face test's reference point, mapped alike): what a trace of the
+// transformed input holds, but for the numbers in its captions and labels, kept so that the
+// pictures can be the same.
 struct Transform {
     double scale = 1;
     Vec3 offset{};
@@ -75,6 +79,17 @@ Shot shoot(const std::string& input, const std::string& type, int nth, FrameOpti
            Transform t = {}) {
     Run run = open_run((kGoldens / "inputs" / input).string());
     for (Vec3& p : run.points) p = p * t.scale + t.offset;
+    EventLog moved;
+    for (const Event& e : run.log.events()) {
+        if (const auto* inverted = std::get_if<InvertedFaceEvent>(&e)) {
+            InvertedFaceEvent copy = *inverted;
+            copy.reference = inverted->reference * t.scale + t.offset;
+            moved.on_event(copy);
+        } else {
+            moved.on_event(e);
+        }
+    }
+    run.log = std::move(moved);
     Replay replay(std::move(run));
     replay.seek(step_of(replay, type, nth));
     ReplayScene scenes(replay);
@@ -413,6 +428,190 @@ TEST(RenderCamera, LabelsOnlyWhereThePictureShowsThem) {
     EXPECT_TRUE(with_label(eye).rgba == none.rgba) << "at the eye";
     EXPECT_TRUE(with_label(eye + 1e-3 * c.distance * toward).rgba == none.rgba) << "before the near plane";
     EXPECT_FALSE(with_label(c.target).rgba == none.rgba) << "at the target: drawn";
+}
+
+// ---- what a frame marks and says (built, not drawn) ---------------------------------------------
+
+Replay replay_of(const std::string& input) { return Replay(open_run((kGoldens / "inputs" / input).string())); }
+
+// The frame of the step after the nth event of `type`, in the default space.
+Frame frame_after(Replay& replay, const std::string& type, int nth, FrameOptions options = {}) {
+    replay.seek(step_of(replay, type, nth));
+    return ReplayScene(replay).build(options);
+}
+
+bool has_label(const Frame& frame, const std::string& text) {
+    return std::any_of(frame.overlay.labels.begin(), frame.overlay.labels.end(),
+                       [&](const Label& l) { return l.text == text; });
+}
+bool label_contains(const Frame& frame, const std::string& text) {
+    return std::any_of(frame.overlay.labels.begin(), frame.overlay.labels.end(),
+                       [&](const Label& l) { return l.text.find(text) != std::string::npos; });
+}
+bool legend_contains(const Frame& frame, const std::string& text) {
+    return std::any_of(frame.overlay.legend.begin(), frame.overlay.legend.end(),
+                       [&](const LegendEntry& e) { return e.label.find(text) != std::string::npos; });
+}
+
+// A point's position in the frame's space, in double.
+glm::dvec3 in_frame(const Frame& frame, Vec3 p) {
+    return (glm::dvec3(p.x, p.y, p.z) - frame.scene.space.origin) / frame.scene.space.unit;
+}
+// The top segments that start at `from` (in the frame's space).
+std::vector<Segment> segments_from(const Frame& frame, glm::dvec3 from) {
+    std::vector<Segment> out;
+    for (const Segment& s : frame.scene.top_segments)
+        if (glm::length(glm::dvec3(s.a) - from) < 1e-6) out.push_back(s);
+    return out;
+}
+// The first of them whose other end satisfies `fits`, or nothing.
+template <class F> std::optional<Segment> segment_from(const Frame& frame, glm::dvec3 from, F fits) {
+    for (const Segment& s : segments_from(frame, from))
+        if (fits(glm::dvec3(s.b))) return s;
+    return std::nullopt;
+}
+std::optional<Segment> segment_from(const Frame& frame, glm::dvec3 from) {
+    return segment_from(frame, from, [](glm::dvec3) { return true; });
+}
+bool label_starts(const Frame& frame, const std::string& text) {
+    return std::any_of(frame.overlay.labels.begin(), frame.overlay.labels.end(),
+                       [&](const Label& l) { return l.text.rfind(text, 0) == 0; });
+}
+
+// The simplex search's step: the pair joined and labelled with its distance, the third point's
+// perpendicular to their line, the fourth's to the plane of the three, the points numbered.
+TEST(RenderFrame, SimplexSearchInItsStages) {
+    Replay replay = replay_of("ball200.txt");
+    const Frame frame = frame_after(replay, "simplex_search", 1);
+    const auto& e = std::get<SimplexSearchEvent>(*replay.state().event());
+    ASSERT_EQ(e.points.size(), 4u);
+    EXPECT_TRUE(has_label(frame, "pair " + number_text(e.pair_distance)));
+    EXPECT_TRUE(has_label(frame, "1"));
+    EXPECT_TRUE(has_label(frame, "2"));
+    EXPECT_TRUE(has_label(frame, "3: " + number_text(e.line_distance) + " off the line"));
+    EXPECT_TRUE(has_label(frame, "4: " + number_text(e.plane_distance) + " off the plane"));
+    EXPECT_TRUE(legend_contains(frame, "farthest pair"));
+    glm::dvec3 p[4];
+    for (int i = 0; i < 4; ++i) p[i] = in_frame(frame, replay.points()[static_cast<std::size_t>(e.points[i])]);
+    const double unit = frame.scene.space.unit;
+    // The pair joined.
+    EXPECT_TRUE(segment_from(frame, p[0], [&](glm::dvec3 b) { return glm::length(b - p[1]) < 1e-6; }));
+    // The third point's perpendicular: to a foot on the pair's line, at a right angle to it,
+    // as long as the event's line distance.
+    const glm::dvec3 along = glm::normalize(p[1] - p[0]);
+    const auto off_line = segment_from(frame, p[2], [&](glm::dvec3 b) {
+        return glm::length(glm::cross(b - p[0], along)) < 1e-5 && std::abs(glm::dot(b - p[2], along)) < 1e-5;
+    });
+    ASSERT_TRUE(off_line) << "no perpendicular from point 3 to the pair's line";
+    EXPECT_NEAR(glm::length(glm::dvec3(off_line->b) - p[2]) * unit, e.line_distance, 1e-5 * e.line_distance);
+    // The fourth's: along the normal of the plane of the three, as long as the plane distance.
+    const glm::dvec3 n = glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]));
+    const auto off_plane = segment_from(frame, p[3], [&](glm::dvec3 b) {
+        return std::abs(glm::dot(b - p[0], n)) < 1e-5 && glm::length(glm::cross(b - p[3], n)) < 1e-5;
+    });
+    ASSERT_TRUE(off_plane) << "no perpendicular from point 4 to the plane of 1, 2, 3";
+    EXPECT_NEAR(glm::length(glm::dvec3(off_plane->b) - p[3]) * unit, e.plane_distance, 1e-5 * e.plane_distance);
+    // The next step (the dimension event) has none of it.
+    replay.forward();
+    const Frame next = ReplayScene(replay).build();
+    EXPECT_FALSE(label_contains(next, "off the line"));
+    EXPECT_FALSE(legend_contains(next, "farthest pair"));
+}
+
+// A 2-D run's search stops at the triangle: three points numbered, the plane's fourth only
+// said in the legend (a 2-D input's 3-D search names a point 0 off the plane).
+TEST(RenderFrame, TwoDimensionalSimplexSearchStopsAtTheTriangle) {
+    Replay replay = replay_of("square100.txt");
+    const Frame first = frame_after(replay, "simplex_search", 1);
+    EXPECT_TRUE(label_starts(first, "3: "));
+    EXPECT_FALSE(label_starts(first, "4"));
+    EXPECT_TRUE(legend_contains(first, "no point off the plane of 1, 2, 3"));
+    const Frame second = frame_after(replay, "simplex_search", 2);
+    EXPECT_TRUE(label_contains(second, "off the line"));
+    EXPECT_FALSE(label_starts(second, "4"));
+}
+
+// The extreme point's perpendicular to the plane of the face it was measured from, with the
+// distance in its label, while that face is live.
+TEST(RenderFrame, ExtremePointPerpendicular) {
+    Replay replay = replay_of("ball200.txt");
+    for (int nth : {1, 5}) {
+        SCOPED_TRACE(nth);
+        const Frame frame = frame_after(replay, "extreme_point", nth);
+        const ExtremePointEvent& ep = *replay.state().extreme_point();
+        EXPECT_TRUE(has_label(frame, "EP " + std::to_string(ep.point) + ": " + number_text(ep.distance) +
+                                         " above face " + std::to_string(ep.face)));
+        const auto perpendicular = segment_from(frame, in_frame(frame, replay.points()[static_cast<std::size_t>(ep.point)]));
+        ASSERT_TRUE(perpendicular);
+        const Plane plane = replay.state().face_by_id(ep.face).plane;
+        const glm::dvec3 foot = glm::dvec3(perpendicular->b) * frame.scene.space.unit + frame.scene.space.origin;
+        EXPECT_NEAR(plane.distance({foot.x, foot.y, foot.z}), 0, 1e-6);
+        EXPECT_NEAR(glm::length(glm::dvec3(perpendicular->b - perpendicular->a)) * frame.scene.space.unit, ep.distance,
+                    1e-5 * ep.distance);
+    }
+    // Once the cone has replaced the face, no perpendicular: the label is EP's alone.
+    const Frame made = frame_after(replay, "faces_created", 2);
+    const ExtremePointEvent& ep = *replay.state().extreme_point();
+    ASSERT_FALSE(replay.state().face_live(ep.face));
+    EXPECT_TRUE(has_label(made, "EP " + std::to_string(ep.point)));
+}
+
+// The inverted-face test: the interior reference point marked, the test that caught the face
+// said, the neighbour it goes into outlined and named in the legend.
+TEST(RenderFrame, InvertedFaceTestAndNeighbour) {
+    Replay replay = replay_of("clusters100.txt");
+    const Frame frame = frame_after(replay, "inverted_face", 1);
+    const InvertedFaceEvent& inv = *replay.state().inverted_face();
+    const std::string test = inv.reference_distance >= 0 ? number_text(inv.reference_distance) + " above the plane"
+                                                         : "not above\nthe tolerance";
+    EXPECT_TRUE(label_contains(frame, "reference point\n" + std::string(inv.reference_distance >= 0 ? "" : "face")));
+    EXPECT_TRUE(label_contains(frame, test)) << test;
+    EXPECT_TRUE(legend_contains(frame, "face " + std::to_string(inv.neighbor) + ", which it goes into"));
+    EXPECT_TRUE(legend_contains(frame, "interior reference point"));
+    const glm::dvec3 r = in_frame(frame, inv.reference);
+    EXPECT_TRUE(std::any_of(frame.scene.top_points.begin(), frame.scene.top_points.end(),
+                            [&](const PointSprite& p) { return glm::length(glm::dvec3(p.position) - r) < 1e-6; }));
+    EXPECT_TRUE(segment_from(frame, r)) << "the reference point's perpendicular to the face's plane";
+    // At the repairing merge the test is no longer shown.
+    replay.forward();
+    const Frame merged = ReplayScene(replay).build();
+    EXPECT_FALSE(label_contains(merged, "reference point"));
+}
+
+// Everything a 2-D run's frames say, at every step, is in edge words; its highlighted edges are
+// thick segments, never fills (a wedge to the centre is no part of an edge); and the extreme
+// point is counted as a vertex only from the step that makes it one.
+TEST(RenderFrame, TwoDimensionalRunInEdgeWords) {
+    Replay replay = replay_of("square100.txt");
+    ReplayScene scenes(replay);
+    for (std::size_t k = 0; k < replay.step_count(); ++k) {
+        replay.seek(k);
+        const Frame f = scenes.build();
+        std::vector<std::string> words{f.overlay.title, f.overlay.ramp_title};
+        words.insert(words.end(), f.overlay.caption.begin(), f.overlay.caption.end());
+        for (const LegendEntry& e : f.overlay.legend) words.push_back(e.label);
+        for (const Label& l : f.overlay.labels) words.push_back(l.text);
+        for (const std::string& w : words) EXPECT_EQ(w.find("face"), std::string::npos) << "step " << k << ": " << w;
+        EXPECT_TRUE(f.scene.top_faces.empty()) << "step " << k << ": a highlight filled";
+    }
+    const Frame seen = frame_after(replay, "visible_edges", 1);
+    ASSERT_FALSE(seen.overlay.caption.empty());
+    EXPECT_NE(seen.overlay.caption[1].find("1 edge sees the extreme point"), std::string::npos) << seen.overlay.caption[1];
+    EXPECT_TRUE(legend_contains(seen, "edges that see EP"));
+    EXPECT_FALSE(seen.scene.top_segments.empty());
+
+    // EP is no vertex at its step, nor until its points_moved(vertex) after the new edges.
+    const Frame at_ep = frame_after(replay, "extreme_point", 1);
+    const int ep = replay.state().extreme_point()->point;
+    const std::size_t before = at_ep.vertex_count;
+    EXPECT_EQ(before, 3u);  // the triangle
+    EXPECT_NE(replay.state().point_status(ep), PointStatus::Vertex);
+    EXPECT_TRUE(legend_contains(at_ep, "vertex  3"));
+    const Frame made = frame_after(replay, "edges_created", 2);
+    EXPECT_EQ(made.vertex_count, before);
+    replay.forward();  // its points_moved: EP a vertex
+    ASSERT_EQ(replay.state().point_status(ep), PointStatus::Vertex);
+    EXPECT_EQ(ReplayScene(replay).build().vertex_count, before + 1);
 }
 
 // ---- no GL ---------------------------------------------------------------------------------------

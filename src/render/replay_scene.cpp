@@ -31,6 +31,12 @@ constexpr Rgba kExtreme{255, 77, 109, 255};
 constexpr Rgba kOrphan{255, 150, 160, 255};
 constexpr Rgba kLeftOutside{255, 128, 0, 255};  // a greedy hull's points beyond its vertex limit
 constexpr Rgba kSelected{80, 255, 140, 255};
+// The simplex search's three stages: the farthest pair, the point farthest from their line,
+// the point farthest from their plane.
+constexpr Rgba kSimplexPair{255, 196, 64, 255};
+constexpr Rgba kSimplexLine{180, 232, 90, 255};
+constexpr Rgba kSimplexPlane{150, 170, 255, 255};
+constexpr Rgba kNeighbor{255, 206, 150, 255};  // the face an inverted face goes into
 
 constexpr std::array<Rgba, 5> kRamp{{{58, 98, 178, 255},
                                      {42, 160, 170, 255},
@@ -252,6 +258,28 @@ private:
     double inv_unit_;
 };
 
+// The foot of the perpendicular from p to the line through a and b (a when they coincide).
+glm::dvec3 foot_on_line(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
+    const glm::dvec3 d = b - a;
+    const double dd = glm::dot(d, d);
+    return dd > 0 ? a + d * (glm::dot(p - a, d) / dd) : a;
+}
+
+// The unit normal of the plane through a, b and c; nothing when they are collinear.
+std::optional<glm::dvec3> plane_normal(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    const double len = glm::length(n);
+    if (!(len > 0) || !std::isfinite(len)) return std::nullopt;
+    return n / len;
+}
+
+// A distance for a label: "2.83", or "2.83 (within the tolerance)" when it is not above it.
+std::string extent_text(double distance, double tolerance) {
+    std::string t = number_text(distance);
+    if (tolerance > 0 && !(distance > tolerance)) t += " (not above the tolerance " + number_text(tolerance) + ")";
+    return t;
+}
+
 }  // namespace
 
 Frame ReplayScene::build(const FrameOptions& options) const {
@@ -441,23 +469,121 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         polygon = s.face_by_id(id).polygon;
         return true;
     };
+    // A mark's label at a point (in units), on a dark plate.
+    auto label_at = [&](glm::dvec3 where, std::string text, Rgba color) {
+        overlay.labels.push_back({Local::narrow(where), std::move(text), color, true});
+    };
+    // A small dot where a perpendicular meets its line or plane.
+    auto foot_mark = [&](glm::dvec3 where, Rgba color) {
+        scene.top_points.push_back({Local::narrow(where), 7.0f * scale, color});
+    };
+    // The foot of the perpendicular from p (in units) to a live face's plane as its polygon
+    // spans it (Newell's normal through the corners' mean; a 2-D run's edge: its line). Made
+    // from the points, as the face is drawn, so that the picture moves and scales with them.
+    auto foot_on_face = [&](glm::dvec3 p, std::span<const int> polygon) -> std::optional<glm::dvec3> {
+        for (int v : polygon)
+            if (!valid(v)) return std::nullopt;
+        if (flat) {
+            if (polygon.size() != 2) return std::nullopt;
+            return foot_on_line(p, local.of(polygon[0]), local.of(polygon[1]));
+        }
+        const glm::dvec3 up(polygon_normal(points, polygon));
+        const auto c = local.mean_of(polygon);
+        if (!c || glm::length(up) == 0) return std::nullopt;
+        return p - up * glm::dot(p - *c, up);
+    };
+    // A highlight's fill: 3-D faces only. A 2-D run's edge is shown as a thick segment (its
+    // outline), never as a wedge to the polygon's centre, which is no part of it.
+    auto highlight = [&](std::span<const int> polygon, Rgba color) {
+        if (!flat) fill(scene.top_faces, polygon, color);
+    };
+    // The simplex search in its stages (the step of its event): the farthest pair joined, the
+    // line through them and the perpendicular to it from the third point, the plane of the
+    // three and the perpendicular to it from the fourth, as far as the search went; the points
+    // numbered in the order it found them.
+    auto draw_simplex = [&](const SimplexSearchEvent& e) {
+        std::array<glm::dvec3, 4> p{};
+        std::size_t k = 0;
+        for (int id : e.points) {
+            if (k == p.size() || !valid(id)) break;
+            p[k++] = local.of(id);
+        }
+        if (k < 2) return;
+        // A 2-D run's search stops at its triangle; a 3-D search that found the points flat
+        // gave a fourth point only to measure that.
+        const bool flat_search = flat && k == 4;
+        if (flat_search) k = 3;
+        const double reach = 0.5 * (space.unit > 0 ? bounds_.radius / space.unit : 1.0);  // in units
+        const float w = 2.5f * scale;
+        // Drawn from the last stage to the first, so that the pair lies over the triangle's side.
+        if (k >= 4) {
+            corners.assign({p[0], p[1], p[2]});
+            if (const auto up = plane_normal(p[0], p[1], p[2])) {
+                Local::fan(scene.top_faces, corners, glm::vec3(*up), with_alpha(kSimplexPlane, 50));
+                const glm::dvec3 foot = p[3] - *up * glm::dot(p[3] - p[0], *up);
+                segment(scene.top_segments, p[3], foot, w, kSimplexPlane);
+                foot_mark(foot, kSimplexPlane);
+            }
+            for (std::size_t i = 0; i < 3; ++i)
+                segment(scene.top_segments, p[i], p[(i + 1) % 3], 2.0f * scale, kSimplexPlane);
+        }
+        if (k >= 3) {
+            const glm::dvec3 d = p[1] - p[0];
+            const double len = glm::length(d);
+            if (len > 0) {
+                const glm::dvec3 u = d / len;
+                segment(scene.top_segments, p[0] - u * reach, p[1] + u * reach, 1.5f * scale,
+                        with_alpha(kSimplexLine, 200));
+            }
+            const glm::dvec3 foot = foot_on_line(p[2], p[0], p[1]);
+            segment(scene.top_segments, p[2], foot, w, kSimplexLine);
+            foot_mark(foot, kSimplexLine);
+        }
+        segment(scene.top_segments, p[0], p[1], 3.5f * scale, kSimplexPair);
+        label_at((p[0] + p[1]) * 0.5, "pair " + extent_text(e.pair_distance, e.tolerance), kSimplexPair);
+        marks.push_back({LegendEntry::Mark::Line, kSimplexPair,
+                         "1, 2: the farthest pair (points " + std::to_string(e.points[0]) + ", " +
+                             std::to_string(e.points[1]) + ")"});
+        if (k >= 3)
+            marks.push_back({LegendEntry::Mark::Line, kSimplexLine,
+                             "3: farthest from their line (point " + std::to_string(e.points[2]) + ")"});
+        if (k >= 4)
+            marks.push_back({LegendEntry::Mark::Line, kSimplexPlane,
+                             "4: farthest from the plane of 1, 2, 3 (point " + std::to_string(e.points[3]) + ")"});
+        if (flat_search)
+            marks.push_back({LegendEntry::Mark::Swatch, kSimplexPlane,
+                             "no point off the plane of 1, 2, 3 by more than " + number_text(e.plane_distance) + ": 2-D"});
+        // The points numbered; the third and fourth with their perpendiculars' lengths (the
+        // points are extremes, far apart: their labels keep clear of each other).
+        const std::array<Rgba, 4> stage_color{kSimplexPair, kSimplexPair, kSimplexLine, kSimplexPlane};
+        const std::array<std::string, 4> said{"", "", ": " + extent_text(e.line_distance, e.tolerance) + " off the line",
+                                              ": " + extent_text(e.plane_distance, e.tolerance) + " off the plane"};
+        for (std::size_t i = 0; i < k; ++i) {
+            scene.top_points.push_back({Local::narrow(p[i]), 15.0f * scale, stage_color[i]});
+            label_at(p[i], std::to_string(i + 1) + said[i], stage_color[i]);
+        }
+    };
     auto draw_iteration = [&](std::span<const int>& polygon, float hl) {
+        if (const Event* e = s.event())
+            if (const auto* search = std::get_if<SimplexSearchEvent>(e)) draw_simplex(*search);
         if (!s.visible_faces().empty()) {
             bool any = false;
             for (int id : s.visible_faces()) {
                 if (!live_polygon(id, polygon)) continue;
                 any = true;
-                fill(scene.top_faces, polygon, with_alpha(kVisible, 120));
+                highlight(polygon, with_alpha(kVisible, 120));
                 outline(scene.top_segments, polygon, kVisible, hl);
             }
-            if (any) marks.push_back({LegendEntry::Mark::Swatch, kVisible, flat ? "edges that see EP" : "faces that see EP"});
+            if (any)
+                marks.push_back({flat ? LegendEntry::Mark::Line : LegendEntry::Mark::Swatch, kVisible,
+                                 flat ? "edges that see EP" : "faces that see EP"});
         }
         if (!s.new_faces().empty() && !s.horizon().empty()) {
             bool any = false;
             for (int id : s.new_faces()) {
                 if (!live_polygon(id, polygon)) continue;
                 any = true;
-                fill(scene.top_faces, polygon, with_alpha(kNew, 45));
+                highlight(polygon, with_alpha(kNew, 45));
                 outline(scene.top_segments, polygon, with_alpha(kNew, 230), flat ? hl : 2.0f);
             }
             if (any) marks.push_back({LegendEntry::Mark::Line, kNew, flat ? "new edges" : "new faces (the cone)"});
@@ -479,13 +605,49 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
                              flat ? "horizon (end vertices)" : "horizon, CCW seen from EP"});
         }
         if (const InvertedFaceEvent* inv = s.inverted_face()) {
-            if (live_polygon(inv->face, polygon)) {
-                fill(scene.top_faces, polygon, with_alpha(kRepaired, 90));
-                outline(scene.top_segments, polygon, kRepaired, hl + 1);
-                marks.push_back({LegendEntry::Mark::Swatch, kRepaired, flat ? "inverted edge, repaired" : "inverted face, repaired"});
+            if (live_polygon(inv->neighbor, polygon) && !s.merge()) {
+                outline(scene.top_segments, polygon, kNeighbor, hl);
+                marks.push_back({LegendEntry::Mark::Line, kNeighbor,
+                                 std::string(flat ? "edge " : "face ") + std::to_string(inv->neighbor) +
+                                     ", which it goes into"});
             }
-            if (live_polygon(inv->neighbor, polygon) && !s.merge())
-                outline(scene.top_segments, polygon, with_alpha(kRepaired, 160), 2.0f);
+            if (live_polygon(inv->face, polygon)) {
+                highlight(polygon, with_alpha(kRepaired, 90));
+                outline(scene.top_segments, polygon, kRepaired, hl + 1);
+                marks.push_back({flat ? LegendEntry::Mark::Line : LegendEntry::Mark::Swatch, kRepaired,
+                                 flat ? "inverted edge, repaired" : "inverted face, repaired"});
+            }
+            // At the test: the interior reference point, its perpendicular to the face's plane,
+            // and which test caught the face (the reference not below the plane, or a height
+            // over the longest edge not above the tolerance).
+            if (s.event() && std::holds_alternative<InvertedFaceEvent>(*s.event()) && s.face_live(inv->face)) {
+                const ReplayFace f = s.face_by_id(inv->face);
+                const glm::dvec3 r = local.at(inv->reference);
+                if (const auto foot = foot_on_face(r, f.polygon)) {
+                    segment(scene.top_segments, r, *foot, 2.5f * scale, kRepaired);
+                    foot_mark(*foot, kRepaired);
+                }
+                scene.top_points.push_back({Local::narrow(r), 13.0f * scale, kRepaired});
+                std::string test = "reference point\n";
+                if (inv->reference_distance >= 0) {
+                    test += number_text(inv->reference_distance) + " above the plane\nof " + (flat ? "edge " : "face ") +
+                            std::to_string(inv->face) + ": inverted";
+                } else {
+                    double longest = 0;
+                    for (std::size_t i = 0; i < f.polygon.size(); ++i) {
+                        const int a = f.polygon[i], b = f.polygon[(i + 1) % f.polygon.size()];
+                        if (valid(a) && valid(b))
+                            longest = std::max(longest, length(points[static_cast<std::size_t>(b)] -
+                                                               points[static_cast<std::size_t>(a)]));
+                    }
+                    const double height = longest > 0 ? 2 * inv->area / longest : 0;
+                    test += (flat ? "edge " : "face ") + std::to_string(inv->face) + ": area " + number_text(inv->area) +
+                            ",\nheight " + number_text(height) + " not above\nthe tolerance " +
+                            number_text(s.tolerance()) + ": flat";
+                }
+                label_at(r, test, kRepaired);
+                marks.push_back({LegendEntry::Mark::Ring, kRepaired, "interior reference point"});
+            }
         }
         if (const MergeEvent* m = s.merge()) {
             // At the test the faces to be merged, then the survivor as the mutations make it.
@@ -493,19 +655,33 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             auto mark = [&](int id) {
                 if (!live_polygon(id, polygon)) return;
                 any = true;
-                fill(scene.top_faces, polygon, with_alpha(kMerged, 80));
+                highlight(polygon, with_alpha(kMerged, 80));
                 outline(scene.top_segments, polygon, kMerged, hl + 1);
             };
             mark(m->face);
             mark(m->absorbed);
             for (int f : m->also_absorbed) mark(f);
             if (any)
-                marks.push_back({LegendEntry::Mark::Swatch, kMerged,
+                marks.push_back({flat ? LegendEntry::Mark::Line : LegendEntry::Mark::Swatch, kMerged,
                                  std::string(flat ? "merged edge (" : "merged face (") + std::string(enum_name(m->reason)) + ")"});
         }
         if (const ExtremePointEvent* ep = s.extreme_point(); ep && s.in_iteration() && valid(ep->point)) {
+            // EP's perpendicular to the plane (a 2-D run: the line) of the face it was measured
+            // from, while that face is live, and that face outlined until the visible ones are.
+            std::string ep_label = "EP " + std::to_string(ep->point);
+            if (live_polygon(ep->face, polygon)) {
+                const glm::dvec3 p = local.of(ep->point);
+                const std::optional<glm::dvec3> foot = foot_on_face(p, polygon);
+                if (s.visible_faces().empty()) outline(scene.top_segments, polygon, with_alpha(kExtreme, 200), flat ? hl : 2.0f);
+                if (foot) {
+                    segment(scene.top_segments, p, *foot, 2.5f * scale, kExtreme);
+                    foot_mark(*foot, kExtreme);
+                    ep_label += ": " + number_text(ep->distance) + (flat ? " from edge " : " above face ") +
+                                std::to_string(ep->face);
+                }
+            }
             scene.top_points.push_back({at(ep->point), 17.0f * scale, kExtreme});
-            overlay.labels.push_back({at(ep->point), "EP " + std::to_string(ep->point), kExtreme, true});
+            overlay.labels.push_back({at(ep->point), ep_label, kExtreme, true});
             marks.push_back({LegendEntry::Mark::Ring, kExtreme, "extreme point (EP)"});
         }
     };
