@@ -135,7 +135,9 @@ void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int
         if (!project(label.position, p)) continue;
         ImFont* font = label.bold ? m.body : m.small;
         const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0, label.text.c_str());
-        const ImVec2 at(p.x + (label.bold ? 13.0f : 5.0f), p.y - size.y - (label.bold ? 6.0f : 2.0f));
+        ImVec2 at(p.x + (label.bold ? 13.0f : 5.0f), p.y - size.y - (label.bold ? 6.0f : 2.0f));
+        // One that would run past the right side goes to the left of its point, if it fits there.
+        if (const float left = 2 * p.x - at.x - size.x; at.x + size.x > width && left >= 0) at.x = left;
         if (label.bold)
             dl.AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
                              kPanel, 4.0f);
