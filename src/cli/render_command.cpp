@@ -68,7 +68,9 @@ view may be from 2^-50 (9e-16) of the largest coordinate's magnitude to 2^20
 times the points' radius tall, its target within 1024 radii of the centre;
 the viewer's Camera tab copies its view as this JSON. The same arguments give
 the same pixels on the same GL renderer.
-Prints one JSON line a file written.)";
+Prints one JSON line a file written; a frame's line (not a sheet's) also has the
+words it shows: "caption" (the title and the caption's lines), "legend" and
+"labels".)";
 
 bool parse_count(const std::string& text, std::size_t& out) {
     std::int64_t v = 0;
@@ -275,10 +277,22 @@ int RenderCommand::run() const {
         return o.camera.empty() ? std::string() : apply_camera_json(o.camera, camera, &scenes.bounds());
     };
     // The JSON line of a picture written; false when --compare found it different.
-    auto report = [&](const std::string& path, const Image& image, std::size_t step, double ms, double cpu_ms) {
+    auto report = [&](const std::string& path, const Image& image, std::size_t step, double ms, double cpu_ms,
+                      const OverlayContent* overlay = nullptr) {
         nlohmann::ordered_json line = {{"out", path}, {"width", image.width}, {"height", image.height},
                                        {"step", step}, {"steps", last + 1}};
         if (step > 0) line["event"] = event_type_name(replay.events()[step - 1]);
+        if (overlay) {  // the words in the picture, for scripts and tests to read
+            nlohmann::ordered_json caption = nlohmann::ordered_json::array(), legend = nlohmann::ordered_json::array(),
+                                   labels = nlohmann::ordered_json::array();
+            if (!overlay->title.empty()) caption.push_back(overlay->title);
+            for (const std::string& l : overlay->caption) caption.push_back(l);
+            for (const LegendEntry& e : overlay->legend) legend.push_back(e.label);
+            for (const Label& l : overlay->labels) labels.push_back(l.text);
+            line["caption"] = caption;
+            line["legend"] = legend;
+            line["labels"] = labels;
+        }
         line["render_ms"] = std::round(ms * 100) / 100;
         line["cpu_ms"] = std::round(cpu_ms * 100) / 100;
         line["renderer"] = renderer->gl_renderer();
@@ -368,7 +382,7 @@ int RenderCommand::run() const {
         const double ms = ms_since(t0), cpu = cpu_now() - c0;
         const std::string path = many ? numbered(o.out, k, last) : o.out;
         if (!write(path, image)) return kFailed;
-        if (!report(path, image, k, ms, cpu)) return kFailed;
+        if (!report(path, image, k, ms, cpu, &frame.overlay)) return kFailed;
     }
     return kDone;
 }
