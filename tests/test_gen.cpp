@@ -13,7 +13,11 @@
 #include <tuple>
 #include <vector>
 
+#include "hullscope/catalogue.hpp"
+#include "hullscope/events.hpp"
 #include "hullscope/generators.hpp"
+#include "hullscope/quickhull.hpp"
+#include "hullscope/validate.hpp"
 
 namespace hullscope {
 namespace {
@@ -200,6 +204,92 @@ TEST(Gen, ClustersRepeatTheirCentres) {
     std::set<std::tuple<double, double, double>> values;
     for (const Vec3& p : exact) values.insert(key(p));
     EXPECT_EQ(values.size(), 4u);
+}
+
+// What a build narrated: inverted faces found, merges by reason.
+struct Narrated {
+    int inverted = 0, coplanar = 0, iterations = 0;
+    bool valid = false;
+};
+Narrated narrated(const std::vector<Vec3>& points, int input_dimension = 3) {
+    QuickHull3D builder;
+    EventLog log;
+    HullOptions options;
+    options.input_dimension = input_dimension;
+    const Hull hull = builder.build(points, options, &log);
+    Narrated n;
+    for (const Event& e : log.events()) {
+        n.inverted += std::holds_alternative<InvertedFaceEvent>(e);
+        if (const auto* m = std::get_if<MergeEvent>(&e)) n.coplanar += m->reason == MergeReason::Coplanar;
+    }
+    n.iterations = hull.iterations;
+    n.valid = hull.status == HullStatus::Ok && validate(hull, points).ok();
+    return n;
+}
+
+// The `inverted` kind: every seed's run repairs an inverted face and merges coplanar faces,
+// and its hull is valid; the same arguments give the same points, another seed others.
+TEST(Gen, InvertedRepairRepairsAndMerges) {
+    for (std::size_t n : {std::size_t{20}, std::size_t{32}, std::size_t{300}}) {
+        for (std::uint64_t seed = 1; seed <= (n == 300 ? 5u : 25u); ++seed) {
+            SCOPED_TRACE("n " + std::to_string(n) + " seed " + std::to_string(seed));
+            int attempts = -1;
+            const auto points = gen::inverted_repair(n, seed, &attempts);
+            ASSERT_EQ(points.size(), n);
+            EXPECT_GT(attempts, 0) << "no candidate of " << gen::kInvertedRepairAttempts << " did";
+            const Narrated run = narrated(points);
+            EXPECT_GE(run.inverted, 1);
+            EXPECT_GE(run.coplanar, 1);
+            EXPECT_TRUE(run.valid);
+            EXPECT_TRUE(check_build(points, {}).ok()) << "an iteration broken: hull --check would fail";
+        }
+    }
+    EXPECT_EQ(gen::inverted_repair(32, 7), gen::inverted_repair(32, 7));
+    EXPECT_NE(gen::inverted_repair(32, 7), gen::inverted_repair(32, 8));
+    const gen::Kind* kind = gen::find_kind("inverted");
+    ASSERT_NE(kind, nullptr);
+    EXPECT_EQ(kind->dimension, 3);
+    EXPECT_EQ(kind->default_n, 32u);
+    gen::Params params;
+    params.n = 40, params.seed = 3;
+    EXPECT_EQ(kind->make(params), gen::inverted_repair(40, 3));
+}
+
+// The lecture inputs: small, valid, titled; the 3-D one shows the simplex, several iterations,
+// a coplanar merge and an inverted-face repair; the 2-D one an iteration a hull vertex.
+TEST(Gen, LectureInputs) {
+    ASSERT_EQ(gen::lecture_names().size(), 2u);
+    for (std::string_view name : gen::lecture_names()) {
+        SCOPED_TRACE(std::string(name));
+        const auto lecture = gen::lecture_input(name);
+        ASSERT_TRUE(lecture);
+        EXPECT_EQ(lecture->name, name);
+        EXPECT_FALSE(lecture->title.empty());
+        const Narrated run = narrated(lecture->points, lecture->dimension);
+        EXPECT_TRUE(run.valid);
+        if (name == "2d") {
+            EXPECT_EQ(lecture->dimension, 2);
+            EXPECT_GE(lecture->points.size(), 10u);
+            EXPECT_LE(lecture->points.size(), 16u);
+            for (const Vec3& p : lecture->points) EXPECT_EQ(p.z, 0);
+            QuickHull3D builder;
+            HullOptions options;
+            options.input_dimension = 2;
+            const Hull hull = builder.build(lecture->points, options);
+            EXPECT_EQ(hull.vertices.size(), 8u);
+            EXPECT_EQ(hull.iterations, 5) << "the triangle, then one vertex an iteration";
+            EXPECT_EQ(hull.dimension, 2);
+        } else {
+            EXPECT_EQ(lecture->dimension, 3);
+            EXPECT_GE(lecture->points.size(), 20u);
+            EXPECT_LE(lecture->points.size(), 40u);
+            EXPECT_GE(run.iterations, 6);
+            EXPECT_GE(run.inverted, 1);
+            EXPECT_GE(run.coplanar, 1);
+        }
+    }
+    EXPECT_FALSE(gen::lecture_input("4d"));
+    EXPECT_FALSE(gen::lecture_input(""));
 }
 
 }  // namespace

@@ -203,6 +203,7 @@ int GenCommand::run() const {
     };
     constexpr double kAny = std::numeric_limits<double>::infinity();
     std::int64_t v = 0;
+    if (kind->default_n > 0) p.n = kind->default_n;
     if (o.n_opt->count() > 0) {
         if (auto e = whole(o.n, "--n", 1, kMaxPoints, v); !e.empty()) return usage(e);
         p.n = static_cast<std::size_t>(v);

@@ -33,6 +33,10 @@ const std::vector<Kind>& kinds() {
          [](const Params& p) { return spherical_shell(p.n, p.seed, p.width); }},
         {"far", 3, "the unit ball centred at (--offset, --offset, --offset) (1e6)",
          [](const Params& p) { return far_ball(p.n, p.seed, p.offset); }},
+        {"inverted", 3,
+         "a small input whose run repairs an inverted face and merges coplanar\n"
+         "               faces (near-duplicates 2^-49 apart; n >= 20, 32 unless --n)",
+         [](const Params& p) { return inverted_repair(p.n, p.seed); }, 32},
         {"square", 2, "2-D: uniform in the square [-1,1]^2", [](const Params& p) { return uniform_square(p.n, p.seed); }},
         {"disk", 2, "2-D: uniform in the unit disk", [](const Params& p) { return uniform_disc(p.n, p.seed); }},
         {"circle", 2, "2-D: on the unit circle", [](const Params& p) { return on_circle(p.n, p.seed); }},
@@ -65,6 +69,26 @@ std::vector<Vec3> demo_points() {
     for (Vec3 p : lattice(5)) points.push_back((p - Vec3{2, 2, 2}) * 0.5);
     for (Vec3 p : uniform_cube(64, 7)) points.push_back(p * 0.9);
     return points;
+}
+
+std::span<const std::string_view> lecture_names() {
+    static constexpr std::string_view names[] = {"2d", "3d"};
+    return names;
+}
+
+std::optional<LectureInput> lecture_input(std::string_view name) {
+    if (name == "2d") {
+        // Quarters and halves, exact in binary: the hull's 8 corners counter-clockwise from
+        // the left, then the 6 inside.
+        return LectureInput{"2d", "QuickHull in 2-D: edge by edge", 2,
+                            {{-4, 0.5, 0},       {-3.5, -2, 0},   {-1, -3.25, 0},  {2.25, -2.75, 0},
+                             {4.5, -0.25, 0},    {3.25, 2.25, 0}, {0.5, 3.5, 0},   {-2.75, 2.75, 0},
+                             {-1.5, 1, 0},       {1, 1.5, 0},     {0.25, -0.75, 0}, {-2.25, -0.5, 0},
+                             {2.5, 0, 0},        {-0.5, -2, 0}}};
+    }
+    if (name == "3d")
+        return LectureInput{"3d", "QuickHull in 3-D: the simplex, cones, merges, a repair", 3, inverted_repair(32, 30)};
+    return std::nullopt;
 }
 
 }  // namespace hullscope::gen

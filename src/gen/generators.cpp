@@ -5,6 +5,10 @@
 #include "hullscope/generators.hpp"
 
 #include <algorithm>
+#include <variant>
+
+#include "hullscope/quickhull.hpp"
+#include "hullscope/validate.hpp"
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -270,6 +274,60 @@ std::vector<Vec3> far_ball(std::size_t n, std::uint64_t seed, double offset) {
     std::vector<Vec3> pts(n);
     const Vec3 centre{offset, offset, offset};
     for (auto& p : pts) p = centre + ball_point(rng);
+    return pts;
+}
+
+namespace {
+
+// What a build of a candidate for inverted_repair() narrated.
+struct RepairCounter final : HullListener {
+    int inverted = 0, coplanar_merges = 0;
+    void on_event(const Event& e) override {
+        if (std::holds_alternative<InvertedFaceEvent>(e)) ++inverted;
+        if (const auto* m = std::get_if<MergeEvent>(&e); m && m->reason == MergeReason::Coplanar) ++coplanar_merges;
+    }
+};
+
+// One candidate: the square face, the points below it, the near-duplicates, the filling.
+std::vector<Vec3> repair_candidate(Rng& rng, std::size_t n) {
+    std::vector<Vec3> pts;
+    pts.reserve(n);
+    constexpr double top = 0.75, half = 0.7;
+    for (int corner = 0; corner < 4 && pts.size() < n; ++corner)
+        pts.push_back({corner & 1 ? half : -half, corner & 2 ? half : -half, top});
+    for (int i = 0; i < 3 && pts.size() < n; ++i) pts.push_back({rng.uniform11() * 0.6, rng.uniform11() * 0.6, top});
+    while (pts.size() < std::min<std::size_t>(n, 17)) {
+        const Vec3 p = ball_point(rng);
+        if (p.z < top - 0.1) pts.push_back(p);
+    }
+    const std::size_t base = pts.size();
+    constexpr double spread = 0x1p-49;  // 1.8e-15: about the tolerance derived for these points
+    for (int i = 0; i < 16 && pts.size() < n; ++i) {
+        const Vec3 c = pts[rng.below(base)];
+        const double dx = rng.uniform11(), dy = rng.uniform11(), dz = rng.uniform11();
+        pts.push_back({c.x + spread * dx, c.y + spread * dy, c.z + spread * dz});
+    }
+    while (pts.size() < n) pts.push_back(ball_point(rng) * 0.4);
+    return pts;
+}
+
+}  // namespace
+
+std::vector<Vec3> inverted_repair(std::size_t n, std::uint64_t seed, int* attempts) {
+    Rng rng(seed);
+    std::vector<Vec3> pts;
+    for (int attempt = 1; attempt <= kInvertedRepairAttempts; ++attempt) {
+        pts = repair_candidate(rng, n);
+        RepairCounter counter;
+        QuickHull3D builder;
+        const Hull hull = builder.build(pts, {}, &counter);
+        if (counter.inverted > 0 && counter.coplanar_merges > 0 && hull.status == HullStatus::Ok &&
+            validate(hull, pts).ok() && check_build(pts, {}).ok()) {
+            if (attempts) *attempts = attempt;
+            return pts;
+        }
+    }
+    if (attempts) *attempts = 0;
     return pts;
 }
 

@@ -56,4 +56,22 @@ std::vector<Vec3> spherical_shell(std::size_t n, std::uint64_t seed, double widt
 // Uniform in the unit ball centred at (offset, offset, offset).
 std::vector<Vec3> far_ball(std::size_t n, std::uint64_t seed, double offset = 1e6);
 
+// A small input on which this project's QuickHull repairs an inverted face and merges coplanar
+// faces, with a valid hull at the end (validate(hull, points)): a square face at z = 0.75 (its
+// corners (+-0.7, +-0.7) and 3 points on it), points of the unit ball below it up to 17 in
+// all, then up to 16 near-duplicates of those, each coordinate moved by at most 2^-49 (about
+// the derived tolerance), and the rest uniform in the ball of radius 0.4 (inside). A
+// near-duplicate just outside the hull makes a cone face whose height over its longest edge
+// is within the tolerance, or whose plane has the interior reference point above it: an
+// inverted face. Whether a candidate does depends on rounding, so candidates are drawn from
+// the seed one after another and the first whose build (QuickHull3D, default options) has an
+// inverted_face event, a coplanar merge, a valid hull (validate) and every iteration whole
+// (check_build, as `hull --check`) is returned; *attempts (if given)
+// says which one it was, 0 when none of kInvertedRepairAttempts was (the last is returned
+// then). Every seed tried from n = 20 up finds one, in 13 attempts on average at n = 32; below
+// 18 points there are no near-duplicates. Pure in its arguments for a given QuickHull: a
+// change to the builder's arithmetic may pick another candidate.
+inline constexpr int kInvertedRepairAttempts = 2000;
+std::vector<Vec3> inverted_repair(std::size_t n, std::uint64_t seed, int* attempts = nullptr);
+
 }  // namespace hullscope::gen
