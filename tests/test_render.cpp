@@ -209,6 +209,18 @@ TEST(RenderGolden, FlatInput) {  // 3-D points on a plane: the 2-D hull in that 
     golden("flat_disc_new_faces", s);
 }
 
+TEST(RenderGolden, SimplexStages) {  // the farthest pair, the line's and the plane's perpendiculars
+    Shot s = shoot("ball200.txt", "simplex_search", 1);
+    EXPECT_EQ(s.event, "simplex_search");
+    golden("simplex_stages", s);
+}
+
+TEST(RenderGolden, InvertedFaceTest) {  // `gen inverted`: the reference point, the test, the neighbour
+    Shot s = shoot("inverted32.txt", "inverted_face", 1);
+    EXPECT_EQ(s.event, "inverted_face");
+    golden("inverted_face_test", s);
+}
+
 TEST(RenderGolden, FinalHull) {
     Shot s = shoot("ball200.txt", "final", 0);
     EXPECT_EQ(s.event, "done");
@@ -549,6 +561,12 @@ TEST(RenderFrame, ExtremePointPerpendicular) {
         EXPECT_NEAR(glm::length(glm::dvec3(perpendicular->b - perpendicular->a)) * frame.scene.space.unit, ep.distance,
                     1e-5 * ep.distance);
     }
+    // At the next steps (visible faces, horizon) the perpendicular stays, the number goes: it
+    // was the extreme point step's.
+    const Frame horizon = frame_after(replay, "horizon", 1);
+    const ExtremePointEvent& first = *replay.state().extreme_point();
+    EXPECT_TRUE(has_label(horizon, "EP " + std::to_string(first.point)));
+    EXPECT_TRUE(segment_from(horizon, in_frame(horizon, replay.points()[static_cast<std::size_t>(first.point)])));
     // Once the cone has replaced the face, no perpendicular: the label is EP's alone.
     const Frame made = frame_after(replay, "faces_created", 2);
     const ExtremePointEvent& ep = *replay.state().extreme_point();

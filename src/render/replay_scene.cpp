@@ -667,7 +667,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         }
         if (const ExtremePointEvent* ep = s.extreme_point(); ep && s.in_iteration() && valid(ep->point)) {
             // EP's perpendicular to the plane (a 2-D run: the line) of the face it was measured
-            // from, while that face is live, and that face outlined until the visible ones are.
+            // from, while that face is live, and that face outlined until the visible ones are;
+            // at the extreme point's own step, its distance in EP's label.
             std::string ep_label = "EP " + std::to_string(ep->point);
             if (live_polygon(ep->face, polygon)) {
                 const glm::dvec3 p = local.of(ep->point);
@@ -676,8 +677,11 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
                 if (foot) {
                     segment(scene.top_segments, p, *foot, 2.5f * scale, kExtreme);
                     foot_mark(*foot, kExtreme);
-                    ep_label += ": " + number_text(ep->distance) + (flat ? " from edge " : " above face ") +
-                                std::to_string(ep->face);
+                    // The distance at the step that measured it; the later steps have numbers
+                    // of their own (and the view's words stay those of the points' shape).
+                    if (s.event() && std::holds_alternative<ExtremePointEvent>(*s.event()))
+                        ep_label += ": " + number_text(ep->distance) + (flat ? " from edge " : " above face ") +
+                                    std::to_string(ep->face);
                 }
             }
             scene.top_points.push_back({at(ep->point), 17.0f * scale, kExtreme});
