@@ -291,7 +291,7 @@ run "no points" 4 "$HS" hull "$TMP/none.xyz" && expect "no points: says so" '"no
 
 # ---- gen: reproducible inputs -----------------------------------------------------------------
 
-GEN_KINDS="cube ball sphere gauss lattice cube-surface cylinder disc line clusters shell far square disk circle"
+GEN_KINDS="cube ball sphere gauss lattice cube-surface cylinder disc line clusters shell far inverted square disk circle"
 run "gen --list" 0 "$HS" gen --list &&
     expect "gen --list: one line for each kind, saying what it makes" \
         'all(any(l.split()[:1] == [k] and len(l.split()) > 2 for l in lines) for k in "'"$GEN_KINDS"'".split())'
@@ -364,6 +364,19 @@ run "gen far --offset -5e9" 0 "$HS" gen far --offset -5e9 --n 200 &&
         'all(abs(float(x) + 5e9) <= 1.001 for l in lines[2:] for x in l.split())'
 run "gen clusters --spread 0 --centres 5" 0 "$HS" gen clusters --spread 0 --centres 5 --n 100 &&
     expect "clusters --spread 0: 5 distinct points" 'len(set(lines[2:])) == 5'
+
+# inverted: small by default, and its run repairs an inverted face and merges coplanar faces.
+run "gen inverted" 0 "$HS" gen inverted &&
+    expect "gen inverted: 32 points unless --n" 'lines[0] == "3 hullscope gen inverted --n 32 --seed 1" and lines[1] == "32" and len(lines) == 34'
+for seed in 1 2 3; do
+    "$HS" gen inverted --seed $seed --out "$TMP/inverted-$seed.txt" 2>/dev/null
+    run "events of gen inverted --seed $seed" 0 "$HS" events "$TMP/inverted-$seed.txt" &&
+        expect "gen inverted --seed $seed: an inverted face repaired, a coplanar merge" \
+            'any(json.loads(l).get("type") == "inverted_face" for l in lines)
+             and any(json.loads(l).get("type") == "merge" and json.loads(l)["reason"] == "coplanar" for l in lines)
+             and any(json.loads(l).get("type") == "merge" and json.loads(l)["reason"] == "inverted" for l in lines)'
+    run "validate the hull of gen inverted --seed $seed" 0 "$HS" validate "$TMP/inverted-$seed.txt"
+done
 
 run "gen without KIND" 2 "$HS" gen && expect "gen without KIND: says so" '"KIND" in err and "--list" in err'
 run "gen unknown kind" 2 "$HS" gen frob && expect "gen unknown kind: named" '"frob" in err'
@@ -874,6 +887,28 @@ run "render --compare of another size" 1 "$HS" render "$BALL" --event horizon:3 
 n=$(compare -metric AE "$TMP/nocap.png[400x90+0+0]" "$TMP/cap.png[400x90+0+0]" null: 2>&1 | cut -d' ' -f1)
 [[ "$n" =~ ^[0-9]+$ && $n -gt 2000 ]] && pass "render --no-caption: the caption's corner is empty ($n pixels)" ||
     fail "render --no-caption: the caption's corner is empty" "differing pixels: $n"
+
+# ---- the talk's stages: goldens shared with test_render, and the words in a frame ---------------
+
+GOLDEN="$DATA/../golden"
+run "render the simplex search's stages: as the golden" 0 "$HS" render "$GOLDEN/inputs/ball200.txt" --event simplex_search:1 \
+    --size 800x450 --out "$TMP/simplex.png" --compare "$GOLDEN/simplex_stages.png" &&
+    expect "simplex stages: the points numbered with their distances" \
+        'last["compare"]["matches"] and "1" in last["labels"] and any(l.startswith("3: ") and l.endswith("off the line") for l in last["labels"])
+         and any(l.startswith("4: ") and l.endswith("off the plane") for l in last["labels"]) and any(l.startswith("pair ") for l in last["labels"])'
+run "render gen inverted's inverted-face test: as the golden" 0 "$HS" render "$GOLDEN/inputs/inverted32.txt" --event inverted_face:1 \
+    --size 800x450 --out "$TMP/inverted.png" --compare "$GOLDEN/inverted_face_test.png" &&
+    expect "inverted-face test: the reference point's label says the test, the neighbour is named" \
+        'any(l.startswith("reference point") and ("inverted" in l or "flat" in l) for l in last["labels"])
+         and any("which it goes into" in l for l in last["legend"])'
+run "render a 2-D run's visible edge" 0 "$HS" render "$GOLDEN/inputs/square100.txt" --event visible_edges:1 --size 800x450 --out "$TMP/edge.png" &&
+    expect "2-D caption and legend: edges, never faces" \
+        'any("1 edge sees the extreme point" in l for l in last["caption"]) and "edges that see EP" in last["legend"]
+         and not any("face" in w for w in last["caption"] + last["legend"] + last["labels"])'
+run "render a 2-D run's extreme point" 0 "$HS" render "$GOLDEN/inputs/square100.txt" --event extreme_point:1 --size 800x450 --out "$TMP/ep.png" &&
+    expect "2-D extreme point: not yet a vertex (the triangle's 3), its distance from the edge" \
+        '"vertex  3" in last["legend"] and any(l.startswith("EP ") and " from edge " in l for l in last["labels"])
+         and any(l.startswith("iteration 1") and l.endswith("3 vertices") for l in last["caption"])'
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
