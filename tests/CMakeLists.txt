@@ -147,3 +147,7 @@ gtest_discover_tests(test_viewer_model DISCOVERY_TIMEOUT 60 TEST_PREFIX "test_vi
 add_test(NAME viewer_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_viewer_e2e.sh $<TARGET_FILE:hullscope>
                                  ${CMAKE_CURRENT_BINARY_DIR}/viewer-e2e)
 set_tests_properties(viewer_e2e PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=2")
+# Presentation mode on a 1920x1080 screen: the caption's size, Esc, the clicker, the glossary.
+add_test(NAME presentation_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_presentation_e2e.sh $<TARGET_FILE:hullscope>
+                                       ${CMAKE_CURRENT_BINARY_DIR}/presentation-e2e)
+set_tests_properties(presentation_e2e PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 ENVIRONMENT "LP_NUM_THREADS=2")

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <span>
 #include <string>
 #include <thread>
@@ -24,6 +25,7 @@
 #include "hullscope/generators.hpp"
 #include "hullscope/hull_state.hpp"
 #include "hullscope/iterations.hpp"
+#include "hullscope/speaker_notes.hpp"
 #include "hullscope/point_io.hpp"
 #include "hullscope/quickhull.hpp"
 #include "hullscope/replay.hpp"
@@ -910,3 +912,43 @@ TEST(Iterations, AGreedyRunsSheetIsItsHullAtEachDoublingOfVertices) {
     EXPECT_EQ(seen, (std::vector<int>{8, 16, 32, 64, 70}));
 }
 
+
+// The notes say every event of every run in plain words, a 2-D run's in edges and lines, and
+// each event type gets its own sentence (no catch-all for a type the notes forgot).
+TEST(SpeakerNotes, EveryEventInPlainWords) {
+    std::map<std::size_t, std::string> by_type;  // the note of each event type's first event, 3-D runs
+    for (const Input& in : inputs()) {
+        SCOPED_TRACE(in.name);
+        Replay replay(in.points, record(in));
+        replay.seek(replay.step_count() - 1);
+        const int dimension = replay.state().dimension();
+        for (std::size_t i = 0; i < replay.events().size(); ++i) {
+            const Event& e = replay.events()[i];
+            const std::string note = speaker_note(e, dimension);
+            ASSERT_GT(note.size(), 20u) << "event " << i << " (" << event_infos()[e.index()].name << ")";
+            EXPECT_TRUE(note.back() == '.') << note;
+            if (dimension == 2) {
+                EXPECT_EQ(note.find("face"), std::string::npos) << note;
+                EXPECT_EQ(note.find("plane"), std::string::npos) << note;
+            }
+            if (dimension == 3 && !by_type.count(e.index())) by_type[e.index()] = note;
+        }
+    }
+    // The types a 3-D build emits, each with a sentence of its own.
+    std::set<std::string> distinct;
+    for (const auto& [type, note] : by_type) distinct.insert(note);
+    EXPECT_GE(by_type.size(), 9u);
+    EXPECT_EQ(distinct.size(), by_type.size());
+    EXPECT_NE(speaker_note(ExtremePointEvent{}, 3).find("farthest above its plane"), std::string::npos);
+    EXPECT_NE(speaker_note(ExtremePointEvent{}, 2).find("farthest above its line"), std::string::npos);
+}
+
+TEST(SpeakerNotes, GlossaryNamesEachTermOnce) {
+    std::set<std::string_view> terms;
+    for (const GlossaryEntry& e : glossary()) {
+        EXPECT_FALSE(e.meaning.empty()) << e.term;
+        EXPECT_TRUE(terms.insert(e.term).second) << e.term;
+    }
+    for (std::string_view term : {"extreme point (EP)", "horizon", "cone", "tolerance", "inverted face"})
+        EXPECT_TRUE(terms.count(term)) << term;
+}

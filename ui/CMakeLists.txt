@@ -22,7 +22,9 @@ target_include_directories(hullscope_imgui_glfw SYSTEM PUBLIC ${GLFW_INCLUDE_DIR
 target_compile_options(hullscope_imgui_glfw PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/glfw_loader.h -w)
 target_link_libraries(hullscope_imgui_glfw PUBLIC PkgConfig::IMGUI)
 
-add_library(hullscope_viewer STATIC viewer.cpp file_dialog.cpp glfw_api.cpp)
+add_library(hullscope_viewer STATIC viewer.cpp session.cpp timeline_panel.cpp event_list.cpp inspector_panel.cpp
+            run_panel.cpp query_panel.cpp scene_view.cpp compare_view.cpp saving.cpp presentation.cpp file_dialog.cpp
+            glfw_api.cpp)
 target_link_libraries(hullscope_viewer
   PUBLIC hullscope_viewer_model
   PRIVATE hullscope_imgui_glfw PkgConfig::IMGUI nlohmann_json::nlohmann_json)

@@ -28,6 +28,11 @@ namespace hullscope::ui {
     X(GetWindowAttrib)                                             \
     X(GetWindowSize)                                               \
     X(GetWindowUserPointer)                                        \
+    X(GetPrimaryMonitor)                                          \
+    X(GetVideoMode)                                               \
+    X(GetWindowContentScale)                                      \
+    X(GetWindowPos)                                               \
+    X(SetWindowMonitor)                                           \
     X(Init)                                                        \
     X(MakeContextCurrent)                                          \
     X(PollEvents)                                                  \

@@ -25,6 +25,8 @@ struct ViewerOptions {
     std::string stats_path;                  // write frame-time statistics (JSON) there on exit
     double quit_after = 0;                   // seconds; 0 runs until the window is closed
     int samples = -1;                        // of the still 3-D view; -1: 4, or 0 on a software rasteriser
+    bool present = false;                    // start in presentation mode (fullscreen, large text, notes)
+    double ui_scale = 0;                     // the text's scale, 1 to 3 (0: 1, or 2 presenting)
 };
 
 // How a session of the viewer ended.

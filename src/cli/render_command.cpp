@@ -145,7 +145,8 @@ struct RenderCommand::Options {
     std::string input, step, event, steps, size = "1280x720", camera, out = "shot.png";
     std::string compare, threshold = "0.2%", diff, caption_name, animate;
     double fps = 4;
-    bool final_step = false, sheet = false, point_labels = false, face_labels = false, no_caption = false;
+    bool final_step = false, sheet = false, point_labels = false, face_labels = false, no_caption = false, notes = false;
+    double text_scale = 1;
     std::size_t tiles = 16;
     BuildSettings build;
 };
@@ -177,6 +178,9 @@ RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->add_flag("--no-caption", o.no_caption, "no caption panel (the legend stays)");
     sub_->add_option("--caption-name", o.caption_name, "the input's name in the caption (default: the file's)")
         ->option_text("NAME");
+    sub_->add_flag("--notes", o.notes, "under the caption, the step in plain words (as presentation mode)");
+    add_real_option(sub_, "--text-scale", o.text_scale, "the caption's, legend's and labels' size, 1 to 4 (default 1)", 1, 4)
+        ->option_text("K");
     sub_->add_option("--compare", o.compare, "compare the picture with GOLDEN: exit 1 when it differs")
         ->option_text("GOLDEN.png");
     sub_->add_option("--threshold", o.threshold, "--compare: the share of pixels allowed to differ (default 0.2%)")
@@ -258,6 +262,7 @@ int RenderCommand::run() const {
     std::optional<HeadlessRenderer> renderer;
     try {
         renderer.emplace();
+        renderer->set_text_scale(static_cast<float>(o.text_scale));
     } catch (const RenderError& e) {
         std::cerr << "hullscope render: " << e.what() << '\n';
         return kFailed;
@@ -268,6 +273,7 @@ int RenderCommand::run() const {
     frame_options.face_labels = o.face_labels;
     frame_options.source = o.caption_name.empty() ? base_name(o.input) : o.caption_name;
     frame_options.caption = !o.no_caption;
+    frame_options.speaker_notes = o.notes;
 
     // The camera for a frame of w x h.
     auto camera_for = [&](int w, int h, Camera& camera) -> std::string {

@@ -73,8 +73,8 @@ struct ViewCommand::Options {
     long long step = -1;
     int samples = -1;
     BuildSettings build;
-    double speed = 20, quit_after = 0;
-    bool play = false;
+    double speed = 20, quit_after = 0, ui_scale = 0;
+    bool play = false, present = false;
 };
 
 ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
@@ -107,6 +107,11 @@ ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     add_whole_option(sub_, "--samples", o.samples,
                      "multisampling of the still view: 0, 2, 4 or 8 (default 4, 0 on a software rasteriser)", 0, 8)
         ->option_text("N");
+    sub_->add_flag("--present", o.present,
+                   "presentation mode: fullscreen, the panels hidden but the caption and the timeline,\n"
+                   "large text, a light theme and a line of speaker's notes (P toggles it)");
+    add_real_option(sub_, "--ui-scale", o.ui_scale, "the text's size, 1 to 3 (default 1, 2 presenting; + and - change it)", 1, 3)
+        ->option_text("K");
     sub_->add_option("--stats", o.stats, "write frame-time statistics as JSON on exit")->option_text("PATH");
     add_real_option(sub_, "--quit-after", o.quit_after, "close the window after S seconds", 0)->option_text("S");
 }
@@ -168,6 +173,8 @@ int ViewCommand::run() const {
     if (!granularity) return usage("--granularity must be events, decisions or iterations, not '" + o.granularity + "'");
     v.granularity = *granularity;
     v.play = o.play;
+    v.present = o.present;
+    v.ui_scale = o.ui_scale;
     v.speed = o.speed;
     v.stats_path = o.stats;
     v.quit_after = o.quit_after;

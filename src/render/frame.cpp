@@ -57,6 +57,12 @@ Image HeadlessRenderer::render(const Scene& scene, const OverlayContent& overlay
     return m.target->read();
 }
 
+void HeadlessRenderer::set_text_scale(float scale) {
+    Impl& m = *impl_;
+    if (!m.context->make_current()) throw RenderError("cannot make the off-screen context current");
+    m.overlay->set_scale(scale);
+}
+
 std::string HeadlessRenderer::gl_renderer() const { return gl_renderer_string(impl_->gl); }
 std::string HeadlessRenderer::gl_version() const { return gl_version_string(impl_->gl); }
 

@@ -20,6 +20,7 @@ ImU32 im(Rgba c, float alpha = 1.0f) {
 constexpr ImU32 kText = IM_COL32(232, 235, 240, 255);
 constexpr ImU32 kDimText = IM_COL32(170, 176, 186, 255);
 constexpr ImU32 kPanel = IM_COL32(12, 14, 18, 200);
+constexpr ImU32 kNotesText = IM_COL32(255, 226, 150, 255);  // warm: the notes are not the caption
 
 // Makes `context` current for its lifetime and then restores the caller's: the viewer has an
 // ImGui context of its own for its panels.
@@ -49,8 +50,32 @@ struct Overlay::Impl {
     ImFont* body = nullptr;
     ImFont* title = nullptr;
     ImFont* small = nullptr;
+    float scale = 1;
     explicit Impl(const GlApi& g) : gl(g) {}
+    void add_fonts();
 };
+
+// The three sizes (caption lines, titles, small labels) at the scale; the atlas is made again
+// by the backend's next frame.
+void Overlay::Impl::add_fonts() {
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    std::span<const unsigned char> font = embedded::font();
+    if (!font.empty()) {
+        ImFontConfig config;
+        config.FontDataOwnedByAtlas = false;  // the bytes are static
+        config.OversampleH = 2;
+        void* data = const_cast<unsigned char*>(font.data());
+        const int size = static_cast<int>(font.size());
+        body = io.Fonts->AddFontFromMemoryTTF(data, size, 15.0f * scale, &config);
+        title = io.Fonts->AddFontFromMemoryTTF(data, size, 19.0f * scale, &config);
+        small = io.Fonts->AddFontFromMemoryTTF(data, size, 12.0f * scale, &config);
+    } else {
+        ImFontConfig config;
+        config.SizePixels = 13.0f * scale;
+        body = title = small = io.Fonts->AddFontDefault(&config);
+    }
+}
 
 Overlay::Overlay(const GlApi& gl) : impl_(std::make_unique<Impl>(gl)) {
     Impl& m = *impl_;
@@ -61,19 +86,7 @@ Overlay::Overlay(const GlApi& gl) : impl_(std::make_unique<Impl>(gl)) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini beside the images
     io.LogFilename = nullptr;
-    std::span<const unsigned char> font = embedded::font();
-    if (!font.empty()) {
-        ImFontConfig config;
-        config.FontDataOwnedByAtlas = false;  // the bytes are static
-        config.OversampleH = 2;
-        void* data = const_cast<unsigned char*>(font.data());
-        const int size = static_cast<int>(font.size());
-        m.body = io.Fonts->AddFontFromMemoryTTF(data, size, 15.0f, &config);
-        m.title = io.Fonts->AddFontFromMemoryTTF(data, size, 19.0f, &config);
-        m.small = io.Fonts->AddFontFromMemoryTTF(data, size, 12.0f, &config);
-    } else {
-        m.body = m.title = m.small = io.Fonts->AddFontDefault();
-    }
+    m.add_fonts();
     set_imgui_gl_api(gl);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 }
@@ -87,8 +100,23 @@ Overlay::~Overlay() {
     ImGui::DestroyContext(m.context);
 }
 
+float Overlay::scale() const { return impl_->scale; }
+
+void Overlay::set_scale(float scale) {
+    Impl& m = *impl_;
+    scale = std::clamp(scale, 1.0f, 4.0f);
+    if (scale == m.scale) return;
+    ContextScope scope(m.context);
+    set_imgui_gl_api(m.gl);
+    m.scale = scale;
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    m.add_fonts();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+}
+
 void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int height) {
     Impl& m = *impl_;
+    const float k = m.scale;  // every length below, at 1 for render's pictures
     ContextScope scope(m.context);
     set_imgui_gl_api(m.gl);
     ImGuiIO& io = ImGui::GetIO();
@@ -117,9 +145,9 @@ void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int
         if (!project(a.a, pa) || !project(a.b, pb)) continue;
         float dx = pb.x - pa.x, dy = pb.y - pa.y;
         const float len = std::sqrt(dx * dx + dy * dy);
-        if (len < 12) continue;
+        if (len < 12 * k) continue;
         dx /= len, dy /= len;
-        const float s = c.compact ? 5.0f : 8.0f;
+        const float s = (c.compact ? 5.0f : 8.0f) * k;
         const ImVec2 tip((pa.x + pb.x) / 2 + dx * s, (pa.y + pb.y) / 2 + dy * s);
         const ImVec2 l(tip.x - dx * 2 * s - dy * s, tip.y - dy * 2 * s + dx * s);
         const ImVec2 r(tip.x - dx * 2 * s + dy * s, tip.y - dy * 2 * s - dx * s);
@@ -135,18 +163,18 @@ void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int
         if (!project(label.position, p)) continue;
         ImFont* font = label.bold ? m.body : m.small;
         const ImVec2 size = font->CalcTextSizeA(font->FontSize, 1e9f, 0, label.text.c_str());
-        const ImVec2 at(p.x + (label.bold ? 13.0f : 5.0f), p.y - size.y - (label.bold ? 6.0f : 2.0f));
+        const ImVec2 at(p.x + (label.bold ? 13.0f : 5.0f) * k, p.y - size.y - (label.bold ? 6.0f : 2.0f) * k);
         if (label.bold)
-            dl.AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
-                             kPanel, 4.0f);
+            dl.AddRectFilled(ImVec2(at.x - 4 * k, at.y - 2 * k), ImVec2(at.x + size.x + 4 * k, at.y + size.y + 2 * k),
+                             kPanel, 4.0f * k);
         else
-            dl.AddText(font, font->FontSize, ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200),
+            dl.AddText(font, font->FontSize, ImVec2(at.x + k, at.y + k), IM_COL32(0, 0, 0, 200),
                        label.text.c_str());
         dl.AddText(font, font->FontSize, at, im(label.color), label.text.c_str());
     }
 
     // The caption: a panel at the top left.
-    const float pad = c.compact ? 5.0f : 10.0f;
+    const float pad = (c.compact ? 5.0f : 10.0f) * k;
     float x = pad, y = pad;
     if (c.compact && !c.title.empty()) {
         const ImVec2 size = m.small->CalcTextSizeA(m.small->FontSize, 1e9f, 0, c.title.c_str());
@@ -156,67 +184,75 @@ void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int
         // Measure, then draw the panel behind the lines (none without a caption).
         if (!c.title.empty() || !c.caption.empty()) {
             const ImVec2 t = m.title->CalcTextSizeA(m.title->FontSize, 1e9f, 0, c.title.c_str());
-            float w = t.x, h = t.y + 4;
+            float w = t.x, h = t.y + 4 * k;
             for (const std::string& line : c.caption) {
                 const ImVec2 s = m.body->CalcTextSizeA(m.body->FontSize, 1e9f, 0, line.c_str());
                 w = std::max(w, s.x);
-                h += s.y + 2;
+                h += s.y + 2 * k;
             }
-            dl.AddRectFilled(ImVec2(x - 6, y - 5), ImVec2(x + w + 8, y + h + 4), kPanel, 5.0f);
+            dl.AddRectFilled(ImVec2(x - 6 * k, y - 5 * k), ImVec2(x + w + 8 * k, y + h + 4 * k), kPanel, 5.0f * k);
             dl.AddText(m.title, m.title->FontSize, ImVec2(x, y), kText, c.title.c_str());
-            y += t.y + 4;
+            y += t.y + 4 * k;
             for (const std::string& line : c.caption) {
                 dl.AddText(m.body, m.body->FontSize, ImVec2(x, y), kDimText, line.c_str());
-                y += m.body->FontSize + 2;
+                y += m.body->FontSize + 2 * k;
             }
-            y += 14;
+            y += 14 * k;
+        }
+        // The speaker's notes: a plain sentence, wrapped to the picture.
+        if (!c.notes.empty()) {
+            const float wrap = std::min(static_cast<float>(width) - 2 * pad - 16 * k, 40 * m.body->FontSize);
+            const ImVec2 s = m.body->CalcTextSizeA(m.body->FontSize, 1e9f, wrap, c.notes.c_str());
+            dl.AddRectFilled(ImVec2(x - 6 * k, y - 5 * k), ImVec2(x + s.x + 8 * k, y + s.y + 4 * k), kPanel, 5.0f * k);
+            dl.AddText(m.body, m.body->FontSize, ImVec2(x, y), kNotesText, c.notes.c_str(), nullptr, wrap);
+            y += s.y + 14 * k;
         }
 
         // The legend: a mark and a label a line.
         if (!c.legend.empty() || !c.ramp.empty()) {
-            const float line_h = m.body->FontSize + 5;
+            const float line_h = m.body->FontSize + 5 * k;
             float lw = 0;
             for (const LegendEntry& e : c.legend)
                 lw = std::max(lw, m.body->CalcTextSizeA(m.body->FontSize, 1e9f, 0, e.label.c_str()).x);
-            const float ramp_w = 160;
+            const float ramp_w = 160 * k, mark_w = 26 * k;
             if (!c.ramp.empty())
-                lw = std::max(lw, std::max(ramp_w - 26, m.body->CalcTextSizeA(m.body->FontSize, 1e9f, 0,
-                                                                              c.ramp_title.c_str()).x - 26));
-            float lh = c.legend.size() * line_h + (c.ramp.empty() ? 0 : line_h * 2 + 16);
-            dl.AddRectFilled(ImVec2(x - 6, y - 6), ImVec2(x + 26 + lw + 8, y + lh + 2), kPanel, 5.0f);
+                lw = std::max(lw, std::max(ramp_w - mark_w, m.body->CalcTextSizeA(m.body->FontSize, 1e9f, 0,
+                                                                                  c.ramp_title.c_str()).x - mark_w));
+            float lh = c.legend.size() * line_h + (c.ramp.empty() ? 0 : line_h * 2 + 16 * k);
+            dl.AddRectFilled(ImVec2(x - 6 * k, y - 6 * k), ImVec2(x + mark_w + lw + 8 * k, y + lh + 2 * k), kPanel, 5.0f * k);
             for (const LegendEntry& e : c.legend) {
-                const ImVec2 mid(x + 9, y + line_h / 2 - 1);
+                const ImVec2 mid(x + 9 * k, y + line_h / 2 - k);
                 switch (e.mark) {
                 case LegendEntry::Mark::Dot:
-                    dl.AddCircleFilled(mid, 5.0f, im(e.color), 16);
-                    dl.AddCircle(mid, 5.0f, IM_COL32(0, 0, 0, 160), 16, 1.0f);
+                    dl.AddCircleFilled(mid, 5.0f * k, im(e.color), 16);
+                    dl.AddCircle(mid, 5.0f * k, IM_COL32(0, 0, 0, 160), 16, 1.0f * k);
                     break;
                 case LegendEntry::Mark::Ring:
-                    dl.AddCircleFilled(mid, 7.0f, im(e.color), 20);
-                    dl.AddCircle(mid, 7.0f, IM_COL32(0, 0, 0, 255), 20, 2.0f);
+                    dl.AddCircleFilled(mid, 7.0f * k, im(e.color), 20);
+                    dl.AddCircle(mid, 7.0f * k, IM_COL32(0, 0, 0, 255), 20, 2.0f * k);
                     break;
                 case LegendEntry::Mark::Line:
-                    dl.AddLine(ImVec2(x, mid.y), ImVec2(x + 18, mid.y), im(e.color), 3.5f);
+                    dl.AddLine(ImVec2(x, mid.y), ImVec2(x + 18 * k, mid.y), im(e.color), 3.5f * k);
                     break;
                 case LegendEntry::Mark::Swatch:
-                    dl.AddRectFilled(ImVec2(x + 1, mid.y - 6), ImVec2(x + 17, mid.y + 6), im(e.color), 2.0f);
+                    dl.AddRectFilled(ImVec2(x + k, mid.y - 6 * k), ImVec2(x + 17 * k, mid.y + 6 * k), im(e.color), 2.0f * k);
                     break;
                 }
-                dl.AddText(m.body, m.body->FontSize, ImVec2(x + 26, y + 1), kText, e.label.c_str());
+                dl.AddText(m.body, m.body->FontSize, ImVec2(x + mark_w, y + k), kText, e.label.c_str());
                 y += line_h;
             }
             if (!c.ramp.empty()) {
-                y += 8;
+                y += 8 * k;
                 dl.AddText(m.body, m.body->FontSize, ImVec2(x, y), kText, c.ramp_title.c_str());
                 y += line_h;
-                const float bw = std::max(ramp_w, lw + 26);
+                const float bw = std::max(ramp_w, lw + mark_w);
                 const int n = static_cast<int>(c.ramp.size());
                 for (int i = 0; i + 1 < n; ++i) {
                     const float x0 = x + bw * i / (n - 1), x1 = x + bw * (i + 1) / (n - 1);
-                    dl.AddRectFilledMultiColor(ImVec2(x0, y), ImVec2(x1, y + 10), im(c.ramp[i]),
+                    dl.AddRectFilledMultiColor(ImVec2(x0, y), ImVec2(x1, y + 10 * k), im(c.ramp[i]),
                                                im(c.ramp[i + 1]), im(c.ramp[i + 1]), im(c.ramp[i]));
                 }
-                y += 12;
+                y += 12 * k;
                 dl.AddText(m.small, m.small->FontSize, ImVec2(x, y), kDimText, c.ramp_low.c_str());
                 const float hw = m.small->CalcTextSizeA(m.small->FontSize, 1e9f, 0, c.ramp_high.c_str()).x;
                 dl.AddText(m.small, m.small->FontSize, ImVec2(x + bw - hw, y), kDimText, c.ramp_high.c_str());

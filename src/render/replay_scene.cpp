@@ -1,5 +1,7 @@
 #include "hullscope/replay_scene.hpp"
 
+#include "hullscope/speaker_notes.hpp"
+
 #include "hullscope/text.hpp"
 
 #include <algorithm>
@@ -555,6 +557,7 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
         if (s.tolerance() > 0) about += "  ·  tolerance " + number_text(s.tolerance());
         overlay.caption.push_back(about);
         if (!options.caption) overlay.caption.clear();
+        if (const Event* e = s.event(); e && options.speaker_notes) overlay.notes = speaker_note(*e, s.dimension());
 
         struct Kind {
             PointStatus status;

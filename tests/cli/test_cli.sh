@@ -874,6 +874,20 @@ run "render --compare of another size" 1 "$HS" render "$BALL" --event horizon:3 
 n=$(compare -metric AE "$TMP/nocap.png[400x90+0+0]" "$TMP/cap.png[400x90+0+0]" null: 2>&1 | cut -d' ' -f1)
 [[ "$n" =~ ^[0-9]+$ && $n -gt 2000 ]] && pass "render --no-caption: the caption's corner is empty ($n pixels)" ||
     fail "render --no-caption: the caption's corner is empty" "differing pixels: $n"
+# --notes: a line of plain words under the caption (warm text, rgb 255 226 150); --text-scale
+# draws the caption larger: its title's panel reaches farther right.
+warm() { convert "$1" -fuzz 6% -fill black +opaque 'rgb(255,226,150)' -fill white -opaque 'rgb(255,226,150)' \
+    -format '%[fx:round(mean*w*h)]' info: 2>/dev/null; }
+run "render --notes" 0 "$HS" render "$BALL" --event horizon:3 --notes --out "$TMP/notes.png"
+n=$(warm "$TMP/notes.png"); m=$(warm "$TMP/cap.png")
+[[ "$n" =~ ^[0-9]+$ && "$m" =~ ^[0-9]+$ && $n -gt 60 && $m -lt 10 ]] && pass "render --notes: the notes are drawn ($n pixels, $m without)" ||
+    fail "render --notes: the notes are drawn" "notes' pixels: $n with, $m without"
+run "render --text-scale 2" 0 "$HS" render "$BALL" --text-scale 2 --out "$TMP/big.png"
+n=$(compare -metric AE "$TMP/big.png[300x200+400+0]" "$TMP/cap.png[300x200+400+0]" null: 2>&1 | cut -d' ' -f1)
+[[ "$n" =~ ^[0-9]+$ && $n -gt 3000 ]] && pass "render --text-scale 2: the caption reaches farther ($n pixels differ)" ||
+    fail "render --text-scale 2: the caption reaches farther" "differing pixels: $n"
+run "render --text-scale 5" 2 "$HS" render "$BALL" --text-scale 5 --out "$TMP/x.png" &&
+    expect "--text-scale 5: the range said" '"1 to 4" in err'
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -19,83 +19,25 @@ HS=$(realpath "$1")
 OUT=$2
 mkdir -p "$OUT"
 OUT=$(realpath "$OUT")
-for tool in xvfb-run xdotool import compare; do
-    command -v $tool >/dev/null || { echo "FAIL: $tool is not installed (.ci/install-deps installs it)"; exit 1; }
-done
-
-if [ -z "${HULLSCOPE_E2E_INNER:-}" ]; then
-    # Re-run this script inside a virtual X server of a fixed size. -noreset: Xvfb otherwise
-    # resets when its last client goes, and a viewer started in that moment finds no display
-    # (it happened once in CI, after Escape closed the window).
-    HULLSCOPE_E2E_INNER=1 exec xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp -noreset" "$0" "$@"
-fi
-
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-pass() { echo "ok: $*"; }
+E2E_SCREEN=1400x860x24
+# shellcheck source=e2e_common.sh
+source "$(dirname "$0")/e2e_common.sh"
 
 # A good file and a bad one for the open dialog.
 printf '3\n8\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n' >"$OUT/cube8.txt"
 printf '3\n5\n0 0 0\n1 0 0\nnot a number\n' >"$OUT/bad.txt"
 
-# The window process's environment (env arguments before "$HS").
-VIEW_ENV=()
-if [ -n "${HULLSCOPE_SANITIZED:-}" ]; then
-    # Mesa's DRI driver, unloaded when the display closes at exit, leaves its globals' memory
-    # behind, unreachable once it is gone (240 bytes in 3 blocks, of a module LeakSanitizer can no
-    # longer name). Loaded from the start (after ASan's runtime, which must come first), it stays,
-    # its memory stays reachable, and leaks are checked in the window process like everywhere.
-    asan=$(ldd "$HS" | awk '/libasan/ { print $3 }')
-    driver=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
-    if [ -e "$asan" ] && [ -e "$driver" ]; then
-        VIEW_ENV=("LD_PRELOAD=$asan:$driver")
-    else
-        VIEW_ENV=("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
-        echo "note: leak detection off for the window process (no $driver to keep loaded)"
-    fi
-fi
 env "${VIEW_ENV[@]}" "$HS" view --step 12 --break merge --stats "$OUT/stats.json" >"$OUT/viewer.out" 2>"$OUT/viewer.err" &
 VIEWER=$!
-cleanup() { kill $VIEWER 2>/dev/null; wait $VIEWER 2>/dev/null; }
 trap cleanup EXIT
 
-# Sets WID to the viewer's window, waiting up to 10 s for it; fails if none appears.
-wait_window() {
-    WID=
-    for _ in $(seq 1 100); do
-        WID=$(xdotool search --name '^hullscope' 2>/dev/null | head -1)
-        [ -n "$WID" ] && return 0
-        sleep 0.1
-    done
-    return 1
-}
 wait_window || { echo "FAIL: no viewer window appeared"; cat "$OUT/viewer.err"; exit 1; }
 xdotool windowfocus --sync "$WID" 2>/dev/null || true
 
-title() { xdotool getwindowname "$WID"; }
-# Waits up to 10 s for the title to match an extended regular expression.
-wait_title() {
-    for _ in $(seq 1 100); do
-        title | grep -Eq "$1" && return 0
-        sleep 0.1
-    done
-    return 1
-}
-shot() { sleep 0.4; import -window root "$OUT/$1.png"; }
 # Pixels of the 3-D view (the window's middle, between the panels) that differ by more than 8%
 # in colour between two screenshots; the panels' text (frame times) is left out.
 VIEW_REGION='660x700+345+30'
 differ() { pixels_differ "$1" "$2" "$VIEW_REGION"; }
-# compare's count of differing pixels in REGION, as a whole number; anything else (a missing
-# screenshot, an error from compare) prints "none", which every -lt and -gt test below fails on.
-pixels_differ() {
-    local n
-    n=$(compare -metric AE -fuzz 8% "$OUT/$1.png[$3]" "$OUT/$2.png[$3]" null: 2>&1 | cut -d' ' -f1)
-    if [[ "$n" =~ ^[0-9]+(\.[0-9]+)?(e\+?[0-9]+)?$ ]]; then printf '%.0f\n' "$n"; else echo none; fi
-}
-# COUNT OP LIMIT: a numeric test that fails, rather than errs, when COUNT is not a number.
-count_is() { [[ "$1" =~ ^[0-9]+$ ]] && [ "$1" "$2" "$3" ]; }
-key() { xdotool key --clearmodifiers "$@"; }
 # Pixels of a screenshot's region in the viewer's error colour (ImGui text, rgb 255 107 107).
 red_pixels() {
     convert "$OUT/$1.png[$2]" -fuzz 12% -fill black +opaque 'rgb(255,107,107)' -fill white -opaque 'rgb(255,107,107)' \
@@ -121,9 +63,6 @@ count_is "$d" -lt 200 && pass "stepping back gives step 8's picture again ($d pi
     fail "step 8 drawn again differs in $d pixels"
 
 # Saving: Ctrl+S the run as a trace, Ctrl+E the hull at this step, each where the dialog is told.
-# A key held across frames: ImGui 1.86 reads the keys once a frame, so a press and a release in
-# one frame (a slow one, under the sanitizers) would be lost to a text field.
-press() { xdotool keydown --clearmodifiers "$1" sleep 0.25 keyup "$1"; }
 save_as() {  # KEY PATH: opens the save dialog, replaces the offered name with PATH, saves
     key "$1"
     sleep 0.6
@@ -305,28 +244,6 @@ d=$(compare -metric AE -fuzz 8% "$OUT/view_c300.png[$BELOW_CAPTION]" "$OUT/view_
 [ -n "$d" ] && [ "$d" -lt 100 ] && pass "the cube scaled by 2^63 is the cube's picture ($d pixels differ)" ||
     fail "the cube scaled by 2^63 differs from the cube in ${d:-?} pixels"
 
-quit_viewer() { key ctrl+q; sleep 0.5; key Return; }
-# start_viewer NAME ARGS...: `view ARGS` in the background, its output in $OUT/viewer_NAME.*
-start_viewer() {
-    local name=$1
-    shift
-    env "${VIEW_ENV[@]}" "$HS" view "$@" >"$OUT/viewer_$name.out" 2>"$OUT/viewer_$name.err" &
-    VIEWER=$!
-    trap cleanup EXIT
-}
-# end_viewer NAME: waits for it, which must exit 0.
-end_viewer() {
-    wait $VIEWER
-    local rc=$?
-    [ $rc -eq 0 ] && pass "the $1 viewer: exit 0" || fail "the $1 viewer exited with $rc: $(head -c 300 "$OUT/viewer_$1.err")"
-    trap - EXIT
-}
-# A click at window coordinates X Y, in steps ImGui 1.86 sees apart: it reads the mouse once a
-# frame, so a move, a press and a release in one frame would be no click on the place moved to.
-click_at() {
-    eval "$(xdotool getwindowgeometry --shell "$WID")"
-    xdotool mousemove $((X + $1)) $((Y + $2)) sleep 0.3 mousedown 1 sleep 0.15 mouseup 1 sleep 0.2
-}
 
 # The clicker at the lecture's pace (--granularity decisions): PageDown passes over the
 # bookkeeping (faces deleted and made, points moved, the next stage) to the next decision, and

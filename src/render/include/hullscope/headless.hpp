@@ -25,6 +25,10 @@ public:
     Image render(const Scene& scene, const OverlayContent& overlay, const Camera& camera, int width,
                  int height, std::size_t part_size = SIZE_MAX);
 
+    // The overlay's text and marks at `scale` times their size (1 to 4), as presentation mode
+    // draws them.
+    void set_text_scale(float scale);
+
     std::string gl_renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string gl_version() const;   // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
 

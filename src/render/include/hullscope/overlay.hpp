@@ -45,6 +45,8 @@ struct OverlayContent {
     std::vector<Label> labels;
     std::vector<Arrow> arrows;
     bool compact = false;               // small frames (contact sheet tiles): the title only
+    // Under the caption, wrapped: what the step does in plain words (presentation mode).
+    std::string notes;
 };
 
 // The TrueType font of the captions (DejaVu Sans, embedded at build time); empty when the
@@ -60,6 +62,10 @@ public:
 
     // Draws over the framebuffer bound, whose size is width x height.
     void draw(const OverlayContent& content, const Camera& camera, int width, int height);
+    // Text and marks at `scale` times their size (1 to 4; a lecture hall's screen), the fonts
+    // rasterised again at that size rather than magnified.
+    void set_scale(float scale);
+    float scale() const;
 
 private:
     struct Impl;

@@ -41,6 +41,7 @@ struct FrameOptions {
     bool compact = false;        // a small tile: the title only, no legend
     std::string source;          // the input's name for the caption ("" leaves it out)
     bool caption = true;         // the caption panel (title and lines); the legend stays
+    bool speaker_notes = false;  // a line under the caption: the step in plain words (speaker_notes.hpp)
 
     // What to draw: the viewer's toggles. The defaults draw everything, as `render` does.
     std::array<bool, kPointStatusCount> point_status{true, true, true, true, true, false, true};  // by PointStatus
