@@ -37,6 +37,17 @@ private:
 
 }  // namespace
 
+std::optional<RunRequest> lecture_request(std::string_view name) {
+    const std::optional<gen::LectureInput> lecture = gen::lecture_input(name);
+    if (!lecture) return std::nullopt;
+    RunRequest r;
+    r.source = RunRequest::Source::Points;
+    r.points = lecture->points;
+    r.dimension = lecture->dimension;
+    r.label = std::string(lecture->title);
+    return r;
+}
+
 std::string RunRequest::name() const {
     switch (source) {
         case Source::Demo: return "demo";

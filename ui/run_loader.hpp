@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "hullscope/catalogue.hpp"
@@ -105,6 +106,10 @@ private:
     std::string detail_;
     std::optional<ValidationIssue> finding_;
 };
+
+// A lecture demo's input (gen::lecture_input: "2d", "3d") as a run of its points, named by its
+// title; none for another name.
+std::optional<RunRequest> lecture_request(std::string_view name);
 
 // The step at the end of iteration `iteration` (where a check after it would stand).
 std::size_t step_after_iteration(const Replay& replay, int iteration);

@@ -447,6 +447,17 @@ void Viewer::menu_bar() {
         if (ImGui::MenuItem("Compare with a run...", nullptr, false, has_run)) session_.ask_compare();
         if (ImGui::MenuItem("Stop comparing", nullptr, false, compare_.active())) compare_.stop(session_);
         if (ImGui::MenuItem("Open the demo")) session_.loader.start(RunRequest{});
+        if (ImGui::BeginMenu("Open a lecture")) {
+            for (std::string_view name : gen::lecture_names()) {
+                const std::optional<RunRequest> lecture = lecture_request(name);
+                if (lecture && ImGui::MenuItem(lecture->label.c_str())) {
+                    session_.loader.start(*lecture);
+                    session_.granularity = Granularity::Decisions;
+                    presentation_.set_active(true);
+                }
+            }
+            ImGui::EndMenu();
+        }
         if (ImGui::MenuItem("Screenshot...", nullptr, false, has_run)) session_.ask_save(Saving::Screenshot);
         ImGui::Separator();
         if (ImGui::MenuItem("Save the run as a trace...", "Ctrl+S", false, has_run)) session_.ask_save(Saving::Trace);

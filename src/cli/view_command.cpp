@@ -37,10 +37,18 @@ clicker), Up/Down next/previous iteration, Home/End the first and last step,
 F focus on the selection (again, or with none: fit), Ctrl+O open a file (files
 also open when dropped on the window), Ctrl+S save the run as a trace, Ctrl+E
 save the hull at this step, Ctrl+Q quit (asking, with a run shown; Esc never
-quits). --compare FILE shows another run beside it, stepping together. Mouse:
+quits), P presentation mode, + and - the text's size, L a light theme, F1 a
+glossary. --compare FILE shows another run beside it, stepping together. Mouse:
 left drag orbits, right or middle drag pans, the wheel zooms toward the
 cursor, a click inspects the point or face under it, a double click focuses
 on it.
+
+--present opens in presentation mode: fullscreen, the view with its caption and
+the timeline only, the text at 2x (--ui-scale K, 1 to 3), a light theme and a
+line of speaker's notes saying what each step does. --lecture 2d and --lecture
+3d open a built-in lecture in it, at step 0, stepping by decisions: 14 points
+in the plane, or 32 points whose run shows the simplex in its stages, coplanar
+merges and an inverted face repaired.
 
 --break may be given many times: an event type (merge, inverted_face,
 horizon, ...), point:N, face:N, iteration:N, or invalid (the first step at
@@ -66,7 +74,7 @@ int usage(const std::string& message) { return usage_error("view", message); }
 }  // namespace
 
 struct ViewCommand::Options {
-    std::string input, gen, size = "1400x860", camera, stats, compare, granularity = "events";
+    std::string input, gen, lecture, size = "1400x860", camera, stats, compare, granularity = "events";
     std::vector<std::string> breaks;
     std::size_t n = 1000;
     std::uint64_t seed = 1;
@@ -107,6 +115,10 @@ ViewCommand::ViewCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     add_whole_option(sub_, "--samples", o.samples,
                      "multisampling of the still view: 0, 2, 4 or 8 (default 4, 0 on a software rasteriser)", 0, 8)
         ->option_text("N");
+    sub_->add_option("--lecture", o.lecture,
+                     "a built-in lecture: 2d (14 points in the plane) or 3d (32 points: the simplex,\n"
+                     "cones, coplanar merges, a repaired inverted face), presenting, by decisions")
+        ->option_text("2d|3d");
     sub_->add_flag("--present", o.present,
                    "presentation mode: fullscreen, the panels hidden but the caption and the timeline,\n"
                    "large text, a light theme and a line of speaker's notes (P toggles it)");
@@ -121,7 +133,13 @@ ViewCommand::~ViewCommand() = default;
 int ViewCommand::run() const {
     const Options& o = *o_;
     ui::ViewerOptions v;
-    if (!o.gen.empty()) {
+    if (!o.lecture.empty()) {
+        if (!o.input.empty() || !o.gen.empty()) return usage("give --lecture alone, without FILE or --gen");
+        std::optional<ui::RunRequest> lecture = ui::lecture_request(o.lecture);
+        if (!lecture) return usage("--lecture is 2d or 3d, not '" + o.lecture + "'");
+        v.run = std::move(*lecture);
+        v.present = true;
+    } else if (!o.gen.empty()) {
         if (!o.input.empty()) return usage("give FILE or --gen, not both");
         if (!gen::find_kind(o.gen)) return usage("unknown --gen kind '" + o.gen + "' (hullscope gen --list names them)");
         v.run.source = ui::RunRequest::Source::Generator;
@@ -138,6 +156,7 @@ int ViewCommand::run() const {
     v.run.tolerance = o.build.eps;
     v.run.max_vertices = o.build.max_vertices;
     if (o.step >= 0) v.step = static_cast<std::size_t>(o.step);
+    else if (!o.lecture.empty()) v.step = 0;  // a lecture starts before the simplex
     for (const std::string& b : o.breaks) {
         const std::size_t colon = b.find(':');
         std::int64_t id = 0;
@@ -172,8 +191,9 @@ int ViewCommand::run() const {
     const std::optional<ui::Granularity> granularity = ui::granularity_named(o.granularity);
     if (!granularity) return usage("--granularity must be events, decisions or iterations, not '" + o.granularity + "'");
     v.granularity = *granularity;
+    if (!o.lecture.empty() && sub_->count("--granularity") == 0) v.granularity = ui::Granularity::Decisions;
     v.play = o.play;
-    v.present = o.present;
+    v.present = v.present || o.present;
     v.ui_scale = o.ui_scale;
     v.speed = o.speed;
     v.stats_path = o.stats;

@@ -94,4 +94,31 @@ else
 fi
 end_viewer present
 
+# The 2-D lecture: presenting from step 0, by decisions, its title the lecture's.
+start_viewer lecture --lecture 2d --quit-after 60
+if wait_window && wait_title 'QuickHull in 2-D.* - step 0/[0-9]+.*\[presenting\]'; then
+    pass "--lecture 2d opens presenting at step 0 ($(title))"
+    press Next
+    wait_title 'step 2/[0-9]+ simplex_search' && pass "the lecture's first PageDown is the simplex search" ||
+        fail "the lecture after PageDown: '$(title)'"
+    # A 2-D input's run searches twice (first as 3-D, finding it flat): on to the first EP,
+    # stopping at decisions only.
+    stops=
+    for _ in 1 2 3; do
+        press Next
+        sleep 0.6
+        stops="$stops $(title | grep -Eo 'step [0-9]+/[0-9]+ [a-z_]+' | awk '{ print $3 }')"
+        title | grep -q 'extreme_point' && break
+    done
+    if title | grep -q 'extreme_point' && ! echo "$stops" | grep -Eq 'faces_|points_|stage|dimension'; then
+        pass "then on by decisions to its first extreme point:$stops"
+    else
+        fail "the lecture's PageDowns stopped at:$stops"
+    fi
+    quit_viewer
+else
+    fail "no lecture window ($(title 2>/dev/null))"
+fi
+end_viewer lecture
+
 finish presentation
