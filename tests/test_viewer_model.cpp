@@ -33,6 +33,7 @@
 #include "query_tool.hpp"
 #include "input_reducer.hpp"
 #include "run_export.hpp"
+#include "text_layout.hpp"
 #include "timeline.hpp"
 #include "view_control.hpp"
 
@@ -62,6 +63,29 @@ Snapshot snapshot(const Replay& r) {
 
 // Steps at a lecture's pace: decisions pass over every mutation and stage, both ways, and
 // stop at the ends; events are one at a time; iterations are the iteration jumps.
+// Text wraps at spaces only: a number stays whole where ImGui would break it after its '.'.
+TEST(TextLayout, WrapsAtSpacesNeverInsideANumber) {
+    auto monospace = [](std::string_view s) { return 7.0f * static_cast<float>(s.size()); };
+    auto lines_of = [&](std::string_view text, float width) {
+        std::vector<std::string> out;
+        for (const auto& [b, e] : wrap_at_spaces(text, width, monospace)) out.emplace_back(text.substr(b, e - b));
+        return out;
+    };
+    using V = std::vector<std::string>;
+    // 12 characters fit a line of 84 pixels.
+    EXPECT_EQ(lines_of("distance 1.83e-15 above", 84), (V{"distance", "1.83e-15", "above"}));
+    EXPECT_EQ(lines_of("ab cd ef gh", 84), (V{"ab cd ef gh"}));
+    EXPECT_EQ(lines_of("ab cd ef gh ij", 84), (V{"ab cd ef gh", "ij"}));
+    EXPECT_EQ(lines_of("a-very-long-word-indeed x", 84), (V{"a-very-long-word-indeed", "x"}));
+    EXPECT_EQ(lines_of("one\ntwo  three", 84), (V{"one", "two  three"}));
+    EXPECT_EQ(lines_of("", 84), (V{""}));
+    // Every word comes out whole, on one line, in order.
+    const std::string text = "tolerance 1.4432899320127035e-15, limit 6.26e-15; point 17. ok";
+    std::string joined;
+    for (const std::string& line : lines_of(text, 70)) joined += (joined.empty() ? "" : " ") + line;
+    EXPECT_EQ(joined, text);
+}
+
 TEST(Timeline, GranularityStepsOverBookkeeping) {
     Replay r = replay_of(gen::demo_points());
     const std::size_t last = r.step_count() - 1;

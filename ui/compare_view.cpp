@@ -109,23 +109,23 @@ void CompareView::section(Session& s) {
         return;
     }
     const RunDiff& d = *diff_;
-    ImGui::TextWrapped("%s (right): %zu points, %zu events", other_name_.c_str(), other_->replay->points().size(),
+    text_wrappedf("%s (right): %zu points, %zu events", other_name_.c_str(), other_->replay->points().size(),
                        d.events_b);
     if (d.divergence) {
-        ImGui::TextWrapped("the runs part at step %zu (step %zu on the right), after %zu events alike: %s: %s",
+        text_wrappedf("the runs part at step %zu (step %zu on the right), after %zu events alike: %s: %s",
                            d.divergence->step_a, d.divergence->step_b, d.compared, d.divergence->what.c_str(),
                            d.divergence->detail.c_str());
         if (ImGui::Button("go to where they part")) s.pause(), s.seek(d.divergence->step_a);
         ImGui::SameLine();
     } else {
-        ImGui::TextWrapped("the runs agree: %zu events alike", d.compared);
+        text_wrappedf("the runs agree: %zu events alike", d.compared);
     }
     if (ImGui::Button("stop comparing")) stop(s);
     const std::string hulls = d.same_hull() ? "the final hulls have the same " + std::to_string(d.vertices_a) + " vertices"
                                             : "the final hulls differ: " + std::to_string(d.only_in_a.size()) +
                                                   " vertices of this run only, " + std::to_string(d.only_in_b.size()) +
                                                   " of the other's only";
-    ImGui::TextWrapped("%s", hulls.c_str());
+    text_wrapped(hulls);
 }
 
 }  // namespace hullscope::ui

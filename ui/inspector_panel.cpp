@@ -20,11 +20,11 @@ void InspectorPanel::draw(Session& s) {
         // had it), the point and face selected in the view.
         const ValidationIssue& f = s.finding->issue;
         ImGui::PushStyleColor(ImGuiCol_Text, kErrorText);
-        ImGui::TextWrapped("broken after iteration %d: %s", s.finding->iteration, f.invariant.c_str());
+        text_wrappedf("broken after iteration %d: %s", s.finding->iteration, f.invariant.c_str());
         ImGui::PopStyleColor();
-        ImGui::TextWrapped("%s", f.detail.c_str());
+        text_wrapped(f.detail);
         if (!std::isnan(f.distance) && st.tolerance() > 0)
-            ImGui::TextWrapped("%.17g = %.3g tolerances, where %.3g tolerances (%.17g) are allowed", f.distance,
+            text_wrappedf("%.17g = %.3g tolerances, where %.3g tolerances (%.17g) are allowed", f.distance,
                                f.distance / st.tolerance(), f.limit / st.tolerance(), f.limit);
         ImGui::Separator();
     }
@@ -39,12 +39,12 @@ void InspectorPanel::draw(Session& s) {
     };
     if (ImGui::CollapsingHeader("The current event", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (const Event* e = st.event()) {
-            ImGui::TextWrapped("step %zu: %s", st.step(), event_label(*e, st.dimension()).c_str());
+            text_wrappedf("step %zu: %s", st.step(), event_label(*e, st.dimension()).c_str());
             std::string all;
             for (const std::string& line : decision_lines(replay, kFullPrecision)) all += line + "\n";
             copy_button("copy##event", all);
         }
-        for (const std::string& line : decision_lines(replay, digits)) ImGui::TextWrapped("%s", line.c_str());
+        for (const std::string& line : decision_lines(replay, digits)) text_wrapped(line);
     }
     ImGui::Separator();
     ImGui::SetNextItemWidth(110);
@@ -113,7 +113,7 @@ void InspectorPanel::draw(Session& s) {
             ImGui::Text("%d", e.iteration);
             ImGui::TableNextColumn();
             if (e.step > st.step()) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-            ImGui::TextWrapped("%s", e.what.c_str());
+            text_wrapped(e.what);
             if (e.step > st.step()) ImGui::PopStyleColor();
         }
         ImGui::EndTable();
@@ -124,7 +124,7 @@ void InspectorPanel::draw(Session& s) {
         ImGui::Text("point %d", r.point);
         const std::string at = number_text(r.position.x, digits) + ", " + number_text(r.position.y, digits) + ", " +
                                number_text(r.position.z, digits);
-        ImGui::TextWrapped("(%s)", at.c_str());
+        text_wrappedf("(%s)", at.c_str());
         copy_button("copy##point", number_text(r.position.x, kFullPrecision) + " " + number_text(r.position.y, kFullPrecision) +
                                        " " + number_text(r.position.z, kFullPrecision));
         ImGui::Text("now: %s", std::string(point_status_name(r.now.status)).c_str());
@@ -133,11 +133,11 @@ void InspectorPanel::draw(Session& s) {
             ImGui::Text("of face %d", r.now.face);
         }
         if (r.has_face)
-            ImGui::TextWrapped("%s above its face's plane (the builder's; tolerance %s)",
+            text_wrappedf("%s above its face's plane (the builder's; tolerance %s)",
                                distance_text(r.distance, r.tolerance, digits).c_str(), number_text(r.tolerance, digits).c_str());
         std::string faces;
         for (int f : r.faces_assigned) faces += (faces.empty() ? "" : ", ") + std::to_string(f);
-        ImGui::TextWrapped("assigned to: %s", faces.empty() ? "no face" : faces.c_str());
+        text_wrappedf("assigned to: %s", faces.empty() ? "no face" : faces.c_str());
         history(r.history);
     }
     if (face_report_) {
@@ -155,11 +155,11 @@ void InspectorPanel::draw(Session& s) {
                 if (!v.empty()) v += ' ';
                 v += std::to_string(p);
             }
-            ImGui::TextWrapped("vertices: %s", v.c_str());
+            text_wrappedf("vertices: %s", v.c_str());
             const Plane& p = r.plane;
             const std::string plane = "n = (" + number_text(p.normal.x, digits) + ", " + number_text(p.normal.y, digits) +
                                       ", " + number_text(p.normal.z, digits) + "), offset " + number_text(p.offset, digits);
-            ImGui::TextWrapped("plane (the builder's): %s", plane.c_str());
+            text_wrappedf("plane (the builder's): %s", plane.c_str());
             copy_button("copy##plane", number_text(p.normal.x, kFullPrecision) + " " + number_text(p.normal.y, kFullPrecision) +
                                            " " + number_text(p.normal.z, kFullPrecision) + " " +
                                            number_text(p.offset, kFullPrecision));
@@ -204,7 +204,7 @@ void InspectorPanel::draw(Session& s) {
     }
 }
 void BreakpointsPanel::draw(Session& s) {
-    ImGui::TextWrapped("Play (Space) runs to the next step that any of these stops at.");
+    text_wrappedf("Play (Space) runs to the next step that any of these stops at.");
     section("on every event of a type");
     for (std::size_t i = 0; i < kEventTypeCount; ++i) {
         bool on = s.breaks.types[i];
@@ -238,7 +238,7 @@ void BreakpointsPanel::draw(Session& s) {
     if (s.breaks.invalid) {
         if (s.checker.busy()) ImGui::ProgressBar(s.checker.progress(), ImVec2(-1, 0), "checking every iteration...");
         else if (s.finding) {
-            ImGui::TextWrapped("broken at step %zu (after iteration %d): %s: %s", s.finding->step, s.finding->iteration,
+            text_wrappedf("broken at step %zu (after iteration %d): %s: %s", s.finding->step, s.finding->iteration,
                                s.finding->issue.invariant.c_str(), s.finding->issue.detail.c_str());
             if (ImGui::Button("show it", ImVec2(-1, 0))) s.show_finding();
         } else if (s.breaks.invalid_step) ImGui::Text("broken at step %zu", *s.breaks.invalid_step);

@@ -67,7 +67,7 @@ void QueryPanel::draw(const Session& s) {
                             "a ray from where the drag starts towards the cursor, at the target's depth"
                           : "or click the view: the point under the cursor at the target's depth");
     section("the answer");
-    for (const std::string& line : answer_.lines) ImGui::TextWrapped("%s", line.c_str());
+    for (const std::string& line : answer_.lines) text_wrapped(line);
     if (!answer_.asked || answer_.planes.empty()) return;
     section(input_.ray ? "where it crosses each plane (t), in order" : "each plane's signed distance, largest first");
     const double tolerance = s.run ? s.run->replay->state().tolerance() : 0;

@@ -44,7 +44,7 @@ void RunPanel::draw(Session& s) {
                     what += *c;
                 }
             }
-            ImGui::TextWrapped("%s", what.c_str());
+            text_wrapped(what);
         }
         // Each kind shows the parameters it takes, with gen's limits. 0 for the lattice's side
         // or a cylinder's rings or points a ring: derived from the points wanted, as gen does.
@@ -111,9 +111,9 @@ void RunPanel::draw(Session& s) {
 // opened in place of the run.
 void RunPanel::reduce_section(Session& s) {
     section("reduce this input");
-    ImGui::TextWrapped("shrink the points to a small set that still fails, as `hullscope reduce` does, and open it");
+    text_wrappedf("shrink the points to a small set that still fails, as `hullscope reduce` does, and open it");
     if (s.run->request.source == RunRequest::Source::Points && !reduce_summary_.empty())
-        ImGui::TextWrapped("this run: %s", reduce_summary_.c_str());
+        text_wrappedf("this run: %s", reduce_summary_.c_str());
     using Kind = reduce::PredicateChoice::Kind;
     const char* kinds[] = {"hullscope's check finds a broken invariant", "the build's status is failed",
                            "the vertices differ from Qhull's", "a command fails on the points"};

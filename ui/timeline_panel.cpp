@@ -68,7 +68,7 @@ void TimelinePanel::draw(Session& s) {
     ImGui::Text("iteration %d", state.iteration());
     ImGui::SameLine();
     if (const Event* e = state.event())
-        ImGui::TextWrapped("%s: %s", event_label(*e, state.dimension()).c_str(), describe_event(*e, state.dimension()).c_str());
+        text_wrappedf("%s: %s", event_label(*e, state.dimension()).c_str(), describe_event(*e, state.dimension()).c_str());
     else ImGui::TextDisabled("before the first event");
 }
 
