@@ -45,6 +45,7 @@ std::optional<RunRequest> lecture_request(std::string_view name) {
     r.points = lecture->points;
     r.dimension = lecture->dimension;
     r.label = std::string(lecture->title);
+    r.from_start = true;
     return r;
 }
 

@@ -37,6 +37,7 @@ struct RunRequest {
     int max_vertices = 0;      // > 0: a greedy hull of at most this many vertices
     bool rebuild = false;      // File holding a trace: build its points again with these options
     std::size_t keep_step = 0; // the step to stand at when the run is ready (clamped)
+    bool from_start = false;   // open at step 0 rather than the first horizon (a lecture)
 
     std::string name() const;  // "demo", the file's name, "gen sphere n=1000 seed=1"
 };

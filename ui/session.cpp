@@ -51,8 +51,9 @@ void Session::install(LoadedRun loaded, std::optional<std::size_t> first_step) {
            false);
     stop_reason.clear();
 
-    // Where to stand: the step asked for, the step kept across a re-run, or the first horizon.
-    std::size_t step = step_after_event(replay.log(), "horizon", 1).value_or(0);
+    // Where to stand: the step asked for, the step kept across a re-run, or the first horizon
+    // (a lecture: the start).
+    std::size_t step = run->request.from_start ? 0 : step_after_event(replay.log(), "horizon", 1).value_or(0);
     if (first && first_step) step = *first_step;
     else if (same_source) step = run->request.keep_step;
     replay.seek(std::min(step, replay.step_count() - 1));

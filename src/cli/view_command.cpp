@@ -156,7 +156,6 @@ int ViewCommand::run() const {
     v.run.tolerance = o.build.eps;
     v.run.max_vertices = o.build.max_vertices;
     if (o.step >= 0) v.step = static_cast<std::size_t>(o.step);
-    else if (!o.lecture.empty()) v.step = 0;  // a lecture starts before the simplex
     for (const std::string& b : o.breaks) {
         const std::size_t colon = b.find(':');
         std::int64_t id = 0;
