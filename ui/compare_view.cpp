@@ -19,7 +19,6 @@ void CompareView::stop(Session& s) {
 }
 
 void CompareView::poll(Session& s) {
-    if (std::optional<std::string> path = std::exchange(s.compare_asked, std::nullopt)) start(*path);
     if (std::optional<LoadedRun> loaded = loader_.take()) {
         if (!loaded->error.empty()) {
             s.said_unopened(*loaded, " to compare");

@@ -1,5 +1,7 @@
 #include "file_dialog.hpp"
 
+#include "widgets.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <system_error>
@@ -70,11 +72,11 @@ std::optional<std::string> FileDialog::draw() {
     std::optional<std::string> chosen;
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->Size.x * 0.5f, vp->Size.y * 0.45f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(640, 440), ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize(ImVec2(em(640), em(440)), ImGuiCond_Appearing);
     if (!ImGui::BeginPopupModal(id.c_str(), &shown_)) return chosen;
     ImGui::TextDisabled("%s", folder_.c_str());
     if (focus_) ImGui::SetKeyboardFocusHere(), focus_ = false;
-    ImGui::SetNextItemWidth(-80);
+    ImGui::SetNextItemWidth(-em(80));
     const bool enter = ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     const bool button = ImGui::Button(saving_ ? "Save" : "Open", ImVec2(-1, 0));

@@ -47,13 +47,13 @@ void InspectorPanel::draw(Session& s) {
         for (const std::string& line : decision_lines(replay, digits)) text_wrapped(line);
     }
     ImGui::Separator();
-    ImGui::SetNextItemWidth(110);
+    ImGui::SetNextItemWidth(em(110));
     ImGui::InputInt("point", &pick_point_input_, 1, 10);
     ImGui::SameLine();
     if (ImGui::Button("inspect##p") && pick_point_input_ >= 0 &&
         static_cast<std::size_t>(pick_point_input_) < replay.points().size())
         s.select(pick_point_input_, -1);
-    ImGui::SetNextItemWidth(110);
+    ImGui::SetNextItemWidth(em(110));
     ImGui::InputInt("face", &pick_face_input_, 1, 10);
     ImGui::SameLine();
     if (ImGui::Button("inspect##f") && pick_face_input_ >= 0)
@@ -62,7 +62,7 @@ void InspectorPanel::draw(Session& s) {
     // The lists, clipped to the rows in view, so that a run of 10^6 points costs what it shows.
     auto pick_list = [&](const char* label, std::size_t count, auto&& row) {
         if (!ImGui::TreeNode(label)) return;
-        ImGui::BeginChild(label, ImVec2(0, std::min(200.0f, 20.0f * static_cast<float>(count) + 8.0f)), true);
+        ImGui::BeginChild(label, ImVec2(0, std::min(em(200), em(20) * static_cast<float>(count) + em(8))), true);
         ImGuiListClipper clipper;
         clipper.Begin(static_cast<int>(count));
         while (clipper.Step())
@@ -84,7 +84,10 @@ void InspectorPanel::draw(Session& s) {
         if (p.face >= 0) text += " (face " + std::to_string(p.face) + ")";
         if (ImGui::Selectable(text.c_str(), static_cast<int>(i) == s.selected_point)) s.select(static_cast<int>(i), -1);
     });
-    if (report_serial_ != s.serial) point_report_.reset(), face_report_.reset(), report_serial_ = s.serial;
+    if (report_serial_ != s.serial) {  // a new run: its reports are made again
+        point_report_.reset(), face_report_.reset();
+        report_serial_ = s.serial, report_step_ = static_cast<std::size_t>(-1);
+    }
     if (report_step_ != st.step() || report_point_ != s.selected_point || report_face_ != s.selected_face) {
         // A point's or a face's history is the whole run's: kept while it stays selected (a
         // load resets the reports), and only its state now is brought up to the step.
@@ -99,8 +102,8 @@ void InspectorPanel::draw(Session& s) {
     auto history = [&](const std::vector<HistoryEntry>& h) {
         // As tall as its rows: the panel scrolls, so a long life is read whole, not in a slot.
         if (!ImGui::BeginTable("history", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) return;
-        ImGui::TableSetupColumn("step", ImGuiTableColumnFlags_WidthFixed, 52);
-        ImGui::TableSetupColumn("it.", ImGuiTableColumnFlags_WidthFixed, 34);
+        ImGui::TableSetupColumn("step", ImGuiTableColumnFlags_WidthFixed, em(52));
+        ImGui::TableSetupColumn("it.", ImGuiTableColumnFlags_WidthFixed, em(34));
         ImGui::TableSetupColumn("what");
         ImGui::TableHeadersRow();
         for (const HistoryEntry& e : h) {
@@ -184,7 +187,7 @@ void InspectorPanel::draw(Session& s) {
                          "the points within " + number_text(near_tolerances_, 3) + " tolerances of face " +
                              std::to_string(r.face) + "'s plane");
             ImGui::SameLine();
-            ImGui::SetNextItemWidth(70);
+            ImGui::SetNextItemWidth(em(70));
             ImGui::InputDouble("k##near", &near_tolerances_, 0, 0, "%g");
             if (!(near_tolerances_ >= 0) || !std::isfinite(near_tolerances_)) near_tolerances_ = 1;
         }
@@ -209,12 +212,12 @@ void BreakpointsPanel::draw(Session& s) {
     for (std::size_t i = 0; i < kEventTypeCount; ++i) {
         bool on = s.breaks.types[i];
         if (ImGui::Checkbox(std::string(event_infos()[i].name).c_str(), &on)) s.breaks.types[i] = on;
-        if (i % 2 == 0) ImGui::SameLine(180);
+        if (i % 2 == 0) ImGui::SameLine(em(180));
     }
     auto id_list = [&](const char* what, std::vector<int>& ids, int& input, const char* tip) {
         section(what);
         ImGui::TextDisabled("%s", tip);
-        ImGui::SetNextItemWidth(120);
+        ImGui::SetNextItemWidth(em(120));
         ImGui::InputInt((std::string("##") + what).c_str(), &input);
         ImGui::SameLine();
         if (ImGui::Button((std::string("add##") + what).c_str()) && input >= 0 &&

@@ -7,6 +7,7 @@
 
 #include "hullscope/overlay.hpp"
 #include "hullscope/speaker_notes.hpp"
+#include "hullscope/text.hpp"
 #include "glfw_loader.h"
 #include "widgets.hpp"
 
@@ -15,7 +16,6 @@ namespace hullscope::ui {
 namespace {
 
 constexpr float kMinScale = 1, kMaxScale = 3, kScaleStep = 0.25f;
-constexpr float kTimelineHeight = 92;  // at a scale of 1, as in the normal layout
 constexpr Rgba kLightViewBackground{236, 238, 242, 255};
 
 // ImGui's fonts at `size` pixels: the caption's font, or ImGui's own when the build has none.
@@ -24,8 +24,10 @@ void build_fonts(float size) {
     io.Fonts->Clear();
     std::span<const unsigned char> font = overlay_font();
     ImFontConfig config;
-    if (font.empty()) {
+    if (font.empty()) {  // as ImGui's own default: no oversampling, snapped to pixels
         config.SizePixels = std::round(13.0f * size / 15.0f);
+        config.OversampleH = config.OversampleV = 1;
+        config.PixelSnapH = true;
         io.Fonts->AddFontDefault(&config);
         return;
     }
@@ -45,15 +47,32 @@ float Presentation::wanted_scale() const {
     return (active_ ? present_scale_ : normal_scale_) * content_scale_;
 }
 
+// Framebuffer pixels a window point: 1 on X11, 2 on a Retina display (where ImGui already
+// draws in points and the content scale is that same 2).
+float Presentation::pixel_ratio() const {
+    int w = 0, fw = 0;
+    glfwGetWindowSize(window_, &w, nullptr);
+    glfwGetFramebufferSize(window_, &fw, nullptr);
+    return w > 0 && fw > 0 ? std::max(1.0f, static_cast<float>(fw) / static_cast<float>(w)) : 1.0f;
+}
+
+// The fonts rasterised at the text's size in pixels, drawn at 1/ratio of it in points; the
+// caption (drawn in pixels) at the scale itself.
+void Presentation::apply_scale(SceneView& view, float scale) {
+    ratio_ = pixel_ratio();
+    build_fonts(15.0f * scale);
+    ImGui::GetIO().FontGlobalScale = 1.0f / ratio_;
+    view.set_text_scale(scale);
+    applied_scale_ = scale;
+}
+
 void Presentation::start(GLFWwindow* window, SceneView& view) {
     window_ = window;
     float x = 1, y = 1;
     glfwGetWindowContentScale(window_, &x, &y);
     content_scale_ = std::clamp(std::max(x, y), 1.0f, 4.0f);
-    applied_scale_ = wanted_scale();
-    build_fonts(15.0f * applied_scale_);
+    apply_scale(view, wanted_scale());
     ImGui_ImplOpenGL3_CreateDeviceObjects();  // the font texture, for the viewer's font filter
-    view.overlay().set_scale(applied_scale_);
     applied_light_ = light_[active_];
     apply_style();
     view.set_background(applied_light_ ? std::optional<Rgba>(kLightViewBackground) : std::nullopt);
@@ -67,11 +86,9 @@ void Presentation::before_frame(Session& s, SceneView& view) {
     if (want == applied_scale_ && light == applied_light_) return;
     if (want != applied_scale_) {
         ImGui_ImplOpenGL3_DestroyFontsTexture();
-        build_fonts(15.0f * want);
+        apply_scale(view, want);
         ImGui_ImplOpenGL3_CreateFontsTexture();
         atlas_rebuilt_ = true;
-        view.overlay().set_scale(want);
-        applied_scale_ = want;
     }
     applied_light_ = light;
     apply_style();
@@ -85,7 +102,7 @@ void Presentation::apply_style() {
     if (applied_light_) ImGui::StyleColorsLight(&style);
     else ImGui::StyleColorsDark(&style);
     style.WindowRounding = 0, style.FrameRounding = 3, style.WindowBorderSize = 0;
-    style.ScaleAllSizes(applied_scale_);
+    style.ScaleAllSizes(scale());
     ImGui::GetStyle() = style;
     // The fixed panels draw no background (ImGuiWindowFlags_NoBackground): the window is
     // cleared to the colour theirs made over it. Their textured, blended quads over most of a
@@ -135,22 +152,37 @@ bool Presentation::key(int key) {
     }
 }
 
-void Presentation::layout(Session& s, TimelinePanel& timeline, SceneView& view) {
+void Presentation::layout(Session& s, TimelinePanel& timeline, SceneView& view, const std::function<void()>& split) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const float timeline_h = kTimelineHeight * applied_scale_;
+    const float timeline_h = TimelinePanel::height();
     view.set_viewport({0, 0, vp->Size.x, std::max(64.0f, vp->Size.y - timeline_h)});
+    split();
     ImGui::SetNextWindowPos(ImVec2(0, vp->Size.y - timeline_h));
     ImGui::SetNextWindowSize(ImVec2(vp->Size.x, timeline_h));
     if (ImGui::Begin("##presenting timeline", nullptr, kFixedPanel | ImGuiWindowFlags_NoTitleBar)) timeline.draw(s);
+    ImGui::End();
+    // No status bar while presenting: a notice or an error shows over the view's foot a while.
+    if (!s.message_shown()) return;
+    ImGui::SetNextWindowPos(ImVec2(em(10), vp->Size.y - timeline_h - em(10)), ImGuiCond_Always, ImVec2(0, 1));
+    ImGui::SetNextWindowSize(ImVec2(std::min(vp->Size.x - em(20), em(900)), 0));
+    if (ImGui::Begin("##presenting message", nullptr,
+                     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                         ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoInputs)) {
+        if (s.message_is_error) ImGui::PushStyleColor(ImGuiCol_Text, kErrorText);
+        text_wrapped(s.message);
+        if (s.message_is_error) ImGui::PopStyleColor();
+    }
     ImGui::End();
 }
 
 void Presentation::menu() {
     if (ImGui::MenuItem("Presentation mode", "P", active_)) set_active(!active_);
+    // Items, not a slider: each step rebuilds the fonts, which would move a slider under the mouse.
     float& scale = active_ ? present_scale_ : normal_scale_;
-    ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
-    ImGui::SliderFloat("text size (+ / -)", &scale, kMinScale, kMaxScale, "%.2gx");
-    scale = std::clamp(std::round(scale / kScaleStep) * kScaleStep, kMinScale, kMaxScale);
+    const std::string now = "text at " + number_text(scale, 3) + "x";
+    ImGui::TextDisabled("%s", now.c_str());
+    if (ImGui::MenuItem("Larger text", "+", false, scale < kMaxScale)) scale = std::min(kMaxScale, scale + kScaleStep);
+    if (ImGui::MenuItem("Smaller text", "-", false, scale > kMinScale)) scale = std::max(kMinScale, scale - kScaleStep);
     if (ImGui::MenuItem("Light theme", "L", light_[active_])) light_[active_] = !light_[active_];
     if (ImGui::MenuItem("Glossary", "F1", glossary_open_)) glossary_open_ = !glossary_open_;
 }

@@ -6,6 +6,7 @@
 // (`view --ui-scale`, View > Text size).
 #pragma once
 
+#include <functional>
 #include <utility>
 
 #include <imgui.h>
@@ -31,11 +32,12 @@ public:
 
     bool active() const { return active_; }
     void set_active(bool on);
-    float scale() const { return applied_scale_; }  // of the text now
+    float scale() const { return applied_scale_ / ratio_; }  // of the text now, in window points
     // P, + and -, L, F1; true when `key` was one of them.
     bool key(int key);
     // The layout while presenting: the view over the window, the timeline under it.
-    void layout(Session& s, TimelinePanel& timeline, SceneView& view);
+    // `split` shares the view's place with a compared run, before the timeline is drawn.
+    void layout(Session& s, TimelinePanel& timeline, SceneView& view, const std::function<void()>& split);
     void menu();      // in the View menu
     void glossary();  // the F1 window, while open
     // What the window is cleared to: the colour the panels (drawn without a background) show.
@@ -43,6 +45,8 @@ public:
 
 private:
     void apply_style();
+    void apply_scale(SceneView& view, float scale);
+    float pixel_ratio() const;
     void set_fullscreen(bool on);
     float wanted_scale() const;
 
@@ -52,7 +56,8 @@ private:
     bool glossary_open_ = false;
     float normal_scale_ = 1, present_scale_ = 2;  // before the content scale
     float content_scale_ = 1;     // the monitor's (HiDPI)
-    float applied_scale_ = 0;     // the fonts' scale built; 0: none yet
+    float applied_scale_ = 0;     // the fonts' scale built, in pixels; 0: none yet
+    float ratio_ = 1;             // framebuffer pixels a window point when it was built
     bool applied_light_ = false;
     bool atlas_rebuilt_ = false;
     bool fullscreen_ = false;

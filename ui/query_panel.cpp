@@ -51,7 +51,7 @@ void QueryPanel::draw(const Session& s) {
     input_.ray = ray == 1;
     auto vec = [&](const char* label, Vec3& v) {
         double xyz[3] = {v.x, v.y, v.z};
-        ImGui::SetNextItemWidth(-60);
+        ImGui::SetNextItemWidth(-em(60));
         if (ImGui::InputScalarN(label, ImGuiDataType_Double, xyz, 3, nullptr, nullptr, "%.6g")) {
             if (std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2])) v = {xyz[0], xyz[1], xyz[2]};
             changed_ = true;
@@ -71,7 +71,7 @@ void QueryPanel::draw(const Session& s) {
     if (!answer_.asked || answer_.planes.empty()) return;
     section(input_.ray ? "where it crosses each plane (t), in order" : "each plane's signed distance, largest first");
     const double tolerance = s.run ? s.run->replay->state().tolerance() : 0;
-    if (ImGui::BeginTable("planes", 3, ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg, ImVec2(0, 220))) {
+    if (ImGui::BeginTable("planes", 3, ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg, ImVec2(0, em(220)))) {
         ImGui::TableSetupColumn("face");
         ImGui::TableSetupColumn(input_.ray ? "t" : "distance");
         ImGui::TableSetupColumn(input_.ray ? "" : "in tolerances");

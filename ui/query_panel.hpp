@@ -22,6 +22,9 @@ public:
     // tab is open (cleared when it closes).
     void refresh(Session& s, ExtraMarks& marks);
     bool open() const { return open_; }
+    void close() {
+        if (open_) open_ = false, changed_ = true;
+    }
     // A click in the view: the question becomes the point (or ray) under it.
     void click(const Camera& camera, glm::vec2 px, glm::vec2 size);
     // Shift+drag in ray mode draws the ray out from the press to the cursor; true while it

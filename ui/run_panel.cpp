@@ -21,7 +21,7 @@ void RunPanel::draw(Session& s) {
     bool changed = ImGui::Combo("##source", &source, sources, settings_.source == RunRequest::Source::Points ? 4 : 3);
     settings_.source = static_cast<RunRequest::Source>(source);
     if (settings_.source == RunRequest::Source::File) {
-        ImGui::SetNextItemWidth(-70);
+        ImGui::SetNextItemWidth(-em(70));
         ImGui::InputText("##path", &settings_.path);
         changed |= ImGui::IsItemDeactivatedAfterEdit();
         ImGui::SameLine();
@@ -132,7 +132,7 @@ void RunPanel::reduce_section(Session& s) {
     } else if (reduce_choice_.kind == Kind::Test) {
         ImGui::SetNextItemWidth(-1);
         ImGui::InputTextWithHint("##command", "my_hull {}   ({}: the candidate file)", &reduce_choice_.command);
-        ImGui::SetNextItemWidth(100);
+        ImGui::SetNextItemWidth(em(100));
         ImGui::InputDouble("timeout (s)", &reduce_choice_.timeout_s, 0, 0, "%g");
         if (!(reduce_choice_.timeout_s > 0) || !std::isfinite(reduce_choice_.timeout_s)) reduce_choice_.timeout_s = 30;
     }
@@ -211,7 +211,7 @@ void RunPanel::outside_plot(const Session& s) {
         overlay = "iteration " + std::to_string(now) + ", " + std::to_string(c.vertices[now - 1]) + " vertices: " +
                   number_text(c.distance[now - 1]);
     ImGui::PlotLines("##outside", c.distance.data(), static_cast<int>(c.distance.size()), 0, overlay.c_str(), 0.0f,
-                     FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, 90));
+                     FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, em(90)));
     hint(("from " + std::to_string(c.vertices.front()) + " to " + std::to_string(c.vertices.back() + 1) +
           " vertices; the height: the extreme point's distance above its face").c_str());
 }

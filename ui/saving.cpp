@@ -87,7 +87,10 @@ void Saver::save_to(Session& s, SceneView& view, const std::string& path) {
             case Saving::Screenshot: {
                 const auto [w, h] = export_pixels(view);
                 std::string error;
-                if (!write_png(path, view.picture(s, w, h), &error)) throw WriteError(error);
+                view.export_text(as_shown_);
+                const Image image = view.picture(s, w, h, as_shown_);
+                view.export_text(true);
+                if (!write_png(path, image, &error)) throw WriteError(error);
                 s.notify("wrote " + path + ": step " + std::to_string(replay.step()) + " at " + std::to_string(w) + "x" +
                            std::to_string(h),
                        false);
@@ -100,18 +103,22 @@ void Saver::save_to(Session& s, SceneView& view, const std::string& path) {
                 const std::size_t stood = moving.step();
                 const auto t0 = Clock::now();
                 GifAnimation animation(path, w, h, animate_fps_);
+                auto stand_back = [&] {
+                    moving.seek(stood);
+                    view.export_text(true);
+                    s.frame_dirty = true;
+                };
+                view.export_text(as_shown_);
                 try {
                     for (int k = animate_from_; k <= animate_to_; ++k) {
                         moving.seek(static_cast<std::size_t>(k));
-                        animation.add(view.picture(s, w, h));
+                        animation.add(view.picture(s, w, h, as_shown_));
                     }
                 } catch (...) {
-                    moving.seek(stood);
-                    s.frame_dirty = true;
+                    stand_back();
                     throw;
                 }
-                moving.seek(stood);
-                s.frame_dirty = true;
+                stand_back();
                 const std::size_t bytes = animation.finish();
                 s.notify("wrote " + path + ": " + std::to_string(animation.frames()) + " frames at " + std::to_string(w) +
                            "x" + std::to_string(h) + ", " + std::to_string(bytes / 1024) + " KiB, in " +
@@ -143,17 +150,19 @@ void Saver::export_section(Session& s) {
         if (animate_to_ <= 0 || animate_to_ > last) animate_from_ = static_cast<int>(s.run->replay->step()),
                                                     animate_to_ = std::min(last, animate_from_ + 99);
         int range[2] = {animate_from_, animate_to_};
-        ImGui::SetNextItemWidth(160);
+        ImGui::SetNextItemWidth(em(160));
         if (ImGui::InputInt2("steps", range)) {
             animate_from_ = std::clamp(range[0], 0, last);
             animate_to_ = std::clamp(range[1], animate_from_, last);
         }
         ImGui::SameLine();
-        ImGui::SetNextItemWidth(60);
+        ImGui::SetNextItemWidth(em(60));
         ImGui::InputDouble("fps", &animate_fps_, 0, 0, "%g");
         animate_fps_ = std::isfinite(animate_fps_) ? std::clamp(animate_fps_, 0.5, 50.0) : 4;
     }
     if (ImGui::Button("animation of those steps (GIF)...", ImVec2(-1, 0))) s.ask_save(Saving::Animation);
+    ImGui::Checkbox("the text as shown (its size, the notes)", &as_shown_);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("off: the caption as `hullscope render` draws it");
     ImGui::EndDisabled();
 }
 

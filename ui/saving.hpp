@@ -26,6 +26,7 @@ private:
     int export_size_ = 0;  // 0: render's 1280x720, 1: the view's size, 2: 1920x1080
     int animate_from_ = 0, animate_to_ = 0;
     double animate_fps_ = 4;
+    bool as_shown_ = false;  // the text at the view's size (presentation's), with its notes
 };
 
 }  // namespace hullscope::ui

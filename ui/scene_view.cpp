@@ -124,7 +124,7 @@ void SceneView::display_tab(Session& s) {
             changed |= ImGui::Checkbox(kStatusNames[i], &frame_options_.point_status[i]);
     section("the hull");
     changed |= ImGui::Checkbox("faces", &frame_options_.faces);
-    ImGui::SameLine(8 * ImGui::GetFontSize());
+    ImGui::SameLine(em(120));
     changed |= ImGui::Checkbox("edges", &frame_options_.edges);
     changed |= ImGui::SliderFloat("face opacity", &frame_options_.face_opacity, 0.0f, 1.0f, "%.2f");
     changed |= ImGui::Checkbox("the iteration (EP, visible faces, cone, merges, repairs)", &frame_options_.iteration);
@@ -154,7 +154,7 @@ void SceneView::camera_tab(Session& s) {
     const std::pair<const char*, Preset> presets[] = {
         {"front", Preset::Front}, {"side", Preset::Side}, {"top", Preset::Top}, {"iso", Preset::Iso}};
     for (const auto& [name, preset] : presets) {
-        if (ImGui::Button(name, ImVec2(64, 0))) apply_preset(camera_, preset), changed = true;
+        if (ImGui::Button(name, ImVec2(em(64), 0))) apply_preset(camera_, preset), changed = true;
         ImGui::SameLine();
     }
     ImGui::NewLine();
@@ -184,7 +184,7 @@ void SceneView::camera_tab(Session& s) {
         if (std::string e = apply_camera_json(camera_text_, c, scene); e.empty()) camera_ = c, changed = true;
         else s.notify(e, true);
     }
-    ImGui::InputTextMultiline("##json", &camera_text_, ImVec2(-1, 90));
+    ImGui::InputTextMultiline("##json", &camera_text_, ImVec2(-1, em(90)));
     if (changed && s.scenes) clamp_view(camera_, s.scenes->bounds(), view_limits(s.scenes->bounds()));  // a wide fov
     if (changed) s.view_dirty = true;
 }
@@ -317,8 +317,9 @@ void SceneView::draw_still_parts(const Frame& frame, OffscreenTarget& target, in
 
 // The current step as `hullscope render` draws it at w x h: this camera, these toggles, the
 // caption and legend.
-Image SceneView::picture(Session& s, int w, int h) {
+Image SceneView::picture(Session& s, int w, int h, bool as_shown) {
     FrameOptions o = frame_options_;
+    o.speaker_notes = o.speaker_notes && as_shown;
     o.selected_point = s.selected_point, o.selected_face = s.selected_face;
     Frame frame = s.scenes->build(o, s.scenes->space(camera_));
     if (background_) frame.scene.background = *background_;

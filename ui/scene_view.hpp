@@ -59,8 +59,13 @@ public:
     bool busy() const { return refine_pending_ || !still_calls_.empty(); }
 
     // The current step as `hullscope render` draws it at w x h: this camera, these toggles, the
-    // caption and legend.
-    Image picture(Session& s, int w, int h);
+    // caption and legend; its text as render's, unless `as_shown` (at the view's text size, with
+    // the speaker's notes when they are shown).
+    Image picture(Session& s, int w, int h, bool as_shown);
+    // The caption's text size (presentation mode's); export_text(false) puts render's size in
+    // force for pictures until export_text(true) (each a rebuild of the caption's fonts).
+    void set_text_scale(float scale) { text_scale_ = scale, overlay_.set_scale(scale); }
+    void export_text(bool as_shown) { overlay_.set_scale(as_shown ? text_scale_ : 1.0f); }
     // A frame of another run with this view's camera and toggles into `target` (the
     // comparison's right-hand view).
     void draw_other(const ReplayScene& scenes, const std::string& name, const ExtraMarks& marks, bool moving,
@@ -99,6 +104,7 @@ private:
     bool show_overlay_ = true;
     std::optional<Rgba> background_;
     std::string camera_text_;  // the Camera tab's JSON
+    float text_scale_ = 1;
     std::size_t seen_serial_ = 0;
     // Two frames of the step: in full, and lighter (fewer points drawn) for a moving view. Each
     // is built when first needed after the step or the toggles change.

@@ -44,7 +44,7 @@ struct SaveRequest {
 };
 
 // What the file dialog was opened for.
-enum class DialogPurpose { Open, Compare, Save };
+enum class DialogPurpose { Open, Compare };  // saving: the dialog's own save mode
 
 class Session {
 public:
@@ -109,7 +109,6 @@ public:
     void ask_save(Saving what, std::vector<int> points = {}, std::string what_text = {}) {
         if (run) save_asked = SaveRequest{what, std::move(points), std::move(what_text)};
     }
-    std::optional<std::string> compare_asked;  // a path, taken by the compare part
     bool quit_asked = false;  // Ctrl+Q with a run shown asks first
 
     // ---- the status message ----

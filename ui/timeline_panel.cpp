@@ -24,8 +24,7 @@ void TimelinePanel::draw(Session& s) {
     Replay& replay = *s.run->replay;
     const std::size_t last = replay.step_count() - 1;
     auto button = [](const char* label, const char* tip) {
-        const float unit = ImGui::GetFontSize();
-        const bool b = ImGui::Button(label, ImVec2((label[0] == 'P' ? 3.7f : 2.3f) * unit, 0));
+        const bool b = ImGui::Button(label, ImVec2(em(label[0] == 'P' ? 56 : 34), 0));
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
         ImGui::SameLine();
         return b;
@@ -40,14 +39,14 @@ void TimelinePanel::draw(Session& s) {
     if (button(">", "one step on (Right)")) s.pause(), s.step_by(+1);
     if (button(">>", "the next iteration (Up)")) s.pause(), s.seek(next_iteration_step(replay, replay.step()));
     if (button(">|", "the last step (End)")) s.pause(), s.seek(last);
-    ImGui::SetNextItemWidth(6.4f * ImGui::GetFontSize());
+    ImGui::SetNextItemWidth(em(96));
     int g = static_cast<int>(s.granularity);
     if (ImGui::Combo("##granularity", &g, kGranularityNames, 3)) s.granularity = static_cast<Granularity>(g);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("how far a step on goes (keys, clicker, play): every event, the decisions only, or "
                           "whole iterations (G)");
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
+    ImGui::SetNextItemWidth(em(120));
     float speed = static_cast<float>(s.player.speed());
     if (ImGui::SliderFloat("steps/s", &speed, 0.25f, 2000.0f, "%.3g", ImGuiSliderFlags_Logarithmic))
         s.player.set_speed(speed);

@@ -55,7 +55,8 @@ nlohmann::ordered_json summary(std::vector<double> v) {
 }
 
 // Panel sizes at a UI scale of 1, in pixels.
-constexpr float kLeftWidth = 340, kRightWidth = 380, kTimelineHeight = 92, kStatusHeight = 26;
+// The side panels give way on a small window or at a large scale: at most a quarter of it each.
+constexpr float kLeftWidth = 340, kRightWidth = 380, kStatusHeight = 26;
 
 // ---------------------------------------------------------------------------------------------
 // Viewer
@@ -73,6 +74,7 @@ private:
     bool window_key(int key, int mods);
     void panels();
     void normal_layout(float menu_h);
+    void split_for_compare();
     void menu_bar();
     void side_panel();
     void status_bar();
@@ -224,7 +226,8 @@ ViewerResult Viewer::run() {
             // Sleep while nothing moves; wake for input, play, a build under way, or a message.
             const bool busy = session_.player.playing() || session_.loader.busy() || session_.checker.busy() ||
                               run_panel_.busy() || compare_.busy() || !session_.checker_applied ||
-                              session_.frame_dirty || session_.view_dirty || view_->busy() || options_.quit_after > 0;
+                              session_.frame_dirty || session_.view_dirty || session_.save_asked.has_value() ||
+                              view_->busy() || options_.quit_after > 0;
             begin_input_frame();
             if (busy) glfwPollEvents();
             else glfwWaitEventsTimeout(0.25);
@@ -391,32 +394,41 @@ bool Viewer::window_key(int key, int mods) {
 // Layout
 
 void Viewer::panels() {
-    const float menu_h = presentation_.active() ? 0.0f : ImGui::GetFrameHeight();
-    if (!presentation_.active()) menu_bar();
-    if (presentation_.active()) presentation_.layout(session_, timeline_, *view_);
-    else normal_layout(menu_h);
-    if (compare_.active()) {
-        Viewport v = view_->viewport();
-        const float half = std::floor((v.w - 4) / 2);
-        compare_.set_viewport({v.x + half + 4, v.y, v.w - half - 4, v.h});
-        v.w = half;
-        view_->set_viewport(v);
+    if (presentation_.active()) {
+        query_.close();  // its tab is not shown: clicks pick again, its marks go
+        presentation_.layout(session_, timeline_, *view_, [&] { split_for_compare(); });
+    } else {
+        menu_bar();
+        normal_layout(ImGui::GetFrameHeight());
     }
+    query_.refresh(session_, view_->frame_options().extra);
     progress_overlay();
     quit_dialog();
     dialog();
     presentation_.glossary();
 }
 
+// While comparing, the view's place is shared: the left half this run's, the right the other's.
+// Before any panel is drawn, so that a fit from a panel frames the half.
+void Viewer::split_for_compare() {
+    if (!compare_.active()) return;
+    Viewport v = view_->viewport();
+    const float half = std::floor((v.w - 4) / 2);
+    compare_.set_viewport({v.x + half + 4, v.y, v.w - half - 4, v.h});
+    v.w = half;
+    view_->set_viewport(v);
+}
+
 // Events on the left, the tabs on the right, the timeline under the view, the status bar.
 void Viewer::normal_layout(float menu_h) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float k = presentation_.scale();
-    const float left = kLeftWidth * k, right = kRightWidth * k, timeline_h = kTimelineHeight * k,
-                status_h = kStatusHeight * k;
+    const float left = std::min(kLeftWidth * k, vp->Size.x / 4), right = std::min(kRightWidth * k, vp->Size.x / 4),
+                timeline_h = TimelinePanel::height(), status_h = kStatusHeight * k;
     view_->set_viewport({left, menu_h, std::max(64.0f, vp->Size.x - left - right),
                          std::max(64.0f, vp->Size.y - menu_h - timeline_h - status_h)});
     const float centre_w = view_->viewport().w;  // the timeline's, under both views when comparing
+    split_for_compare();
     const ImGuiWindowFlags fixed = kFixedPanel;
     ImGui::SetNextWindowPos(ImVec2(0, menu_h));
     ImGui::SetNextWindowSize(ImVec2(left, vp->Size.y - menu_h - status_h));
@@ -526,7 +538,6 @@ void Viewer::side_panel() {
     if (ImGui::BeginTabItem("Camera")) view_->camera_tab(session_), ImGui::EndTabItem();
     query_.tab(session_);
     ImGui::EndTabBar();
-    query_.refresh(session_, view_->frame_options().extra);
 }
 
 void Viewer::status_bar() {
@@ -554,7 +565,7 @@ void Viewer::status_bar() {
 void Viewer::progress_overlay() {
     if (!session_.loader.busy()) return;
     const Viewport& v = view_->viewport();
-    ImGui::SetNextWindowPos(ImVec2(v.x + v.w * 0.5f, v.y + 40), ImGuiCond_Always, ImVec2(0.5f, 0));
+    ImGui::SetNextWindowPos(ImVec2(v.x + v.w * 0.5f, v.y + em(40)), ImGuiCond_Always, ImVec2(0.5f, 0));
     ImGui::SetNextWindowSize(ImVec2(24 * ImGui::GetFontSize(), 0));
     if (ImGui::Begin("##progress", nullptr,
                      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |

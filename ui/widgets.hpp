@@ -38,6 +38,10 @@ inline void text_wrappedf(const char* format, ...) {
     text_wrapped(s);
 }
 
+// `px` pixels at the base text size (15 px), in the text size now: the panels' fixed sizes
+// follow the UI scale.
+inline float em(float px) { return px * ImGui::GetFontSize() / 15.0f; }
+
 // A line of help in the disabled colour, wrapped to the panel.
 inline void hint(const char* text) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);

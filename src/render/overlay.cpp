@@ -71,8 +71,10 @@ void Overlay::Impl::add_fonts() {
         title = io.Fonts->AddFontFromMemoryTTF(data, size, 19.0f * scale, &config);
         small = io.Fonts->AddFontFromMemoryTTF(data, size, 12.0f * scale, &config);
     } else {
-        ImFontConfig config;
+        ImFontConfig config;  // as ImGui's own default: no oversampling, snapped to pixels
         config.SizePixels = 13.0f * scale;
+        config.OversampleH = config.OversampleV = 1;
+        config.PixelSnapH = true;
         body = title = small = io.Fonts->AddFontDefault(&config);
     }
 }
@@ -154,7 +156,7 @@ void Overlay::draw(const OverlayContent& c, const Camera& camera, int width, int
         dl.AddTriangleFilled(tip, l, r, IM_COL32(0, 0, 0, 200));
         const ImVec2 l2(tip.x - dx * 1.6f * s - dy * 0.7f * s, tip.y - dy * 1.6f * s + dx * 0.7f * s);
         const ImVec2 r2(tip.x - dx * 1.6f * s + dy * 0.7f * s, tip.y - dy * 1.6f * s - dx * 0.7f * s);
-        dl.AddTriangleFilled(ImVec2(tip.x - dx, tip.y - dy), l2, r2, im(a.color));
+        dl.AddTriangleFilled(ImVec2(tip.x - dx * k, tip.y - dy * k), l2, r2, im(a.color));
     }
 
     // Labels beside their points.
