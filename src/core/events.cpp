@@ -130,7 +130,7 @@ std::string describe_event(const Event& event, int dimension) {
                 std::string n = plural(e.points.size(), "point", "points");
                 switch (e.status) {
                     case PointStatus::Assigned: return n + " onto conflict lists";
-                    case PointStatus::Coplanar: return n + " within tolerance of a " + std::string(face) + ", above none";
+                    case PointStatus::Coplanar: return n + " within tolerance of " + (flat ? "an " : "a ") + std::string(face) + ", above none";
                     case PointStatus::Interior: return n + " inside the hull, never looked at again";
                     case PointStatus::Vertex: return n + (e.points.size() == 1 ? " now a hull vertex" : " now hull vertices");
                     case PointStatus::Unprocessed: return n + " back to unprocessed";
@@ -171,9 +171,14 @@ std::string describe_event(const Event& event, int dimension) {
                 return s + ")";
             },
             [&](const InvertedFaceEvent& e) {
-                return std::string(face) + " " + std::to_string(e.face) + " inverted (reference point " +
-                       number_text(e.reference_distance) + " above it, area " + number_text(e.area) +
-                       "): it goes into " + std::to_string(e.neighbor);
+                // Which test caught it: the reference point not behind the plane, or no area.
+                const std::string f = std::string(face) + " " + std::to_string(e.face);
+                const std::string into = "; it goes into " + std::to_string(e.neighbor);
+                if (e.reference_distance >= 0)
+                    return f + " inverted: the interior reference point is " + number_text(e.reference_distance) +
+                           " above its plane (area " + number_text(e.area) + ")" + into;
+                return f + " degenerate: area " + number_text(e.area) + " (the interior reference point is " +
+                       number_text(-e.reference_distance) + " behind its plane)" + into;
             },
         },
         event);
