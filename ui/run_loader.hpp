@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #include "hullscope/catalogue.hpp"
@@ -36,6 +37,7 @@ struct RunRequest {
     int max_vertices = 0;      // > 0: a greedy hull of at most this many vertices
     bool rebuild = false;      // File holding a trace: build its points again with these options
     std::size_t keep_step = 0; // the step to stand at when the run is ready (clamped)
+    bool from_start = false;   // open at step 0 rather than the first horizon (a lecture)
 
     std::string name() const;  // "demo", the file's name, "gen sphere n=1000 seed=1"
 };
@@ -105,6 +107,10 @@ private:
     std::string detail_;
     std::optional<ValidationIssue> finding_;
 };
+
+// A lecture demo's input (gen::lecture_input: "2d", "3d") as a run of its points, named by its
+// title; none for another name.
+std::optional<RunRequest> lecture_request(std::string_view name);
 
 // The step at the end of iteration `iteration` (where a check after it would stand).
 std::size_t step_after_iteration(const Replay& replay, int iteration);

@@ -68,7 +68,9 @@ view may be from 2^-50 (9e-16) of the largest coordinate's magnitude to 2^20
 times the points' radius tall, its target within 1024 radii of the centre;
 the viewer's Camera tab copies its view as this JSON. The same arguments give
 the same pixels on the same GL renderer.
-Prints one JSON line a file written.)";
+Prints one JSON line a file written; a frame's line (not a sheet's) also has the
+words it shows: "caption" (the title and the caption's lines), "legend" and
+"labels".)";
 
 bool parse_count(const std::string& text, std::size_t& out) {
     std::int64_t v = 0;
@@ -145,7 +147,8 @@ struct RenderCommand::Options {
     std::string input, step, event, steps, size = "1280x720", camera, out = "shot.png";
     std::string compare, threshold = "0.2%", diff, caption_name, animate;
     double fps = 4;
-    bool final_step = false, sheet = false, point_labels = false, face_labels = false, no_caption = false;
+    bool final_step = false, sheet = false, point_labels = false, face_labels = false, no_caption = false, notes = false;
+    double text_scale = 1;
     std::size_t tiles = 16;
     BuildSettings build;
 };
@@ -177,6 +180,9 @@ RenderCommand::RenderCommand(CLI::App& app) : o_(std::make_unique<Options>()) {
     sub_->add_flag("--no-caption", o.no_caption, "no caption panel (the legend stays)");
     sub_->add_option("--caption-name", o.caption_name, "the input's name in the caption (default: the file's)")
         ->option_text("NAME");
+    sub_->add_flag("--notes", o.notes, "under the caption, the step in plain words (as presentation mode)");
+    add_real_option(sub_, "--text-scale", o.text_scale, "the caption's, legend's and labels' size, 1 to 4 (default 1)", 1, 4)
+        ->option_text("K");
     sub_->add_option("--compare", o.compare, "compare the picture with GOLDEN: exit 1 when it differs")
         ->option_text("GOLDEN.png");
     sub_->add_option("--threshold", o.threshold, "--compare: the share of pixels allowed to differ (default 0.2%)")
@@ -258,6 +264,7 @@ int RenderCommand::run() const {
     std::optional<HeadlessRenderer> renderer;
     try {
         renderer.emplace();
+        renderer->set_text_scale(static_cast<float>(o.text_scale));
     } catch (const RenderError& e) {
         std::cerr << "hullscope render: " << e.what() << '\n';
         return kFailed;
@@ -268,6 +275,7 @@ int RenderCommand::run() const {
     frame_options.face_labels = o.face_labels;
     frame_options.source = o.caption_name.empty() ? base_name(o.input) : o.caption_name;
     frame_options.caption = !o.no_caption;
+    frame_options.speaker_notes = o.notes;
 
     // The camera for a frame of w x h.
     auto camera_for = [&](int w, int h, Camera& camera) -> std::string {
@@ -275,10 +283,22 @@ int RenderCommand::run() const {
         return o.camera.empty() ? std::string() : apply_camera_json(o.camera, camera, &scenes.bounds());
     };
     // The JSON line of a picture written; false when --compare found it different.
-    auto report = [&](const std::string& path, const Image& image, std::size_t step, double ms, double cpu_ms) {
+    auto report = [&](const std::string& path, const Image& image, std::size_t step, double ms, double cpu_ms,
+                      const OverlayContent* overlay = nullptr) {
         nlohmann::ordered_json line = {{"out", path}, {"width", image.width}, {"height", image.height},
                                        {"step", step}, {"steps", last + 1}};
         if (step > 0) line["event"] = event_type_name(replay.events()[step - 1]);
+        if (overlay) {  // the words in the picture, for scripts and tests to read
+            nlohmann::ordered_json caption = nlohmann::ordered_json::array(), legend = nlohmann::ordered_json::array(),
+                                   labels = nlohmann::ordered_json::array();
+            if (!overlay->title.empty()) caption.push_back(overlay->title);
+            for (const std::string& l : overlay->caption) caption.push_back(l);
+            for (const LegendEntry& e : overlay->legend) legend.push_back(e.label);
+            for (const Label& l : overlay->labels) labels.push_back(l.text);
+            line["caption"] = caption;
+            line["legend"] = legend;
+            line["labels"] = labels;
+        }
         line["render_ms"] = std::round(ms * 100) / 100;
         line["cpu_ms"] = std::round(cpu_ms * 100) / 100;
         line["renderer"] = renderer->gl_renderer();
@@ -368,7 +388,7 @@ int RenderCommand::run() const {
         const double ms = ms_since(t0), cpu = cpu_now() - c0;
         const std::string path = many ? numbered(o.out, k, last) : o.out;
         if (!write(path, image)) return kFailed;
-        if (!report(path, image, k, ms, cpu)) return kFailed;
+        if (!report(path, image, k, ms, cpu, &frame.overlay)) return kFailed;
     }
     return kDone;
 }
