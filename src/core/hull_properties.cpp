@@ -181,14 +181,25 @@ private:
         }
     }
 
+    // q on the inner side of every edge, within the slack the hits are merged by. An edge
+    // shorter than that slack (two vertices a few ulps apart, which the builder keeps when
+    // they are more than its tolerance apart) has no direction to be inside of: its half-plane
+    // through rounding noise cut a quarter off a face, and rays went in and never came out.
+    // The edges either side of it bound the face there to within the slack. A face with no
+    // edge longer than the slack is a point: q must be within the slack of its first corner.
     bool inside_polygon(const HullFace& face, Vec3 q) const {
         const std::size_t m = face.vertices.size();
+        const double slack = 1e-9 * radius_;
+        bool bounded = false;
         for (std::size_t i = 0; i < m; ++i) {
             const Vec3 a = at(face.vertices[i]), b = at(face.vertices[(i + 1) % m]);
             const Vec3 ab = b - a;
-            if (dot(cross(ab, q - a), face.plane.normal) < -1e-9 * length(ab) * radius_) return false;
+            const double ab_length = length(ab);
+            if (ab_length <= slack) continue;
+            bounded = true;
+            if (dot(cross(ab, q - a), face.plane.normal) < -slack * ab_length) return false;
         }
-        return true;
+        return bounded || (m > 0 && length(q - at(face.vertices[0])) <= slack);
     }
 
     const Hull& h_;
