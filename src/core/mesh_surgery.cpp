@@ -2,6 +2,8 @@
 // faces joined into one, and the degree-two vertices a join leaves removed. Planes are kept
 // accurate as faces grow (face_geometry.hpp).
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "face_geometry.hpp"
@@ -253,9 +255,70 @@ void QuickHull3D::Impl::fix_degree_two(int f, int a, int b, int h) {
     if (hf.edge == ta) hf.edge = tb;
     mesh.free_edge(a);
     mesh.free_edge(ta);
+    // h is refitted to what is left, but nothing judges h's edges with its other neighbours
+    // again: a refit that tilts h over one of them leaves a concave edge, and processed points
+    // above h with no list to hold them. What is left can fix no plane at all: three corners
+    // nearly on a line, two of them near-duplicates, gave a normal 82 degrees off
+    // (tests/data/near_duplicate_square_corners.txt). So the refit is kept only when it is
+    // within the tolerance of h's corners and its neighbours' corners beside it, or the plane
+    // h had is no better; the old plane holds what is left of h, a subset of its corners.
+    const Plane had = hf.plane;
     compute_plane(h);
+    const double refit_error = plane_error(h, hf.plane);
+    if (refit_error > eps && plane_error(h, had) < refit_error) {
+        // A triangle left whose own plane misses that far is flat: two planes far apart both
+        // hold its corners, so they lie on a line. Lying along f's new edge, it is absorbed
+        // as a triangle h would be (its orientation, as much noise as its plane, would
+        // otherwise stay on the hull as a face of no area).
+        if (mesh.vertex_count(h) == 3 && absorb_flat_triangle(f, b, h)) return;
+        hf.plane = had;  // h's lists were sorted against it: they stand
+        narrate.face_lost_vertex(h);
+        return;
+    }
     narrate.face_lost_vertex(h);
     refit_lists(h);
+}
+
+// f absorbs the triangle h across f's edge b, when b is not h's shortest edge (h's third
+// corner then lies on b's line, or on it extended by no more than b's length). Returns false,
+// changing nothing, otherwise.
+bool QuickHull3D::Impl::absorb_flat_triangle(int f, int b, int h) {
+    auto& E = mesh.edges;
+    const int tb = E[b].twin, n1 = E[tb].next, n2 = E[n1].next;  // h: tb (w -> u), u -> x, x -> w
+    const double ub = length_squared(pts[mesh.head(b)] - pts[E[b].vert]);
+    const double u_x = length_squared(pts[mesh.head(n1)] - pts[E[n1].vert]);
+    const double x_w = length_squared(pts[mesh.head(n2)] - pts[E[n2].vert]);
+    if (ub < std::min(u_x, x_w) || mesh.twin_face(n1) == f || mesh.twin_face(n2) == f) return false;
+    Face& hf = mesh.faces[h];
+    const int before = E[b].prev, after = E[b].next;
+    E[n1].face = f, E[n2].face = f;
+    E[before].next = n1; E[n1].prev = before;
+    E[n2].next = after; E[after].prev = n2;
+    mesh.faces[f].edge = n1;
+    mesh.free_edge(b);
+    mesh.free_edge(tb);
+    add_area(f, hf.area_vector, {});  // h is a triangle (compute_plane made its area vector)
+    hf.state = FaceState::Merged;
+    hf.edge = kNone;
+    lists.absorb(mesh.faces[f], hf);
+    merge_also_absorbed.push_back(hf.id);
+    mesh.free_faces.push_back(h);
+    return true;
+}
+
+// How far a plane for face f misses: the largest distance of f's corners from it, or height
+// above it of a neighbour's corner next to f (either end of each shared edge).
+double QuickHull3D::Impl::plane_error(int f, const Plane& plane) const {
+    const auto& E = mesh.edges;
+    double worst = 0;
+    int e0 = mesh.faces[f].edge, e = e0;
+    do {
+        const int t = E[e].twin;
+        worst = std::max({worst, std::fabs(plane.distance(pts[E[e].vert])), plane.distance(pts[mesh.head(E[t].next)]),
+                          plane.distance(pts[E[E[t].prev].vert])});
+        e = E[e].next;
+    } while (e != e0);
+    return worst;
 }
 
 }  // namespace hullscope

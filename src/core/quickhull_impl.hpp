@@ -153,6 +153,8 @@ struct QuickHull3D::Impl {
     bool merge(int f, int e, MergeReason reason, MergeRule rule, double measured);
     bool remove_redundant_vertices(int f);
     void fix_degree_two(int f, int a, int b, int h);
+    double plane_error(int f, const Plane& plane) const;
+    bool absorb_flat_triangle(int f, int b, int h);
     // Of two faces about to merge, the one whose plane a coplanar merge keeps and the other is
     // judged against: the larger, and g on equal areas.
     bool first_is_larger(int f, int g) const { return mesh.faces[f].area > mesh.faces[g].area; }
