@@ -109,6 +109,7 @@ endif()
 
 # The replay engine and trace files (src/replay, src/io/trace_io.cpp).
 hullscope_test(test_replay test_replay.cpp)
+hullscope_test(test_editable_hull test_editable_hull.cpp)  # edits: add, remove, move, merge, split
 # Replay speed and memory on large runs (README "Replay and traces"); a quick pass in ctest.
 add_executable(bench_replay bench_replay.cpp)
 target_link_libraries(bench_replay PRIVATE hullscope_core hullscope_gen hullscope_io hullscope_replay)

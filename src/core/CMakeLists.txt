@@ -2,6 +2,7 @@ add_library(hullscope_core
   big_memory.cpp
   compact_hull.cpp
   conflict_lists.cpp
+  editable_hull.cpp
   events.cpp
   face_merging.cpp
   initial_simplex.cpp

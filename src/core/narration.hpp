@@ -61,6 +61,12 @@ public:
     // A new run over points, told to listener (nullptr: nothing is told or kept).
     void start(HullListener* listener, std::span<const Vec3> points);
     bool listening() const { return listener_ != nullptr; }
+    // The run's points grew (an edit added some; the storage may have moved).
+    void points_grew(std::span<const Vec3> points) {
+        points_ = points;
+        point_count_ = points.size();
+        if (!vertex_stamp_.empty()) vertex_stamp_.resize(points.size(), 0);
+    }
     void release_working_memory();  // what only a run in progress needs
 
     // ---- every run ---------------------------------------------------------------------------

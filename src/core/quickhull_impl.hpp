@@ -180,6 +180,14 @@ struct QuickHull3D::Impl {
         return std::fabs(dot(mesh.faces[f].plane.normal, mesh.faces[g].plane.normal)) > kShallowCos;
     }
 
+    // editable_hull.cpp: a finished 3-D run taken up again by an edit
+    void points_grew(std::span<const Vec3> points);  // the same points and more, maybe moved
+    int farthest_live_face(Vec3 p, double& distance) const;  // kNone when there is no face
+    void take_point(int p);       // an added point sorted: outside (its face queued), coplanar or interior
+    void drop_coplanar(int p);    // p leaves the coplanar list that holds it, if one does
+    bool is_vertex(int p) const;  // p is a vertex of the mesh
+    void resume() { finished = false; }
+
     // lower_dimension.cpp
     HullStatus fall_back(int dim, Fallback fb, std::span<const int> extremes, int input_dimension,
                          std::string why);

@@ -129,6 +129,7 @@ public:
     Vec3 reference_point() const;
 
 private:
+    friend class EditableHull;  // takes a finished run up again (editable_hull.hpp)
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
