@@ -1,5 +1,5 @@
 add_executable(hullscope main.cpp command.cpp gen_command.cpp trace_command.cpp reduce_command.cpp check_command.cpp
-               query_command.cpp validate_command.cpp diff_command.cpp)
+               query_command.cpp validate_command.cpp diff_command.cpp edit_command.cpp)
 target_sources(hullscope PRIVATE render_command.cpp view_command.cpp)
 target_link_libraries(hullscope PRIVATE hullscope_render hullscope_viewer)
 target_link_libraries(hullscope PRIVATE hullscope_core hullscope_io hullscope_gen hullscope_replay CLI11::CLI11)

@@ -29,6 +29,7 @@
 #include "build_input.hpp"
 #include "check_command.hpp"
 #include "diff_command.hpp"
+#include "edit_command.hpp"
 #include "query_command.hpp"
 #include "validate_command.hpp"
 #include "cli_checks.hpp"
@@ -296,6 +297,7 @@ int run(int argc, char** argv) {
     commands.push_back(std::make_unique<cli::ValidateCommand>(app));
     commands.push_back(std::make_unique<cli::ReduceCommand>(app));
     commands.push_back(std::make_unique<cli::DiffCommand>(app));
+    commands.push_back(std::make_unique<cli::EditCommand>(app));
 
     CLI::App* demo = app.add_subcommand("demo", "Print the hull of the built-in demo point set");
     demo->footer(std::string(kDemoDetail) + "\n" + kFooter + "\n\n" + cli::kExitCodesHelp);

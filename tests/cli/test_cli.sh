@@ -924,5 +924,44 @@ run "render a 2-D run's extreme point" 0 "$HS" render "$GOLDEN/inputs/square100.
         '"vertex  3" in last["legend"] and any(l.startswith("EP ") and " from edge " in l for l in last["labels"])
          and any(l.startswith("iteration 1") and l.endswith("3 vertices") for l in last["caption"])'
 
+# ---- edit: a hull edited by a script -----------------------------------------------------------
+
+printf '%s\n' '# grow the cube, then take things away' 'add 2 0 0' 'add 0.1 0.1 0.1   # inside' 'remove 12' \
+    'remove 0' 'move 1 1.5 -1 -1' 'merge more.xyz' >"$TMP/edits.txt"
+printf '%s\n' '0 0 3' '0 0 0.5' >"$TMP/more.xyz"
+run "edit cube8.xyz --script" 0 "$HS" edit "$DATA/cube8.xyz" --script "$TMP/edits.txt" --out "$TMP/edited.off" \
+    --trace "$TMP/edited.trace" &&
+    expect "edit: the line counts the edits and what they cost" \
+        'last["edits"] == 6 and last["status"] == "ok" and last["bookkeeping"] >= 1 and last["incremental"] >= 2
+         and last["rebuild"] >= 1 and last["points"] == 12 + 2 - 2 + 2 and last["events"] > 0'
+run "edit: the hull written is a valid hull" 0 "$HS" validate "$TMP/edited.off" &&
+    expect "edited.off passes validate" 'last["validate"] == "passed"'
+run "edit: its trace passes check" 0 "$HS" check "$TMP/edited.trace" && expect "edit trace: passed" 'last["check"] == "passed"'
+run "edit: split writes both pieces" 0 "$HS" edit "$DATA/cube8.xyz" --script <(printf 'split 0 0 1 0.25\n') --out "$TMP/piece.obj" &&
+    expect "split: two pieces, each a box" 'len(last["pieces"]) == 2 and all(p["vertices"] == 8 for p in last["pieces"])' &&
+    [[ -s "$TMP/piece-0.obj" && -s "$TMP/piece-1.obj" ]] && pass "split: piece-0.obj and piece-1.obj written" ||
+    fail "split: piece files missing"
+run "edit: fracture 4 7" 0 "$HS" edit "$DATA/cube8.xyz" --script <(printf 'fracture 4 7\n') --out "$TMP/cell.off" &&
+    expect "fracture: four cells" 'len(last["pieces"]) == 4' && [[ -s "$TMP/cell-3.off" ]] && pass "fracture: cell-3.off written" ||
+    fail "fracture: cell-3.off missing"
+edit_bad() {  # edit_bad NAME LINE_TEXT EXPECTED_IN_ERR
+    printf '%s\n' 'remove 11' "$2" >"$TMP/bad_edits.txt"
+    run "edit: $1" 3 "$HS" edit "$DATA/cube8.xyz" --script "$TMP/bad_edits.txt" --out "$TMP/bad_edit.off" &&
+        expect "edit: $1 names FILE:LINE" "'bad_edits.txt:2:' in err and $3 and not __import__('os').path.exists('$TMP/bad_edit.off')"
+}
+edit_bad "unknown edit" 'grow 1 2 3' '"unknown edit" in err'
+edit_bad "too few numbers" 'add 1 2' '"takes X Y Z" in err'
+edit_bad "not a number" 'add 1 2 0x10' '"0x10" in err'
+edit_bad "a bad id" 'remove -3' '"not a point id" in err'
+edit_bad "an unknown id" 'remove 99' '"no point 99" in err'
+edit_bad "a removed id" 'move 11 0 0 0' '"no point 11" in err'
+edit_bad "a zero normal" 'split 0 0 0 1' '"normal is zero" in err'
+edit_bad "a merge file missing" 'merge nowhere.xyz' '"nowhere.xyz" in err'
+printf 'split 0 0 1 0\nadd 1 1 1\n' >"$TMP/bad_edits.txt"
+run "edit: nothing after a split" 3 "$HS" edit "$DATA/cube8.xyz" --script "$TMP/bad_edits.txt" &&
+    expect "edit: after a split, refused" '"bad_edits.txt:2:" in err and "follow a split" in err'
+run "edit: --help documents the script" 0 "$HS" edit --help &&
+    expect "edit --help: the edits and the pieces' names" '"move ID X Y Z" in out and "pieces-0.off" in out'
+
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
