@@ -61,6 +61,11 @@ add_executable(bench_greedy bench_greedy.cpp)
 target_link_libraries(bench_greedy PRIVATE hullscope_core hullscope_gen hullscope_test_support)
 hullscope_warnings(bench_greedy)
 add_test(NAME bench_greedy_smoke COMMAND bench_greedy --quick)
+# Edits of a hull (add, remove, move) against a full rebuild (README "Editing a hull").
+add_executable(bench_edit bench_edit.cpp)
+target_link_libraries(bench_edit PRIVATE hullscope_core hullscope_test_support)
+hullscope_warnings(bench_edit)
+add_test(NAME bench_edit_smoke COMMAND bench_edit --quick)
 # Point and ray queries on the compact hull against a Hull's faces.
 add_executable(bench_queries bench_queries.cpp)
 target_link_libraries(bench_queries PRIVATE hullscope_core hullscope_gen hullscope_test_support)
