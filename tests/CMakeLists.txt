@@ -61,6 +61,11 @@ add_executable(bench_greedy bench_greedy.cpp)
 target_link_libraries(bench_greedy PRIVATE hullscope_core hullscope_gen hullscope_test_support)
 hullscope_warnings(bench_greedy)
 add_test(NAME bench_greedy_smoke COMMAND bench_greedy --quick)
+# Edits of a hull (add, remove, move) against a full rebuild (README "Editing a hull").
+add_executable(bench_edit bench_edit.cpp)
+target_link_libraries(bench_edit PRIVATE hullscope_core hullscope_test_support)
+hullscope_warnings(bench_edit)
+add_test(NAME bench_edit_smoke COMMAND bench_edit --quick)
 # Point and ray queries on the compact hull against a Hull's faces.
 add_executable(bench_queries bench_queries.cpp)
 target_link_libraries(bench_queries PRIVATE hullscope_core hullscope_gen hullscope_test_support)
@@ -109,6 +114,7 @@ endif()
 
 # The replay engine and trace files (src/replay, src/io/trace_io.cpp).
 hullscope_test(test_replay test_replay.cpp)
+hullscope_test(test_editable_hull test_editable_hull.cpp)  # edits: add, remove, move, merge, split
 # Replay speed and memory on large runs (README "Replay and traces"); a quick pass in ctest.
 add_executable(bench_replay bench_replay.cpp)
 target_link_libraries(bench_replay PRIVATE hullscope_core hullscope_gen hullscope_io hullscope_replay)
