@@ -580,10 +580,15 @@ TEST(RenderFrame, InvertedFaceTestAndNeighbour) {
     Replay replay = replay_of("clusters100.txt");
     const Frame frame = frame_after(replay, "inverted_face", 1);
     const InvertedFaceEvent& inv = *replay.state().inverted_face();
-    const std::string test = inv.reference_distance >= 0 ? number_text(inv.reference_distance) + " above the plane"
-                                                         : "not above\nthe tolerance";
-    EXPECT_TRUE(label_contains(frame, "reference point\n" + std::string(inv.reference_distance >= 0 ? "" : "face")));
+    // The label names the face and the verdict of the test that caught it.
+    const std::string face = "face " + std::to_string(inv.face);
+    const std::string test = inv.reference_distance >= 0
+                                 ? number_text(inv.reference_distance) + " above the plane\nof " + face + ": inverted"
+                                 : face + ": area " + number_text(inv.area);
     EXPECT_TRUE(label_contains(frame, test)) << test;
+    if (inv.reference_distance < 0) {
+        EXPECT_TRUE(label_contains(frame, "not above\nthe tolerance"));
+    }
     EXPECT_TRUE(legend_contains(frame, "face " + std::to_string(inv.neighbor) + ", which it goes into"));
     EXPECT_TRUE(legend_contains(frame, "interior reference point"));
     const glm::dvec3 r = in_frame(frame, inv.reference);
@@ -613,7 +618,7 @@ TEST(RenderFrame, TwoDimensionalRunInEdgeWords) {
         EXPECT_TRUE(f.scene.top_faces.empty()) << "step " << k << ": a highlight filled";
     }
     const Frame seen = frame_after(replay, "visible_edges", 1);
-    ASSERT_FALSE(seen.overlay.caption.empty());
+    ASSERT_GE(seen.overlay.caption.size(), 2u);
     EXPECT_NE(seen.overlay.caption[1].find("1 edge sees the extreme point"), std::string::npos) << seen.overlay.caption[1];
     EXPECT_TRUE(legend_contains(seen, "edges that see EP"));
     EXPECT_FALSE(seen.scene.top_segments.empty());

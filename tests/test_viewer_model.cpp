@@ -61,8 +61,6 @@ Snapshot snapshot(const Replay& r) {
     return s;
 }
 
-// Steps at a lecture's pace: decisions pass over every mutation and stage, both ways, and
-// stop at the ends; events are one at a time; iterations are the iteration jumps.
 // Text wraps at spaces only: a number stays whole where ImGui would break it after its '.'.
 TEST(TextLayout, WrapsAtSpacesNeverInsideANumber) {
     auto monospace = [](std::string_view s) { return 7.0f * static_cast<float>(s.size()); };
@@ -86,6 +84,8 @@ TEST(TextLayout, WrapsAtSpacesNeverInsideANumber) {
     EXPECT_EQ(joined, text);
 }
 
+// Steps at a lecture's pace: decisions pass over every mutation and stage, both ways, and
+// stop at the ends; events are one at a time; iterations are the iteration jumps.
 TEST(Timeline, GranularityStepsOverBookkeeping) {
     Replay r = replay_of(gen::demo_points());
     const std::size_t last = r.step_count() - 1;

@@ -181,8 +181,7 @@ void InspectorPanel::draw(Session& s) {
             s.ask_save(Saving::Points, chosen_points(replay, PointChoice::Outside, r.face),
                      "the points outside face " + std::to_string(r.face));
         if (!r.polygon.empty()) {
-            const std::string label = "save the points within k tolerances of its plane...";
-            if (ImGui::SmallButton(label.c_str()))
+            if (ImGui::SmallButton("save the points within k tolerances of its plane..."))
                 s.ask_save(Saving::Points, chosen_points(replay, PointChoice::Near, r.face, near_tolerances_),
                          "the points within " + number_text(near_tolerances_, 3) + " tolerances of face " +
                              std::to_string(r.face) + "'s plane");
@@ -207,7 +206,7 @@ void InspectorPanel::draw(Session& s) {
     }
 }
 void BreakpointsPanel::draw(Session& s) {
-    text_wrappedf("Play (Space) runs to the next step that any of these stops at.");
+    text_wrapped("Play (Space) runs to the next step that any of these stops at.");
     section("on every event of a type");
     for (std::size_t i = 0; i < kEventTypeCount; ++i) {
         bool on = s.breaks.types[i];

@@ -111,7 +111,7 @@ void RunPanel::draw(Session& s) {
 // opened in place of the run.
 void RunPanel::reduce_section(Session& s) {
     section("reduce this input");
-    text_wrappedf("shrink the points to a small set that still fails, as `hullscope reduce` does, and open it");
+    text_wrapped("shrink the points to a small set that still fails, as `hullscope reduce` does, and open it");
     if (s.run->request.source == RunRequest::Source::Points && !reduce_summary_.empty())
         text_wrappedf("this run: %s", reduce_summary_.c_str());
     using Kind = reduce::PredicateChoice::Kind;

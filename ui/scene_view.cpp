@@ -24,10 +24,11 @@ SceneView::SceneView(const GlApi& gl, int samples, std::string camera_json)
     still_samples_ = samples >= 0 ? samples : is_software_renderer(gl_renderer_string(gl_)) ? 0 : 4;
 }
 
-SceneView::~SceneView() {
-    shown_target_ = nullptr;
-    shown_frame_ = nullptr;
-    still_calls_.clear();
+// A frame of `scenes` for this camera, on the view's background.
+Frame SceneView::build_frame(const ReplayScene& scenes, const FrameOptions& o) const {
+    Frame frame = scenes.build(o, scenes.space(camera_));
+    if (background_) frame.scene.background = *background_;
+    return frame;
 }
 
 void SceneView::toggle_orthographic(const Session& s) {
@@ -42,8 +43,7 @@ void SceneView::draw_other(const ReplayScene& scenes, const std::string& name, c
     o.selected_point = o.selected_face = -1;
     o.extra = marks;
     if (moving) o.point_budget = kMovingPointBudget;
-    Frame frame = scenes.build(o, scenes.space(camera_));
-    if (background_) frame.scene.background = *background_;
+    const Frame frame = build_frame(scenes, o);
     target.bind();
     renderer_.draw(frame.scene, camera_, w, h);
     draw_overlay(frame, w, h);
@@ -237,8 +237,7 @@ bool SceneView::draw(Session& s, const ExtraMarks& marks, int framebuffer_h) {
         o.extra.points.insert(o.extra.points.end(), marks.points.begin(), marks.points.end());
         o.extra.lines.insert(o.extra.lines.end(), marks.lines.begin(), marks.lines.end());
         o.extra.legend.insert(o.extra.legend.end(), marks.legend.begin(), marks.legend.end());
-        (moving ? moving_frame_ : frame_) = s.scenes->build(o, s.scenes->space(camera_));
-        if (background_) (moving ? moving_frame_ : frame_).scene.background = *background_;
+        (moving ? moving_frame_ : frame_) = build_frame(*s.scenes, o);
         vertex_count_ = (moving ? moving_frame_ : frame_).vertex_count;
         (moving ? moving_stale_ : full_stale_) = false;
         frame_build_ms_ = ms_between(t0, Clock::now());
@@ -321,8 +320,7 @@ Image SceneView::picture(Session& s, int w, int h, bool as_shown) {
     FrameOptions o = frame_options_;
     o.speaker_notes = o.speaker_notes && as_shown;
     o.selected_point = s.selected_point, o.selected_face = s.selected_face;
-    Frame frame = s.scenes->build(o, s.scenes->space(camera_));
-    if (background_) frame.scene.background = *background_;
+    const Frame frame = build_frame(*s.scenes, o);
     OffscreenTarget target(gl_, w, h);
     target.bind();
     renderer_.draw(frame.scene, camera_, w, h);

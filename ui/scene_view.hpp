@@ -33,7 +33,6 @@ public:
     // `samples`: of the still picture, -1 for 4 (0 on a software rasteriser); `camera_json`
     // is applied over the first framing of the points.
     SceneView(const GlApi& gl, int samples, std::string camera_json);
-    ~SceneView();  // the GL objects, while the context is current
 
     void set_viewport(Viewport v) { viewport_ = v; }
     const Viewport& viewport() const { return viewport_; }
@@ -85,6 +84,7 @@ public:
     const std::vector<double>& scene_build_ms() const { return scene_ms_; }
 
 private:
+    Frame build_frame(const ReplayScene& scenes, const FrameOptions& o) const;
     void draw_still_parts(const Frame& frame, OffscreenTarget& target, int w, int h);
     void draw_overlay(const Frame& frame, int w, int h);
 

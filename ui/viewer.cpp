@@ -23,9 +23,7 @@
 #include "hullscope/gl_api.hpp"
 #include "hullscope/imgui_gl.hpp"
 #include "hullscope/output_file.hpp"
-#include "hullscope/overlay.hpp"
 #include "hullscope/renderer.hpp"
-#include "hullscope/text.hpp"
 
 #include "compare_view.hpp"
 #include "event_list.hpp"
@@ -107,6 +105,7 @@ private:
     std::vector<std::string> dropped_;
     int font_filter_ = 0;  // the font texture's filter now (0: ImGui's own, linear)
     bool first_installed_ = false;
+    std::vector<RunRequest> lectures_;  // File > Open a lecture's, once opened
 
     // Statistics for --stats.
     std::vector<double> frame_ms_, idle_ms_, moving_redraw_ms_, still_redraw_ms_, key_to_frame_ms_;
@@ -460,10 +459,12 @@ void Viewer::menu_bar() {
         if (ImGui::MenuItem("Stop comparing", nullptr, false, compare_.active())) compare_.stop(session_);
         if (ImGui::MenuItem("Open the demo")) session_.loader.start(RunRequest{});
         if (ImGui::BeginMenu("Open a lecture")) {
-            for (std::string_view name : gen::lecture_names()) {
-                const std::optional<RunRequest> lecture = lecture_request(name);
-                if (lecture && ImGui::MenuItem(lecture->label.c_str())) {
-                    session_.loader.start(*lecture);
+            if (lectures_.empty())  // made once: a lecture's points come from a search of builds
+                for (std::string_view name : gen::lecture_names())
+                    if (std::optional<RunRequest> lecture = lecture_request(name)) lectures_.push_back(std::move(*lecture));
+            for (const RunRequest& lecture : lectures_) {
+                if (ImGui::MenuItem(lecture.label.c_str())) {
+                    session_.loader.start(lecture);
                     session_.granularity = Granularity::Decisions;
                     presentation_.set_active(true);
                 }

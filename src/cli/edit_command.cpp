@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -25,6 +26,7 @@
 
 #include "build_input.hpp"
 #include "exit_codes.hpp"
+#include "output_paths.hpp"
 
 namespace hullscope::cli {
 
@@ -69,11 +71,6 @@ struct Edit {
 
 [[noreturn]] void refuse(const std::string& script, int line, const std::string& why) {
     throw ReadError(script + ":" + std::to_string(line) + ": " + why);
-}
-
-std::string folder_of(const std::string& path) {
-    const auto slash = path.rfind('/');
-    return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
 std::vector<Edit> read_script(const std::string& path) {
@@ -124,7 +121,7 @@ std::vector<Edit> read_script(const std::string& path) {
         } else if (op == "merge") {
             count(1, "FILE");
             e.op = Op::Merge;
-            e.file = w[1][0] == '/' ? w[1] : folder_of(path) + w[1];
+            e.file = (std::filesystem::path(path).parent_path() / w[1]).string();  // relative to the script
         } else if (op == "split") {
             count(4, "NX NY NZ D");
             e.op = Op::Split;
@@ -148,15 +145,6 @@ std::vector<Edit> read_script(const std::string& path) {
     }
     if (in.bad()) throw ReadError("cannot read '" + path + "'");
     return edits;
-}
-
-// pieces.off, 1 -> pieces-1.off
-std::string piece_path(const std::string& out, std::size_t i) {
-    const auto slash = out.rfind('/');
-    const auto dot = out.rfind('.');
-    const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
-    const std::string stem = has_ext ? out.substr(0, dot) : out, ext = has_ext ? out.substr(dot) : "";
-    return stem + "-" + std::to_string(i) + ext;
 }
 
 }  // namespace
@@ -238,9 +226,9 @@ int EditCommand::run() const {
     const Hull result = hull.hull();
     nlohmann::ordered_json line = {{"points", hull.point_count()},
                                    {"edits", edits.size()},
-                                   {"bookkeeping", counts[static_cast<int>(EditWork::Bookkeeping)]},
-                                   {"incremental", counts[static_cast<int>(EditWork::Incremental)]},
-                                   {"rebuild", counts[static_cast<int>(EditWork::Rebuild)]},
+                                   {edit_work_name(EditWork::Bookkeeping), counts[static_cast<int>(EditWork::Bookkeeping)]},
+                                   {edit_work_name(EditWork::Incremental), counts[static_cast<int>(EditWork::Incremental)]},
+                                   {edit_work_name(EditWork::Rebuild), counts[static_cast<int>(EditWork::Rebuild)]},
                                    {"vertices", result.vertices.size()},
                                    {"faces", result.faces.size()},
                                    {"tolerance", result.tolerance},
@@ -269,7 +257,7 @@ int EditCommand::run() const {
         if (!o.out.empty()) {
             if (piece_hulls.empty()) write_hull_file(o.out, result);
             for (std::size_t i = 0; i < piece_hulls.size(); ++i)
-                if (piece_hulls[i].status == HullStatus::Ok) write_hull_file(piece_path(o.out, i), piece_hulls[i]);
+                if (piece_hulls[i].status == HullStatus::Ok) write_hull_file(numbered(o.out, i, 0), piece_hulls[i]);
         }
     } catch (const WriteError& e) {
         std::cerr << "hullscope edit: " << e.what() << '\n';

@@ -32,6 +32,7 @@
 #include "build_input.hpp"
 #include "cli_checks.hpp"
 #include "exit_codes.hpp"
+#include "output_paths.hpp"
 
 namespace hullscope::cli {
 
@@ -77,17 +78,6 @@ bool parse_count(const std::string& text, std::size_t& out) {
     if (!check_whole(text, 0, std::numeric_limits<std::int64_t>::max(), &v).empty()) return false;
     out = static_cast<std::size_t>(v);
     return true;
-}
-
-// "shot.png" and step 12 of 340: "shot-012.png".
-std::string numbered(const std::string& out, std::size_t step, std::size_t last) {
-    const std::string digits = std::to_string(last);
-    std::string k = std::to_string(step);
-    k.insert(0, digits.size() - std::min(digits.size(), k.size()), '0');
-    const std::size_t dot = out.rfind('.');
-    const std::size_t slash = out.rfind('/');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return out + "-" + k;
-    return out.substr(0, dot) + "-" + k + out.substr(dot);
 }
 
 std::string base_name(const std::string& path) {

@@ -482,9 +482,8 @@ std::vector<std::vector<Vec3>> EditableHull::fracture_points(int count, std::uin
     const double eps = tolerance();
     for (int tries = 0; static_cast<int>(seeds.size()) < count && tries < 1000 * count; ++tries) {
         const Vec3 s{lo.x + (hi.x - lo.x) * u(rng), lo.y + (hi.y - lo.y) * u(rng), lo.z + (hi.z - lo.z) * u(rng)};
-        bool inside = true;
-        for (const HullFace& f : h.faces) inside = inside && f.plane.distance(s) < -eps;
-        if (inside) seeds.push_back(s);
+        if (std::all_of(h.faces.begin(), h.faces.end(), [&](const HullFace& f) { return f.plane.distance(s) < -eps; }))
+            seeds.push_back(s);
     }
     HullOptions options;
     options.tolerance = eps;

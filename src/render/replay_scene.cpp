@@ -275,7 +275,7 @@ std::optional<glm::dvec3> plane_normal(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c)
     return n / len;
 }
 
-// A distance for a label: "2.83", or "2.83 (within the tolerance)" when it is not above it.
+// A distance for a label: "2.83", or "2.83 (not above the tolerance T)" when it is not above it.
 std::string extent_text(double distance, double tolerance) {
     std::string t = number_text(distance);
     if (tolerance > 0 && !(distance > tolerance)) t += " (not above the tolerance " + number_text(tolerance) + ")";

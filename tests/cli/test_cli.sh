@@ -938,12 +938,12 @@ run "edit: the hull written is a valid hull" 0 "$HS" validate "$TMP/edited.off" 
     expect "edited.off passes validate" 'last["validate"] == "passed"'
 run "edit: its trace passes check" 0 "$HS" check "$TMP/edited.trace" && expect "edit trace: passed" 'last["check"] == "passed"'
 run "edit: split writes both pieces" 0 "$HS" edit "$DATA/cube8.xyz" --script <(printf 'split 0 0 1 0.25\n') --out "$TMP/piece.obj" &&
-    expect "split: two pieces, each a box" 'len(last["pieces"]) == 2 and all(p["vertices"] == 8 for p in last["pieces"])' &&
-    [[ -s "$TMP/piece-0.obj" && -s "$TMP/piece-1.obj" ]] && pass "split: piece-0.obj and piece-1.obj written" ||
+    expect "split: two pieces, each a box" 'len(last["pieces"]) == 2 and all(p["vertices"] == 8 for p in last["pieces"])'
+[[ -s "$TMP/piece-0.obj" && -s "$TMP/piece-1.obj" ]] && pass "split: piece-0.obj and piece-1.obj written" ||
     fail "split: piece files missing"
 run "edit: fracture 4 7" 0 "$HS" edit "$DATA/cube8.xyz" --script <(printf 'fracture 4 7\n') --out "$TMP/cell.off" &&
-    expect "fracture: four cells" 'len(last["pieces"]) == 4' && [[ -s "$TMP/cell-3.off" ]] && pass "fracture: cell-3.off written" ||
-    fail "fracture: cell-3.off missing"
+    expect "fracture: four cells" 'len(last["pieces"]) == 4'
+[[ -s "$TMP/cell-3.off" ]] && pass "fracture: cell-3.off written" || fail "fracture: cell-3.off missing"
 edit_bad() {  # edit_bad NAME LINE_TEXT EXPECTED_IN_ERR
     printf '%s\n' 'remove 11' "$2" >"$TMP/bad_edits.txt"
     run "edit: $1" 3 "$HS" edit "$DATA/cube8.xyz" --script "$TMP/bad_edits.txt" --out "$TMP/bad_edit.off" &&

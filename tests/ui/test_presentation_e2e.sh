@@ -85,6 +85,8 @@ if wait_window && wait_title 'demo - step 12/64 horizon.*\[presenting\]'; then
     press Escape
 
     press p
+    # The title names the step before and after: wait for the mode's mark to go.
+    for _ in $(seq 1 100); do title | grep -q '\[presenting\]' || break; sleep 0.1; done
     wait_title 'step 12/64 horizon' && ! title | grep -q '\[presenting\]' && sleep 1 && [ "$(geometry)" = 1400x860 ] &&
         pass "P leaves presentation mode, back to the 1400x860 window" ||
         fail "after P: '$(title)', $(geometry)"
