@@ -142,13 +142,13 @@ TEST(EditableHull, EveryEditGivesTheFreshHull) {
         EditableHull h(s.points);
         ASSERT_EQ(h.status(), HullStatus::Ok);
         Rng rng(17);
-        int incremental = 0, bookkeeping = 0, rebuilds = 0;
+        int incremental = 0, bookkeeping = 0, holes_closed = 0;
         for (int edit = 0; edit < 150; ++edit) {
             const std::string what = random_edit(h, s, rng);
             SCOPED_TRACE("edit " + std::to_string(edit) + ": " + what);
             incremental += h.last_work() == EditWork::Incremental;
             bookkeeping += h.last_work() == EditWork::Bookkeeping;
-            rebuilds += h.last_work() == EditWork::Rebuild;
+            holes_closed += what.starts_with("remove vertex") && h.last_work() == EditWork::Incremental;
             const Hull hull = compacted(h);
             ASSERT_EQ(hull.status, HullStatus::Ok);
             const std::vector<Vec3> pts = h.points();
@@ -158,12 +158,107 @@ TEST(EditableHull, EveryEditGivesTheFreshHull) {
             const std::vector<int> expected = fresh_vertices(h, &fresh);
             ASSERT_EQ(h.hull().vertices, expected);
             ASSERT_EQ(hull.faces.size(), fresh.faces.size());
+            ASSERT_EQ(h.check_bookkeeping(), "");
         }
-        // The sequences exercise every path.
+        // The sequences exercise every path but the rebuild (RemovalFallsBackToARebuild).
         EXPECT_GT(incremental, 10);
         EXPECT_GT(bookkeeping, 10);
-        EXPECT_GT(rebuilds, 5);
+        EXPECT_GT(holes_closed, 5);
     }
+}
+
+// Vertices removed one after another until the hull is a tetrahedron: the holes are closed in
+// place while they can be, and rebuilt where not (the interior reference point left outside,
+// a flat link that is not convex...), each time the fresh hull.
+TEST(EditableHull, RemovalFallsBackToARebuild) {
+    Rng rng(11);
+    std::vector<Vec3> pts;
+    for (int i = 0; i < 60; ++i) pts.push_back(ball_point(rng, 1));
+    for (int i = 0; i < 40; ++i) pts.push_back(cube_face_point(rng, 1));
+    EditableHull h(pts);
+    int holes_closed = 0, rebuilds = 0;
+    for (int edit = 0; h.hull().vertices.size() > 4; ++edit) {
+        const std::vector<int> vertices = h.hull().vertices;
+        const int v = vertices[rng() % vertices.size()];
+        SCOPED_TRACE("edit " + std::to_string(edit) + ": remove " + std::to_string(v));
+        ASSERT_TRUE(h.remove(v));
+        holes_closed += h.last_work() == EditWork::Incremental;
+        rebuilds += h.last_work() == EditWork::Rebuild;
+        const Hull hull = compacted(h);
+        ASSERT_EQ(hull.status, HullStatus::Ok);
+        if (hull.dimension < 3) break;
+        const ValidationReport report = validate(hull, h.points());
+        ASSERT_TRUE(report.ok()) << report.issues.front().detail;
+        Hull fresh;
+        ASSERT_EQ(h.hull().vertices, fresh_vertices(h, &fresh));
+        ASSERT_EQ(hull.faces.size(), fresh.faces.size());
+        ASSERT_EQ(h.check_bookkeeping(), "");
+    }
+    EXPECT_GT(holes_closed, 20);
+    EXPECT_GT(rebuilds, 0);
+}
+
+// A merge of many points at once (more than the grid takes one at a time) just inside the
+// sphere, then removals that uncover them: each point is sorted once, no removed point comes back.
+TEST(EditableHull, RemovalsAfterABigMerge) {
+    Rng rng(29);
+    std::vector<Vec3> sphere, inside;
+    for (int i = 0; i < 300; ++i) sphere.push_back(on_sphere(rng));
+    for (int i = 0; i < 600; ++i) inside.push_back(on_sphere(rng) * uniform(rng, 0.99, 0.9999));  // under the lids
+    EditableHull h(sphere);
+    h.merge(inside);
+    int holes_closed = 0;
+    for (int edit = 0; edit < 120; ++edit) {
+        const std::vector<int> vertices = h.hull().vertices;
+        const int v = vertices[rng() % vertices.size()];
+        SCOPED_TRACE("edit " + std::to_string(edit) + ": remove " + std::to_string(v));
+        ASSERT_TRUE(h.remove(v));
+        holes_closed += h.last_work() == EditWork::Incremental;
+        ASSERT_EQ(h.check_bookkeeping(), "");
+        const Hull now = h.hull();
+        EXPECT_FALSE(std::count(now.vertices.begin(), now.vertices.end(), v));
+        Hull fresh;
+        ASSERT_EQ(now.vertices, fresh_vertices(h, &fresh));
+        ASSERT_EQ(now.faces.size(), fresh.faces.size());
+    }
+    EXPECT_GT(holes_closed, 100);
+}
+
+// Vertices with ten and more neighbours, whose lids the small builder makes: the apex of a
+// cone over a flat 12-gon (its link flat, one polygon) and over a crown of 12 points at two
+// heights, and a corner of a cube whose faces are lattices of points.
+TEST(EditableHull, LargeLinksCloseInPlace) {
+    auto ring = [](double wave) {
+        std::vector<Vec3> pts{{0, 0, 1}, {0, 0, -3}};  // deep below: the reference point stays inside
+        for (int i = 0; i < 12; ++i) {
+            const double a = 2 * M_PI * i / 12;
+            pts.push_back({std::cos(a), std::sin(a), (i % 2) ? wave : 0.0});
+        }
+        return pts;
+    };
+    for (const double wave : {0.0, 0.05}) {
+        SCOPED_TRACE(wave);
+        EditableHull h(ring(wave));
+        ASSERT_TRUE(h.remove(0));
+        EXPECT_EQ(h.last_work(), EditWork::Incremental);
+        Hull fresh;
+        EXPECT_EQ(h.hull().vertices, fresh_vertices(h, &fresh));
+        EXPECT_EQ(h.hull().faces.size(), fresh.faces.size());
+        EXPECT_EQ(h.check_bookkeeping(), "");
+    }
+    std::vector<Vec3> lattice;
+    for (int x = 0; x <= 4; ++x)
+        for (int y = 0; y <= 4; ++y)
+            for (int z = 0; z <= 4; ++z)
+                if (x == 0 || x == 4 || y == 0 || y == 4 || z == 0 || z == 4) lattice.push_back({x * 0.25, y * 0.25, z * 0.25});
+    EditableHull cube(lattice);
+    ASSERT_EQ(cube.hull().faces.size(), 6u);
+    ASSERT_TRUE(cube.remove(0));  // the corner (0, 0, 0)
+    EXPECT_EQ(cube.last_work(), EditWork::Incremental);
+    Hull fresh;
+    EXPECT_EQ(cube.hull().vertices, fresh_vertices(cube, &fresh));
+    EXPECT_EQ(cube.hull().faces.size(), fresh.faces.size());
+    EXPECT_EQ(cube.check_bookkeeping(), "");
 }
 
 TEST(EditableHull, IdsAreInputIndicesAndNeverReused) {
@@ -181,7 +276,7 @@ TEST(EditableHull, IdsAreInputIndicesAndNeverReused) {
     EXPECT_FALSE(h.remove(99));
     EXPECT_EQ(h.move(99, {0, 0, 0}), -1);
     EXPECT_EQ(h.move(10, {0.1, 0, 0}), 11);
-    EXPECT_EQ(h.last_work(), EditWork::Rebuild);
+    EXPECT_EQ(h.last_work(), EditWork::Incremental);  // the vertex's hole closed in place
     EXPECT_EQ(h.hull().vertices, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
     EXPECT_EQ(h.point_count(), 10);  // 9, two added, 8 removed, 10 moved to 11
     EXPECT_EQ(h.id_count(), 12);

@@ -3,6 +3,7 @@ add_library(hullscope_core
   compact_hull.cpp
   conflict_lists.cpp
   editable_hull.cpp
+  vertex_removal.cpp
   events.cpp
   face_merging.cpp
   initial_simplex.cpp

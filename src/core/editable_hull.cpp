@@ -21,7 +21,12 @@ namespace hullscope {
 // ---- the builder's side -----------------------------------------------------------------------
 
 void QuickHull3D::Impl::points_grew(std::span<const Vec3> points) {
+    const int before = static_cast<int>(pts.size());
     pts = points;
+    gone.resize(points.size(), 0);
+    if (!edge_hint.empty()) edge_hint.resize(points.size(), kNone);
+    if (!grid.empty())
+        for (int p = before; p < static_cast<int>(points.size()); ++p) grid.insert(p, pts);
     narrate.points_grew(points);
     if (!requeued.empty()) requeued.resize(points.size(), 0);
 }
@@ -32,18 +37,107 @@ int QuickHull3D::Impl::farthest_live_face(Vec3 p, double& distance) const {
     const int n = static_cast<int>(mesh.faces.size());
     for (int f = 0; f < n; ++f) {
         const Face& face = mesh.faces[f];
-        if (face.state != FaceState::Live || face.edge == kNone) continue;
+        if (!mesh.in_hull(f)) continue;
         const double d = face.plane.distance(p);
         if (d > distance) distance = d, best = f;
     }
     return best;
 }
 
-// As the first sort of a build places a point: the face it is farthest above.
+// Which of kDirectionCells cells of a cube's faces about the centre a direction falls in (its largest coordinate picks the cube face, the other two a square of it).
+int QuickHull3D::Impl::direction_cell(Vec3 d) {
+    const double ax = std::fabs(d.x), ay = std::fabs(d.y), az = std::fabs(d.z);
+    if (!(std::isfinite(ax) && std::isfinite(ay) && std::isfinite(az))) return 0;
+    int face;
+    double u, v, m;
+    if (ax >= ay && ax >= az) face = d.x < 0, u = d.y, v = d.z, m = ax;
+    else if (ay >= az) face = 2 + (d.y < 0), u = d.x, v = d.z, m = ay;
+    else face = 4 + (d.z < 0), u = d.x, v = d.y, m = az;
+    if (!(m > 0)) return 0;
+    auto bin = [&](double c) {
+        return std::clamp(static_cast<int>((c / m + 1) * 0.5 * kDirectionSide), 0, kDirectionSide - 1);
+    };
+    return (face * kDirectionSide + bin(u)) * kDirectionSide + bin(v);
+}
+
+// What edits look things up in, made after a full build so that no edit pays for it: the
+// directions' faces, and the grid of the points for removals.
+void QuickHull3D::Impl::prepare_edits() {
+    // The centre: the mean of the faces' centroids, inside the hull, and near its middle (the
+    // reference point, the simplex's, can lie near a side, which shrinks the ball to nothing).
+    Vec3 sum{0, 0, 0};
+    int faces = 0;
+    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
+        if (mesh.in_hull(f)) sum += mesh.faces[f].centroid, ++faces;
+    centre = faces > 0 ? sum * (1.0 / faces) : reference;
+    inscribed = INFINITY;
+    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
+        if (mesh.in_hull(f))
+            inscribed = std::min(inscribed, -mesh.faces[f].plane.distance(centre));
+    if (!(inscribed > 0)) inscribed = -1;
+    index_directions();
+    grid.reset(pts);
+}
+
+// Each cell of directions gets a live face whose centroid lies that way from the centre:
+// where an add's walk starts, so that it is a few faces long at any size.
+void QuickHull3D::Impl::index_directions() {
+    direction_faces.assign(kDirectionCells, kNone);
+    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+        const Face& face = mesh.faces[f];
+        if (mesh.in_hull(f))
+            direction_faces[static_cast<std::size_t>(direction_cell(face.centroid - centre))] = f;
+    }
+}
+
+// Where an added point goes, without looking at every face where that is safe: a point deep
+// inside is inside (a ball about the centre that every plane keeps out: the hull only grows
+// with adds, and a removal's lid planes lower its radius; the slack covers planes that merges
+// refit within a few tolerances of their vertices); a point outside is found outside by a walk
+// uphill in its distance, from the face kept for its direction. Else every face is looked at,
+// and the point goes to the one it is farthest above, as the first sort of a build places it.
+int QuickHull3D::Impl::locate(Vec3 p, double& distance) {
+    const int n = static_cast<int>(mesh.faces.size());
+    auto live = [&](int f) { return f >= 0 && f < n && mesh.in_hull(f); };
+    distance = -std::numeric_limits<double>::infinity();
+    if (inscribed > 0 && length(p - centre) < inscribed - 16 * eps) return kNone;
+    const int cell = direction_faces.empty() ? -1 : direction_cell(p - centre);
+    int f = cell >= 0 && live(direction_faces[static_cast<std::size_t>(cell)]) ? direction_faces[static_cast<std::size_t>(cell)]
+                                                                                : walk_hint;
+    if (!live(f))
+        for (f = 0; f < n && !live(f); ++f) {}
+    if (f >= n) return kNone;
+    double d = mesh.faces[f].plane.distance(p);
+    for (int steps = 0; d <= eps && steps < n; ++steps) {
+        int best = kNone;
+        double best_d = d;
+        const int e0 = mesh.faces[f].edge;
+        int e = e0;
+        do {
+            const int g = mesh.twin_face(e);
+            const double dg = mesh.faces[g].plane.distance(p);
+            if (dg > best_d) best_d = dg, best = g;
+            e = mesh.edges[e].next;
+        } while (e != e0);
+        if (best == kNone) break;
+        f = best, d = best_d;
+    }
+    walk_hint = f;
+    if (cell >= 0) direction_faces[static_cast<std::size_t>(cell)] = f;
+    if (d > eps) {
+        distance = d;
+        return f;
+    }
+    return farthest_live_face(p, distance);
+}
+
 void QuickHull3D::Impl::take_point(int p) {
     double d = 0;
-    const int f = farthest_live_face(pts[p], d);
-    if (f == kNone) return;
+    const int f = locate(pts[p], d);
+    if (f == kNone) {
+        narrate.point_inside(p);
+        return;
+    }
     Face& face = mesh.faces[f];
     if (d > eps) {
         if (face.conflict == kNone) face.conflict = lists.acquire(), face.farthest = kNone;
@@ -67,7 +161,7 @@ void QuickHull3D::Impl::drop_coplanar(int p) {
     for (const bool near_only : {true, false})
         for (int f = 0; f < n; ++f) {
             const Face& face = mesh.faces[f];
-            if (face.state != FaceState::Live || face.edge == kNone || face.coplanar == kNone) continue;
+            if (!mesh.in_hull(f) || face.coplanar == kNone) continue;
             if (near_only != (std::fabs(face.plane.distance(pts[p])) <= 4 * eps)) continue;
             detail::PointList& list = lists[face.coplanar];
             for (std::size_t i = 0; i < list.size(); ++i)
@@ -77,13 +171,6 @@ void QuickHull3D::Impl::drop_coplanar(int p) {
                     return;
                 }
         }
-}
-
-bool QuickHull3D::Impl::is_vertex(int p) const {
-    const int n = static_cast<int>(mesh.edges.size());
-    for (int e = 0; e < n; ++e)
-        if (mesh.edges[e].face != kNone && mesh.edges[e].vert == p) return true;
-    return false;
 }
 
 // ---- the relay --------------------------------------------------------------------------------
@@ -202,11 +289,15 @@ EditableHull::EditableHull(std::span<const Vec3> points, const HullOptions& opti
     slot_.resize(static_cast<std::size_t>(n));
     builder_ids_.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) slot_[static_cast<std::size_t>(i)] = builder_ids_[static_cast<std::size_t>(i)] = i;
+    // Room for a quarter more points, so that the first adds do not each copy every point.
+    const std::size_t room = points.size() + points.size() / 4 + 64;
+    positions_.reserve(room), builder_points_.reserve(room), slot_.reserve(room), builder_ids_.reserve(room);
     live_ = n;
     if (listener_) relay_ = std::make_unique<Relay>(listener_, builder_ids_);
     if (options_.tolerance <= 0 && n > 0) options_.tolerance = derived_tolerance(points);
     if (builder_.start(builder_points_, options_, relay_.get()) == HullStatus::Ok)
         while (builder_.step()) {}
+    if (incremental()) builder_.impl_->prepare_edits();
     if (relay_) relay_->editing = true;
 }
 
@@ -217,9 +308,7 @@ bool EditableHull::incremental() const {
     return im.status == HullStatus::Ok && im.dimension == 3 && im.finished;
 }
 
-void EditableHull::begin_step(const std::string& label) {
-    ++steps_;
-    if (!listener_) return;
+void EditableHull::tell_step(const std::string& label) {
     StageEvent ev;
     ev.kind = StageKind::Step;
     ev.number = steps_;
@@ -243,16 +332,29 @@ void EditableHull::told_removed(int id) {
     listener_->on_event(Event{ev});
 }
 
-// The point leaves the set; true when that was all (it was no vertex), false when the hull
-// must be rebuilt.
+// The point leaves the set; true when that is done (a point that was no vertex, or a vertex whose
+// hole was closed), false when the hull must be rebuilt.
 bool EditableHull::take_out(int id) {
     const int b = slot_[static_cast<std::size_t>(id)];
     slot_[static_cast<std::size_t>(id)] = -1;
     --live_;
     if (!incremental()) return false;
     auto& im = *builder_.impl_;
-    if (im.is_vertex(b)) return false;
+    im.forget_point(b);
+    if (im.edge_leaving(b) != kNone) return close_hole(b);
     im.drop_coplanar(b);
+    return true;
+}
+
+// Only the vertex's hole is closed, on the kept state (vertex_removal.cpp), and the builder
+// iterates on what that uncovered; false when it could not be done and the hull must be rebuilt.
+bool EditableHull::close_hole(int b) {
+    auto& im = *builder_.impl_;
+    im.resume();
+    if (!im.remove_vertex(b, lid_builder_)) return false;
+    while (builder_.step()) {}
+    if (im.status != HullStatus::Ok) return false;
+    work_ = EditWork::Incremental;
     return true;
 }
 
@@ -267,7 +369,7 @@ void EditableHull::take_in(std::span<const int> builder_indices, bool one_iterat
     const int before = im.iteration;
     while (builder_.step()) {}
     if (relay_) relay_->drop_next_iteration = false;
-    work_ = im.iteration > before ? EditWork::Incremental : EditWork::Bookkeeping;
+    if (im.iteration > before) work_ = EditWork::Incremental;
     if (im.status != HullStatus::Ok) rebuild();
 }
 
@@ -288,6 +390,7 @@ void EditableHull::rebuild() {
     }
     if (builder_.start(builder_points_, options_, relay_.get()) == HullStatus::Ok)
         while (builder_.step()) {}
+    if (incremental()) builder_.impl_->prepare_edits();
     if (relay_) relay_->drop_iterations = false;
     work_ = EditWork::Rebuild;
 }
@@ -299,7 +402,7 @@ int EditableHull::add(Vec3 p) {
     builder_points_.push_back(p);
     builder_ids_.push_back(id);
     ++live_;
-    begin_step("add point " + std::to_string(id));
+    begin_step([&] { return "add point " + std::to_string(id); });
     const int ids[1] = {id};
     told_added(ids, std::span<const Vec3>(&p, 1));
     if (!incremental()) {
@@ -316,10 +419,9 @@ bool EditableHull::remove(int id) {
         work_ = EditWork::None;
         return false;
     }
-    begin_step("remove point " + std::to_string(id));
+    begin_step([&] { return "remove point " + std::to_string(id); });
     told_removed(id);
-    if (take_out(id)) work_ = EditWork::Bookkeeping;
-    else rebuild();
+    if (!take_out(id)) rebuild();
     return true;
 }
 
@@ -329,7 +431,7 @@ int EditableHull::move(int id, Vec3 p) {
         return -1;
     }
     const int to = static_cast<int>(positions_.size());
-    begin_step("move point " + std::to_string(id) + " to " + std::to_string(to));
+    begin_step([&] { return "move point " + std::to_string(id) + " to " + std::to_string(to); });
     told_removed(id);
     const bool kept = take_out(id);
     positions_.push_back(p);
@@ -360,7 +462,7 @@ std::vector<int> EditableHull::merge(std::span<const Vec3> points) {
         builder_ids_.push_back(ids.back());
         ++live_;
     }
-    begin_step("merge " + std::to_string(copy.size()) + (copy.size() == 1 ? " point" : " points"));
+    begin_step([&] { return "merge " + std::to_string(copy.size()) + (copy.size() == 1 ? " point" : " points"); });
     told_added(ids, copy);
     if (!incremental()) rebuild();
     else take_in(builder, false);
@@ -372,6 +474,16 @@ Hull EditableHull::hull() const {
     for (int& v : h.vertices) v = builder_ids_[static_cast<std::size_t>(v)];
     if (h.max_error_point >= 0) h.max_error_point = builder_ids_[static_cast<std::size_t>(h.max_error_point)];
     return h;
+}
+
+std::size_t EditableHull::vertex_count() const {
+    if (!incremental()) return hull().vertices.size();
+    return static_cast<std::size_t>(builder_.impl_->live_vertices());
+}
+std::size_t EditableHull::face_count() const {
+    if (!incremental()) return hull().faces.size();
+    const auto& mesh = builder_.impl_->mesh;
+    return mesh.faces.size() - mesh.free_faces.size();
 }
 
 bool EditableHull::contains(int id) const {
@@ -395,6 +507,33 @@ std::vector<Vec3> EditableHull::points() const {
 double EditableHull::tolerance() const { return builder_.tolerance(); }
 HullStatus EditableHull::status() const { return builder_.status(); }
 EditWork EditableHull::last_work() const { return work_; }
+
+std::string EditableHull::check_bookkeeping() const {
+    if (!incremental()) return "";
+    const auto& im = *builder_.impl_;
+    const std::size_t n = builder_points_.size();
+    std::vector<int> lists_holding(n, 0);
+    std::vector<char> vertex(n, 0);
+    for (int e = 0; e < static_cast<int>(im.mesh.edges.size()); ++e)
+        if (im.mesh.edges[e].face != kNone) vertex[static_cast<std::size_t>(im.mesh.edges[e].vert)] = 1;
+    for (int f = 0; f < static_cast<int>(im.mesh.faces.size()); ++f) {
+        const Face& face = im.mesh.faces[f];
+        if (!im.mesh.in_hull(f)) continue;
+        for (const int l : {face.conflict, face.coplanar})
+            if (l != kNone)
+                for (int p : im.lists[l]) ++lists_holding[static_cast<std::size_t>(p)];
+    }
+    for (std::size_t b = 0; b < n; ++b) {
+        const int id = builder_ids_[b];
+        const bool in_set = slot_[static_cast<std::size_t>(id)] == static_cast<int>(b);
+        const std::string who = "point " + std::to_string(id);
+        if (lists_holding[b] > 1) return who + " is in " + std::to_string(lists_holding[b]) + " lists";
+        if (lists_holding[b] > 0 && !in_set) return who + " was removed but is in a list";
+        if (lists_holding[b] > 0 && vertex[b]) return who + " is a vertex but is in a list";
+        if (vertex[b] && !in_set) return who + " was removed but is a vertex";
+    }
+    return "";
+}
 
 void EditableHull::finish_narration() {
     if (!listener_) return;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "face_geometry.hpp"
 #include "quickhull_impl.hpp"
 
 namespace hullscope {
@@ -67,6 +68,33 @@ std::pair<double, double> QuickHull3D::Impl::corner_range(int f, const Plane& pl
     return {lo, hi};
 }
 
+// How far the union of faces f and g would miss the plane a concave merge refits to it: the
+// largest distance of their corners from the plane along their summed area vectors through
+// the corners' centroid (what compute_plane gives, before the join drops any corner).
+double QuickHull3D::Impl::union_error(int f, int g) {
+    union_corners.clear();
+    for (int h : {f, g}) {
+        int e0 = mesh.faces[h].edge, e = e0;
+        do { union_corners.push_back(mesh.edges[e].vert); e = mesh.edges[e].next; } while (e != e0);
+    }
+    std::sort(union_corners.begin(), union_corners.end());
+    union_corners.erase(std::unique(union_corners.begin(), union_corners.end()), union_corners.end());
+    if (area_rounded_off.size() < mesh.faces.size()) area_rounded_off.resize(mesh.faces.size());
+    detail::AccurateSum area, sum;
+    area.add(mesh.faces[f].area_vector), area.add(rounded_off_of(f));
+    area.add(mesh.faces[g].area_vector), area.add(rounded_off_of(g));
+    for (int v : union_corners) sum.add(pts[v]);
+    const Vec3 n = area.value();
+    const double len = length(n);
+    if (!(len > 0)) return INFINITY;
+    Plane plane;
+    plane.normal = n * (1.0 / len);
+    plane.offset = dot(plane.normal, sum.value() * (1.0 / static_cast<double>(union_corners.size())));
+    double worst = 0;
+    for (int v : union_corners) worst = std::max(worst, std::fabs(plane.distance(pts[v])));
+    return worst;
+}
+
 // Looks for one neighbour of f to merge with; merges it and returns true, or returns false.
 bool QuickHull3D::Impl::merge_adjacent(int f, MergeTest test) {
     int e0 = mesh.faces[f].edge, e = e0;
@@ -105,6 +133,12 @@ bool QuickHull3D::Impl::merge_adjacent(int f, MergeTest test) {
             if (hi > eps) measured = hi, rule = MergeRule::Corner;
             else if (lo <= -eps) do_merge = false;
         }
+        // A concave merge refits the union's plane from the parts' area vectors. Where both
+        // parts are slivers among near-duplicates, that sum is rounding noise and the union
+        // (e.g. a face folded back on itself, two of its corners near-duplicates) fits no
+        // plane: its corners ended 0.33 off it (tests/data/concave_merge_fold.txt). Such a
+        // merge is not made; f may merge with another neighbour, and g with its own.
+        if (do_merge && measured > eps && union_error(f, g) > 4 * eps) do_merge = false;
         if (do_merge) {
             MergeReason reason = measured > eps ? MergeReason::Concave : MergeReason::Coplanar;
             if (merge(f, e, reason, rule, measured)) return true;

@@ -24,7 +24,7 @@ void QuickHull3D::Impl::measure_points_left_outside(std::vector<int>& points, st
     std::vector<EdgeLine> lines;
     for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
         const Face& face = mesh.faces[f];
-        if (face.state != FaceState::Live || face.edge == kNone || face.conflict == kNone) continue;
+        if (!mesh.in_hull(f) || face.conflict == kNone) continue;
         lines.clear();
         int e = face.edge;
         do {

@@ -71,6 +71,24 @@ void QuickHull3D::Impl::add_area(int f, const Vec3& part, const Vec3& part_round
     area_rounded_off[f] += part_rounded_off;
 }
 
+// The faces go: their points orphaned, their loops freed, their slots free (in that order, once
+// all are freed). The caller has kept what it needs of what lies across their boundary.
+void QuickHull3D::Impl::delete_faces(std::span<const int> faces) {
+    for (int f : faces) {
+        Face& face = mesh.faces[f];
+        lists.orphan(face);
+        int e0 = face.edge, e = e0;
+        do {
+            int next = mesh.edges[e].next;
+            mesh.free_edge(e);
+            e = next;
+        } while (e != e0);
+        face.edge = kNone;
+        face.state = FaceState::Visible;
+    }
+    for (int f : faces) mesh.free_faces.push_back(f);
+}
+
 // Deletes the visible faces and joins each horizon edge to the extreme point.
 void QuickHull3D::Impl::build_cone(int ep, Vec3 apex) {
     // Remember each horizon edge's ends and the edge across it before freeing.
@@ -82,18 +100,7 @@ void QuickHull3D::Impl::build_cone(int ep, Vec3 apex) {
         cone_outer[3 * i + 1] = mesh.head(e);
         cone_outer[3 * i + 2] = mesh.edges[e].twin;
     }
-    for (int f : visible) {
-        Face& face = mesh.faces[f];
-        lists.orphan(face);
-        int e0 = face.edge, e = e0;
-        do {
-            int next = mesh.edges[e].next;
-            mesh.free_edge(e);
-            e = next;
-        } while (e != e0);
-        face.edge = kNone;
-    }
-    for (int f : visible) mesh.free_faces.push_back(f);
+    delete_faces(visible);
     new_faces.clear();
     for (int i = 0; i < h; ++i) {
         const int tri[3] = {cone_outer[3 * i], cone_outer[3 * i + 1], ep};
@@ -104,7 +111,10 @@ void QuickHull3D::Impl::build_cone(int ep, Vec3 apex) {
         mesh.edges[outer].twin = e;
         detail::triangle_plane(pts[tri[0]], pts[tri[1]], apex, mesh.faces[f]);
         new_faces.push_back(f);
+        if (!edge_hint.empty()) edge_hint[static_cast<std::size_t>(tri[0])] = e;  // an edited hull's
     }
+    if (!edge_hint.empty() && h > 0)  // the apex leaves by the last edge of any cone face
+        edge_hint[static_cast<std::size_t>(ep)] = mesh.edges[mesh.faces[new_faces[0]].edge].prev;
     for (int i = 0; i < h; ++i) {  // face i's edge head->apex is face i+1's apex->tail
         int ei = mesh.edges[mesh.faces[new_faces[i]].edge].next;
         int ej = mesh.edges[mesh.edges[mesh.faces[new_faces[(i + 1) % h]].edge].next].next;

@@ -282,6 +282,11 @@ void Narrator::tell_cone(const HalfEdgeMesh& mesh, std::span<const int> faces, i
     if (!removed_.empty()) tell_moved(PointStatus::Interior, removed_);
 }
 
+void Narrator::tell_hole(std::span<const int> deleted_ids, const HalfEdgeMesh& mesh, std::span<const int> faces) {
+    tell_deleted(deleted_ids);
+    tell_polygons<FacesCreatedEvent>(mesh, faces);
+}
+
 void Narrator::tell_inverted(const HalfEdgeMesh& mesh, int face, const Vec3& reference, double reference_distance,
                              int neighbor) {
     InvertedFaceEvent ev;

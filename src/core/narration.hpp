@@ -117,6 +117,11 @@ public:
     void cone_built(const HalfEdgeMesh& mesh, std::span<const int> faces, int apex) {
         if (listener_) tell_cone(mesh, faces, apex);
     }
+    // A vertex removed from a finished hull: the faces around it (ids) go, the faces that close
+    // their hole (slots) come.
+    void hole_closed(std::span<const int> deleted_ids, const HalfEdgeMesh& mesh, std::span<const int> faces) {
+        if (listener_) tell_hole(deleted_ids, mesh, faces);
+    }
     // reference: the interior point the face's plane was tested against.
     void inverted_face_found(const HalfEdgeMesh& mesh, int face, const Vec3& reference, double reference_distance,
                              int neighbor) {
@@ -197,6 +202,7 @@ private:
                       const Vec3& apex);
     void note_inside_horizon(const HalfEdgeMesh& mesh, std::span<const int> horizon, std::span<const int> visible);
     void tell_cone(const HalfEdgeMesh& mesh, std::span<const int> faces, int apex);
+    void tell_hole(std::span<const int> deleted_ids, const HalfEdgeMesh& mesh, std::span<const int> faces);
     void tell_inverted(const HalfEdgeMesh& mesh, int face, const Vec3& reference, double reference_distance,
                        int neighbor);
     void tell_merge(const HalfEdgeMesh& mesh, int face, int absorbed_id, MergeReason reason, MergeRule rule,

@@ -10,6 +10,8 @@
 //   point_distribution.cpp which face's list each point goes to (the hottest loop)
 //   lower_dimension.cpp    coincident, collinear and coplanar inputs, and their messages
 //   greedy_stop.cpp        a greedy build's end: the points left outside and their distances
+//   editable_hull.cpp      a finished run taken up again: points added, located, dropped
+//   vertex_removal.cpp     a vertex taken out of a finished run, only its hole closed
 //   narration.cpp          every event (Narrator)
 //
 // Structure follows the seed (Randy Gaul, "Convex Hull Generation with Quick Hull") and the
@@ -31,6 +33,7 @@
 #include "hullscope/quickhull.hpp"
 #include "hullscope/vec3.hpp"
 #include "narration.hpp"
+#include "point_grid.hpp"
 
 namespace hullscope {
 
@@ -149,6 +152,7 @@ struct QuickHull3D::Impl {
     void compute_plane(int f);
     Vec3 rounded_off_of(int f) const;
     void add_area(int f, const Vec3& part, const Vec3& part_rounded_off);
+    void delete_faces(std::span<const int> faces);
     void build_cone(int ep, Vec3 apex);
     bool merge(int f, int e, MergeReason reason, MergeRule rule, double measured);
     bool remove_redundant_vertices(int f);
@@ -165,6 +169,8 @@ struct QuickHull3D::Impl {
     void merge_new_faces();
     bool merge_adjacent(int f, MergeTest test);
     std::pair<double, double> corner_range(int f, const Plane& plane) const;
+    double union_error(int f, int g);
+    std::vector<int> union_corners;  // union_error's scratch
 
     // point_distribution.cpp
     template <class Visit> void distribute(Visit&& visit, std::size_t expected, std::span<const int> candidates);
@@ -185,10 +191,45 @@ struct QuickHull3D::Impl {
     // editable_hull.cpp: a finished 3-D run taken up again by an edit
     void points_grew(std::span<const Vec3> points);  // the same points and more, maybe moved
     int farthest_live_face(Vec3 p, double& distance) const;  // kNone when there is no face
+    int locate(Vec3 p, double& distance);  // the face an added point goes to; kNone: inside
+    Vec3 centre{0, 0, 0};   // prepare_edits: the middle of the hull, where the cells and the ball are about
+    double inscribed = -1;  // the radius of a ball about `centre` inside every plane (<= 0: none known)
+    int walk_hint = kNone;  // the face the last walk of locate() ended on
+    static constexpr int kDirectionSide = 16, kDirectionCells = 6 * kDirectionSide * kDirectionSide;
+    static int direction_cell(Vec3 d);  // cells of directions about the centre
+    void index_directions();            // a live face for each cell, where walks start
+    void prepare_edits();               // after a full build: index_directions, the grid
+    std::vector<int> direction_faces;   // per cell: a face (maybe dead since) that way
     void take_point(int p);       // an added point sorted: outside (its face queued), coplanar or interior
     void drop_coplanar(int p);    // p leaves the coplanar list that holds it, if one does
-    bool is_vertex(int p) const;  // p is a vertex of the mesh
     void resume() { finished = false; }
+
+    // vertex_removal.cpp: a vertex taken out of a finished 3-D run, only its hole closed.
+    // lid_builder makes the small hull that gives the lid. False: the hull must be rebuilt.
+    bool remove_vertex(int v, QuickHull3D& lid_builder);
+    void forget_point(int p);  // p left the set (its index stays in pts until a rebuild)
+    int edge_leaving(int p);   // a half-edge whose tail is p, kNone when p is no vertex
+    bool find_star(int v);
+    bool find_lid(int v, QuickHull3D& lid_builder);
+    static constexpr int kSmallLink = 9;  // links of up to this many corners: small_lid
+    bool small_lid(int v);
+    bool built_lid(int v, QuickHull3D& lid_builder);
+    bool stitch_lid(int n);
+    void gather_under_star(int v);
+    void replace_star_with_lid();
+    std::vector<int> star, star_ids, link_outer, link_corners, corners, lid_triangles, lid_twins, nearby, under;
+    std::vector<Vec3> lid_points;
+    struct LidEdge {  // a lid triangle's edge a -> b (the link's corners numbered in order)
+        int a, b, triangle, corner;
+    };
+    std::vector<LidEdge> lid_edges;
+    std::vector<Plane> lid_planes;
+    std::vector<int> point_mark;  // per point: point_stamp when marked
+    int point_stamp = 0;
+    std::vector<int> edge_hint;         // per point: an edge that left it when last looked at
+    bool hints_complete = false;        // every vertex has a hint (kNone: not a vertex)
+    std::vector<std::uint8_t> gone;     // per point: removed from the set
+    detail::PointGrid grid;             // the points, for removals (made by prepare_edits)
 
     // lower_dimension.cpp
     HullStatus fall_back(int dim, Fallback fb, std::span<const int> extremes, int input_dimension,

@@ -9,16 +9,24 @@
 //   Hull now = h.hull();               // Hull::vertices are ids
 //
 // How each edit is done:
-//   add     the point is tested against every face. Inside, or within the tolerance of the
-//           hull: bookkeeping only (it joins the coplanar list of the face it is nearest, or is
-//           interior). Outside: it goes into the conflict list of the face it is farthest above
-//           and the builder's own iteration runs with it as the extreme point (visible faces,
-//           horizon, cone, inverted-face repair, merges, the orphaned points sorted again), on
-//           the builder's state kept from the last build: nothing of QuickHull is written here.
+//   add     deep inside (within a ball about the hull's middle that every plane keeps out):
+//           bookkeeping only, in constant time. Else a walk over the faces, uphill
+//           in the point's distance, looks for a face it is outside; when the walk stops below
+//           the tolerance, every face is tested. Inside, or within the tolerance of the hull:
+//           bookkeeping only (it joins the coplanar list of the face it is nearest, or is
+//           interior). Outside: it goes into the conflict list of that face and the builder's
+//           own iteration runs with it as the extreme point (visible faces, horizon, cone,
+//           inverted-face repair, merges, the orphaned points sorted again), on the builder's
+//           state kept from the last build: nothing of QuickHull is written here.
 //   remove  a point that is not a vertex: bookkeeping only (it leaves its coplanar list). A
-//           vertex: the hull is REBUILT from the remaining points (interior points included),
-//           which is exact but costs a full build; closing only the hole is left to a later
-//           version (README, "Editing a hull", has the measured cost).
+//           vertex: only its hole is closed, the reverse of an iteration. Its faces are deleted
+//           and replaced by the faces of the hull of their boundary's corners that the vertex
+//           sees; the points under the deleted faces (found in a grid of the points, interior
+//           ones included) are sorted onto the new faces, and the builder's iterations take up
+//           those outside. Where that cannot be done exactly (the faces around the vertex are
+//           not a disc, a corner of their boundary is not extreme, the vertex lies within the
+//           tolerance of a new plane, or the interior reference point would be left outside)
+//           the hull is rebuilt from the remaining points.
 //   move    a removal and an add in one edit; the moved point takes the next free id.
 //   merge   every point added at once, then QuickHull iterations until none is outside.
 //   split   (split_points) the points on each side of a plane plus the hull's section by the
@@ -34,8 +42,9 @@
 // `done`); then every edit is one stage of kind Step labelled with the edit ("add point 40",
 // "remove point 7", "move point 3 to 41", "merge 100 points"), its points_added and
 // points_removed, and the builder's own events of what it did (the sort of the new point, the
-// extreme point, visible faces, horizon, cone and merges; a rebuild's faces all deleted and its
-// whole build). A merge's later iterations keep their own iteration stages. finish_narration()
+// extreme point, visible faces, horizon, cone and merges; a removed vertex's faces deleted and
+// the faces that close its hole created, then any iterations that uncovered; a rebuild's faces
+// all deleted and its whole build). A merge's later iterations keep their own iteration stages. finish_narration()
 // tells the end (a finish stage and `done`). Point ids in events are the hull's ids and face
 // ids are never reused across rebuilds, so the stream replays and passes the stream checker.
 #pragma once
@@ -57,7 +66,7 @@ namespace hullscope {
 enum class EditWork : std::uint8_t {
     None,         // no edit yet, or one refused (an unknown id)
     Bookkeeping,  // the point was inside or within the tolerance, or not a vertex
-    Incremental,  // QuickHull iterations on the kept state
+    Incremental,  // on the kept state: an add's QuickHull iterations, a removed vertex's hole closed
     Rebuild,      // a full build of the current points
 };
 const char* edit_work_name(EditWork work);  // "none", "bookkeeping", "incremental", "rebuild"
@@ -94,6 +103,9 @@ public:
 
     // The hull now; Hull::vertices are point ids.
     Hull hull() const;
+    // Its vertex and face counts, without writing the hull out (constant time on a 3-D hull).
+    std::size_t vertex_count() const;
+    std::size_t face_count() const;
     bool contains(int id) const;  // a point with this id is in the hull's set now
     int id_count() const;         // ids handed out so far (the next free id)
     int point_count() const;      // points in the set now
@@ -104,22 +116,36 @@ public:
     HullStatus status() const;
     EditWork last_work() const;  // what the last edit cost
 
+    // The builder's bookkeeping checked: every point of the set that is no vertex is in at most
+    // one face's list, and no removed point or vertex is in any. "" when it holds, else what
+    // breaks it first. For tests and debugging: it looks at every list.
+    std::string check_bookkeeping() const;
+
     // Tells the end of the run (a finish stage and `done` with the hull's counts); nothing
     // without a listener. Edits may follow, though a stream ends at its `done`.
     void finish_narration();
 
 private:
     class Relay;
-    void begin_step(const std::string& label);
+    // The stage that opens an edit; its label is made only for a listener (an edit takes a
+    // few microseconds, and a string costs some of them).
+    template <class Label> void begin_step(Label&& label) {
+        ++steps_;
+        work_ = EditWork::Bookkeeping;  // until the edit does more
+        if (listener_) tell_step(label());
+    }
+    void tell_step(const std::string& label);
     void told_added(std::span<const int> ids, std::span<const Vec3> at);
     void told_removed(int id);
-    bool take_out(int id);  // false: the point was a vertex, the caller rebuilds
+    bool take_out(int id);  // false: the caller rebuilds
+    bool close_hole(int builder_index);
     void take_in(std::span<const int> builder_indices, bool one_iteration);
     bool incremental() const;
     void rebuild();
 
     HullOptions options_;
     QuickHull3D builder_;
+    QuickHull3D lid_builder_;  // the small hulls that close a removed vertex's hole
     std::unique_ptr<Relay> relay_;
     HullListener* listener_ = nullptr;
     std::vector<Vec3> positions_;  // by id

@@ -80,6 +80,9 @@ struct HalfEdgeMesh {
     int head(int e) const { return edges[edges[e].next].vert; }
     int twin_face(int e) const { return edges[edges[e].twin].face; }
     bool alive(int f) const { return faces[f].state == FaceState::Live; }
+    // Slot f holds a face of the hull: live, with its loop (a freed slot keeps its state until
+    // it is reused, and a new Face{} reads Live).
+    bool in_hull(int f) const { return faces[f].state == FaceState::Live && faces[f].edge != kNone; }
     int vertex_count(int f) const {
         int n = 0, e = faces[f].edge;
         do { ++n; e = edges[e].next; } while (e != faces[f].edge);
