@@ -26,6 +26,7 @@
 
 #include "build_input.hpp"
 #include "exit_codes.hpp"
+#include "hull_source.hpp"
 #include "output_paths.hpp"
 
 namespace hullscope::cli {
@@ -36,10 +37,12 @@ constexpr const char* kEditDetail = R"(POINTS is a point file or a trace (its in
 edit a line; '#' starts a comment, blank lines are skipped:
   add X Y Z          add a point; it takes the next free id (ids are the input
                      indices, never reused)
-  remove ID          remove a point (a vertex: the hull is rebuilt from the
-                     remaining points; any other point: bookkeeping only)
+  remove ID          remove a point (a vertex: only its hole is closed, or the
+                     hull is rebuilt where that cannot be done exactly; any
+                     other point: bookkeeping only)
   move ID X Y Z      remove ID and add X Y Z in one edit (the next free id)
-  merge FILE         add every point of a point file (relative to the script)
+  merge FILE         add every point of a point file, or every vertex of a hull
+                     (.hull, or OFF/OBJ), relative to the script
   split NX NY NZ D   cut the hull by the plane NX*x + NY*y + NZ*z = D into its
                      two convex pieces (the last line of a script)
   fracture N SEED    N Voronoi cells of N seed points drawn inside the hull
@@ -47,14 +50,16 @@ edit a line; '#' starts a comment, blank lines are skipped:
 An inside add, and a removal of a point that is not a vertex, cost only
 bookkeeping; an outside add is one QuickHull iteration on the hull. The whole
 script is checked before any edit: a bad line is refused as a bad input file
-is, "FILE:LINE: problem", exit 3; so is an ID that names no point when its
-edit comes.
+is, "FILE:LINE: problem", exit 3; an ID that names no point is refused the
+same way when its edit comes (nothing is written).
 
 --out writes the hull as `hull` does (.off, .obj, .json, .hull); after a split
 or fracture it writes each piece with its number before the extension
 (pieces.off: pieces-0.off, the side NX*x+NY*y+NZ*z <= D, and pieces-1.off;
 cells-0.off ... for a fracture). --trace writes the run (the first build and
-every edit, as stages labelled "add point 40", ...) for render, view and check.
+every edit, as stages labelled "add point 40", ...) for render, view and check;
+after a split or fracture, each piece's build too, numbered as --out's pieces
+(edits.trace: edits-0.trace, edits-1.trace, ...).
 Prints one JSON line: points, edits, what they cost (bookkeeping, incremental,
 rebuild), vertices, faces, tolerance, ms (the edits' time), pieces.)";
 
@@ -71,6 +76,14 @@ struct Edit {
 
 [[noreturn]] void refuse(const std::string& script, int line, const std::string& why) {
     throw ReadError(script + ":" + std::to_string(line) + ": " + why);
+}
+
+// What a merge adds: a hull's vertices (a .hull file, or an OFF or OBJ file, whose vertex list
+// read_points takes), or a point file's points ("merging volumes" needs no more than the
+// other hull's vertices).
+std::vector<Vec3> merge_points(const std::string& path) {
+    if (const std::optional<CompactHull> compact = read_if_compact_hull(path)) return to_hull(*compact).positions;
+    return read_points(path).points;
 }
 
 std::vector<Edit> read_script(const std::string& path) {
@@ -179,7 +192,7 @@ int EditCommand::run() const {
     for (std::size_t i = 0; i < edits.size(); ++i)
         if (edits[i].op == Op::Merge) {
             try {
-                merged[i] = read_points(edits[i].file).points;
+                merged[i] = merge_points(edits[i].file);
             } catch (const ReadError& e) {
                 refuse(o.script, edits[i].line, e.what());
             }
@@ -235,24 +248,36 @@ int EditCommand::run() const {
                                    {"ms", ms},
                                    {"status", hull_status_name(result.status)}};
     std::vector<Hull> piece_hulls;
-    if (!pieces.empty()) {
-        nlohmann::json list = nlohmann::json::array();
-        HullOptions piece_options;
-        piece_options.tolerance = hull.tolerance();
-        for (const auto& points : pieces) {
-            Hull h;
-            if (!points.empty()) h = QuickHull3D().build(points, piece_options);
-            else h.status = HullStatus::TooFewPoints;
-            list.push_back({{"points", points.size()}, {"vertices", h.vertices.size()}, {"faces", h.faces.size()}});
-            piece_hulls.push_back(std::move(h));
-        }
-        line["pieces"] = list;
-    }
     try {
-        if (writer) {
+        if (writer) {  // the edits' trace first: a piece's failed trace leaves it whole
             line["trace"] = o.trace;
             line["events"] = writer->events();
             writer->finish();
+        }
+        if (!pieces.empty()) {
+            // Each piece is a hull of its own, built (and with --trace narrated, in a trace of
+            // its own numbered as --out's pieces) with the edited hull's tolerance.
+            nlohmann::ordered_json list = nlohmann::ordered_json::array();
+            HullOptions piece_options;
+            piece_options.tolerance = hull.tolerance();
+            for (std::size_t i = 0; i < pieces.size(); ++i) {
+                const std::vector<Vec3>& points = pieces[i];
+                std::optional<TraceWriter> piece_trace;
+                const std::string trace_path = numbered(o.trace, i, 0);
+                if (writer && !points.empty()) piece_trace.emplace(trace_path, points, 3, piece_options);
+                Hull h;
+                if (!points.empty()) h = QuickHull3D().build(points, piece_options, piece_trace ? &*piece_trace : nullptr);
+                else h.status = HullStatus::TooFewPoints;
+                nlohmann::ordered_json piece = {{"points", points.size()}, {"vertices", h.vertices.size()},
+                                                {"faces", h.faces.size()}};
+                if (piece_trace) {
+                    piece["trace"] = trace_path;
+                    piece_trace->finish();
+                }
+                list.push_back(piece);
+                piece_hulls.push_back(std::move(h));
+            }
+            line["pieces"] = list;
         }
         if (!o.out.empty()) {
             if (piece_hulls.empty()) write_hull_file(o.out, result);

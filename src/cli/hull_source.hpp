@@ -37,6 +37,16 @@ inline bool has_extension(const std::string& path, const char* ext) {
     return true;
 }
 
+// The compact hull in the file at `path` when it starts with the .hull magic, else nothing.
+// Throws ReadError for a .hull file that cannot be read whole.
+inline std::optional<CompactHull> read_if_compact_hull(const std::string& path) {
+    std::ifstream head(path, std::ios::binary);
+    char magic[8] = {};
+    head.read(magic, sizeof magic);
+    if (!is_compact_hull(std::string_view(magic, static_cast<std::size_t>(head.gcount())))) return std::nullopt;
+    return read_compact_hull(path);
+}
+
 // The points have no hull with faces (exit 4): the builder's sentence.
 class NoHullError : public std::runtime_error {
 public:
@@ -68,11 +78,7 @@ inline HullSource load_hull_source(const std::string& path, const BuildSettings&
         }
         input = parse_run_input(data, source);
     } else {
-        std::ifstream head(path, std::ios::binary);
-        char magic[8] = {};
-        head.read(magic, sizeof magic);
-        if (is_compact_hull(std::string_view(magic, static_cast<std::size_t>(head.gcount())))) {
-            s.compact = read_compact_hull(path);
+        if ((s.compact = read_if_compact_hull(path))) {
             s.hull = to_hull(*s.compact);
             s.kind = "compact";
             return s;

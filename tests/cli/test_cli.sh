@@ -941,6 +941,11 @@ run "edit: split writes both pieces" 0 "$HS" edit "$DATA/cube8.xyz" --script <(p
     expect "split: two pieces, each a box" 'len(last["pieces"]) == 2 and all(p["vertices"] == 8 for p in last["pieces"])'
 [[ -s "$TMP/piece-0.obj" && -s "$TMP/piece-1.obj" ]] && pass "split: piece-0.obj and piece-1.obj written" ||
     fail "split: piece files missing"
+run "edit: split with --trace" 0 "$HS" edit "$DATA/cube8.xyz" --script <(printf 'split 1 1 1 0.5\n') --trace "$TMP/cut.trace" &&
+    expect "split --trace: each piece names its trace" \
+        'len(last["pieces"]) == 2 and [p["trace"] for p in last["pieces"]] == ["'"$TMP"'/cut-0.trace", "'"$TMP"'/cut-1.trace"]'
+run "edit: a piece's trace passes check" 0 "$HS" check "$TMP/cut-1.trace" &&
+    expect "cut-1.trace: passed" 'last["check"] == "passed"'
 run "edit: fracture 4 7" 0 "$HS" edit "$DATA/cube8.xyz" --script <(printf 'fracture 4 7\n') --out "$TMP/cell.off" &&
     expect "fracture: four cells" 'len(last["pieces"]) == 4'
 [[ -s "$TMP/cell-3.off" ]] && pass "fracture: cell-3.off written" || fail "fracture: cell-3.off missing"
@@ -957,6 +962,17 @@ edit_bad "an unknown id" 'remove 99' '"no point 99" in err'
 edit_bad "a removed id" 'move 11 0 0 0' '"no point 11" in err'
 edit_bad "a zero normal" 'split 0 0 0 1' '"normal is zero" in err'
 edit_bad "a merge file missing" 'merge nowhere.xyz' '"nowhere.xyz" in err'
+"$HS" hull "$DATA/cube8.xyz" --out "$TMP/cube8.hull" >/dev/null
+printf '%s\n' 'add 3 3 3' >"$TMP/grow.txt"
+run "edit: grow a cube to merge" 0 "$HS" edit "$DATA/cube8.xyz" --script "$TMP/grow.txt" --out "$TMP/grown.hull" &&
+    expect "grown: 7 corners and the new point" 'last["vertices"] == 8'
+printf '%s\n' 'merge grown.hull' >"$TMP/merge_hull.txt"
+run "edit: merge a .hull" 0 "$HS" edit "$DATA/cube8.xyz" --script "$TMP/merge_hull.txt" &&
+    expect "merge a .hull: its 8 vertices merged, one corner hidden" 'last["points"] == 20 and last["vertices"] == 8'
+head -c 40 "$TMP/grown.hull" >"$TMP/cut.hull"
+printf '%s\n' 'merge cut.hull' >"$TMP/merge_cut.txt"
+run "edit: a truncated .hull to merge" 3 "$HS" edit "$DATA/cube8.xyz" --script "$TMP/merge_cut.txt" &&
+    expect "truncated .hull: FILE:LINE and the file" '"merge_cut.txt:1:" in err and "cut.hull" in err'
 printf 'split 0 0 1 0\nadd 1 1 1\n' >"$TMP/bad_edits.txt"
 run "edit: nothing after a split" 3 "$HS" edit "$DATA/cube8.xyz" --script "$TMP/bad_edits.txt" &&
     expect "edit: after a split, refused" '"bad_edits.txt:2:" in err and "follow a split" in err'
