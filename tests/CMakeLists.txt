@@ -66,6 +66,19 @@ add_executable(bench_edit bench_edit.cpp)
 target_link_libraries(bench_edit PRIVATE hullscope_core hullscope_test_support)
 hullscope_warnings(bench_edit)
 add_test(NAME bench_edit_smoke COMMAND bench_edit --quick)
+# CGAL's dynamic hull (a Delaunay_triangulation_3) for bench_edit's other columns: libcgal-dev,
+# header-only since 5.0. Only support/cgal_dynamic_hull.cpp includes it, so no other file pays
+# its compile time; without it bench_edit says so and leaves those columns out.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_library(hullscope_cgal_hull STATIC support/cgal_dynamic_hull.cpp)
+  target_link_libraries(hullscope_cgal_hull PUBLIC hullscope_core PRIVATE CGAL::CGAL)
+  hullscope_warnings(hullscope_cgal_hull)
+  target_link_libraries(bench_edit PRIVATE hullscope_cgal_hull)
+  target_compile_definitions(bench_edit PRIVATE HULLSCOPE_HAVE_CGAL)
+else()
+  message(STATUS "bench_edit: no CGAL (libcgal-dev); its columns are left out")
+endif()
 # Point and ray queries on the compact hull against a Hull's faces.
 add_executable(bench_queries bench_queries.cpp)
 target_link_libraries(bench_queries PRIVATE hullscope_core hullscope_gen hullscope_test_support)
