@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -28,6 +30,7 @@
 #include "hullscope/text.hpp"
 #include "hullscope/trace_io.hpp"
 
+#include "hull_editor.hpp"
 #include "inspect.hpp"
 #include "run_loader.hpp"
 #include "query_tool.hpp"
@@ -1350,4 +1353,133 @@ TEST(RunChecker, FindsTheFirstBrokenIterationOrNone) {
 }
 
 }  // namespace
+// ---- edit mode's model (hull_editor.hpp) ----
+
+// The vertex positions of the live faces at the replay's current step, sorted.
+std::vector<std::array<double, 3>> live_vertices(const Replay& r) {
+    std::set<int> ids;
+    for (const ReplayFace& f : r.state().faces()) ids.insert(f.polygon.begin(), f.polygon.end());
+    std::vector<std::array<double, 3>> out;
+    for (int i : ids) {
+        const Vec3 p = r.points()[static_cast<std::size_t>(i)];
+        out.push_back({p.x, p.y, p.z});
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+std::vector<std::array<double, 3>> built_vertices(std::span<const Vec3> points, double tolerance) {
+    HullOptions o;
+    o.tolerance = tolerance;
+    const Hull h = QuickHull3D().build(points, o);
+    std::vector<std::array<double, 3>> out;
+    for (const Vec3& p : h.positions) out.push_back({p.x, p.y, p.z});
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+TEST(HullEditor, EveryEditIsAStretchAtTheEndAndSteppingBackShowsTheHullBefore) {
+    const std::vector<Vec3> cube = gen::demo_points();
+    HullEditor editor(cube, {});
+    std::unique_ptr<Replay> r0 = editor.replay();
+    const std::size_t end0 = r0->step_count() - 1;
+    r0->seek(end0);
+    const auto before = live_vertices(*r0);
+    EXPECT_EQ(before, built_vertices(cube, editor.hull().tolerance()));
+
+    // An add far outside: a new vertex, the timeline longer, its last step the new hull.
+    const int id = editor.add({3, 0.1, 0.2});
+    EXPECT_EQ(id, static_cast<int>(cube.size()));
+    std::unique_ptr<Replay> r1 = editor.replay();
+    ASSERT_GT(r1->step_count(), r0->step_count());
+    r1->seek(r1->step_count() - 1);
+    std::vector<Vec3> now = editor.hull().points();
+    EXPECT_EQ(live_vertices(*r1), built_vertices(now, editor.hull().tolerance()));
+    EXPECT_EQ(r1->state().point_status(id), PointStatus::Vertex);
+    // Stepping back to where the first timeline ended: its hull, and the new point absent.
+    ASSERT_EQ(step_before_edit(*r1, r1->step()), end0);
+    r1->seek(end0);
+    EXPECT_EQ(live_vertices(*r1), before);
+    EXPECT_EQ(r1->state().point_status(id), PointStatus::Removed);
+    EXPECT_EQ(chosen_points(*r1, PointChoice::All).size(), cube.size());  // the points of that step
+    // And on again: the end of the add.
+    EXPECT_EQ(step_after_edit(*r1, end0), r1->step_count() - 1);
+
+    // A move and a removal, each its own stretch; Ctrl+Z's steps walk back over them in turn.
+    const int moved = editor.move(id, {0.2, 3, 0.1});
+    ASSERT_GE(moved, 0);
+    EXPECT_FALSE(editor.hull().contains(id));
+    const std::size_t end_move = editor.replay()->step_count() - 1;
+    ASSERT_TRUE(editor.remove(moved));
+    EXPECT_FALSE(editor.remove(moved));  // refused: removed already
+    EXPECT_EQ(editor.edits(), 3);
+    std::unique_ptr<Replay> r3 = editor.replay();
+    r3->seek(r3->step_count() - 1);
+    EXPECT_EQ(live_vertices(*r3), before);  // the cube again
+    std::size_t k = r3->step();
+    std::vector<std::size_t> ends;
+    while (std::optional<std::size_t> b = step_before_edit(*r3, k)) ends.push_back(k = *b);
+    ASSERT_EQ(ends.size(), 3u);
+    EXPECT_EQ(ends[0], end_move);
+    EXPECT_EQ(ends[2], end0);
+    r3->seek(end_move);
+    EXPECT_EQ(r3->state().point_status(moved), PointStatus::Vertex);
+    EXPECT_EQ(r3->state().point_status(id), PointStatus::Removed);
+}
+
+TEST(HullEditor, AMovedPreviewIsTheHullOfThePointsWithThePointMoved) {
+    const std::vector<Vec3> cube = gen::demo_points();
+    HullEditor editor(cube, {});
+    const int v = editor.hull().hull().vertices.front();
+    const Vec3 to = cube[static_cast<std::size_t>(v)] * 1.5;
+    const std::size_t events_before = editor.event_count();
+    const std::vector<int> vertices_before = editor.hull().hull().vertices;
+    std::unique_ptr<Replay> preview = editor.moved_preview(v, to);
+    std::vector<Vec3> moved = cube;
+    moved[static_cast<std::size_t>(v)] = to;
+    EXPECT_EQ(live_vertices(*preview), built_vertices(moved, editor.hull().tolerance()));
+    EXPECT_EQ(preview->state().point_status(v), PointStatus::Vertex);
+    // Nothing kept of it: no events told, the edited hull as it was.
+    EXPECT_EQ(editor.event_count(), events_before);
+    EXPECT_EQ(editor.hull().hull().vertices, vertices_before);
+}
+
+TEST(HullEditor, SplitAndFracturePiecesFillTheHull) {
+    const std::vector<Vec3> ball = gen::uniform_ball(400, 5);
+    HullEditor editor(ball, {});
+    const std::vector<HullPiece> halves = editor.split({1, 0, 0}, 0);
+    ASSERT_EQ(halves.size(), 2u);
+    ASSERT_FALSE(halves[0].points.empty());
+    ASSERT_FALSE(halves[1].points.empty());
+    EXPECT_LT(halves[0].centre.x, 0);
+    EXPECT_GT(halves[1].centre.x, 0);
+    const std::vector<HullPiece> whole_piece = editor.split({1, 0, 0}, 10);  // the plane misses
+    ASSERT_EQ(whole_piece.size(), 2u);
+    EXPECT_TRUE(whole_piece[1].points.empty());
+    const double v = whole_piece[0].volume;
+    EXPECT_GT(v, 0);
+    EXPECT_NEAR(halves[0].volume + halves[1].volume, v, 1e-9 * v);
+    const std::vector<HullPiece> cells = editor.fracture(6, 9);
+    ASSERT_EQ(cells.size(), 6u);
+    double sum = 0;
+    std::size_t faces = 0;
+    for (const HullPiece& c : cells) sum += c.volume, faces += c.faces;
+    EXPECT_NEAR(sum, v, 1e-6 * v);
+    const std::vector<HullPiece> again = editor.fracture(6, 9);  // the same seed, the same cells
+    for (std::size_t i = 0; i < cells.size(); ++i) EXPECT_EQ(cells[i].volume, again[i].volume);
+    // Drawn apart: every piece's faces, each piece moved away from the middle.
+    std::vector<int> face_piece;
+    std::unique_ptr<Replay> apart = pieces_replay(cells, 0.5, editor.hull().tolerance(), &face_piece);
+    EXPECT_EQ(apart->state().face_count(), faces);
+    EXPECT_EQ(face_piece.size(), faces);
+    EXPECT_EQ(face_piece.back(), 5);
+}
+
+TEST(HullEditor, RayPlane) {
+    Vec3 at;
+    ASSERT_TRUE(ray_plane({0, 0, 5}, {0, 0, -1}, {0, 0, 1}, {0, 0, 1}, &at));
+    EXPECT_EQ(at.z, 1);
+    EXPECT_FALSE(ray_plane({0, 0, 5}, {1, 0, 0}, {0, 0, 1}, {0, 0, 1}, &at));   // along it
+    EXPECT_FALSE(ray_plane({0, 0, 5}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, &at));   // behind
+}
+
 }  // namespace hullscope::ui

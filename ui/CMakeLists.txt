@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 add_library(hullscope_viewer_model STATIC timeline.cpp inspect.cpp view_control.cpp run_loader.cpp query_tool.cpp
-            run_export.cpp input_reducer.cpp)
+            run_export.cpp input_reducer.cpp hull_editor.cpp)
 target_include_directories(hullscope_viewer_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hullscope_viewer_model
   PUBLIC hullscope_core hullscope_gen hullscope_io hullscope_replay hullscope_render hullscope_reduce_predicates
@@ -23,7 +23,7 @@ target_compile_options(hullscope_imgui_glfw PRIVATE -include ${CMAKE_CURRENT_SOU
 target_link_libraries(hullscope_imgui_glfw PUBLIC PkgConfig::IMGUI)
 
 add_library(hullscope_viewer STATIC viewer.cpp session.cpp timeline_panel.cpp event_list.cpp inspector_panel.cpp
-            run_panel.cpp query_panel.cpp scene_view.cpp compare_view.cpp saving.cpp presentation.cpp file_dialog.cpp
+            run_panel.cpp query_panel.cpp edit_panel.cpp scene_view.cpp compare_view.cpp saving.cpp presentation.cpp file_dialog.cpp
             glfw_api.cpp)
 target_link_libraries(hullscope_viewer
   PUBLIC hullscope_viewer_model

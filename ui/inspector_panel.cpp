@@ -15,6 +15,11 @@ void InspectorPanel::draw(Session& s) {
     if (!s.run) return;
     const Replay& replay = *s.run->replay;
     const Replay::State& st = replay.state();
+    if (!s.stand_in_lines.empty()) {  // edit mode's chosen piece, drawn in place of the step
+        section("the piece chosen (edit mode)");
+        for (const std::string& line : s.stand_in_lines) text_wrapped(line);
+        ImGui::Separator();
+    }
     if (s.finding && s.finding->step == st.step()) {
         // The broken invariant, in the validator's own numbers (its face's plane as the builder
         // had it), the point and face selected in the view.

@@ -10,17 +10,6 @@
 
 namespace hullscope::ui {
 
-namespace {
-
-// The point under the cursor at the depth of the camera's target: of the ray through the
-// pixel, the point nearest the target (r.base), taken from the target's side.
-glm::dvec3 at_target_depth(const Camera& camera, glm::vec2 px, glm::vec2 size) {
-    const Ray r = pick_ray(camera, px, size);
-    return r.base + (r.from_base + r.direction * glm::dot(-r.from_base, r.direction));
-}
-
-}  // namespace
-
 void QueryPanel::tab(const Session& s) {
     const bool was_open = open_;
     open_ = ImGui::BeginTabItem("Query");

@@ -49,11 +49,12 @@ std::optional<ReplayFace> face_at_step(const Replay& replay, int face) {
 std::vector<int> chosen_points(const Replay& replay, PointChoice choice, int face, double k) {
     const std::span<const Vec3> points = replay.points();
     std::vector<int> ids;
-    if (choice == PointChoice::All) {
-        for (std::size_t i = 0; i < points.size(); ++i) ids.push_back(static_cast<int>(i));
+    const Replay::State& s = replay.state();
+    if (choice == PointChoice::All) {  // those of the input at this step (not removed by an edit)
+        for (std::size_t i = 0; i < points.size(); ++i)
+            if (s.point_status(static_cast<int>(i)) != PointStatus::Removed) ids.push_back(static_cast<int>(i));
         return ids;
     }
-    const Replay::State& s = replay.state();
     if (choice == PointChoice::Outside) {
         if (!s.face_live(face)) return ids;
         std::vector<PointStatus> status(points.size());

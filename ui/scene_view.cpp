@@ -51,8 +51,8 @@ void SceneView::draw_other(const ReplayScene& scenes, const std::string& name, c
 }
 
 void SceneView::fit(Session& s) {
-    if (!s.scenes) return;
-    camera_ = s.scenes->camera(std::max(16, static_cast<int>(viewport_.w)), std::max(16, static_cast<int>(viewport_.h)),
+    if (!s.drawn_scenes()) return;
+    camera_ = s.drawn_scenes()->camera(std::max(16, static_cast<int>(viewport_.w)), std::max(16, static_cast<int>(viewport_.h)),
                               !show_overlay_);
     s.view_dirty = true;
 }
@@ -68,7 +68,7 @@ bool SceneView::focus_selection(Session& s) {
     return true;
 }
 
-void SceneView::input(Session& s, QueryPanel& query) {
+void SceneView::input(Session& s, QueryPanel& query, EditPanel& edit) {
     if (!s.run) return;
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 mouse = io.MousePos;
@@ -88,6 +88,15 @@ void SceneView::input(Session& s, QueryPanel& query) {
         if (!ImGui::IsMouseDown(0)) dragging_ = false;
         return;
     }
+    // Edit mode: a point dragged, or the cutting plane; the camera stays.
+    {
+        const std::vector<char> none;
+        const std::vector<char>& pickable = shown_frame_ ? shown_frame_->drawn_points : none;
+        if (edit.drag(s, camera_, px, size, over && ImGui::IsMouseClicked(0), ImGui::IsMouseReleased(0), pickable)) {
+            if (!ImGui::IsMouseDown(0)) dragging_ = false;
+            return;
+        }
+    }
     if (dragging_) {
         const glm::vec2 d(io.MouseDelta.x, io.MouseDelta.y);
         if (d != glm::vec2(0)) {
@@ -105,6 +114,9 @@ void SceneView::input(Session& s, QueryPanel& query) {
                 const std::span<const Vec3> points = s.run->replay->points();
                 const int p = query.open() ? -1 : pick_point(points, camera_, px, size, 8.0f, pickable);
                 if (query.open()) query.click(camera_, px, size);
+                // A picture in place of the step: nothing of the run to pick (a piece is chosen).
+                else if (s.stand_in) edit.click(s, camera_, px, size);
+                else if (p < 0 && edit.click(s, camera_, px, size)) {}  // a point added
                 else if (p >= 0) s.select(p, -1);
                 else s.select(-1, pick_face(s.run->replay->state(), points, camera_, px, size));
                 // The second click of a double click: look at what it picked.
@@ -192,7 +204,7 @@ void SceneView::camera_tab(Session& s) {
 bool SceneView::draw(Session& s, const ExtraMarks& marks, int framebuffer_h) {
     redraw_ = Redraw::None;
     changed_ = false;
-    if (!s.run || !s.scenes) return false;
+    if (!s.run || !s.drawn_scenes()) return false;
     if (seen_serial_ != s.serial) frame_options_.source = s.run->request.name(), seen_serial_ = s.serial;
     // ImGui's coordinates are window points; the targets are in framebuffer pixels.
     const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
@@ -216,12 +228,18 @@ bool SceneView::draw(Session& s, const ExtraMarks& marks, int framebuffer_h) {
         s.refit_view = false;
     }
     if (s.frame_dirty) {
-        face_count_ = s.run->replay->state().face_count();
+        face_count_ = s.drawn_replay()->state().face_count();
         full_stale_ = moving_stale_ = true;
         s.frame_dirty = false;
         s.view_dirty = true;
     }
     const bool moving = dragging_ || s.player.playing() || ms_between(s.last_motion, Clock::now()) < 250;
+    // Light: a point dragged in edit mode, its hull built and drawn again at every move. The
+    // picture is drawn at half size (a quarter of llvmpipe's fragments), without the caption
+    // and legend, and shown stretched; the full picture follows on release.
+    const bool light = moving && s.light_view;
+    const int tw = light ? std::max(16, w / 2) : w, th = light ? std::max(16, h / 2) : h;
+    if (moving && light != moving_frame_light_) moving_stale_ = true;
     // A frame's float positions are about the target it was built for: a view moved or zoomed
     // far from it needs the frame built again.
     if (!frame_space_serves(frame_.scene.space, camera_)) full_stale_ = true;
@@ -233,11 +251,14 @@ bool SceneView::draw(Session& s, const ExtraMarks& marks, int framebuffer_h) {
         FrameOptions o = frame_options_;
         o.selected_point = s.selected_point;
         o.selected_face = s.selected_face;
+        o.ramp_last_step = s.stand_in ? s.stand_in_ramp_steps : s.face_ramp_steps;
+        if (s.stand_in) o.caption = false;  // its steps are not the run's: the legend only
         if (moving) o.point_budget = kMovingPointBudget;
+        if (moving) o.pixel_scale = light ? 0.5f : 1.0f, moving_frame_light_ = light;
         o.extra.points.insert(o.extra.points.end(), marks.points.begin(), marks.points.end());
         o.extra.lines.insert(o.extra.lines.end(), marks.lines.begin(), marks.lines.end());
         o.extra.legend.insert(o.extra.legend.end(), marks.legend.begin(), marks.legend.end());
-        (moving ? moving_frame_ : frame_) = build_frame(*s.scenes, o);
+        (moving ? moving_frame_ : frame_) = build_frame(*s.drawn_scenes(), o);
         vertex_count_ = (moving ? moving_frame_ : frame_).vertex_count;
         (moving ? moving_stale_ : full_stale_) = false;
         frame_build_ms_ = ms_between(t0, Clock::now());
@@ -247,24 +268,24 @@ bool SceneView::draw(Session& s, const ExtraMarks& marks, int framebuffer_h) {
     changed_ = s.view_dirty;  // the camera moved or the step changed: a compared run follows
     const bool first_shown = shown_target_ && still_targets_[0] && shown_target_ == &*still_targets_[0];
     const int back = first_shown ? 1 : 0;
-    std::optional<OffscreenTarget>& target = moving ? moving_target_ : still_targets_[back];
+    std::optional<OffscreenTarget>& target = light ? light_target_ : moving ? moving_target_ : still_targets_[back];
     Frame& frame = moving ? moving_frame_ : still_frames_[back];
-    if (!target || target->width() != w || target->height() != h) {
+    if (!target || target->width() != tw || target->height() != th) {
         if (shown_target_ == (target ? &*target : nullptr)) shown_target_ = nullptr, shown_frame_ = nullptr;
         target.reset();
-        target.emplace(gl_, w, h, moving ? 0 : still_samples_);
+        target.emplace(gl_, tw, th, moving ? 0 : still_samples_);
         s.view_dirty = true;
     }
     if (moving) still_calls_.clear();  // a motion abandons a still picture half drawn
     // In one go: the moving picture, the very first one (nothing to show meanwhile), and one
     // of a new size (the old picture would be shown at the old size until the new is whole).
-    const bool resized = shown_target_ && (shown_target_->width() != w || shown_target_->height() != h);
+    const bool resized = shown_target_ && (shown_target_->width() != tw || shown_target_->height() != th);
     if ((s.view_dirty || !shown_target_ || resized) && (moving || !shown_target_ || resized)) {
         if (!moving) frame = frame_;
         const Clock::time_point t0 = Clock::now();
         target->bind();
-        renderer_.draw(frame.scene, camera_, w, h);
-        draw_overlay(frame, w, h);
+        renderer_.draw(frame.scene, camera_, tw, th);
+        if (!light) draw_overlay(frame, w, h);
         target->resolve();
         shown_target_ = &*target;
         shown_frame_ = &frame;
@@ -280,8 +301,22 @@ bool SceneView::draw(Session& s, const ExtraMarks& marks, int framebuffer_h) {
         s.view_dirty = false;
     }
     if (!still_calls_.empty()) draw_still_parts(frame, *target, w, h);
-    shown_target_->present(0, static_cast<int>(viewport_.x * scale.x),
-                           framebuffer_h - static_cast<int>(viewport_.y * scale.y) - h);
+    if (s.light_ahead && !light && shown_frame_ && (!light_target_ || light_target_->width() != std::max(16, w / 2) ||
+                                                    light_target_->height() != std::max(16, h / 2))) {
+        // Once, before the first drag: the light target made, and a picture drawn into it and
+        // shown stretched (llvmpipe compiles what that takes at its first use: 40 to 50 ms),
+        // then covered by the picture shown.
+        light_target_.reset();
+        light_target_.emplace(gl_, std::max(16, w / 2), std::max(16, h / 2), 0);
+        light_target_->bind();
+        renderer_.draw(shown_frame_->scene, camera_, light_target_->width(), light_target_->height());
+        light_target_->resolve();
+        light_target_->present(0, static_cast<int>(viewport_.x * scale.x),
+                               framebuffer_h - static_cast<int>(viewport_.y * scale.y) - h, w, h);
+    }
+    const int px = static_cast<int>(viewport_.x * scale.x), py = framebuffer_h - static_cast<int>(viewport_.y * scale.y) - h;
+    if (shown_target_->width() == w && shown_target_->height() == h) shown_target_->present(0, px, py);
+    else shown_target_->present(0, px, py, w, h);  // the light picture, stretched
     return moving;
 }
 
@@ -320,7 +355,9 @@ Image SceneView::picture(Session& s, int w, int h, bool as_shown) {
     FrameOptions o = frame_options_;
     o.speaker_notes = o.speaker_notes && as_shown;
     o.selected_point = s.selected_point, o.selected_face = s.selected_face;
-    const Frame frame = build_frame(*s.scenes, o);
+    o.ramp_last_step = s.stand_in ? s.stand_in_ramp_steps : s.face_ramp_steps;
+    if (s.stand_in) o.caption = false;
+    const Frame frame = build_frame(*s.drawn_scenes(), o);
     OffscreenTarget target(gl_, w, h);
     target.bind();
     renderer_.draw(frame.scene, camera_, w, h);

@@ -18,6 +18,7 @@
 #include "hullscope/renderer.hpp"
 #include "hullscope/replay_scene.hpp"
 
+#include "edit_panel.hpp"
 #include "query_panel.hpp"
 #include "session.hpp"
 
@@ -43,8 +44,9 @@ public:
     bool redrawn() const { return redraw_ != Redraw::None; }  // the last draw() drew something
     bool redrawn_moving() const { return redraw_ == Redraw::Moving; }
     bool changed() const { return changed_; }  // the scene or the camera changed in the last draw()
-    // Mouse input over the view: orbit, pan, zoom, picking, the query tool's clicks.
-    void input(Session& s, QueryPanel& query);
+    // Mouse input over the view: orbit, pan, zoom, picking, the query tool's clicks, edit
+    // mode's clicks and drags.
+    void input(Session& s, QueryPanel& query, EditPanel& edit);
     void fit(Session& s);
     // Moves the view's target to the selected point or face (F, a double click), in double
     // precision, so that the wheel closes in on it; false when nothing is selected or the
@@ -122,7 +124,8 @@ private:
     // still_frames_[i] is the frame drawn into still_targets_[i]: frame_ may be rebuilt (a
     // toggle, a selection) while the old picture stays on screen, and picking must use the
     // frame of the picture shown.
-    std::optional<OffscreenTarget> still_targets_[2], moving_target_;
+    std::optional<OffscreenTarget> still_targets_[2], moving_target_, light_target_;
+    bool moving_frame_light_ = false;  // moving_frame_ was built for the light target
     Frame still_frames_[2];
     std::vector<DrawCall> still_calls_;
     std::size_t still_next_ = 0;

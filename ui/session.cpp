@@ -39,12 +39,13 @@ void Session::install(LoadedRun loaded, std::optional<std::size_t> first_step) {
                              run->request.path == loaded.request.path && run->request.kind == loaded.request.kind &&
                              run->request.label == loaded.request.label;
     const bool first = !run;
+    show_instead(nullptr);
+    stand_in_lines.clear();
+    face_ramp_steps = 0;
+    scenes.reset();
     run = std::move(loaded);
     first_error.clear();
-    ++serial;
-    scenes = std::make_unique<ReplayScene>(*run->replay);
     Replay& replay = *run->replay;
-    if (selected_point >= 0 && static_cast<std::size_t>(selected_point) >= replay.points().size()) selected_point = -1;
     if (!same_source) selected_point = selected_face = -1;
     notify("opened " + run->request.name() + ": " + std::to_string(replay.points().size()) + " points, " +
                std::to_string(replay.step_count() - 1) + " events in " + number_text(run->seconds) + " s",
@@ -56,13 +57,42 @@ void Session::install(LoadedRun loaded, std::optional<std::size_t> first_step) {
     std::size_t step = run->request.from_start ? 0 : step_after_event(replay.log(), "horizon", 1).value_or(0);
     if (first && first_step) step = *first_step;
     else if (same_source) step = run->request.keep_step;
-    replay.seek(std::min(step, replay.step_count() - 1));
+    adopt_replay(step);
     if (!same_source) refit_view = true;  // once the view's size is known
+}
+
+// What every new replay of the run needs: a new serial and scenes, the selection kept only if
+// it still names a point, the step, and the checks and pictures made again.
+void Session::adopt_replay(std::size_t step) {
+    ++serial;
+    scenes = std::make_unique<ReplayScene>(*run->replay);
+    Replay& replay = *run->replay;
+    if (selected_point >= 0 && static_cast<std::size_t>(selected_point) >= replay.points().size()) selected_point = -1;
+    replay.seek(std::min(step, replay.step_count() - 1));
     breaks.invalid_step.reset();
     finding.reset();
     checker_applied = true;  // refresh_checker() starts a check of this run when one is wanted
     frame_dirty = view_dirty = true;
     scroll_to_current = true;
+}
+
+void Session::install_edited(std::unique_ptr<Replay> replay, std::size_t step) {
+    if (!run || !replay) return;
+    scenes.reset();  // it refers to the replay replaced
+    run->replay = std::move(replay);
+    adopt_replay(step);
+    // The validator's check re-runs a plain build of the points and maps its iterations to the
+    // replay's: an edited timeline has no such mapping, so it is not checked (said in the README).
+    checked_run = serial;
+}
+
+void Session::show_instead(std::unique_ptr<Replay> replay) {
+    stand_in_ramp_steps = 0;
+    if (!replay && !stand_in) return;
+    stand_in_scenes.reset();
+    stand_in = std::move(replay);
+    if (stand_in) stand_in_scenes = std::make_unique<ReplayScene>(*stand_in);
+    frame_dirty = view_dirty = true;
 }
 
 void Session::refresh_checker() {

@@ -44,7 +44,7 @@ struct SaveRequest {
 };
 
 // What the file dialog was opened for.
-enum class DialogPurpose { Open, Compare };  // saving: the dialog's own save mode
+enum class DialogPurpose { Open, Compare, Merge };  // saving: the dialog's own save mode
 
 class Session {
 public:
@@ -62,6 +62,24 @@ public:
     // Installs a finished run (the replay standing at the step asked for, or the one kept
     // across a re-run of the same input); `first_step` is --step for the first run.
     void install(LoadedRun loaded, std::optional<std::size_t> first_step);
+    // The run's replay made again with more steps (an edit's, edit_panel.hpp): the same run,
+    // standing at `step`; the camera stays.
+    void install_edited(std::unique_ptr<Replay> replay, std::size_t step);
+    // The part of install() and install_edited() a new replay of the run needs.
+    void adopt_replay(std::size_t step);
+    // A picture drawn in place of the step while it is set (a dragged point's hull, the pieces
+    // of a fracture): its replay, at the step it stands, and the scene made of it. The timeline
+    // and the inspector keep to the run.
+    std::unique_ptr<Replay> stand_in;
+    std::unique_ptr<ReplayScene> stand_in_scenes;
+    void show_instead(std::unique_ptr<Replay> replay);  // nullptr: the step again
+    const ReplayScene* drawn_scenes() const { return stand_in_scenes ? stand_in_scenes.get() : scenes.get(); }
+    const Replay* drawn_replay() const { return stand_in ? stand_in.get() : run ? run->replay.get() : nullptr; }
+    std::vector<std::string> stand_in_lines;  // what the inspector says of it (a chosen piece)
+    bool light_view = false;  // a point dragged: the view's moving picture drawn light (scene_view.cpp)
+    bool light_ahead = false;  // edit mode: light pictures may come (the view readies their target)
+    std::size_t face_ramp_steps = 0;  // > 0: FrameOptions::ramp_last_step for the run (edit mode)
+    std::size_t stand_in_ramp_steps = 0;  // ... for the stand-in (1: its faces all the newest colour)
     // Takes a finished build from the loader: installs it, or says why it failed.
     bool poll_loader(std::optional<std::size_t> first_step);
     // Starts the validator's check when its breakpoint wants one, and applies its result.
@@ -105,6 +123,8 @@ public:
     DialogPurpose dialog_purpose = DialogPurpose::Open;
     void ask_open() { dialog_purpose = DialogPurpose::Open, dialog.open(); }
     void ask_compare() { dialog_purpose = DialogPurpose::Compare, dialog.open(); }
+    void ask_merge() { dialog_purpose = DialogPurpose::Merge, dialog.open(); }
+    std::optional<std::string> merge_asked;  // a file chosen to merge, taken by the edit panel
     std::optional<SaveRequest> save_asked;  // taken by the saving part, which asks where
     void ask_save(Saving what, std::vector<int> points = {}, std::string what_text = {}) {
         if (run) save_asked = SaveRequest{what, std::move(points), std::move(what_text)};

@@ -176,4 +176,9 @@ int pick_face(const Replay::State& state, std::span<const Vec3> points, const Ca
     return best;
 }
 
+glm::dvec3 at_target_depth(const Camera& camera, glm::vec2 pixel, glm::vec2 viewport) {
+    const Ray r = pick_ray(camera, pixel, viewport);
+    return r.base + (r.from_base + r.direction * glm::dot(-r.from_base, r.direction));
+}
+
 }  // namespace hullscope::ui

@@ -41,6 +41,10 @@ struct Ray {
     glm::dvec3 origin() const { return base + from_base; }
 };
 Ray pick_ray(const Camera& camera, glm::vec2 pixel, glm::vec2 viewport);
+// The point under the cursor at the depth of the camera's target: of the ray through the
+// pixel, the point nearest the target (r.base), taken from the target's side (on the plane
+// through the target facing the camera, for a perspective view near enough).
+glm::dvec3 at_target_depth(const Camera& camera, glm::vec2 pixel, glm::vec2 viewport);
 
 // The point nearest the cursor on screen within `radius_px`, the nearest to the eye on a tie;
 // -1 when none.

@@ -26,6 +26,7 @@
 #include "hullscope/renderer.hpp"
 
 #include "compare_view.hpp"
+#include "edit_panel.hpp"
 #include "event_list.hpp"
 #include "glfw_loader.h"
 #include "inspector_panel.hpp"
@@ -96,6 +97,7 @@ private:
     BreakpointsPanel breakpoints_;
     RunPanel run_panel_;
     QueryPanel query_;
+    EditPanel edit_;
     std::optional<SceneView> view_;  // made once the window's GL is loaded
     CompareView compare_;
     Saver saver_;
@@ -109,6 +111,9 @@ private:
 
     // Statistics for --stats.
     std::vector<double> frame_ms_, idle_ms_, moving_redraw_ms_, still_redraw_ms_, key_to_frame_ms_;
+    // Edit mode: frames while a point is held, and those of them in which it moved (its hull
+    // built and drawn again).
+    std::vector<double> edit_drag_ms_, edit_move_ms_;
     std::optional<Clock::time_point> key_at_;
     double last_frame_ms_ = 0;
 
@@ -242,6 +247,8 @@ ViewerResult Viewer::run() {
             const Clock::time_point t1 = Clock::now();
             last_frame_ms_ = ms_between(t0, t1);
             frame_ms_.push_back(last_frame_ms_);
+            if (edit_.dragging_point()) edit_drag_ms_.push_back(last_frame_ms_);
+            if (edit_.take_moved()) edit_move_ms_.push_back(last_frame_ms_);
             (!view_->redrawn() ? idle_ms_ : view_->redrawn_moving() ? moving_redraw_ms_ : still_redraw_ms_)
                 .push_back(last_frame_ms_);
             if (key_at_) key_to_frame_ms_.push_back(ms_between(*key_at_, t1)), key_at_.reset();
@@ -270,7 +277,11 @@ ViewerResult Viewer::run() {
                                     {"moving_redraws", summary(moving_redraw_ms_)},
                                     {"still_redraws", summary(still_redraw_ms_)},
                                     {"scene_builds", summary(view_ ? view_->scene_build_ms() : std::vector<double>{})},
-                                    {"key_to_frame", summary(key_to_frame_ms_)}};
+                                    {"key_to_frame", summary(key_to_frame_ms_)},
+                                    {"edit_drag_frames", summary(edit_drag_ms_)},
+                                    {"edit_move_frames", summary(edit_move_ms_)},
+                                    {"edit_hull_builds", summary(edit_.preview_ms())},
+                                    {"edit_commits", summary(edit_.commit_ms())}};
         try {
             OutputFile out(options_.stats_path);
             out.write(j.dump(2) + '\n');
@@ -296,13 +307,12 @@ void Viewer::frame(double dt) {
     keys();
     timeline_.play_frame(session_, dt);
     panels();
-    view_->input(session_, query_);
+    view_->input(session_, query_, edit_);
     ImGui::Render();
     draw_views();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glfwSwapBuffers(window_);
 }
-
 void Viewer::poll() {
     for (std::string path : std::exchange(dropped_, {})) session_.open_path(path);
     if (session_.poll_loader(first_installed_ ? std::nullopt : options_.step) && !first_installed_) {
@@ -311,6 +321,7 @@ void Viewer::poll() {
     }
     run_panel_.poll(session_);
     compare_.poll(session_);
+    edit_.poll(session_);
     session_.refresh_checker();
     if (session_.save_asked) saver_.ask(session_, *view_, std::move(*std::exchange(session_.save_asked, std::nullopt)));
 }
@@ -324,6 +335,10 @@ void Viewer::draw_views() {
     gl_.ClearColor(bg.x, bg.y, bg.z, 1.0f);
     gl_.Clear(GL_COLOR_BUFFER_BIT);
     ExtraMarks marks = compare_.divergence_marks(session_, false);
+    const ExtraMarks& edit_marks = edit_.marks();
+    marks.points.insert(marks.points.end(), edit_marks.points.begin(), edit_marks.points.end());
+    marks.lines.insert(marks.lines.end(), edit_marks.lines.begin(), edit_marks.lines.end());
+    marks.legend.insert(marks.legend.end(), edit_marks.legend.begin(), edit_marks.legend.end());
     const bool moving = view_->draw(session_, marks, fh);
     if (compare_.active()) {
         const float h = view_->viewport().h * ImGui::GetIO().DisplayFramebufferScale.y;
@@ -362,7 +377,12 @@ void Viewer::keys() {
         // Typing in a field: only a presenter's clicker (PageUp, PageDown) still steps.
         const bool clicker = k.key == GLFW_KEY_PAGE_UP || k.key == GLFW_KEY_PAGE_DOWN;
         if (io.WantTextInput && !clicker) continue;
+        if (edit_.key(session_, k.key, k.mods)) continue;  // edit mode's Delete, Ctrl+Z, Ctrl+Y
         if (window_key(k.key, k.mods) || ctrl) continue;
+        if (k.key == GLFW_KEY_E && session_.run && !presentation_.active()) {
+            edit_.toggle(session_);
+            continue;
+        }
         if (presentation_.key(k.key) || !session_.run) continue;
         const std::size_t before = session_.run->replay->step();
         if (k.key == GLFW_KEY_F) {
@@ -399,6 +419,8 @@ void Viewer::panels() {
     } else {
         menu_bar();
         normal_layout(ImGui::GetFrameHeight());
+        const Viewport& v = view_->viewport();
+        edit_.window(session_, v.x, v.y, v.w);
     }
     query_.refresh(session_, view_->frame_options().extra);
     progress_overlay();
@@ -512,11 +534,14 @@ void Viewer::menu_bar() {
             "Ctrl+O     open a file (or drop one on the window)\n"
             "Ctrl+S     save the run as a trace\n"
             "Ctrl+E     save the hull at this step (.off, .obj, .json, .hull)\n"
-            "Ctrl+Q     quit (asks when a run is shown; Esc only closes dialogs)\n\n"
+            "Ctrl+Q     quit (asks when a run is shown; Esc only closes dialogs)\n"
+            "E          edit mode: click adds a point, drag moves one, Delete removes\n"
+            "           the selected one, Ctrl+Z / Ctrl+Y step back over an edit / on\n\n"
             "Left drag: orbit   right or middle drag: pan   wheel: zoom at the cursor\n"
             "Click a point or a face to inspect it; double-click to focus on it.");
         ImGui::EndMenu();
     }
+    edit_.menu(session_);
     ImGui::EndMainMenuBar();
 }
 
@@ -599,6 +624,7 @@ void Viewer::dialog() {
     if (!path) return;
     if (session_.dialog.saving()) saver_.save_to(session_, *view_, *path);
     else if (session_.dialog_purpose == DialogPurpose::Compare) compare_.start(*path);
+    else if (session_.dialog_purpose == DialogPurpose::Merge) session_.merge_asked = *path;
     else session_.open_path(*path);
 }
 

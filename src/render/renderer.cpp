@@ -337,6 +337,13 @@ void OffscreenTarget::present(unsigned framebuffer, int x, int y) {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 
+void OffscreenTarget::present(unsigned framebuffer, int x, int y, int w, int h) {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    gl_.BlitFramebuffer(0, 0, width_, height_, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
 namespace {
 std::string gl_string(const GlApi& gl, GLenum name) {
     const GLubyte* s = gl.GetString(name);

@@ -296,7 +296,8 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
     const Replay::State& s = replay_.state();
     const std::span<const Vec3> points = replay_.points();
     const std::size_t n = points.size();
-    const std::size_t last_step = replay_.step_count() - 1;
+    const std::size_t run_last_step = replay_.step_count() - 1;
+    const std::size_t last_step = options.ramp_last_step > 0 ? options.ramp_last_step : run_last_step;
     const bool flat = s.dimension() == 2;
     Frame frame;
     Scene& scene = frame.scene;
@@ -770,8 +771,15 @@ Frame ReplayScene::build(const FrameOptions& options, const FrameSpace& space) c
             overlay.ramp = face_age_ramp();
             overlay.ramp_title = flat ? "edge colour: the step that made it" : "face colour: the step that made it";
             overlay.ramp_low = "0";
-            overlay.ramp_high = std::to_string(last_step);
+            overlay.ramp_high = std::to_string(last_step) + (last_step < run_last_step ? "+" : "");
         }
+    }
+    if (options.pixel_scale != 1.0f) {
+        const float k = options.pixel_scale;
+        for (auto* sprites : {&scene.points, &scene.top_points})
+            for (PointSprite& p : *sprites) p.size_px *= k;
+        for (auto* lines : {&scene.edges, &scene.top_segments})
+            for (Segment& e : *lines) e.width_px *= k;
     }
     return frame;
 }

@@ -36,6 +36,7 @@ std::string_view point_status_name(PointStatus status) { return enum_name(status
 
 struct Replay::Impl {
     std::vector<Vec3> points;
+    std::size_t input_points = 0;  // the points given; those past them come by points_added
     EventLog log;
     std::size_t event_count = 0;
 
@@ -211,6 +212,7 @@ void Replay::Impl::build() {
     }
     points.reserve(points.size() + added);
     const std::size_t n_input = points.size(), n = n_input + added;
+    input_points = n_input;
     const std::size_t faces = static_cast<std::size_t>(max_face + 1);
     live_bits.assign((faces + 63) / 64, 0);
     live_pos.assign(faces, -1);
@@ -221,7 +223,10 @@ void Replay::Impl::build() {
     // regrouped by face at the end) and each point's status now.
     std::vector<int> cur(faces, -1);
     std::vector<int> version_face;  // by version, in the order set: its face
+    // A point an edit adds is absent (Removed) until its points_added event, where it comes in
+    // unprocessed: before it the picture is the one the run had before the edit.
     std::vector<PointStatus> status(n, PointStatus::Unprocessed);
+    std::fill(status.begin() + static_cast<std::ptrdiff_t>(n_input), status.end(), PointStatus::Removed);
     std::vector<int> assigned(n, -1);
     struct TmpRec {
         std::uint32_t point, at;
@@ -298,6 +303,7 @@ void Replay::Impl::build() {
         void add_point(int p, Vec3 position) {
             if (static_cast<std::size_t>(p) != m.points.size() || !point_ok(p)) return;  // the next free id
             m.points.push_back(position);
+            move_point(p, PointStatus::Unprocessed, -1);  // present from this step on
         }
         void remove_point(int p) { move_point(p, PointStatus::Removed, -1); }
     } sink{*this, at, iteration, cur, version_face, status, assigned, recs, max_live, absorbed_order, n_input};
@@ -681,7 +687,7 @@ ReplayPoint Replay::State::point(int p) const {
     const auto step = static_cast<std::uint32_t>(m.step);
     // The last record at or before this step.
     const auto* it = std::upper_bound(first, last, step, [](std::uint32_t s, const Impl::Rec& r) { return s < r.step; });
-    if (it == first) return {};
+    if (it == first) return {static_cast<std::size_t>(p) < m.input_points ? PointStatus::Unprocessed : PointStatus::Removed, -1};
     --it;
     if (it->status == PointStatus::Coplanar) return {it->status, m.resolve(it->face, it->step, step)};
     return {it->status, it->face};

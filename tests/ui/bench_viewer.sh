@@ -11,18 +11,10 @@
 set -eu
 HS=$(realpath "$1"); FILE=$(realpath "$2"); OUT=${3:-/tmp/hullscope-bench-viewer}
 mkdir -p "$OUT"; OUT=$(realpath "$OUT")
-if [ -z "${HULLSCOPE_BENCH_INNER:-}" ]; then
-    HULLSCOPE_BENCH_INNER=1 exec xvfb-run -a -s "-screen 0 1400x860x24 -nolisten tcp -noreset" "$0" "$@"
-fi
+source "$(dirname "$0")/bench_common.sh"
 steps=$("$HS" trace "$FILE" --out "$OUT/run.trace" | python3 -c 'import json,sys; print(json.loads(sys.stdin.read())["events"])')
-"$HS" view "$OUT/run.trace" --step $((steps / 2)) ${VIEW_ARGS:-} --stats "$OUT/stats.json" 2>"$OUT/viewer.err" &
-pid=$!
-wid=
-for _ in $(seq 1 300); do wid=$(xdotool search --name '^hullscope' 2>/dev/null | head -1); [ -n "$wid" ] && break; sleep 0.1; done
-[ -n "$wid" ] || { echo "no window"; cat "$OUT/viewer.err"; exit 1; }
-xdotool windowfocus --sync "$wid" 2>/dev/null || true
-sleep 3
-eval "$(xdotool getwindowgeometry --shell "$wid")"
+bench_view "$OUT/run.trace" --step $((steps / 2)) ${VIEW_ARGS:-}
+sleep 1
 # Hover over the right panel: ImGui frames, the 3-D view copied.
 for i in $(seq 1 20); do xdotool mousemove $((X + 1200)) $((Y + 300 + i * 5)); sleep 0.05; done
 # Orbit: 40 moves.
@@ -34,8 +26,4 @@ sleep 1
 # Steps, half a second apart (the still picture is redrawn in between).
 for i in $(seq 1 12); do xdotool key Right; sleep 0.5; done
 sleep 0.5
-xdotool key ctrl+q
-sleep 0.5
-xdotool key Return  # Ctrl+Q asks with a run shown
-wait $pid
-cat "$OUT/stats.json"
+bench_quit

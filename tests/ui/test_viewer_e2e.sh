@@ -8,7 +8,10 @@
 # while the run shown stays, and that a bad file on the command line leaves its message in the
 # window and exits 3 when closed; that Ctrl+S and Ctrl+E save a trace and a hull that check and
 # validate pass; that "Reduce this input" opens the reduced points; that two runs compared side
-# by side stop together where they part, marked in both.
+# by side stop together where they part, marked in both; that edit mode adds a point by a click,
+# moves one by a drag and removes one by Delete, each changing the picture, and that stepping
+# back gives the picture before the edits again; that the edited points save, a bad merge says
+# why, and a fracture and a plane cut draw their pieces.
 #
 #   test_viewer_e2e.sh HULLSCOPE OUT_DIR
 #
@@ -354,6 +357,156 @@ else
     fail "no window for the needle case"
 fi
 end_viewer reduce
+
+# Edit mode (E): a click adds a point, a drag moves one, Delete removes the selected one, each
+# a new stretch of steps at the end of the timeline; Ctrl+Z steps back over an edit, and the
+# picture before the edits comes back; Ctrl+Y steps on again. The edited points are saved; a
+# bad file to merge says why; a Voronoi fracture and a plane dragged across cut the hull into
+# pieces drawn apart, a piece chosen shown in the inspector. The pictures are compared below
+# the caption (its "step N / M" counts the longer timeline) and beside the tool window (its
+# counts change), on the left of the view.
+EDIT_REGION='350x460+345+275'
+# The step and the last step in the title.
+step_of() { title | sed -nE 's/.* - step ([0-9]+)\/([0-9]+).*/\1/p'; }
+last_of() { title | sed -nE 's/.* - step ([0-9]+)\/([0-9]+).*/\2/p'; }
+# Waits up to 10 s for an edit: a timeline longer than $1, standing at its end.
+wait_edit() {
+    for _ in $(seq 1 100); do
+        local k n
+        k=$(step_of); n=$(last_of)
+        [ -n "$n" ] && [ "$n" -gt "$1" ] && [ "$k" = "$n" ] && return 0
+        sleep 0.1
+    done
+    return 1
+}
+wait_step() {  # STEP: up to 10 s for the title to stand at it
+    for _ in $(seq 1 100); do [ "$(step_of)" = "$1" ] && return 0; sleep 0.1; done
+    return 1
+}
+edit_differ() { pixels_differ "$1" "$2" "$EDIT_REGION"; }
+"$HS" gen cube --n 30 --seed 4 --out "$OUT/merge30.txt" >/dev/null 2>&1
+start_viewer edit --quit-after 120
+if wait_window && wait_title 'demo - step 12/64 horizon'; then
+    xdotool windowfocus --sync "$WID" 2>/dev/null || true
+    key e
+    wait_title 'demo - step 63/63 stage \(finish\)' && pass "E: edit mode, the timeline the editable hull's build (63 steps)" ||
+        fail "after E the title is '$(title)'"
+    end0=$(last_of)
+    shot edit0
+    # A click in the middle of the view: a point just outside the face under the cursor.
+    click_at 680 380
+    wait_edit "$end0" && pass "a click adds a point: the timeline grows to $(last_of) steps, standing at its end" ||
+        fail "after the click the title is '$(title)'"
+    end1=$(last_of)
+    shot edit1
+    d=$(edit_differ edit0 edit1)
+    count_is "$d" -gt 500 && pass "the added point changes the picture ($d pixels differ)" || fail "the add changed $d pixels only"
+    # A drag of that point (it lies under the cursor): moved, one edit on release.
+    eval "$(xdotool getwindowgeometry --shell "$WID")"
+    xdotool mousemove $((X + 680)) $((Y + 380)) sleep 0.3 mousedown 1 sleep 0.3
+    for i in 1 2 3 4 5 6; do xdotool mousemove $((X + 680 - 15 * i)) $((Y + 380 + 12 * i)) sleep 0.15; done
+    xdotool mouseup 1
+    wait_edit "$end1" && pass "a drag moves the point: the timeline grows to $(last_of) steps" ||
+        fail "after the drag the title is '$(title)'"
+    end2=$(last_of)
+    shot edit2
+    d=$(edit_differ edit1 edit2)
+    count_is "$d" -gt 500 && pass "the move changes the picture ($d pixels differ)" || fail "the move changed $d pixels only"
+    # Delete: the moved point (selected) removed.
+    press Delete
+    wait_edit "$end2" && pass "Delete removes the selected point: the timeline grows to $(last_of) steps" ||
+        fail "after Delete the title is '$(title)'"
+    end3=$(last_of)
+    shot edit3
+    d=$(edit_differ edit2 edit3)
+    count_is "$d" -gt 200 && pass "the removal changes the picture ($d pixels differ)" || fail "the removal changed $d pixels only"
+    # Stepping back over the edits: the removal undone, then the move, then the add.
+    key ctrl+z
+    wait_step "$end2" && pass "Ctrl+Z steps back to the end of the move (step $end2)" || fail "after Ctrl+Z the title is '$(title)'"
+    shot undo1
+    d=$(edit_differ edit3 undo1)
+    count_is "$d" -gt 200 && pass "the removed point is back ($d pixels differ from after the removal)" ||
+        fail "stepping back over the removal changed $d pixels only"
+    key ctrl+z
+    wait_step "$end1" || fail "after the second Ctrl+Z the title is '$(title)'"
+    key ctrl+z
+    wait_step "$end0" && pass "Ctrl+Z twice more: step $end0, before the add" || fail "after three Ctrl+Z the title is '$(title)'"
+    shot undo3
+    # The same state from the same camera is drawn again exactly (0 pixels differ); the added
+    # point left drawn as a dot, had it stayed (a replay that knew no better), was 44.
+    d=$(edit_differ edit0 undo3)
+    count_is "$d" -lt 10 && pass "stepping back gives the picture before the edits again ($d pixels differ)" ||
+        fail "stepped back before the edits, the picture differs in $d pixels"
+    key ctrl+y
+    wait_step "$end1" && pass "Ctrl+Y steps on over the add (step $end1)" || fail "after Ctrl+Y the title is '$(title)'"
+    shot redo1
+    d=$(edit_differ undo3 redo1)
+    count_is "$d" -gt 500 && pass "and the added point is drawn again ($d pixels differ)" || fail "Ctrl+Y changed $d pixels only"
+    # The edited points, saved (the tool window's button): 189 of the demo, one added, moved and
+    # removed, so 189 again; their hull is the demo's.
+    click_at 915 188
+    sleep 0.6
+    press ctrl+a
+    xdotool type --delay 15 "$OUT/edited.txt"
+    press Return
+    for _ in $(seq 1 50); do [ -s "$OUT/edited.txt" ] && break; sleep 0.1; done
+    n=$(sed -n 2p "$OUT/edited.txt" 2>/dev/null)
+    [ "$n" = 189 ] && pass "the edited points are saved: $n points" || fail "the saved points: '$n' (file $(ls -la "$OUT/edited.txt" 2>&1))"
+    # A bad file to merge: the message line says why, the run stays.
+    before=$(last_of)
+    click_at 798 188
+    sleep 0.6
+    press ctrl+a
+    xdotool type --delay 15 "$OUT/bad.txt"
+    press Return
+    wait_title '\[error\]' && pass "merging a bad file: the title says [error]" || fail "after merging bad.txt the title is '$(title)'"
+    shot merge_bad
+    r=$(red_pixels merge_bad "$STATUS_REGION")
+    count_is "$r" -gt 200 && pass "its message is in the status bar, in red ($r pixels)" || fail "no red message: $r pixels"
+    [ "$(last_of)" = "$before" ] && pass "and the timeline stays ($before steps)" || fail "the bad merge changed the title to '$(title)'"
+    # A good one: 30 points more, one edit.
+    click_at 798 188
+    sleep 0.6
+    press ctrl+a
+    xdotool type --delay 15 "$OUT/merge30.txt"
+    press Return
+    wait_edit "$before" && pass "merging merge30.txt: a new stretch, $(last_of) steps" || fail "after the merge the title is '$(title)'"
+    shot merged
+    # A Voronoi fracture into 8 (the default): the pieces drawn apart.
+    click_at 805 238
+    sleep 1
+    shot fractured
+    d=$(pixels_differ merged fractured "$VIEW_REGION")
+    count_is "$d" -gt 2000 && pass "Voronoi fracture: the pieces drawn apart ($d pixels differ)" || fail "the fracture changed $d pixels only"
+    # The first piece in the list: its counts in the inspector.
+    click_at 800 292
+    sleep 0.8
+    shot piece
+    d=$(pixels_differ fractured piece "$SIDE_REGION")
+    count_is "$d" -gt 300 && pass "a piece chosen: the inspector shows it ($d pixels of the panel differ)" ||
+        fail "choosing a piece changed $d pixels of the inspector"
+    # A click on another piece in the view (right of the middle) chooses it.
+    click_at 940 520
+    sleep 0.8
+    shot piece_clicked
+    d=$(pixels_differ piece piece_clicked '370x120+1025+30')  # the inspector's first lines: the piece
+    count_is "$d" -gt 100 && pass "a click on another piece chooses it ($d pixels of the inspector differ)" ||
+        fail "clicking a piece changed $d pixels of the inspector"
+    # The plane tool: a drag down across the middle cuts the hull in two.
+    click_at 835 106
+    xdotool mousemove $((X + 520)) $((Y + 300)) sleep 0.3 mousedown 1 sleep 0.3
+    for i in 1 2 3 4 5 6; do xdotool mousemove $((X + 520 + 5 * i)) $((Y + 300 + 30 * i)) sleep 0.15; done
+    xdotool mouseup 1
+    sleep 1
+    shot split
+    d=$(pixels_differ piece split "$VIEW_REGION")
+    count_is "$d" -gt 2000 && pass "a plane dragged across: the two pieces drawn apart ($d pixels differ)" ||
+        fail "the plane's drag changed $d pixels only"
+    quit_viewer
+else
+    fail "no window for edit mode"
+fi
+end_viewer edit
 
 if [ $failures -gt 0 ]; then
     echo "$failures check(s) failed; screenshots and the viewer's log are in $OUT"

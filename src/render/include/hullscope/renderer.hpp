@@ -72,6 +72,8 @@ public:
     // with its lower left corner at (x, y).
     void resolve();
     void present(unsigned framebuffer, int x, int y);
+    // The same, stretched (linearly filtered) to w x h: a picture drawn smaller to be quick.
+    void present(unsigned framebuffer, int x, int y, int w, int h);
     int width() const { return width_; }
     int height() const { return height_; }
 

@@ -51,6 +51,13 @@ struct FrameOptions {
     bool horizon = true;         // the horizon, of the iteration (off: the rest of it without)
     bool conflict_lines = false; // a line from each outside point to its face's centre
     float face_opacity = 1.0f;   // scales the faces' alpha, 0 to 1
+    // > 0: the face colour ramp ends at this step rather than the run's last, faces made after
+    // it taking the ramp's last colour: a timeline that grows (the viewer's edits) does not
+    // recolour the faces made before.
+    std::size_t ramp_last_step = 0;
+    // Every size in pixels (points, edges, marks) times this: 0.5 for a picture drawn at half
+    // the size it is shown at (the viewer's, while a point is dragged), so that it looks the same.
+    float pixel_scale = 1.0f;
     int selected_point = -1;     // ringed (the inspector's), -1 none
     int selected_face = -1;      // outlined, -1 none
     // Points drawn of each status but vertices (interior points: a fifth of it); past it only
