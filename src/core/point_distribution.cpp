@@ -308,15 +308,21 @@ void QuickHull3D::Impl::find_coplanar_beside_cone() {
 }
 
 // Face g's coplanar points more than the tolerance above a new face beside it (at a small
-// sine) leave its list for `lifted`, each with the new face it is farthest above.
+// sine) leave its list for `lifted`, each with the new face it is farthest above. A new face's
+// short list is tried against every new face beside it: it may hold points handed over by an
+// old face it absorbed, never tried against the cone (on clusters a few tolerances wide one
+// ended 4.6 tolerances above the new face beside). A long list is a large flat face's, handed
+// on at every merge into it: trying it each time made a build on a cube's faces ten times slower.
 void QuickHull3D::Impl::lift_coplanar_points(int g) {
     Face& gf = mesh.faces[g];
+    constexpr std::size_t kShortList = 32;
+    const bool g_is_new = gf.created == iteration && lists[gf.coplanar].size() <= kShortList;
     beside_new.clear();
     int e0 = gf.edge, e = e0;
     do {
         const int h = mesh.twin_face(e);
         if (mesh.faces[h].created == iteration &&
-            (shallow_horizon || shallow(g, h)) &&
+            (g_is_new || shallow_horizon || shallow(g, h)) &&
             std::find(beside_new.begin(), beside_new.end(), h) == beside_new.end())
             beside_new.push_back(h);
         e = mesh.edges[e].next;
