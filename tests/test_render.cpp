@@ -239,15 +239,16 @@ TEST(Render, SameArgumentsSamePixels) {
 }
 
 TEST(Render, PictureInPartsIsThePictureInOneGo) {
-    // The viewer draws a heavy still picture over several frames (Renderer's DrawCall): every
-    // layer cut into parts, each finished before the next, must give exactly the same pixels.
+    // The viewer draws a heavy still picture over several frames (Renderer's DrawCall), and
+    // `render` every picture in parts (kHeadlessPartSize): every layer cut into parts, each
+    // finished before the next, must give exactly the same pixels as one go.
     for (const char* input : {"ball200.txt", "clusters100.txt", "lattice3.txt", "square100.txt"}) {
         Replay replay(open_run((kGoldens / "inputs" / input).string()));
         replay.seek(replay.step_count() / 2);
         ReplayScene scenes(replay);
         const Frame frame = scenes.build({});
         const Camera camera = scenes.camera(kWidth, kHeight);
-        const Image whole = renderer().render(frame.scene, frame.overlay, camera, kWidth, kHeight);
+        const Image whole = renderer().render(frame.scene, frame.overlay, camera, kWidth, kHeight, SIZE_MAX);
         expect_a_picture(whole);
         const std::size_t calls = draw_calls(frame.scene, 7).size();
         EXPECT_GT(calls, 8u) << input;

@@ -47,7 +47,7 @@ Image HeadlessRenderer::render(const Scene& scene, const OverlayContent& overlay
     m.target->bind();
     if (part_size == SIZE_MAX) {
         m.renderer->draw(scene, camera, width, height);
-    } else {  // as the viewer draws a still picture over several frames: each part finished
+    } else {  // each part finished before the next (see kHeadlessPartSize)
         for (const DrawCall& call : draw_calls(scene, part_size)) {
             m.renderer->draw(scene, camera, width, height, std::span(&call, 1));
             m.gl.Finish();

@@ -14,6 +14,11 @@
 
 namespace hullscope {
 
+// The primitives a picture is drawn in at a time, each part finished before the next: llvmpipe
+// keeps a draw's shaded vertices and binned primitives until it is rasterized, so a large hull
+// drawn in one go held several times its scene. The pixels are the same however it is cut.
+inline constexpr std::size_t kHeadlessPartSize = 16384;
+
 class HeadlessRenderer {
 public:
     HeadlessRenderer();  // throws RenderError when no off-screen context can be made
@@ -21,9 +26,10 @@ public:
     HeadlessRenderer(const HeadlessRenderer&) = delete;
     HeadlessRenderer& operator=(const HeadlessRenderer&) = delete;
 
-    // part_size: draw the scene as its draw_calls() of that many primitives, one at a time.
+    // part_size: draw the scene as its draw_calls() of that many primitives, one at a time
+    // (SIZE_MAX: in one go).
     Image render(const Scene& scene, const OverlayContent& overlay, const Camera& camera, int width,
-                 int height, std::size_t part_size = SIZE_MAX);
+                 int height, std::size_t part_size = kHeadlessPartSize);
 
     // The overlay's text and marks at `scale` times their size (1 to 4), as presentation mode
     // draws them.
