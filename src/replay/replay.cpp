@@ -49,18 +49,17 @@ struct Replay::Impl {
 
     // Every polygon a face ever had, grouped by face: face f's versions are
     // versions[version_begin[f] .. version_begin[f + 1]), in the order they were set (so by
-    // step), each a range of the arena. A live face's polygon at step k is its last version
-    // set at or before k, so the state needs no per-face version and moving does not touch it.
-    // Their planes (as the stream gave them) are beside them in version_planes, so that the
-    // walks over versions stay within 16 bytes a version.
+    // step). A live face's polygon at step k is its last version set at or before k, so the
+    // state needs no per-face version and moving does not touch it. A version points at its
+    // polygon and plane in the event that set them (the log owns them and never moves them):
+    // copies of both were a third of the index.
     struct Version {
-        std::uint64_t offset;
+        const int* polygon;
+        const Plane* plane;
         std::uint32_t size;
         std::uint32_t step;  // the step that set it
     };
-    std::vector<int> arena;
     std::vector<Version> versions;
-    std::vector<Plane> version_planes;
     std::vector<std::uint32_t> version_begin;       // by face id, faces + 1
     std::vector<std::uint32_t> face_created_step;  // by face id
     std::vector<int> face_created_iteration;
@@ -268,10 +267,8 @@ void Replay::Impl::build() {
                 m.toggle(f);
                 max_live = std::max(max_live, m.live.size());
             }
-            m.versions.push_back({m.arena.size(), static_cast<std::uint32_t>(polygon.size()), at});
-            m.version_planes.push_back(plane);
+            m.versions.push_back({polygon.data(), &plane, static_cast<std::uint32_t>(polygon.size()), at});
             version_face.push_back(f);
-            m.arena.insert(m.arena.end(), polygon.begin(), polygon.end());
             cur[f] = static_cast<int>(m.versions.size() - 1);
         }
         void create_face(int f, std::span<const int> polygon, const Plane& plane) {
@@ -349,15 +346,9 @@ void Replay::Impl::build() {
     for (std::size_t f = 0; f < faces; ++f) version_begin[f + 1] += version_begin[f];
     {
         std::vector<Version> grouped(versions.size());
-        std::vector<Plane> grouped_planes(versions.size());
         std::vector<std::uint32_t> fill(version_begin.begin(), version_begin.end() - 1);
-        for (std::size_t v = 0; v < versions.size(); ++v) {
-            const std::uint32_t to = fill[version_face[v]]++;
-            grouped[to] = versions[v];
-            grouped_planes[to] = version_planes[v];
-        }
+        for (std::size_t v = 0; v < versions.size(); ++v) grouped[fill[version_face[v]]++] = versions[v];
         versions = std::move(grouped);
-        version_planes = std::move(grouped_planes);
     }
 
     build_alias_jumps(absorbed_order);
@@ -381,7 +372,6 @@ void Replay::Impl::build() {
     live.reserve(max_live);
     step = 0;
     ops.shrink_to_fit();
-    arena.shrink_to_fit();
     kf_bits.shrink_to_fit();
     keyframes.shrink_to_fit();
     refresh_context();
@@ -556,8 +546,8 @@ std::vector<ReplayFace> Replay::face_versions(int id) const {
     const auto f = static_cast<std::size_t>(id);
     for (std::uint32_t v = m.version_begin[f]; v < m.version_begin[f + 1]; ++v) {
         const Impl::Version& x = m.versions[v];
-        out.push_back({id, std::span<const int>(m.arena.data() + x.offset, x.size), m.version_planes[v],
-                       m.face_created_iteration[f], m.face_created_step[f], x.step});
+        out.push_back({id, std::span<const int>(x.polygon, x.size), *x.plane, m.face_created_iteration[f],
+                       m.face_created_step[f], x.step});
     }
     return out;
 }
@@ -571,7 +561,7 @@ Replay::Memory Replay::memory() const {
     out.point_history = bytes(m.hist) + bytes(m.hist_offset) + bytes(m.changed) + bytes(m.changed_offset) +
                         bytes(m.alias_parent) + bytes(m.alias_jump) + bytes(m.alias_step) + bytes(m.alias_jump_step);
     out.face_changes = bytes(m.ops) + bytes(m.op_offset);
-    out.polygons = bytes(m.arena) + bytes(m.versions) + bytes(m.version_planes) + bytes(m.version_begin) + bytes(m.face_created_step) +
+    out.polygons = bytes(m.versions) + bytes(m.version_begin) + bytes(m.face_created_step) +
                    bytes(m.face_created_iteration);
     out.keyframes = bytes(m.kf_bits) + bytes(m.keyframes);
     out.state = bytes(m.live_bits) + bytes(m.live) + bytes(m.live_pos);
@@ -615,9 +605,8 @@ ReplayFace Replay::State::face_by_id(int id) const {
     const auto& m = *r_->impl_;
     if (!face_live(id)) return {};
     const auto& v = m.version_of(id);
-    const Plane& plane = m.version_planes[static_cast<std::size_t>(&v - m.versions.data())];
-    return {id, std::span<const int>(m.arena.data() + v.offset, v.size), plane, m.face_created_iteration[id],
-            m.face_created_step[id], v.step};
+    return {id, std::span<const int>(v.polygon, v.size), *v.plane, m.face_created_iteration[id], m.face_created_step[id],
+            v.step};
 }
 
 ReplayFace Replay::State::face(std::size_t i) const { return face_by_id(r_->impl_->live[i]); }

@@ -19,12 +19,16 @@
 
 namespace hullscope {
 
+// The plane of a face an event gives none for; a sink may keep a reference to it (as to the
+// event's own planes).
+inline constexpr Plane kNoPlane{};
+
 template <class Sink> void apply_mutations(const Event& event, Sink& sink) {
     // Each face's polygon and plane (their shapes checked by whoever read the stream; a face
     // whose polygon does not fit is skipped).
     auto each_polygon = [](const auto& e, auto&& fn) {
         for_each_polygon(e, [&](std::size_t i, std::span<const int> polygon) {
-            if (i < e.faces.size() && !polygon.empty()) fn(e.faces[i], polygon, i < e.planes.size() ? e.planes[i] : Plane{});
+            if (i < e.faces.size() && !polygon.empty()) fn(e.faces[i], polygon, i < e.planes.size() ? e.planes[i] : kNoPlane);
         });
     };
     std::visit(Overloaded{
